@@ -1,0 +1,207 @@
+/*
+ * psxgte: a bit-exact emulation of the PlayStation 1 GTE (coprocessor 2).
+ *
+ * The caller owns a psxgte_state (stack, heap, or embedded in its own CPU
+ * struct) and passes it first to every call. The library has no mutable
+ * globals, so independent states never interfere and may be used from
+ * different threads at once; one state must not be used by two threads at
+ * the same time.
+ *
+ * Register numbers are 0..63: 0..31 are the data registers (MFC2/MTC2,
+ * LWC2/SWC2), 32..63 are control registers 0..31 (CFC2/CTC2).
+ *
+ * SPDX-License-Identifier: MIT
+ */
+#ifndef PSXGTE_H_INCLUDED
+#define PSXGTE_H_INCLUDED
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define PSXGTE_VERSION_MAJOR 0
+#define PSXGTE_VERSION_MINOR 1
+#define PSXGTE_VERSION_PATCH 0
+#define PSXGTE_VERSION_STRING "0.1.0"
+
+#if defined(PSXGTE_SHARED) && defined(_WIN32)
+#  ifdef PSXGTE_BUILDING
+#    define PSXGTE_API __declspec(dllexport)
+#  else
+#    define PSXGTE_API __declspec(dllimport)
+#  endif
+#elif defined(__GNUC__)
+#  define PSXGTE_API __attribute__((visibility("default")))
+#else
+#  define PSXGTE_API
+#endif
+
+/* ------------------------------------------------------------------------
+ * Register numbers
+ * ---------------------------------------------------------------------- */
+enum psxgte_reg {
+    /* data registers (cop2r0..31) */
+    PSXGTE_VXY0 = 0, PSXGTE_VZ0 = 1, PSXGTE_VXY1 = 2, PSXGTE_VZ1 = 3,
+    PSXGTE_VXY2 = 4, PSXGTE_VZ2 = 5, PSXGTE_RGBC = 6, PSXGTE_OTZ = 7,
+    PSXGTE_IR0 = 8, PSXGTE_IR1 = 9, PSXGTE_IR2 = 10, PSXGTE_IR3 = 11,
+    PSXGTE_SXY0 = 12, PSXGTE_SXY1 = 13, PSXGTE_SXY2 = 14, PSXGTE_SXYP = 15,
+    PSXGTE_SZ0 = 16, PSXGTE_SZ1 = 17, PSXGTE_SZ2 = 18, PSXGTE_SZ3 = 19,
+    PSXGTE_RGB0 = 20, PSXGTE_RGB1 = 21, PSXGTE_RGB2 = 22, PSXGTE_RES1 = 23,
+    PSXGTE_MAC0 = 24, PSXGTE_MAC1 = 25, PSXGTE_MAC2 = 26, PSXGTE_MAC3 = 27,
+    PSXGTE_IRGB = 28, PSXGTE_ORGB = 29, PSXGTE_LZCS = 30, PSXGTE_LZCR = 31,
+    /* control registers (cop2r32..63 = cnt0..31) */
+    PSXGTE_RT11RT12 = 32, PSXGTE_RT13RT21 = 33, PSXGTE_RT22RT23 = 34,
+    PSXGTE_RT31RT32 = 35, PSXGTE_RT33 = 36,
+    PSXGTE_TRX = 37, PSXGTE_TRY = 38, PSXGTE_TRZ = 39,
+    PSXGTE_L11L12 = 40, PSXGTE_L13L21 = 41, PSXGTE_L22L23 = 42,
+    PSXGTE_L31L32 = 43, PSXGTE_L33 = 44,
+    PSXGTE_RBK = 45, PSXGTE_GBK = 46, PSXGTE_BBK = 47,
+    PSXGTE_LR1LR2 = 48, PSXGTE_LR3LG1 = 49, PSXGTE_LG2LG3 = 50,
+    PSXGTE_LB1LB2 = 51, PSXGTE_LB3 = 52,
+    PSXGTE_RFC = 53, PSXGTE_GFC = 54, PSXGTE_BFC = 55,
+    PSXGTE_OFX = 56, PSXGTE_OFY = 57, PSXGTE_H = 58, PSXGTE_DQA = 59,
+    PSXGTE_DQB = 60, PSXGTE_ZSF3 = 61, PSXGTE_ZSF4 = 62, PSXGTE_FLAG = 63,
+    PSXGTE_NUM_REGS = 64
+};
+
+/* ------------------------------------------------------------------------
+ * FLAG (control register 31) bits
+ * ---------------------------------------------------------------------- */
+#define PSXGTE_FLAG_ERROR      (1u << 31) /* summary of 30..23 and 18..13 */
+#define PSXGTE_FLAG_MAC1_POS   (1u << 30)
+#define PSXGTE_FLAG_MAC2_POS   (1u << 29)
+#define PSXGTE_FLAG_MAC3_POS   (1u << 28)
+#define PSXGTE_FLAG_MAC1_NEG   (1u << 27)
+#define PSXGTE_FLAG_MAC2_NEG   (1u << 26)
+#define PSXGTE_FLAG_MAC3_NEG   (1u << 25)
+#define PSXGTE_FLAG_IR1_SAT    (1u << 24)
+#define PSXGTE_FLAG_IR2_SAT    (1u << 23)
+#define PSXGTE_FLAG_IR3_SAT    (1u << 22)
+#define PSXGTE_FLAG_R_SAT      (1u << 21)
+#define PSXGTE_FLAG_G_SAT      (1u << 20)
+#define PSXGTE_FLAG_B_SAT      (1u << 19)
+#define PSXGTE_FLAG_SZ3_OTZ_SAT (1u << 18)
+#define PSXGTE_FLAG_DIV_OVF    (1u << 17)
+#define PSXGTE_FLAG_MAC0_POS   (1u << 16)
+#define PSXGTE_FLAG_MAC0_NEG   (1u << 15)
+#define PSXGTE_FLAG_SX2_SAT    (1u << 14)
+#define PSXGTE_FLAG_SY2_SAT    (1u << 13)
+#define PSXGTE_FLAG_IR0_SAT    (1u << 12)
+/* Bits that feed bit 31, and the bits a CTC2 to FLAG can store. */
+#define PSXGTE_FLAG_ERROR_MASK 0x7F87E000u
+#define PSXGTE_FLAG_WRITE_MASK 0x7FFFF000u
+
+/* ------------------------------------------------------------------------
+ * Command word (the 25-bit imm25 of a COP2 instruction)
+ * ---------------------------------------------------------------------- */
+#define PSXGTE_CMD_OPCODE(c) ((unsigned)(c) & 0x3Fu)
+#define PSXGTE_CMD_LM(c)     (((unsigned)(c) >> 10) & 1u)
+#define PSXGTE_CMD_CV(c)     (((unsigned)(c) >> 13) & 3u)
+#define PSXGTE_CMD_V(c)      (((unsigned)(c) >> 15) & 3u)
+#define PSXGTE_CMD_MX(c)     (((unsigned)(c) >> 17) & 3u)
+#define PSXGTE_CMD_SF(c)     (((unsigned)(c) >> 19) & 1u)
+/* Build a command word from an opcode and its fields. */
+#define PSXGTE_CMD(op, sf, mx, v, cv, lm)                                   \
+    ((((uint32_t)(sf) & 1u) << 19) | (((uint32_t)(mx) & 3u) << 17) |        \
+     (((uint32_t)(v) & 3u) << 15) | (((uint32_t)(cv) & 3u) << 13) |         \
+     (((uint32_t)(lm) & 1u) << 10) | ((uint32_t)(op) & 0x3Fu))
+
+/* MVMVA field values */
+enum { PSXGTE_MX_RT = 0, PSXGTE_MX_LLM = 1, PSXGTE_MX_LCM = 2, PSXGTE_MX_BAD = 3 };
+enum { PSXGTE_V_V0 = 0, PSXGTE_V_V1 = 1, PSXGTE_V_V2 = 2, PSXGTE_V_IR = 3 };
+enum { PSXGTE_CV_TR = 0, PSXGTE_CV_BK = 1, PSXGTE_CV_FC = 2, PSXGTE_CV_NONE = 3 };
+
+/* Opcodes (bits 0..5). 0x00 and 0x1A are aliases (see psxgte_execute). */
+enum psxgte_opcode {
+    PSXGTE_OP_RTPS = 0x01, PSXGTE_OP_NCLIP = 0x06, PSXGTE_OP_OP = 0x0C,
+    PSXGTE_OP_DPCS = 0x10, PSXGTE_OP_INTPL = 0x11, PSXGTE_OP_MVMVA = 0x12,
+    PSXGTE_OP_NCDS = 0x13, PSXGTE_OP_CDP = 0x14, PSXGTE_OP_NCDT = 0x16,
+    PSXGTE_OP_NCCS = 0x1B, PSXGTE_OP_CC = 0x1C, PSXGTE_OP_NCS = 0x1E,
+    PSXGTE_OP_NCT = 0x20, PSXGTE_OP_SQR = 0x28, PSXGTE_OP_DCPL = 0x29,
+    PSXGTE_OP_DPCT = 0x2A, PSXGTE_OP_AVSZ3 = 0x2D, PSXGTE_OP_AVSZ4 = 0x2E,
+    PSXGTE_OP_RTPT = 0x30, PSXGTE_OP_GPF = 0x3D, PSXGTE_OP_GPL = 0x3E,
+    PSXGTE_OP_NCCT = 0x3F
+};
+
+/* ------------------------------------------------------------------------
+ * State
+ * ---------------------------------------------------------------------- */
+
+/* The whole GTE. Treat every field as private: use the calls below. The
+ * register words are kept in the form a read returns (sign or zero extended
+ * as the hardware does); the derived registers SXYP, IRGB, ORGB and LZCR
+ * are computed when read. */
+typedef struct psxgte_state {
+    uint32_t reg[64];
+} psxgte_state;
+
+/* Power-on state: every register zero (so LZCR reads 32). */
+PSXGTE_API void psxgte_reset(psxgte_state *s);
+
+/* ------------------------------------------------------------------------
+ * Register moves with the hardware's side effects.
+ * ---------------------------------------------------------------------- */
+
+/* Read register 0..63 as MFC2/SWC2 (0..31) or CFC2 (32..63) would. */
+PSXGTE_API uint32_t psxgte_read(const psxgte_state *s, unsigned reg);
+/* Write register 0..63 as MTC2/LWC2 (0..31) or CTC2 (32..63) would:
+ * SXYP pushes the XY FIFO, IRGB expands into IR1..3, ORGB and LZCR ignore
+ * the write, FLAG keeps bits 30..12 and recomputes bit 31. */
+PSXGTE_API void psxgte_write(psxgte_state *s, unsigned reg, uint32_t value);
+
+/* The four MIPS moves; n is the 5-bit register field of the instruction. */
+PSXGTE_API uint32_t psxgte_mfc2(const psxgte_state *s, unsigned n);
+PSXGTE_API uint32_t psxgte_cfc2(const psxgte_state *s, unsigned n);
+PSXGTE_API void psxgte_mtc2(psxgte_state *s, unsigned n, uint32_t value);
+PSXGTE_API void psxgte_ctc2(psxgte_state *s, unsigned n, uint32_t value);
+
+/* Side-effect-free access for savestates and tests. get_raw returns what a
+ * read returns. set_raw stores a register as a write would store it, but
+ * SXYP sets SXY2 without pushing, and the derived IRGB, ORGB and LZCR
+ * ignore it. Registers out of range read 0 and ignore writes. */
+PSXGTE_API uint32_t psxgte_get_raw(const psxgte_state *s, unsigned reg);
+PSXGTE_API void psxgte_set_raw(psxgte_state *s, unsigned reg, uint32_t value);
+
+/* ------------------------------------------------------------------------
+ * Commands
+ * ---------------------------------------------------------------------- */
+
+/* Execute a 25-bit COP2 command word (bits 25..31 are ignored) and return
+ * its cycle count (issue to result, psx-spx figures).
+ *
+ * The 22 documented opcodes behave as on the hardware, FLAG included.
+ * Opcode 0x00 executes exactly as RTPS (15 cycles) and 0x1A exactly as DCPL
+ * (8 cycles). Every other opcode clears FLAG, changes nothing else and
+ * returns PSXGTE_UNKNOWN_CYCLES. See docs/accuracy.md for why. */
+PSXGTE_API int psxgte_execute(psxgte_state *s, uint32_t command);
+
+/* Cycle count of a command word without executing it. */
+PSXGTE_API int psxgte_command_cycles(uint32_t command);
+#define PSXGTE_UNKNOWN_CYCLES 1
+
+/* Mnemonic of an opcode ("RTPS", ...), or NULL for an opcode without one. */
+PSXGTE_API const char *psxgte_opcode_name(unsigned opcode);
+
+/* Execute a whole MIPS COP2 instruction word (primary opcode 0x12):
+ *   MFC2/CFC2: *gpr receives the register value;
+ *   MTC2/CTC2: *gpr is the value written;
+ *   COP2 imm25 (bit 25 set): the command runs, *gpr is not touched.
+ * Returns the command's cycle count, 0 for a move, or PSXGTE_NOT_HANDLED
+ * (nothing done) for a word that is not one of these five (BC2x, LWC2, ...).
+ * The one-instruction load delay of MFC2/CFC2 and the two-instruction
+ * delay of MTC2/CTC2 are the caller's to model. A caller passing a pointer
+ * to GPR 0 must restore it to 0 afterwards. */
+PSXGTE_API int psxgte_cop2(psxgte_state *s, uint32_t instruction, uint32_t *gpr);
+#define PSXGTE_NOT_HANDLED (-1)
+
+/* Register name ("VXY0", "FLAG", ...) of 0..63, or NULL. */
+PSXGTE_API const char *psxgte_reg_name(unsigned reg);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* PSXGTE_H_INCLUDED */

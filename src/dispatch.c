@@ -1,0 +1,102 @@
+/*
+ * Command dispatch: opcode tables, cycle counts, names, and the whole-
+ * instruction COP2 entry point.
+ * SPDX-License-Identifier: MIT
+ */
+#include "internal.h"
+
+/* Opcodes without a documented command clear FLAG and do nothing else. */
+PSXGTE_INLINE void unknown_body(psxgte_state *s, uint32_t cmd, int use_flags)
+{
+    (void)cmd;
+    store_flag(s, 0, use_flags);
+}
+PSXGTE_DEFINE_CMD(unknown)
+
+/* X(opcode, handler, cycles, name) for every opcode with a behaviour of its
+ * own; 0x00 and 0x1A are the aliases of RTPS and DCPL. */
+#define PSXGTE_COMMANDS(X)                                                    \
+    X(0x00, rtps, 15, NULL) X(0x01, rtps, 15, "RTPS")                         \
+    X(0x06, nclip, 8, "NCLIP") X(0x0C, op, 6, "OP")                           \
+    X(0x10, dpcs, 8, "DPCS") X(0x11, intpl, 8, "INTPL")                       \
+    X(0x12, mvmva, 8, "MVMVA") X(0x13, ncds, 19, "NCDS")                      \
+    X(0x14, cdp, 13, "CDP") X(0x16, ncdt, 44, "NCDT")                         \
+    X(0x1A, dcpl, 8, NULL) X(0x1B, nccs, 17, "NCCS")                          \
+    X(0x1C, cc, 11, "CC") X(0x1E, ncs, 14, "NCS") X(0x20, nct, 30, "NCT")     \
+    X(0x28, sqr, 5, "SQR") X(0x29, dcpl, 8, "DCPL")                           \
+    X(0x2A, dpct, 17, "DPCT") X(0x2D, avsz3, 5, "AVSZ3")                      \
+    X(0x2E, avsz4, 6, "AVSZ4") X(0x30, rtpt, 23, "RTPT")                      \
+    X(0x3D, gpf, 5, "GPF") X(0x3E, gpl, 5, "GPL") X(0x3F, ncct, 39, "NCCT")
+
+/* Tables of 64 entries, filled by opcode. */
+#define FILL_UNKNOWN8(h) h, h, h, h, h, h, h, h
+#define FILL_UNKNOWN64(h)                                                     \
+    FILL_UNKNOWN8(h), FILL_UNKNOWN8(h), FILL_UNKNOWN8(h), FILL_UNKNOWN8(h),   \
+    FILL_UNKNOWN8(h), FILL_UNKNOWN8(h), FILL_UNKNOWN8(h), FILL_UNKNOWN8(h)
+
+/* Designated initialisers override the default fill; gcc/clang warn about
+ * that with -Woverride-init, which is the intent here. */
+#if defined(__GNUC__)
+#  pragma GCC diagnostic push
+#  pragma GCC diagnostic ignored "-Woverride-init"
+#  if defined(__clang__)
+#    pragma GCC diagnostic ignored "-Winitializer-overrides"
+#  endif
+#endif
+#define ENTRY_EXACT(op, h, c, n) [op] = psxgte_i_##h,
+#define ENTRY_NF(op, h, c, n) [op] = psxgte_i_##h##_nf,
+#define ENTRY_CYC(op, h, c, n) [op] = c,
+#define ENTRY_NAME(op, h, c, n) [op] = n,
+
+PSXGTE_INTERNAL const psxgte_handler psxgte_i_exact_table[64] = {
+    FILL_UNKNOWN64(psxgte_i_unknown), PSXGTE_COMMANDS(ENTRY_EXACT)};
+PSXGTE_INTERNAL const psxgte_handler psxgte_i_noflags_table[64] = {
+    FILL_UNKNOWN64(psxgte_i_unknown_nf), PSXGTE_COMMANDS(ENTRY_NF)};
+static const uint8_t cycle_table[64] = {
+    FILL_UNKNOWN64(PSXGTE_UNKNOWN_CYCLES), PSXGTE_COMMANDS(ENTRY_CYC)};
+static const char *const name_table[64] = {PSXGTE_COMMANDS(ENTRY_NAME)};
+#if defined(__GNUC__)
+#  pragma GCC diagnostic pop
+#endif
+
+int psxgte_execute(psxgte_state *s, uint32_t command)
+{
+    unsigned op = command & 0x3Fu;
+    psxgte_i_exact_table[op](s, command & 0x1FFFFFFu);
+    return cycle_table[op];
+}
+
+int psxgte_command_cycles(uint32_t command)
+{
+    return cycle_table[command & 0x3Fu];
+}
+
+const char *psxgte_opcode_name(unsigned opcode)
+{
+    return opcode < 64 ? name_table[opcode] : NULL;
+}
+
+int psxgte_cop2(psxgte_state *s, uint32_t instruction, uint32_t *gpr)
+{
+    if ((instruction >> 26) != 0x12u)
+        return PSXGTE_NOT_HANDLED;
+    if (instruction & (1u << 25))
+        return psxgte_execute(s, instruction);
+    unsigned rd = (instruction >> 11) & 31u;
+    switch ((instruction >> 21) & 31u) {
+    case 0: /* MFC2 */
+        *gpr = psxgte_mfc2(s, rd);
+        return 0;
+    case 2: /* CFC2 */
+        *gpr = psxgte_cfc2(s, rd);
+        return 0;
+    case 4: /* MTC2 */
+        psxgte_mtc2(s, rd, *gpr);
+        return 0;
+    case 6: /* CTC2 */
+        psxgte_ctc2(s, rd, *gpr);
+        return 0;
+    default:
+        return PSXGTE_NOT_HANDLED;
+    }
+}

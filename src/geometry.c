@@ -1,0 +1,227 @@
+/*
+ * Geometry commands: perspective transform (RTPS/RTPT), NCLIP, AVSZ3/4,
+ * MVMVA, SQR and OP.
+ * SPDX-License-Identifier: MIT
+ */
+#include "blocks.h"
+#include "unr_table.h"
+
+/* E: the UNR reciprocal divide H / SZ3 (17-bit result, 16 fraction bits). */
+PSXGTE_INLINE uint32_t unr_divide(uint32_t h, uint32_t z, uint32_t *fl)
+{
+    if (h >= 2 * z) {
+        *fl |= PSXGTE_FLAG_DIV_OVF;
+        return 0x1FFFF;
+    }
+    unsigned shift = 0;
+    while (!(z & (0x8000u >> shift)))
+        shift++;
+    uint64_t n = (uint64_t)h << shift;
+    int64_t d = (int64_t)(z << shift);
+    int64_t u = (int64_t)psxgte_unr_table[(d - 0x7FC0) >> 7] + 0x101;
+    d = asr64(0x2000080 - d * u, 8);
+    d = asr64(0x0000080 + d * u, 8);
+    uint64_t q = (n * (uint64_t)d + 0x8000u) >> 16;
+    return q > 0x1FFFF ? 0x1FFFFu : (uint32_t)q;
+}
+
+/* One vertex of RTPS/RTPT: transform, push SZ and SXY, depth cue on the last. */
+PSXGTE_INLINE void rtp_vertex(psxgte_state *s, const int32_t rt[9], const int64_t tr[3],
+                              unsigned k, unsigned sh, int lm, int last, uint32_t *fl)
+{
+    int32_t v[3];
+    int64_t acc[3];
+    load_vector(s, k, v);
+    for (unsigned r = 0; r < 3; r++) {
+        int i = (int)r + 1;
+        int64_t a = a44(tr[r] + (int64_t)rt[3 * r] * v[0], i, fl);
+        a = a44(a + (int64_t)rt[3 * r + 1] * v[1], i, fl);
+        acc[r] = a44(a + (int64_t)rt[3 * r + 2] * v[2], i, fl);
+    }
+    int32_t mac1 = s32(asr64(acc[0], sh));
+    int32_t mac2 = s32(asr64(acc[1], sh));
+    int32_t mac3 = s32(asr64(acc[2], sh));
+    s->reg[PSXGTE_MAC1] = (uint32_t)mac1;
+    s->reg[PSXGTE_MAC2] = (uint32_t)mac2;
+    s->reg[PSXGTE_MAC3] = (uint32_t)mac3;
+    int32_t ir1 = lim_ir(mac1, lm, 1, fl);
+    int32_t ir2 = lim_ir(mac2, lm, 2, fl);
+    s->reg[PSXGTE_IR1] = (uint32_t)ir1;
+    s->reg[PSXGTE_IR2] = (uint32_t)ir2;
+
+    /* IR3: the flag comes from acc >> 12 with lm = 0 range, the value from
+     * MAC3 with the real lm and no flag. */
+    int32_t z = s32(asr64(acc[2], 12));
+    if (z < -0x8000 || z > 0x7FFF)
+        *fl |= PSXGTE_FLAG_IR3_SAT;
+    int32_t lo = lm ? 0 : -0x8000;
+    s->reg[PSXGTE_IR3] = (uint32_t)(mac3 < lo ? lo : mac3 > 0x7FFF ? 0x7FFF : mac3);
+
+    s->reg[PSXGTE_SZ0] = s->reg[PSXGTE_SZ1];
+    s->reg[PSXGTE_SZ1] = s->reg[PSXGTE_SZ2];
+    s->reg[PSXGTE_SZ2] = s->reg[PSXGTE_SZ3];
+    uint32_t sz3 = lim_sz(z, fl);
+    s->reg[PSXGTE_SZ3] = sz3;
+
+    int64_t q = unr_divide(s->reg[PSXGTE_H] & 0xFFFFu, sz3, fl);
+    int64_t x = chk_mac0(q * ir1 + s32(s->reg[PSXGTE_OFX]), fl);
+    int64_t y = chk_mac0(q * ir2 + s32(s->reg[PSXGTE_OFY]), fl);
+    uint32_t sx = (uint32_t)lim_sxy(asr64(x, 16), PSXGTE_FLAG_SX2_SAT, fl);
+    uint32_t sy = (uint32_t)lim_sxy(asr64(y, 16), PSXGTE_FLAG_SY2_SAT, fl);
+    s->reg[PSXGTE_SXY0] = s->reg[PSXGTE_SXY1];
+    s->reg[PSXGTE_SXY1] = s->reg[PSXGTE_SXY2];
+    s->reg[PSXGTE_SXY2] = (sx & 0xFFFFu) | (sy << 16);
+
+    if (last) {
+        int64_t d = chk_mac0(q * lo16(s->reg[PSXGTE_DQA]) + s32(s->reg[PSXGTE_DQB]), fl);
+        s->reg[PSXGTE_MAC0] = (uint32_t)s32(d);
+        s->reg[PSXGTE_IR0] = (uint32_t)lim_ir0(asr64(d, 12), fl);
+    }
+}
+
+PSXGTE_INLINE void rtps_body(psxgte_state *s, uint32_t cmd, int use_flags)
+{
+    uint32_t fl = 0;
+    int32_t rt[9];
+    int64_t tr[3];
+    load_matrix(s, MAT_RT, rt);
+    load_translation(s, PSXGTE_TRX, tr);
+    rtp_vertex(s, rt, tr, 0, cmd_sh(cmd), (int)PSXGTE_CMD_LM(cmd), 1, &fl);
+    store_flag(s, fl, use_flags);
+}
+
+PSXGTE_INLINE void rtpt_body(psxgte_state *s, uint32_t cmd, int use_flags)
+{
+    uint32_t fl = 0;
+    int32_t rt[9];
+    int64_t tr[3];
+    unsigned sh = cmd_sh(cmd);
+    int lm = (int)PSXGTE_CMD_LM(cmd);
+    load_matrix(s, MAT_RT, rt);
+    load_translation(s, PSXGTE_TRX, tr);
+    rtp_vertex(s, rt, tr, 0, sh, lm, 0, &fl);
+    rtp_vertex(s, rt, tr, 1, sh, lm, 0, &fl);
+    rtp_vertex(s, rt, tr, 2, sh, lm, 1, &fl);
+    store_flag(s, fl, use_flags);
+}
+
+PSXGTE_INLINE void nclip_body(psxgte_state *s, uint32_t cmd, int use_flags)
+{
+    (void)cmd; /* sf and lm are ignored */
+    uint32_t fl = 0;
+    int64_t x0 = lo16(s->reg[PSXGTE_SXY0]), y0 = hi16(s->reg[PSXGTE_SXY0]);
+    int64_t x1 = lo16(s->reg[PSXGTE_SXY1]), y1 = hi16(s->reg[PSXGTE_SXY1]);
+    int64_t x2 = lo16(s->reg[PSXGTE_SXY2]), y2 = hi16(s->reg[PSXGTE_SXY2]);
+    int64_t m = chk_mac0(x0 * y1 + x1 * y2 + x2 * y0 - x0 * y2 - x1 * y0 - x2 * y1, &fl);
+    s->reg[PSXGTE_MAC0] = (uint32_t)s32(m);
+    store_flag(s, fl, use_flags);
+}
+
+/* AVSZ3/AVSZ4: MAC0 = ZSF * sum(SZ), OTZ = limD(MAC0 >> 12) from the full sum. */
+PSXGTE_INLINE void avsz(psxgte_state *s, int64_t zsf, int64_t sum, int use_flags)
+{
+    uint32_t fl = 0;
+    int64_t m = chk_mac0(zsf * sum, &fl);
+    s->reg[PSXGTE_MAC0] = (uint32_t)s32(m);
+    s->reg[PSXGTE_OTZ] = lim_sz(asr64(m, 12), &fl);
+    store_flag(s, fl, use_flags);
+}
+
+PSXGTE_INLINE void avsz3_body(psxgte_state *s, uint32_t cmd, int use_flags)
+{
+    (void)cmd;
+    int64_t sum = (int64_t)s->reg[PSXGTE_SZ1] + s->reg[PSXGTE_SZ2] + s->reg[PSXGTE_SZ3];
+    avsz(s, lo16(s->reg[PSXGTE_ZSF3]), sum, use_flags);
+}
+
+PSXGTE_INLINE void avsz4_body(psxgte_state *s, uint32_t cmd, int use_flags)
+{
+    (void)cmd;
+    int64_t sum = (int64_t)s->reg[PSXGTE_SZ0] + s->reg[PSXGTE_SZ1] + s->reg[PSXGTE_SZ2] +
+                  s->reg[PSXGTE_SZ3];
+    avsz(s, lo16(s->reg[PSXGTE_ZSF4]), sum, use_flags);
+}
+
+PSXGTE_INLINE void mvmva_body(psxgte_state *s, uint32_t cmd, int use_flags)
+{
+    uint32_t fl = 0;
+    unsigned sh = cmd_sh(cmd);
+    int lm = (int)PSXGTE_CMD_LM(cmd);
+    unsigned mx = PSXGTE_CMD_MX(cmd), vs = PSXGTE_CMD_V(cmd), cv = PSXGTE_CMD_CV(cmd);
+    int32_t m[9], v[3];
+    int64_t t[3] = {0, 0, 0};
+
+    if (mx == PSXGTE_MX_BAD) {
+        /* No matrix behind mx = 3: the hardware reads this mixture. */
+        int32_t r4 = colour_byte(s->reg[PSXGTE_RGBC], 0) * 16;
+        int32_t rt13 = lo16(s->reg[PSXGTE_RT13RT21]);
+        int32_t rt22 = lo16(s->reg[PSXGTE_RT22RT23]);
+        m[0] = -r4; m[1] = r4; m[2] = lo16(s->reg[PSXGTE_IR0]);
+        m[3] = m[4] = m[5] = rt13;
+        m[6] = m[7] = m[8] = rt22;
+    } else {
+        load_matrix(s, MAT_RT + 8u * mx, m);
+    }
+    if (vs == PSXGTE_V_IR)
+        load_ir(s, v);
+    else
+        load_vector(s, vs, v);
+
+    if (cv != PSXGTE_CV_FC) {
+        if (cv != PSXGTE_CV_NONE)
+            load_translation(s, cv == PSXGTE_CV_TR ? PSXGTE_TRX : PSXGTE_RBK, t);
+        matvec(s, m, v, t, sh, lm, &fl);
+    } else {
+        /* cv = 2: FC and the first column only reach the flags; the result
+         * is the sum of the other two columns. */
+        int32_t mac[3];
+        load_translation(s, PSXGTE_RFC, t);
+        for (unsigned r = 0; r < 3; r++) {
+            int i = (int)r + 1;
+            int64_t a = a44(t[r] + (int64_t)m[3 * r] * v[0], i, &fl);
+            (void)lim_ir(s32(asr64(a, sh)), 0, i, &fl);
+            int64_t acc = a44((int64_t)m[3 * r + 1] * v[1], i, &fl);
+            acc = a44(acc + (int64_t)m[3 * r + 2] * v[2], i, &fl);
+            mac[r] = s32(asr64(acc, sh));
+        }
+        store_mac_ir(s, mac, lm, &fl);
+    }
+    store_flag(s, fl, use_flags);
+}
+
+PSXGTE_INLINE void sqr_body(psxgte_state *s, uint32_t cmd, int use_flags)
+{
+    uint32_t fl = 0;
+    unsigned sh = cmd_sh(cmd);
+    int32_t v[3], mac[3];
+    load_ir(s, v);
+    for (unsigned r = 0; r < 3; r++)
+        mac[r] = s32(asr64(a44((int64_t)v[r] * v[r], (int)r + 1, &fl), sh));
+    store_mac_ir(s, mac, (int)PSXGTE_CMD_LM(cmd), &fl);
+    store_flag(s, fl, use_flags);
+}
+
+PSXGTE_INLINE void op_body(psxgte_state *s, uint32_t cmd, int use_flags)
+{
+    uint32_t fl = 0;
+    unsigned sh = cmd_sh(cmd);
+    int32_t ir[3], mac[3];
+    load_ir(s, ir);
+    int64_t d1 = lo16(s->reg[PSXGTE_RT11RT12]);
+    int64_t d2 = lo16(s->reg[PSXGTE_RT22RT23]);
+    int64_t d3 = lo16(s->reg[PSXGTE_RT33]);
+    mac[0] = s32(asr64(a44(a44(ir[2] * d2, 1, &fl) - ir[1] * d3, 1, &fl), sh));
+    mac[1] = s32(asr64(a44(a44(ir[0] * d3, 2, &fl) - ir[2] * d1, 2, &fl), sh));
+    mac[2] = s32(asr64(a44(a44(ir[1] * d1, 3, &fl) - ir[0] * d2, 3, &fl), sh));
+    store_mac_ir(s, mac, (int)PSXGTE_CMD_LM(cmd), &fl);
+    store_flag(s, fl, use_flags);
+}
+
+PSXGTE_DEFINE_CMD(rtps)
+PSXGTE_DEFINE_CMD(rtpt)
+PSXGTE_DEFINE_CMD(nclip)
+PSXGTE_DEFINE_CMD(avsz3)
+PSXGTE_DEFINE_CMD(avsz4)
+PSXGTE_DEFINE_CMD(mvmva)
+PSXGTE_DEFINE_CMD(sqr)
+PSXGTE_DEFINE_CMD(op)

@@ -1,0 +1,71 @@
+/*
+ * Declarations shared between the library's source files (not installed).
+ * SPDX-License-Identifier: MIT
+ */
+#ifndef PSXGTE_INTERNAL_H
+#define PSXGTE_INTERNAL_H
+
+#include "arith.h"
+
+#define PSXGTE_INTERNAL __attribute__((visibility("hidden")))
+
+typedef void (*psxgte_handler)(psxgte_state *s, uint32_t cmd);
+
+/* One handler per command; the _nf twin computes everything except FLAG. */
+#define PSXGTE_DECLARE_CMD(name)                                              \
+    PSXGTE_INTERNAL void psxgte_i_##name(psxgte_state *s, uint32_t cmd);      \
+    PSXGTE_INTERNAL void psxgte_i_##name##_nf(psxgte_state *s, uint32_t cmd);
+
+/* geometry.c */
+PSXGTE_DECLARE_CMD(rtps)
+PSXGTE_DECLARE_CMD(rtpt)
+PSXGTE_DECLARE_CMD(nclip)
+PSXGTE_DECLARE_CMD(avsz3)
+PSXGTE_DECLARE_CMD(avsz4)
+PSXGTE_DECLARE_CMD(mvmva)
+PSXGTE_DECLARE_CMD(sqr)
+PSXGTE_DECLARE_CMD(op)
+/* lighting.c */
+PSXGTE_DECLARE_CMD(ncs)
+PSXGTE_DECLARE_CMD(nct)
+PSXGTE_DECLARE_CMD(nccs)
+PSXGTE_DECLARE_CMD(ncct)
+PSXGTE_DECLARE_CMD(ncds)
+PSXGTE_DECLARE_CMD(ncdt)
+PSXGTE_DECLARE_CMD(cc)
+PSXGTE_DECLARE_CMD(cdp)
+PSXGTE_DECLARE_CMD(dcpl)
+PSXGTE_DECLARE_CMD(dpcs)
+PSXGTE_DECLARE_CMD(dpct)
+PSXGTE_DECLARE_CMD(intpl)
+PSXGTE_DECLARE_CMD(gpf)
+PSXGTE_DECLARE_CMD(gpl)
+/* dispatch.c */
+PSXGTE_DECLARE_CMD(unknown)
+
+/* Emit the exact and flag-less entry points of an always-inline body
+ * `name##_body(s, cmd, use_flags)`. */
+#define PSXGTE_DEFINE_CMD(name)                                               \
+    void psxgte_i_##name(psxgte_state *s, uint32_t cmd)                       \
+    {                                                                         \
+        name##_body(s, cmd, 1);                                               \
+    }                                                                         \
+    void psxgte_i_##name##_nf(psxgte_state *s, uint32_t cmd)                  \
+    {                                                                         \
+        name##_body(s, cmd, 0);                                               \
+    }
+
+/* Shift amount selected by sf. */
+PSXGTE_INLINE unsigned cmd_sh(uint32_t cmd)
+{
+    return PSXGTE_CMD_SF(cmd) * 12u;
+}
+
+/* Store the accumulated FLAG at the end of a command (exact tier only). */
+PSXGTE_INLINE void store_flag(psxgte_state *s, uint32_t fl, int use_flags)
+{
+    if (use_flags)
+        s->reg[PSXGTE_FLAG] = flag_final(fl);
+}
+
+#endif

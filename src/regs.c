@@ -1,0 +1,151 @@
+/*
+ * The register file: moves with the hardware's side effects, and raw access.
+ * SPDX-License-Identifier: MIT
+ */
+#include <string.h>
+
+#include "internal.h"
+
+void psxgte_reset(psxgte_state *s)
+{
+    memset(s, 0, sizeof *s);
+}
+
+/* ORGB: each IR >> 7 clamped to 0..0x1F (never sets FLAG). */
+static uint32_t orgb(const psxgte_state *s)
+{
+    uint32_t out = 0;
+    for (unsigned i = 0; i < 3; i++) {
+        int32_t c = (int32_t)asr64(lo16(s->reg[PSXGTE_IR1 + i]), 7);
+        c = c < 0 ? 0 : c > 0x1F ? 0x1F : c;
+        out |= (uint32_t)c << (5 * i);
+    }
+    return out;
+}
+
+/* LZCR: leading bits equal to bit 31 of LZCS (1..32). */
+static uint32_t lzcr(uint32_t v)
+{
+    if (v & 0x80000000u)
+        v = ~v;
+    uint32_t n = 0;
+    while (n < 32 && !(v & 0x80000000u)) {
+        v <<= 1;
+        n++;
+    }
+    return n;
+}
+
+uint32_t psxgte_get_raw(const psxgte_state *s, unsigned reg)
+{
+    switch (reg) {
+    case PSXGTE_SXYP:
+        return s->reg[PSXGTE_SXY2];
+    case PSXGTE_IRGB:
+    case PSXGTE_ORGB:
+        return orgb(s);
+    case PSXGTE_LZCR:
+        return lzcr(s->reg[PSXGTE_LZCS]);
+    default:
+        return reg < 64 ? s->reg[reg] : 0;
+    }
+}
+
+uint32_t psxgte_read(const psxgte_state *s, unsigned reg)
+{
+    return psxgte_get_raw(s, reg);
+}
+
+/* Store form of a register: what a later read returns. */
+static uint32_t store_form(unsigned reg, uint32_t v)
+{
+    switch (reg) {
+    case PSXGTE_VZ0: case PSXGTE_VZ1: case PSXGTE_VZ2:
+    case PSXGTE_IR0: case PSXGTE_IR1: case PSXGTE_IR2: case PSXGTE_IR3:
+    case PSXGTE_RT33: case PSXGTE_L33: case PSXGTE_LB3:
+    case PSXGTE_H: case PSXGTE_DQA: case PSXGTE_ZSF3: case PSXGTE_ZSF4:
+        return sext16(v);
+    case PSXGTE_OTZ:
+    case PSXGTE_SZ0: case PSXGTE_SZ1: case PSXGTE_SZ2: case PSXGTE_SZ3:
+        return v & 0xFFFFu;
+    case PSXGTE_FLAG:
+        return flag_final(v & PSXGTE_FLAG_WRITE_MASK);
+    default:
+        return v;
+    }
+}
+
+void psxgte_set_raw(psxgte_state *s, unsigned reg, uint32_t value)
+{
+    switch (reg) {
+    case PSXGTE_SXYP:
+        s->reg[PSXGTE_SXY2] = value;
+        break;
+    case PSXGTE_IRGB:
+    case PSXGTE_ORGB:
+    case PSXGTE_LZCR:
+        break;
+    default:
+        if (reg < 64)
+            s->reg[reg] = store_form(reg, value);
+        break;
+    }
+}
+
+void psxgte_write(psxgte_state *s, unsigned reg, uint32_t value)
+{
+    switch (reg) {
+    case PSXGTE_SXYP:
+        s->reg[PSXGTE_SXY0] = s->reg[PSXGTE_SXY1];
+        s->reg[PSXGTE_SXY1] = s->reg[PSXGTE_SXY2];
+        s->reg[PSXGTE_SXY2] = value;
+        break;
+    case PSXGTE_IRGB:
+        s->reg[PSXGTE_IR1] = (value & 0x1Fu) << 7;
+        s->reg[PSXGTE_IR2] = ((value >> 5) & 0x1Fu) << 7;
+        s->reg[PSXGTE_IR3] = ((value >> 10) & 0x1Fu) << 7;
+        break;
+    default:
+        psxgte_set_raw(s, reg, value);
+        break;
+    }
+}
+
+uint32_t psxgte_mfc2(const psxgte_state *s, unsigned n)
+{
+    return psxgte_get_raw(s, n & 31u);
+}
+
+uint32_t psxgte_cfc2(const psxgte_state *s, unsigned n)
+{
+    return s->reg[32u + (n & 31u)];
+}
+
+void psxgte_mtc2(psxgte_state *s, unsigned n, uint32_t value)
+{
+    psxgte_write(s, n & 31u, value);
+}
+
+void psxgte_ctc2(psxgte_state *s, unsigned n, uint32_t value)
+{
+    psxgte_set_raw(s, 32u + (n & 31u), value);
+}
+
+static const char *const reg_names[64] = {
+    "VXY0", "VZ0", "VXY1", "VZ1", "VXY2", "VZ2", "RGBC", "OTZ",
+    "IR0", "IR1", "IR2", "IR3", "SXY0", "SXY1", "SXY2", "SXYP",
+    "SZ0", "SZ1", "SZ2", "SZ3", "RGB0", "RGB1", "RGB2", "RES1",
+    "MAC0", "MAC1", "MAC2", "MAC3", "IRGB", "ORGB", "LZCS", "LZCR",
+    "RT11RT12", "RT13RT21", "RT22RT23", "RT31RT32", "RT33",
+    "TRX", "TRY", "TRZ",
+    "L11L12", "L13L21", "L22L23", "L31L32", "L33",
+    "RBK", "GBK", "BBK",
+    "LR1LR2", "LR3LG1", "LG2LG3", "LB1LB2", "LB3",
+    "RFC", "GFC", "BFC", "OFX", "OFY", "H", "DQA", "DQB",
+    "ZSF3", "ZSF4", "FLAG",
+};
+
+const char *psxgte_reg_name(unsigned reg)
+{
+    return reg < 64 ? reg_names[reg] : NULL;
+}

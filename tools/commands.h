@@ -1,0 +1,14 @@
+/*
+ * Subcommands of the psxgte command-line tool, one source file each.
+ * Exit codes shared by all: 0 success, 1 a check failed, 2 unusable input
+ * or usage error.
+ * SPDX-License-Identifier: MIT
+ */
+#ifndef PSXGTE_TOOLS_COMMANDS_H
+#define PSXGTE_TOOLS_COMMANDS_H
+
+enum { EXIT_PASS = 0, EXIT_MISMATCH = 1, EXIT_BAD_INPUT = 2 };
+
+int cmd_check(int argc, char **argv);
+
+#endif

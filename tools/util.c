@@ -1,0 +1,156 @@
+/*
+ * Helpers shared by the command-line tools.
+ * SPDX-License-Identifier: MIT
+ */
+#include "util.h"
+
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "psxgte.h"
+
+static int hex_digit(char c)
+{
+    if (c >= '0' && c <= '9')
+        return c - '0';
+    if (c >= 'a' && c <= 'f')
+        return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F')
+        return c - 'A' + 10;
+    return -1;
+}
+
+int util_parse_hex32(const char *s, size_t len, uint32_t *out)
+{
+    if (len == 0)
+        return UTIL_HEX_BAD;
+    uint32_t v = 0;
+    for (size_t i = 0; i < len; i++) {
+        int d = hex_digit(s[i]);
+        if (d < 0)
+            return UTIL_HEX_BAD;
+        if (i >= 8)
+            return UTIL_HEX_OVERLONG;
+        v = (v << 4) | (uint32_t)d;
+    }
+    *out = v;
+    return UTIL_HEX_OK;
+}
+
+int util_parse_dec(const char *s, size_t len, unsigned long max, unsigned long *out)
+{
+    if (len == 0 || len > 9)
+        return 0;
+    unsigned long v = 0;
+    for (size_t i = 0; i < len; i++) {
+        if (s[i] < '0' || s[i] > '9')
+            return 0;
+        v = v * 10 + (unsigned long)(s[i] - '0');
+    }
+    if (v > max)
+        return 0;
+    *out = v;
+    return 1;
+}
+
+char *util_strndup(const char *s, size_t len)
+{
+    char *p = malloc(len + 1);
+    if (p) {
+        memcpy(p, s, len);
+        p[len] = '\0';
+    }
+    return p;
+}
+
+int util_read_file(const char *path, char **buf, size_t *len, char *err, size_t errlen)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        snprintf(err, errlen, "%s:0: cannot open: %s", path, strerror(errno));
+        return -1;
+    }
+    size_t cap = 1 << 16, n = 0;
+    char *b = malloc(cap);
+    for (;;) {
+        if (!b) {
+            fclose(f);
+            snprintf(err, errlen, "%s:0: out of memory", path);
+            return -1;
+        }
+        n += fread(b + n, 1, cap - n - 1, f);
+        if (n < cap - 1)
+            break;
+        cap *= 2;
+        char *g = realloc(b, cap);
+        if (!g)
+            free(b);
+        b = g;
+    }
+    int bad = ferror(f);
+    fclose(f);
+    if (bad) {
+        free(b);
+        snprintf(err, errlen, "%s:0: read error", path);
+        return -1;
+    }
+    b[n] = '\0';
+    *buf = b;
+    *len = n;
+    return 0;
+}
+
+static const char *const flag_bit_names[32] = {
+    [31] = "ERROR", [30] = "MAC1+", [29] = "MAC2+", [28] = "MAC3+",
+    [27] = "MAC1-", [26] = "MAC2-", [25] = "MAC3-", [24] = "IR1",
+    [23] = "IR2", [22] = "IR3", [21] = "R", [20] = "G", [19] = "B",
+    [18] = "SZ3/OTZ", [17] = "DIV", [16] = "MAC0+", [15] = "MAC0-",
+    [14] = "SX2", [13] = "SY2", [12] = "IR0",
+};
+
+void util_flag_names(uint32_t mask, char *out, size_t outlen)
+{
+    size_t n = 0;
+    out[0] = '\0';
+    for (int b = 31; b >= 0; b--) {
+        if (!(mask & (1u << b)))
+            continue;
+        const char *nm = flag_bit_names[b] ? flag_bit_names[b] : "bit?";
+        int w = snprintf(out + n, outlen - n, "%s%s", n ? " " : "", nm);
+        if (w < 0 || (size_t)w >= outlen - n)
+            break;
+        n += (size_t)w;
+    }
+}
+
+void util_print_mismatch(FILE *f, unsigned reg, uint32_t expected, uint32_t actual)
+{
+    fprintf(f, "  %-8s expected %08x, actual %08x", psxgte_reg_name(reg), expected, actual);
+    if (reg == PSXGTE_FLAG) {
+        char miss[256], extra[256];
+        util_flag_names(expected & ~actual, miss, sizeof miss);
+        util_flag_names(actual & ~expected, extra, sizeof extra);
+        if (miss[0])
+            fprintf(f, "; missing: %s", miss);
+        if (extra[0])
+            fprintf(f, "; unexpected: %s", extra);
+    }
+    fputc('\n', f);
+}
+
+int util_parse_opcode(const char *s)
+{
+    for (unsigned op = 0; op < 64; op++) {
+        const char *n = psxgte_opcode_name(op);
+        if (n && strcasecmp(n, s) == 0)
+            return (int)op;
+    }
+    char *end;
+    errno = 0;
+    long v = strtol(s, &end, 0);
+    if (errno || end == s || *end || v < 0 || v > 63)
+        return -1;
+    return (int)v;
+}
