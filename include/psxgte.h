@@ -130,16 +130,37 @@ enum psxgte_opcode {
  * State
  * ---------------------------------------------------------------------- */
 
+/* Evaluation tiers. Every tier but FLOAT produces the hardware's bytes in
+ * every register except as noted:
+ *   EXACT    everything, FLAG included (the default);
+ *   NOFLAGS  every register but FLAG identical to EXACT; commands leave FLAG
+ *            as it was (nothing is computed for it), so it is faster;
+ *   PRECISE  EXACT, and every colour FIFO push also keeps the colour before
+ *            the final >> 4 and clamp (psxgte_precise_colour). */
+typedef enum psxgte_tier {
+    PSXGTE_TIER_EXACT = 0,
+    PSXGTE_TIER_NOFLAGS = 1,
+    PSXGTE_TIER_PRECISE = 2,
+    PSXGTE_NUM_TIERS = 3
+} psxgte_tier;
+
 /* The whole GTE. Treat every field as private: use the calls below. The
  * register words are kept in the form a read returns (sign or zero extended
  * as the hardware does); the derived registers SXYP, IRGB, ORGB and LZCR
- * are computed when read. */
+ * are computed when read. An all-zero struct is a valid power-on state. */
 typedef struct psxgte_state {
     uint32_t reg[64];
+    uint32_t tier;              /* psxgte_tier used by psxgte_execute */
+    int32_t precise_rgb[3][3];  /* PRECISE tier: MAC1..3 behind RGB0..2 */
 } psxgte_state;
 
-/* Power-on state: every register zero (so LZCR reads 32). */
+/* Power-on state: every register zero (so LZCR reads 32), tier EXACT. */
 PSXGTE_API void psxgte_reset(psxgte_state *s);
+
+/* Choose the tier psxgte_execute uses for this state; psxgte_reset returns
+ * to EXACT. Out-of-range values select EXACT. */
+PSXGTE_API void psxgte_set_tier(psxgte_state *s, psxgte_tier tier);
+PSXGTE_API psxgte_tier psxgte_get_tier(const psxgte_state *s);
 
 /* ------------------------------------------------------------------------
  * Register moves with the hardware's side effects.
@@ -177,6 +198,15 @@ PSXGTE_API void psxgte_set_raw(psxgte_state *s, unsigned reg, uint32_t value);
  * (8 cycles). Every other opcode clears FLAG, changes nothing else and
  * returns PSXGTE_UNKNOWN_CYCLES. See docs/accuracy.md for why. */
 PSXGTE_API int psxgte_execute(psxgte_state *s, uint32_t command);
+
+/* psxgte_execute with an explicit tier for this one call. */
+PSXGTE_API int psxgte_execute_tier(psxgte_state *s, uint32_t command, psxgte_tier tier);
+
+/* PRECISE tier: the colour behind RGB0..2 (fifo 0..2) as it was before the
+ * final >> 4 and 0..255 clamp, in 8-bit colour units with 4 fraction bits
+ * (out[c] = MACc / 16 for c = R, G, B). floor() and clamp to 0..255 give
+ * back the exact byte. Entries not written by a PRECISE push read 0. */
+PSXGTE_API void psxgte_precise_colour(const psxgte_state *s, unsigned fifo, float out[3]);
 
 /* Cycle count of a command word without executing it. */
 PSXGTE_API int psxgte_command_cycles(uint32_t command);

@@ -69,8 +69,10 @@ PSXGTE_INLINE void matvec(psxgte_state *s, const int32_t m[9], const int32_t v[3
     store_mac_ir(s, mac, lm, fl);
 }
 
-/* C: push the colour of MAC1..3 (CODE from RGBC) into the colour FIFO. */
-PSXGTE_INLINE void push_colour(psxgte_state *s, uint32_t *fl)
+/* C: push the colour of MAC1..3 (CODE from RGBC) into the colour FIFO.
+ * The precise tier also keeps MAC1..3 themselves (the colour in 1/16 units,
+ * before the >> 4 and the clamp) in a FIFO beside RGB0..2. */
+PSXGTE_INLINE void push_colour(psxgte_state *s, uint32_t *fl, unsigned mode)
 {
     uint32_t c = lim_col(s32(s->reg[PSXGTE_MAC1]), 1, fl) |
                  lim_col(s32(s->reg[PSXGTE_MAC2]), 2, fl) << 8 |
@@ -79,6 +81,13 @@ PSXGTE_INLINE void push_colour(psxgte_state *s, uint32_t *fl)
     s->reg[PSXGTE_RGB0] = s->reg[PSXGTE_RGB1];
     s->reg[PSXGTE_RGB1] = s->reg[PSXGTE_RGB2];
     s->reg[PSXGTE_RGB2] = c;
+    if (mode & MODE_PRECISE) {
+        for (unsigned r = 0; r < 3; r++) {
+            s->precise_rgb[0][r] = s->precise_rgb[1][r];
+            s->precise_rgb[1][r] = s->precise_rgb[2][r];
+            s->precise_rgb[2][r] = s32(s->reg[PSXGTE_MAC1 + r]);
+        }
+    }
 }
 
 /* Colour byte r (0..2) of a colour word. */

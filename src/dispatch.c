@@ -6,10 +6,10 @@
 #include "internal.h"
 
 /* Opcodes without a documented command clear FLAG and do nothing else. */
-PSXGTE_INLINE void unknown_body(psxgte_state *s, uint32_t cmd, int use_flags)
+PSXGTE_INLINE void unknown_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     (void)cmd;
-    store_flag(s, 0, use_flags);
+    store_flag(s, 0, mode);
 }
 PSXGTE_DEFINE_CMD(unknown)
 
@@ -45,13 +45,16 @@ PSXGTE_DEFINE_CMD(unknown)
 #endif
 #define ENTRY_EXACT(op, h, c, n) [op] = psxgte_i_##h,
 #define ENTRY_NF(op, h, c, n) [op] = psxgte_i_##h##_nf,
+#define ENTRY_PR(op, h, c, n) [op] = psxgte_i_##h##_pr,
 #define ENTRY_CYC(op, h, c, n) [op] = c,
 #define ENTRY_NAME(op, h, c, n) [op] = n,
 
-PSXGTE_INTERNAL const psxgte_handler psxgte_i_exact_table[64] = {
-    FILL_UNKNOWN64(psxgte_i_unknown), PSXGTE_COMMANDS(ENTRY_EXACT)};
-PSXGTE_INTERNAL const psxgte_handler psxgte_i_noflags_table[64] = {
-    FILL_UNKNOWN64(psxgte_i_unknown_nf), PSXGTE_COMMANDS(ENTRY_NF)};
+/* Indexed by tier, then opcode. */
+PSXGTE_INTERNAL const psxgte_handler psxgte_i_tables[PSXGTE_NUM_TIERS][64] = {
+    {FILL_UNKNOWN64(psxgte_i_unknown), PSXGTE_COMMANDS(ENTRY_EXACT)},
+    {FILL_UNKNOWN64(psxgte_i_unknown_nf), PSXGTE_COMMANDS(ENTRY_NF)},
+    {FILL_UNKNOWN64(psxgte_i_unknown_pr), PSXGTE_COMMANDS(ENTRY_PR)},
+};
 static const uint8_t cycle_table[64] = {
     FILL_UNKNOWN64(PSXGTE_UNKNOWN_CYCLES), PSXGTE_COMMANDS(ENTRY_CYC)};
 static const char *const name_table[64] = {PSXGTE_COMMANDS(ENTRY_NAME)};
@@ -62,8 +65,33 @@ static const char *const name_table[64] = {PSXGTE_COMMANDS(ENTRY_NAME)};
 int psxgte_execute(psxgte_state *s, uint32_t command)
 {
     unsigned op = command & 0x3Fu;
-    psxgte_i_exact_table[op](s, command & 0x1FFFFFFu);
+    /* The tier is validated when set, so it indexes the table directly. */
+    psxgte_i_tables[s->tier][op](s, command & 0x1FFFFFFu);
     return cycle_table[op];
+}
+
+int psxgte_execute_tier(psxgte_state *s, uint32_t command, psxgte_tier tier)
+{
+    unsigned op = command & 0x3Fu;
+    unsigned t = (unsigned)tier < PSXGTE_NUM_TIERS ? (unsigned)tier : PSXGTE_TIER_EXACT;
+    psxgte_i_tables[t][op](s, command & 0x1FFFFFFu);
+    return cycle_table[op];
+}
+
+void psxgte_set_tier(psxgte_state *s, psxgte_tier tier)
+{
+    s->tier = (unsigned)tier < PSXGTE_NUM_TIERS ? (uint32_t)tier : PSXGTE_TIER_EXACT;
+}
+
+psxgte_tier psxgte_get_tier(const psxgte_state *s)
+{
+    return (psxgte_tier)s->tier;
+}
+
+void psxgte_precise_colour(const psxgte_state *s, unsigned fifo, float out[3])
+{
+    for (unsigned c = 0; c < 3; c++)
+        out[c] = fifo < 3 ? (float)s->precise_rgb[fifo][c] / 16.0f : 0.0f;
 }
 
 int psxgte_command_cycles(uint32_t command)

@@ -79,7 +79,7 @@ PSXGTE_INLINE void rtp_vertex(psxgte_state *s, const int32_t rt[9], const int64_
     }
 }
 
-PSXGTE_INLINE void rtps_body(psxgte_state *s, uint32_t cmd, int use_flags)
+PSXGTE_INLINE void rtps_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     uint32_t fl = 0;
     int32_t rt[9];
@@ -87,10 +87,10 @@ PSXGTE_INLINE void rtps_body(psxgte_state *s, uint32_t cmd, int use_flags)
     load_matrix(s, MAT_RT, rt);
     load_translation(s, PSXGTE_TRX, tr);
     rtp_vertex(s, rt, tr, 0, cmd_sh(cmd), (int)PSXGTE_CMD_LM(cmd), 1, &fl);
-    store_flag(s, fl, use_flags);
+    store_flag(s, fl, mode);
 }
 
-PSXGTE_INLINE void rtpt_body(psxgte_state *s, uint32_t cmd, int use_flags)
+PSXGTE_INLINE void rtpt_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     uint32_t fl = 0;
     int32_t rt[9];
@@ -102,10 +102,10 @@ PSXGTE_INLINE void rtpt_body(psxgte_state *s, uint32_t cmd, int use_flags)
     rtp_vertex(s, rt, tr, 0, sh, lm, 0, &fl);
     rtp_vertex(s, rt, tr, 1, sh, lm, 0, &fl);
     rtp_vertex(s, rt, tr, 2, sh, lm, 1, &fl);
-    store_flag(s, fl, use_flags);
+    store_flag(s, fl, mode);
 }
 
-PSXGTE_INLINE void nclip_body(psxgte_state *s, uint32_t cmd, int use_flags)
+PSXGTE_INLINE void nclip_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     (void)cmd; /* sf and lm are ignored */
     uint32_t fl = 0;
@@ -114,35 +114,35 @@ PSXGTE_INLINE void nclip_body(psxgte_state *s, uint32_t cmd, int use_flags)
     int64_t x2 = lo16(s->reg[PSXGTE_SXY2]), y2 = hi16(s->reg[PSXGTE_SXY2]);
     int64_t m = chk_mac0(x0 * y1 + x1 * y2 + x2 * y0 - x0 * y2 - x1 * y0 - x2 * y1, &fl);
     s->reg[PSXGTE_MAC0] = (uint32_t)s32(m);
-    store_flag(s, fl, use_flags);
+    store_flag(s, fl, mode);
 }
 
 /* AVSZ3/AVSZ4: MAC0 = ZSF * sum(SZ), OTZ = limD(MAC0 >> 12) from the full sum. */
-PSXGTE_INLINE void avsz(psxgte_state *s, int64_t zsf, int64_t sum, int use_flags)
+PSXGTE_INLINE void avsz(psxgte_state *s, int64_t zsf, int64_t sum, unsigned mode)
 {
     uint32_t fl = 0;
     int64_t m = chk_mac0(zsf * sum, &fl);
     s->reg[PSXGTE_MAC0] = (uint32_t)s32(m);
     s->reg[PSXGTE_OTZ] = lim_sz(asr64(m, 12), &fl);
-    store_flag(s, fl, use_flags);
+    store_flag(s, fl, mode);
 }
 
-PSXGTE_INLINE void avsz3_body(psxgte_state *s, uint32_t cmd, int use_flags)
+PSXGTE_INLINE void avsz3_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     (void)cmd;
     int64_t sum = (int64_t)s->reg[PSXGTE_SZ1] + s->reg[PSXGTE_SZ2] + s->reg[PSXGTE_SZ3];
-    avsz(s, lo16(s->reg[PSXGTE_ZSF3]), sum, use_flags);
+    avsz(s, lo16(s->reg[PSXGTE_ZSF3]), sum, mode);
 }
 
-PSXGTE_INLINE void avsz4_body(psxgte_state *s, uint32_t cmd, int use_flags)
+PSXGTE_INLINE void avsz4_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     (void)cmd;
     int64_t sum = (int64_t)s->reg[PSXGTE_SZ0] + s->reg[PSXGTE_SZ1] + s->reg[PSXGTE_SZ2] +
                   s->reg[PSXGTE_SZ3];
-    avsz(s, lo16(s->reg[PSXGTE_ZSF4]), sum, use_flags);
+    avsz(s, lo16(s->reg[PSXGTE_ZSF4]), sum, mode);
 }
 
-PSXGTE_INLINE void mvmva_body(psxgte_state *s, uint32_t cmd, int use_flags)
+PSXGTE_INLINE void mvmva_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     uint32_t fl = 0;
     unsigned sh = cmd_sh(cmd);
@@ -186,10 +186,10 @@ PSXGTE_INLINE void mvmva_body(psxgte_state *s, uint32_t cmd, int use_flags)
         }
         store_mac_ir(s, mac, lm, &fl);
     }
-    store_flag(s, fl, use_flags);
+    store_flag(s, fl, mode);
 }
 
-PSXGTE_INLINE void sqr_body(psxgte_state *s, uint32_t cmd, int use_flags)
+PSXGTE_INLINE void sqr_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     uint32_t fl = 0;
     unsigned sh = cmd_sh(cmd);
@@ -198,10 +198,10 @@ PSXGTE_INLINE void sqr_body(psxgte_state *s, uint32_t cmd, int use_flags)
     for (unsigned r = 0; r < 3; r++)
         mac[r] = s32(asr64(a44((int64_t)v[r] * v[r], (int)r + 1, &fl), sh));
     store_mac_ir(s, mac, (int)PSXGTE_CMD_LM(cmd), &fl);
-    store_flag(s, fl, use_flags);
+    store_flag(s, fl, mode);
 }
 
-PSXGTE_INLINE void op_body(psxgte_state *s, uint32_t cmd, int use_flags)
+PSXGTE_INLINE void op_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     uint32_t fl = 0;
     unsigned sh = cmd_sh(cmd);
@@ -214,7 +214,7 @@ PSXGTE_INLINE void op_body(psxgte_state *s, uint32_t cmd, int use_flags)
     mac[1] = s32(asr64(a44(a44(ir[0] * d3, 2, &fl) - ir[2] * d1, 2, &fl), sh));
     mac[2] = s32(asr64(a44(a44(ir[1] * d1, 3, &fl) - ir[0] * d2, 3, &fl), sh));
     store_mac_ir(s, mac, (int)PSXGTE_CMD_LM(cmd), &fl);
-    store_flag(s, fl, use_flags);
+    store_flag(s, fl, mode);
 }
 
 PSXGTE_DEFINE_CMD(rtps)

@@ -11,10 +11,16 @@
 
 typedef void (*psxgte_handler)(psxgte_state *s, uint32_t cmd);
 
-/* One handler per command; the _nf twin computes everything except FLAG. */
+/* Modes a command body is compiled for (compile-time constants, so each
+ * instantiation keeps only the work its tier needs). */
+#define MODE_FLAGS 1u   /* compute and store FLAG */
+#define MODE_PRECISE 2u /* record the unrounded colour of every push */
+
+/* One handler per command and tier: exact, no flags (_nf), precise (_pr). */
 #define PSXGTE_DECLARE_CMD(name)                                              \
     PSXGTE_INTERNAL void psxgte_i_##name(psxgte_state *s, uint32_t cmd);      \
-    PSXGTE_INTERNAL void psxgte_i_##name##_nf(psxgte_state *s, uint32_t cmd);
+    PSXGTE_INTERNAL void psxgte_i_##name##_nf(psxgte_state *s, uint32_t cmd); \
+    PSXGTE_INTERNAL void psxgte_i_##name##_pr(psxgte_state *s, uint32_t cmd);
 
 /* geometry.c */
 PSXGTE_DECLARE_CMD(rtps)
@@ -43,16 +49,20 @@ PSXGTE_DECLARE_CMD(gpl)
 /* dispatch.c */
 PSXGTE_DECLARE_CMD(unknown)
 
-/* Emit the exact and flag-less entry points of an always-inline body
- * `name##_body(s, cmd, use_flags)`. */
+/* Emit the per-tier entry points of an always-inline body
+ * `name##_body(s, cmd, mode)`. */
 #define PSXGTE_DEFINE_CMD(name)                                               \
     void psxgte_i_##name(psxgte_state *s, uint32_t cmd)                       \
     {                                                                         \
-        name##_body(s, cmd, 1);                                               \
+        name##_body(s, cmd, MODE_FLAGS);                                      \
     }                                                                         \
     void psxgte_i_##name##_nf(psxgte_state *s, uint32_t cmd)                  \
     {                                                                         \
         name##_body(s, cmd, 0);                                               \
+    }                                                                         \
+    void psxgte_i_##name##_pr(psxgte_state *s, uint32_t cmd)                  \
+    {                                                                         \
+        name##_body(s, cmd, MODE_FLAGS | MODE_PRECISE);                       \
     }
 
 /* Shift amount selected by sf. */
@@ -62,9 +72,9 @@ PSXGTE_INLINE unsigned cmd_sh(uint32_t cmd)
 }
 
 /* Store the accumulated FLAG at the end of a command (exact tier only). */
-PSXGTE_INLINE void store_flag(psxgte_state *s, uint32_t fl, int use_flags)
+PSXGTE_INLINE void store_flag(psxgte_state *s, uint32_t fl, unsigned mode)
 {
-    if (use_flags)
+    if (mode & MODE_FLAGS)
         s->reg[PSXGTE_FLAG] = flag_final(fl);
 }
 
