@@ -6,6 +6,7 @@
 #ifndef PSXGTE_BLOCKS_H
 #define PSXGTE_BLOCKS_H
 
+#include "hooks.h"
 #include "internal.h"
 
 /* Matrix base registers: RT, LLM, LCM. */
@@ -81,6 +82,8 @@ PSXGTE_INLINE void push_colour(psxgte_state *s, uint32_t *fl, unsigned mode)
     s->reg[PSXGTE_RGB0] = s->reg[PSXGTE_RGB1];
     s->reg[PSXGTE_RGB1] = s->reg[PSXGTE_RGB2];
     s->reg[PSXGTE_RGB2] = c;
+    PSXGTE_HOOK_COLOUR(s, s32(s->reg[PSXGTE_MAC1]), s32(s->reg[PSXGTE_MAC2]),
+                       s32(s->reg[PSXGTE_MAC3]));
     if (mode & MODE_PRECISE) {
         for (unsigned r = 0; r < 3; r++) {
             s->precise_rgb[0][r] = s->precise_rgb[1][r];

@@ -66,6 +66,7 @@ PSXGTE_INLINE void rtp_vertex(psxgte_state *s, const int32_t rt[9], const int64_
     int64_t q = unr_divide(s->reg[PSXGTE_H] & 0xFFFFu, sz3, fl);
     int64_t x = chk_mac0(q * ir1 + s32(s->reg[PSXGTE_OFX]), fl);
     int64_t y = chk_mac0(q * ir2 + s32(s->reg[PSXGTE_OFY]), fl);
+    PSXGTE_HOOK_SXY(s, x, y);
     uint32_t sx = (uint32_t)lim_sxy(asr64(x, 16), PSXGTE_FLAG_SX2_SAT, fl);
     uint32_t sy = (uint32_t)lim_sxy(asr64(y, 16), PSXGTE_FLAG_SY2_SAT, fl);
     s->reg[PSXGTE_SXY0] = s->reg[PSXGTE_SXY1];
