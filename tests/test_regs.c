@@ -1,0 +1,217 @@
+/*
+ * Register-file quirks of GTE.md section 2, one check per documented rule.
+ * SPDX-License-Identifier: MIT
+ */
+#include <string.h>
+
+#include "psxgte.h"
+#include "testutil.h"
+
+static void test_reset(void)
+{
+    psxgte_state s;
+    memset(&s, 0xAB, sizeof s);
+    psxgte_reset(&s);
+    for (unsigned r = 0; r < 64; r++)
+        CHECK_EQ(psxgte_read(&s, r), r == PSXGTE_LZCR ? 32u : 0u);
+    CHECK_EQ(psxgte_get_tier(&s), PSXGTE_TIER_EXACT);
+}
+
+static void test_extension(void)
+{
+    static const unsigned sext[] = {PSXGTE_VZ0, PSXGTE_VZ1, PSXGTE_VZ2, PSXGTE_IR0,
+                                    PSXGTE_IR1, PSXGTE_IR2, PSXGTE_IR3, PSXGTE_RT33,
+                                    PSXGTE_L33, PSXGTE_LB3, PSXGTE_H, PSXGTE_DQA,
+                                    PSXGTE_ZSF3, PSXGTE_ZSF4};
+    static const unsigned zext[] = {PSXGTE_OTZ, PSXGTE_SZ0, PSXGTE_SZ1, PSXGTE_SZ2,
+                                    PSXGTE_SZ3};
+    static const unsigned full[] = {PSXGTE_VXY0, PSXGTE_VXY1, PSXGTE_VXY2, PSXGTE_RGBC,
+                                    PSXGTE_SXY0, PSXGTE_SXY1, PSXGTE_SXY2, PSXGTE_RGB0,
+                                    PSXGTE_RGB1, PSXGTE_RGB2, PSXGTE_RES1, PSXGTE_MAC0,
+                                    PSXGTE_MAC1, PSXGTE_MAC2, PSXGTE_MAC3, PSXGTE_LZCS,
+                                    PSXGTE_RT11RT12, PSXGTE_TRX, PSXGTE_TRZ, PSXGTE_L11L12,
+                                    PSXGTE_RBK, PSXGTE_LR1LR2, PSXGTE_RFC, PSXGTE_OFX,
+                                    PSXGTE_OFY, PSXGTE_DQB};
+    psxgte_state s;
+    psxgte_reset(&s);
+    for (size_t i = 0; i < sizeof sext / sizeof sext[0]; i++) {
+        psxgte_write(&s, sext[i], 0x12348000);
+        CHECK_EQ(psxgte_read(&s, sext[i]), 0xFFFF8000u);
+        psxgte_write(&s, sext[i], 0xFFFF7FFF);
+        CHECK_EQ(psxgte_read(&s, sext[i]), 0x00007FFFu);
+    }
+    for (size_t i = 0; i < sizeof zext / sizeof zext[0]; i++) {
+        psxgte_write(&s, zext[i], 0xFFFF8000);
+        CHECK_EQ(psxgte_read(&s, zext[i]), 0x00008000u);
+    }
+    for (size_t i = 0; i < sizeof full / sizeof full[0]; i++) {
+        psxgte_write(&s, full[i], 0xDEADBEEF);
+        CHECK_EQ(psxgte_read(&s, full[i]), 0xDEADBEEFu);
+    }
+}
+
+static void test_sxyp(void)
+{
+    psxgte_state s;
+    psxgte_reset(&s);
+    psxgte_write(&s, PSXGTE_SXY0, 0x11111111);
+    psxgte_write(&s, PSXGTE_SXY1, 0x22222222);
+    psxgte_write(&s, PSXGTE_SXY2, 0x33333333);
+    CHECK_EQ(psxgte_read(&s, PSXGTE_SXYP), 0x33333333u);
+    psxgte_write(&s, PSXGTE_SXYP, 0x44444444);
+    CHECK_EQ(psxgte_read(&s, PSXGTE_SXY0), 0x22222222u);
+    CHECK_EQ(psxgte_read(&s, PSXGTE_SXY1), 0x33333333u);
+    CHECK_EQ(psxgte_read(&s, PSXGTE_SXY2), 0x44444444u);
+    CHECK_EQ(psxgte_read(&s, PSXGTE_SXYP), 0x44444444u);
+    /* Writing SXY2 itself does not push. */
+    psxgte_write(&s, PSXGTE_SXY2, 0x55555555);
+    CHECK_EQ(psxgte_read(&s, PSXGTE_SXY1), 0x33333333u);
+    /* set_raw of SXYP sets SXY2 without pushing. */
+    psxgte_set_raw(&s, PSXGTE_SXYP, 0x66666666);
+    CHECK_EQ(psxgte_read(&s, PSXGTE_SXY1), 0x33333333u);
+    CHECK_EQ(psxgte_read(&s, PSXGTE_SXY2), 0x66666666u);
+}
+
+static void test_irgb_orgb(void)
+{
+    psxgte_state s;
+    psxgte_reset(&s);
+    psxgte_write(&s, PSXGTE_IRGB, 0xFFFF7C1F); /* R=31, G=0, B=31, high bits ignored */
+    CHECK_EQ(psxgte_read(&s, PSXGTE_IR1), 0xF80u);
+    CHECK_EQ(psxgte_read(&s, PSXGTE_IR2), 0u);
+    CHECK_EQ(psxgte_read(&s, PSXGTE_IR3), 0xF80u);
+    CHECK_EQ(psxgte_read(&s, PSXGTE_IRGB), 0x7C1Fu);
+    CHECK_EQ(psxgte_read(&s, PSXGTE_ORGB), 0x7C1Fu);
+    /* ORGB ignores writes; IRGB reads what IR1..3 say, not what was written. */
+    psxgte_write(&s, PSXGTE_ORGB, 0);
+    CHECK_EQ(psxgte_read(&s, PSXGTE_ORGB), 0x7C1Fu);
+    psxgte_write(&s, PSXGTE_IR1, 0xFFFF); /* -1 -> 0 */
+    psxgte_write(&s, PSXGTE_IR2, 0x0F80); /* -> 0x1F */
+    psxgte_write(&s, PSXGTE_IR3, 0x7F);   /* floor(0x7F >> 7) = 0 */
+    CHECK_EQ(psxgte_read(&s, PSXGTE_ORGB), 0x1Fu << 5);
+    CHECK_EQ(psxgte_read(&s, PSXGTE_IRGB), 0x1Fu << 5);
+    psxgte_write(&s, PSXGTE_IR1, 0x1000);  /* >= 0x1000 -> 0x1F */
+    psxgte_write(&s, PSXGTE_IR2, 0x0FFF);  /* -> 0x1F */
+    psxgte_write(&s, PSXGTE_IR3, 0x8000);  /* negative -> 0 */
+    CHECK_EQ(psxgte_read(&s, PSXGTE_ORGB), 0x1Fu | 0x1Fu << 5);
+    /* Reading ORGB never touches FLAG. */
+    CHECK_EQ(psxgte_read(&s, PSXGTE_FLAG), 0u);
+}
+
+static void test_lzc(void)
+{
+    static const uint32_t in[] = {0, 0xFFFFFFFF, 0x80000000, 0x7FFFFFFF, 1, 0x00010000,
+                                  0xFFFF0000, 0xC0000000};
+    static const uint32_t out[] = {32, 32, 1, 1, 31, 15, 16, 2};
+    psxgte_state s;
+    psxgte_reset(&s);
+    for (size_t i = 0; i < sizeof in / sizeof in[0]; i++) {
+        psxgte_write(&s, PSXGTE_LZCS, in[i]);
+        CHECK_EQ(psxgte_read(&s, PSXGTE_LZCS), in[i]);
+        CHECK_EQ(psxgte_read(&s, PSXGTE_LZCR), out[i]);
+        psxgte_write(&s, PSXGTE_LZCR, 7); /* ignored */
+        CHECK_EQ(psxgte_read(&s, PSXGTE_LZCR), out[i]);
+    }
+}
+
+static void test_flag_write(void)
+{
+    psxgte_state s;
+    psxgte_reset(&s);
+    psxgte_write(&s, PSXGTE_FLAG, 0xFFFFFFFF);
+    CHECK_EQ(psxgte_read(&s, PSXGTE_FLAG), 0xFFFFF000u);
+    psxgte_write(&s, PSXGTE_FLAG, 0x80000000); /* bit 31 is never stored as written */
+    CHECK_EQ(psxgte_read(&s, PSXGTE_FLAG), 0u);
+    psxgte_write(&s, PSXGTE_FLAG, 0x00400000); /* IR3: not in the summary */
+    CHECK_EQ(psxgte_read(&s, PSXGTE_FLAG), 0x00400000u);
+    psxgte_write(&s, PSXGTE_FLAG, 0x00380000); /* colour bits: not in the summary */
+    CHECK_EQ(psxgte_read(&s, PSXGTE_FLAG), 0x00380000u);
+    psxgte_write(&s, PSXGTE_FLAG, 0x00001FFF); /* IR0 kept, bits 11..0 dropped */
+    CHECK_EQ(psxgte_read(&s, PSXGTE_FLAG), 0x00001000u);
+    psxgte_write(&s, PSXGTE_FLAG, 0x00002000); /* SY2: in the summary */
+    CHECK_EQ(psxgte_read(&s, PSXGTE_FLAG), 0x80002000u);
+    psxgte_write(&s, PSXGTE_FLAG, 0x01000000); /* IR1: in the summary */
+    CHECK_EQ(psxgte_read(&s, PSXGTE_FLAG), 0x81000000u);
+}
+
+static void test_raw(void)
+{
+    psxgte_state s;
+    psxgte_reset(&s);
+    psxgte_set_raw(&s, PSXGTE_IRGB, 0x7FFF); /* derived: ignored */
+    CHECK_EQ(psxgte_read(&s, PSXGTE_IR1), 0u);
+    psxgte_set_raw(&s, PSXGTE_VZ0, 0x00018000);
+    CHECK_EQ(psxgte_get_raw(&s, PSXGTE_VZ0), 0xFFFF8000u);
+    psxgte_set_raw(&s, 64, 1); /* out of range: ignored */
+    CHECK_EQ(psxgte_get_raw(&s, 64), 0u);
+    for (unsigned r = 0; r < 64; r++)
+        CHECK_EQ(psxgte_get_raw(&s, r), psxgte_read(&s, r));
+}
+
+static void test_moves(void)
+{
+    psxgte_state s;
+    psxgte_reset(&s);
+    psxgte_mtc2(&s, 9 + 32, 0x8000); /* register field is 5 bits: IR1 */
+    CHECK_EQ(psxgte_mfc2(&s, 9), 0xFFFF8000u);
+    psxgte_ctc2(&s, 26, 0x8000); /* H */
+    CHECK_EQ(psxgte_cfc2(&s, 26), 0xFFFF8000u);
+    CHECK_EQ(psxgte_read(&s, PSXGTE_H), 0xFFFF8000u);
+    psxgte_ctc2(&s, 31, 0xFFFFFFFF);
+    CHECK_EQ(psxgte_cfc2(&s, 31), 0xFFFFF000u);
+}
+
+/* MIPS encodings: COP2 = 0x12 << 26; rs 0/2/4/6 = MF/CF/MT/CT; bit 25 = command. */
+static void test_cop2_words(void)
+{
+    psxgte_state s;
+    psxgte_reset(&s);
+    uint32_t gpr = 0x12345678;
+    /* MTC2 $t0 -> cop2r30 (LZCS) */
+    CHECK_EQ(psxgte_cop2(&s, 0x48800000u | 8u << 16 | 30u << 11, &gpr), 0);
+    CHECK_EQ(psxgte_read(&s, PSXGTE_LZCS), 0x12345678u);
+    /* MFC2 $t1 <- cop2r31 (LZCR) */
+    gpr = 0;
+    CHECK_EQ(psxgte_cop2(&s, 0x48000000u | 9u << 16 | 31u << 11, &gpr), 0);
+    CHECK_EQ(gpr, 3u);
+    /* CTC2 -> cnt26 (H), CFC2 <- cnt26 */
+    gpr = 0xF000;
+    CHECK_EQ(psxgte_cop2(&s, 0x48C00000u | 26u << 11, &gpr), 0);
+    gpr = 0;
+    CHECK_EQ(psxgte_cop2(&s, 0x48400000u | 26u << 11, &gpr), 0);
+    CHECK_EQ(gpr, 0xFFFFF000u);
+    /* COP2 imm25: NCLIP (8 cycles), gpr untouched */
+    gpr = 0xCAFE;
+    CHECK_EQ(psxgte_cop2(&s, 0x4A000000u | 0x1400006u, &gpr), 8);
+    CHECK_EQ(gpr, 0xCAFEu);
+    /* not a move or command: BC2F, LWC2, a non-COP2 word */
+    CHECK_EQ(psxgte_cop2(&s, 0x49000000u, &gpr), PSXGTE_NOT_HANDLED);
+    CHECK_EQ(psxgte_cop2(&s, 0xC8000000u, &gpr), PSXGTE_NOT_HANDLED);
+    CHECK_EQ(psxgte_cop2(&s, 0x00000000u, &gpr), PSXGTE_NOT_HANDLED);
+    CHECK_EQ(gpr, 0xCAFEu);
+}
+
+static void test_names(void)
+{
+    CHECK(strcmp(psxgte_reg_name(PSXGTE_L11L12), "L11L12") == 0);
+    CHECK(strcmp(psxgte_reg_name(PSXGTE_FLAG), "FLAG") == 0);
+    CHECK(psxgte_reg_name(64) == NULL);
+    CHECK(strcmp(psxgte_opcode_name(PSXGTE_OP_NCDS), "NCDS") == 0);
+    CHECK(psxgte_opcode_name(0x02) == NULL);
+    CHECK(psxgte_opcode_name(64) == NULL);
+}
+
+int main(void)
+{
+    test_reset();
+    test_extension();
+    test_sxyp();
+    test_irgb_orgb();
+    test_lzc();
+    test_flag_write();
+    test_raw();
+    test_moves();
+    test_cop2_words();
+    test_names();
+    TEST_DONE();
+}
