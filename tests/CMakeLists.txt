@@ -39,7 +39,7 @@ add_test(NAME check.failure_summary
   COMMAND ${EXPECT} 1 "^1 passed, 1 failed$" $<TARGET_FILE:psxgte_cli> check ${CMAKE_CURRENT_SOURCE_DIR}/data/wrong-flag.vec)
 
 # Unit tests.
-foreach(t test_regs test_decisions)
+foreach(t test_regs test_decisions readme_example)
   add_executable(${t} ${t}.c)
   target_link_libraries(${t} PRIVATE psxgte)
   set_target_properties(${t} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
