@@ -10,6 +10,16 @@ endif()
 option(PSXGTE_BUILD_TOOLS "Build the psxgte command-line tool" ${PSXGTE_TOP_LEVEL})
 option(PSXGTE_BUILD_TESTS "Build and register the tests" ${PSXGTE_TOP_LEVEL})
 option(PSXGTE_WERROR "Treat compiler warnings as errors" OFF)
+option(PSXGTE_INSTALL "Generate install rules (library, header, CLI, CMake and pkg-config files)"
+  ${PSXGTE_TOP_LEVEL})
+option(PSXGTE_ENABLE_HOOKS "Compile in the precision hooks (psxgte_set_hooks)" OFF)
+
+# The header's version macros must agree with the project version.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/include/psxgte.h PSXGTE_HEADER_VERSION
+  REGEX "^#define PSXGTE_VERSION_STRING ")
+if(NOT PSXGTE_HEADER_VERSION MATCHES "\"${PROJECT_VERSION}\"")
+  message(FATAL_ERROR "include/psxgte.h says ${PSXGTE_HEADER_VERSION}, project() says ${PROJECT_VERSION}")
+endif()
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES AND PSXGTE_TOP_LEVEL)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -24,11 +34,18 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 
 # ---------------------------------------------------------------- library
-add_library(psxgte
+set(PSXGTE_SOURCES
   src/regs.c
   src/geometry.c
   src/lighting.c
-  src/dispatch.c)
+  src/dispatch.c
+  src/version.c
+  src/savestate.c
+  src/timing.c
+  src/liveness.c
+  src/hooks.c)
+list(TRANSFORM PSXGTE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+add_library(psxgte ${PSXGTE_SOURCES})
 add_library(psxgte::psxgte ALIAS psxgte)
 target_include_directories(psxgte PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -42,6 +59,10 @@ target_compile_options(psxgte PRIVATE ${PSXGTE_WARNINGS})
 target_compile_definitions(psxgte PRIVATE PSXGTE_BUILDING)
 if(BUILD_SHARED_LIBS)
   target_compile_definitions(psxgte PUBLIC PSXGTE_SHARED)
+endif()
+if(PSXGTE_ENABLE_HOOKS)
+  # PUBLIC: the header declares psxgte_set_hooks only with this defined.
+  target_compile_definitions(psxgte PUBLIC PSXGTE_ENABLE_HOOKS=1)
 endif()
 
 # ---------------------------------------------------------------- tools
@@ -68,4 +89,9 @@ endif()
 if(PSXGTE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# ---------------------------------------------------------------- install
+if(PSXGTE_INSTALL)
+  include(cmake/install.cmake)
 endif()

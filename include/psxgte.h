@@ -144,6 +144,20 @@ typedef enum psxgte_tier {
     PSXGTE_NUM_TIERS = 3
 } psxgte_tier;
 
+/* Precision hooks (see psxgte_set_hooks). The types and the state fields
+ * exist in every build so the struct layout never depends on a macro; the
+ * hooks are only called by a library built with PSXGTE_ENABLE_HOOKS.
+ *   sxy: x, y are the full sums behind SX2/SY2 of one vertex, 16 fraction
+ *        bits (SX2 = clamp(x >> 16, -0x400, 0x3FF)); MAC1..3, IR1..3 and
+ *        SZ3 already hold that vertex, the SXY FIFO has not moved yet.
+ *   colour: r, g, b are MAC1..3 of one colour FIFO push, 4 fraction bits
+ *        (byte = clamp(r >> 4, 0, 255)); RGB2 already holds the push. */
+struct psxgte_state;
+typedef void (*psxgte_sxy_hook)(void *user, const struct psxgte_state *s, int64_t x,
+                                int64_t y);
+typedef void (*psxgte_colour_hook)(void *user, const struct psxgte_state *s, int32_t r,
+                                   int32_t g, int32_t b);
+
 /* The whole GTE. Treat every field as private: use the calls below. The
  * register words are kept in the form a read returns (sign or zero extended
  * as the hardware does); the derived registers SXYP, IRGB, ORGB and LZCR
@@ -152,9 +166,15 @@ typedef struct psxgte_state {
     uint32_t reg[64];
     uint32_t tier;              /* psxgte_tier used by psxgte_execute */
     int32_t precise_rgb[3][3];  /* PRECISE tier: MAC1..3 behind RGB0..2 */
+    struct {                    /* not saved; psxgte_reset clears them */
+        void *user;
+        psxgte_sxy_hook sxy;
+        psxgte_colour_hook colour;
+    } hooks;
 } psxgte_state;
 
-/* Power-on state: every register zero (so LZCR reads 32), tier EXACT. */
+/* Power-on state: every register zero (so LZCR reads 32), tier EXACT, no
+ * hooks. Also initialises a state never used before. */
 PSXGTE_API void psxgte_reset(psxgte_state *s);
 
 /* Choose the tier psxgte_execute uses for this state; psxgte_reset returns
@@ -229,6 +249,86 @@ PSXGTE_API int psxgte_cop2(psxgte_state *s, uint32_t instruction, uint32_t *gpr)
 
 /* Register name ("VXY0", "FLAG", ...) of 0..63, or NULL. */
 PSXGTE_API const char *psxgte_reg_name(unsigned reg);
+
+/* ------------------------------------------------------------------------
+ * Version of the library actually linked (the macros above give the one
+ * compiled against).
+ * ---------------------------------------------------------------------- */
+
+/* "MAJOR.MINOR.PATCH", e.g. "0.1.0". */
+PSXGTE_API const char *psxgte_version(void);
+/* MAJOR * 10000 + MINOR * 100 + PATCH, e.g. 100 for 0.1.0. */
+PSXGTE_API unsigned psxgte_version_number(void);
+#define PSXGTE_VERSION_NUMBER                                                 \
+    (PSXGTE_VERSION_MAJOR * 10000 + PSXGTE_VERSION_MINOR * 100 + PSXGTE_VERSION_PATCH)
+
+/* ------------------------------------------------------------------------
+ * Savestates: the whole GTE as a versioned little-endian byte blob
+ * (docs/api.md, "Savestate format"). Hooks are not saved.
+ * ---------------------------------------------------------------------- */
+#define PSXGTE_SAVESTATE_SIZE 312u
+#define PSXGTE_SAVESTATE_VERSION 1u
+
+/* psxgte_load results; everything but OK leaves the state untouched. */
+enum psxgte_load_result {
+    PSXGTE_LOAD_OK = 0,
+    PSXGTE_LOAD_BAD_SIZE = -1,     /* buffer shorter than the blob, or size field wrong */
+    PSXGTE_LOAD_BAD_MAGIC = -2,    /* not a psxgte savestate */
+    PSXGTE_LOAD_BAD_VERSION = -3,  /* a format version this library cannot read */
+    PSXGTE_LOAD_BAD_CHECKSUM = -4, /* CRC-32 mismatch: the blob is corrupt */
+    PSXGTE_LOAD_BAD_STATE = -5     /* checksum right, contents impossible */
+};
+
+/* Write the blob into buf. Returns PSXGTE_SAVESTATE_SIZE, or 0 (nothing
+ * written) if len is smaller than that. */
+PSXGTE_API size_t psxgte_save(const psxgte_state *s, uint8_t *buf, size_t len);
+/* Restore a blob written by psxgte_save (on any machine). Reads the first
+ * PSXGTE_SAVESTATE_SIZE bytes of buf (len may be larger). Keeps s->hooks. */
+PSXGTE_API int psxgte_load(psxgte_state *s, const uint8_t *buf, size_t len);
+/* PSXGTE_SAVESTATE_SIZE of the library actually linked. */
+PSXGTE_API size_t psxgte_savestate_size(void);
+
+/* ------------------------------------------------------------------------
+ * Timing: the GTE as busy until a cycle. Cycle numbers are the caller's CPU
+ * clock; a command issued at cycle N has its results at N + cycles
+ * (psxgte_command_cycles). MFC2, CFC2, SWC2 and the next command stall
+ * until then; MTC2, CTC2 and LWC2 never stall.
+ * ---------------------------------------------------------------------- */
+typedef struct psxgte_timing {
+    uint64_t busy_until; /* first cycle at which the last command's results are readable */
+} psxgte_timing;
+
+PSXGTE_API void psxgte_timing_reset(psxgte_timing *t);
+/* A command word issued at cycle now (after any stall the caller charged):
+ * it starts at max(now, busy_until). Returns the cycle its results are
+ * ready, which becomes busy_until. */
+PSXGTE_API uint64_t psxgte_timing_issue(psxgte_timing *t, uint64_t now, uint32_t command);
+/* Cycles an MFC2/CFC2/SWC2 or a new command at cycle now must wait:
+ * busy_until - now, or 0 when the GTE is idle. */
+PSXGTE_API uint32_t psxgte_timing_stall(const psxgte_timing *t, uint64_t now);
+
+/* ------------------------------------------------------------------------
+ * Liveness: the registers a command word reads and writes.
+ * ---------------------------------------------------------------------- */
+#define PSXGTE_REG_BIT(reg) ((uint64_t)1 << (reg))
+
+/* Bit n of *reads is set if register n's value can change any result of
+ * the command (FLAG included); bit n of *writes if the command can change
+ * what a read of register n returns. Derived registers: IRGB and ORGB are
+ * in writes whenever IR1..3 are, SXYP whenever SXY2 is; they are never in
+ * reads (their storage is IR1..3 / SXY2); LZCR never appears. The masks
+ * describe the EXACT tier (the NOFLAGS tier does not write FLAG). */
+PSXGTE_API void psxgte_command_regs(uint32_t command, uint64_t *reads, uint64_t *writes);
+
+#if defined(PSXGTE_ENABLE_HOOKS) && PSXGTE_ENABLE_HOOKS
+/* ------------------------------------------------------------------------
+ * Precision hooks (only in a library built with PSXGTE_ENABLE_HOOKS=ON):
+ * register callbacks (NULL for none) and the pointer passed to them. They
+ * observe values, they never change a result.
+ * ---------------------------------------------------------------------- */
+PSXGTE_API void psxgte_set_hooks(psxgte_state *s, psxgte_sxy_hook sxy,
+                                 psxgte_colour_hook colour, void *user);
+#endif
 
 #ifdef __cplusplus
 }

@@ -1,0 +1,54 @@
+# Install rules: library, header, CLI, CMake package (psxgte::psxgte) and
+# pkg-config file. Included only when PSXGTE_INSTALL is on (the default for
+# a top-level build), so embedding psxgte installs nothing of its own.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set(PSXGTE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/psxgte)
+
+set_target_properties(psxgte PROPERTIES PUBLIC_HEADER include/psxgte.h)
+install(TARGETS psxgte EXPORT psxgteTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  PUBLIC_HEADER DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+if(TARGET psxgte_cli AND PSXGTE_BUILD_TOOLS)
+  install(TARGETS psxgte_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+install(EXPORT psxgteTargets NAMESPACE psxgte:: DESTINATION ${PSXGTE_CMAKE_DIR})
+configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/psxgteConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/psxgteConfig.cmake
+  INSTALL_DESTINATION ${PSXGTE_CMAKE_DIR})
+# Before 1.0 a minor version may change the API.
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(PSXGTE_COMPAT SameMinorVersion)
+else()
+  set(PSXGTE_COMPAT SameMajorVersion)
+endif()
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/psxgteConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY ${PSXGTE_COMPAT})
+install(FILES
+  ${CMAKE_CURRENT_BINARY_DIR}/psxgteConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/psxgteConfigVersion.cmake
+  DESTINATION ${PSXGTE_CMAKE_DIR})
+
+# pkg-config: paths relative to the .pc file, so `cmake --install --prefix`
+# anywhere gives a working file.
+set(PSXGTE_PC_DIR ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}" OR IS_ABSOLUTE "${CMAKE_INSTALL_INCLUDEDIR}")
+  set(PSXGTE_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
+else()
+  file(RELATIVE_PATH PSXGTE_PC_UP /root/${PSXGTE_PC_DIR} /root)
+  set(PSXGTE_PC_PREFIX "\${pcfiledir}/${PSXGTE_PC_UP}")
+endif()
+set(PSXGTE_PC_CFLAGS)
+if(PSXGTE_ENABLE_HOOKS)
+  string(APPEND PSXGTE_PC_CFLAGS " -DPSXGTE_ENABLE_HOOKS=1")
+endif()
+if(BUILD_SHARED_LIBS)
+  string(APPEND PSXGTE_PC_CFLAGS " -DPSXGTE_SHARED")
+endif()
+configure_file(${CMAKE_CURRENT_LIST_DIR}/psxgte.pc.in ${CMAKE_CURRENT_BINARY_DIR}/psxgte.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/psxgte.pc DESTINATION ${PSXGTE_PC_DIR})

@@ -1,0 +1,158 @@
+/*
+ * Savestates: one routine walks the state's fields for both directions, so
+ * the saved layout and the restore checks cannot drift apart. Adding a
+ * field is one line in walk_fields (plus PSXGTE_SAVESTATE_SIZE and
+ * PSXGTE_SAVESTATE_VERSION in the header).
+ *
+ * Blob (all words little-endian, whatever the host):
+ *   0  magic "PGTE"        4  format version     8  total size
+ *   12 fields of walk_fields, 4 bytes each        last 4: CRC-32 of the rest
+ * SPDX-License-Identifier: MIT
+ */
+#include <string.h>
+
+#include "internal.h"
+
+#define MAGIC0 0x50u /* 'P' 'G' 'T' 'E' */
+#define MAGIC1 0x47u
+#define MAGIC2 0x54u
+#define MAGIC3 0x45u
+#define HEADER_SIZE 12u
+#define PAYLOAD_END (PSXGTE_SAVESTATE_SIZE - 4u)
+
+typedef struct stream {
+    uint8_t *out;      /* saving: destination; NULL when loading */
+    const uint8_t *in; /* loading: source */
+    size_t pos;
+    int bad; /* a field failed its invariant, or the fields overran */
+} stream;
+
+static void put32(uint8_t *p, uint32_t v)
+{
+    p[0] = (uint8_t)v;
+    p[1] = (uint8_t)(v >> 8);
+    p[2] = (uint8_t)(v >> 16);
+    p[3] = (uint8_t)(v >> 24);
+}
+
+static uint32_t get32(const uint8_t *p)
+{
+    return (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24;
+}
+
+/* One plain 32-bit word; on load it must be below limit (0: any value). */
+static void io_word(stream *io, uint32_t *field, uint32_t limit)
+{
+    /* A field list longer than PSXGTE_SAVESTATE_SIZE says fails every
+     * save and load instead of overrunning the buffer. */
+    if (io->pos + 4 > PAYLOAD_END) {
+        io->bad = 1;
+        return;
+    }
+    if (io->out) {
+        put32(io->out + io->pos, *field);
+    } else {
+        uint32_t v = get32(io->in + io->pos);
+        if (limit && v >= limit)
+            io->bad = 1;
+        *field = v;
+    }
+    io->pos += 4;
+}
+
+static void io_sword(stream *io, int32_t *field)
+{
+    uint32_t u = (uint32_t)*field;
+    io_word(io, &u, 0);
+    if (!io->out)
+        *field = s32(u);
+}
+
+/* A register as a read returns it. On load it goes in through set_raw and
+ * must read back unchanged: that rejects non-canonical forms (a VZ0 not
+ * sign-extended, FLAG bits 0..11 set or bit 31 wrong) and derived
+ * registers (SXYP, IRGB, ORGB, LZCR) that disagree with their sources,
+ * which are earlier in the walk. */
+static void io_reg(stream *io, psxgte_state *s, unsigned reg)
+{
+    uint32_t v = psxgte_get_raw(s, reg);
+    io_word(io, &v, 0);
+    if (io->out)
+        return;
+    int derived = reg == PSXGTE_SXYP || reg == PSXGTE_IRGB || reg == PSXGTE_ORGB ||
+                  reg == PSXGTE_LZCR;
+    if (!derived)
+        psxgte_set_raw(s, reg, v);
+    if (psxgte_get_raw(s, reg) != v)
+        io->bad = 1;
+}
+
+static void walk_fields(stream *io, psxgte_state *s)
+{
+    for (unsigned reg = 0; reg < PSXGTE_NUM_REGS; reg++)
+        io_reg(io, s, reg);
+    io_word(io, &s->tier, PSXGTE_NUM_TIERS);
+    for (unsigned fifo = 0; fifo < 3; fifo++)
+        for (unsigned c = 0; c < 3; c++)
+            io_sword(io, &s->precise_rgb[fifo][c]);
+}
+
+/* CRC-32 (IEEE 802.3, reflected): detects every error of up to 32
+ * consecutive bits, so every single-bit flip. Bitwise: savestates are rare. */
+static uint32_t crc32(const uint8_t *p, size_t n)
+{
+    uint32_t crc = 0xFFFFFFFFu;
+    for (size_t i = 0; i < n; i++) {
+        crc ^= p[i];
+        for (unsigned b = 0; b < 8; b++)
+            crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+    }
+    return ~crc;
+}
+
+size_t psxgte_savestate_size(void)
+{
+    return PSXGTE_SAVESTATE_SIZE;
+}
+
+size_t psxgte_save(const psxgte_state *s, uint8_t *buf, size_t len)
+{
+    if (!buf || len < PSXGTE_SAVESTATE_SIZE)
+        return 0;
+    psxgte_state copy = *s; /* the walk takes a mutable state for loading */
+    buf[0] = MAGIC0;
+    buf[1] = MAGIC1;
+    buf[2] = MAGIC2;
+    buf[3] = MAGIC3;
+    put32(buf + 4, PSXGTE_SAVESTATE_VERSION);
+    put32(buf + 8, PSXGTE_SAVESTATE_SIZE);
+    stream io = {buf, NULL, HEADER_SIZE, 0};
+    walk_fields(&io, &copy);
+    if (io.bad || io.pos != PAYLOAD_END)
+        return 0;
+    put32(buf + PAYLOAD_END, crc32(buf, PAYLOAD_END));
+    return PSXGTE_SAVESTATE_SIZE;
+}
+
+int psxgte_load(psxgte_state *s, const uint8_t *buf, size_t len)
+{
+    if (!buf || len < HEADER_SIZE)
+        return PSXGTE_LOAD_BAD_SIZE;
+    if (buf[0] != MAGIC0 || buf[1] != MAGIC1 || buf[2] != MAGIC2 || buf[3] != MAGIC3)
+        return PSXGTE_LOAD_BAD_MAGIC;
+    if (get32(buf + 4) != PSXGTE_SAVESTATE_VERSION)
+        return PSXGTE_LOAD_BAD_VERSION;
+    if (get32(buf + 8) != PSXGTE_SAVESTATE_SIZE || len < PSXGTE_SAVESTATE_SIZE)
+        return PSXGTE_LOAD_BAD_SIZE;
+    if (get32(buf + PAYLOAD_END) != crc32(buf, PAYLOAD_END))
+        return PSXGTE_LOAD_BAD_CHECKSUM;
+    /* Decode into a copy (which keeps the hooks and anything not saved)
+     * and commit only if every field is valid. */
+    psxgte_state next = *s;
+    stream io = {NULL, buf, HEADER_SIZE, 0};
+    walk_fields(&io, &next);
+    if (io.bad || io.pos != PAYLOAD_END)
+        return PSXGTE_LOAD_BAD_STATE;
+    *s = next;
+    return PSXGTE_LOAD_OK;
+}
