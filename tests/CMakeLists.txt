@@ -10,3 +10,6 @@ foreach(vec ${VEC_FILES})
 endforeach()
 add_test(NAME vectors.all COMMAND psxgte_cli check --quiet ${VEC_FILES})
 set_tests_properties(vectors.all PROPERTIES PASS_REGULAR_EXPRESSION "^1327 passed, 0 failed")
+
+# Library integration: savestates, timing, liveness, hooks, packaging, docs.
+include(${CMAKE_CURRENT_SOURCE_DIR}/integration.cmake)

@@ -1,0 +1,10 @@
+# Built from psxgte's own tests, or on its own against an installed psxgte.
+cmake_minimum_required(VERSION 3.16)
+project(psxgte_example_interpreter LANGUAGES C)
+if(NOT TARGET psxgte::psxgte)
+  find_package(psxgte 0.1 CONFIG REQUIRED)
+endif()
+add_executable(psxgte_example_interpreter main.c)
+set_target_properties(psxgte_example_interpreter PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+target_compile_options(psxgte_example_interpreter PRIVATE ${PSXGTE_WARNINGS})
+target_link_libraries(psxgte_example_interpreter PRIVATE psxgte::psxgte)

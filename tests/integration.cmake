@@ -1,0 +1,92 @@
+# Tests of the emulator-facing API (savestates, timing, liveness masks,
+# precision hooks, version), the packaging (symbols, install, consumers)
+# and the examples and API docs.
+
+function(psxgte_c_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;DEFS;ARGS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  set_target_properties(${name} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+  target_compile_options(${name} PRIVATE ${PSXGTE_WARNINGS})
+  target_compile_definitions(${name} PRIVATE _POSIX_C_SOURCE=200809L ${T_DEFS})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${T_LIBS})
+endfunction()
+
+psxgte_c_test(test_savestate SOURCES test_savestate.c LIBS psxgte_tools)
+add_test(NAME api.savestate COMMAND test_savestate ${VEC_FILES})
+psxgte_c_test(test_timing SOURCES test_timing.c LIBS psxgte_tools)
+add_test(NAME api.timing COMMAND test_timing)
+psxgte_c_test(test_liveness SOURCES test_liveness.c LIBS psxgte_tools)
+add_test(NAME api.liveness COMMAND test_liveness ${VEC_FILES})
+psxgte_c_test(test_version SOURCES test_version.c LIBS psxgte
+  DEFS PSXGTE_EXPECTED_VERSION="${PROJECT_VERSION}")
+add_test(NAME api.version COMMAND test_version)
+
+# ---- precision hooks: a second build of the library with them compiled in
+add_library(psxgte_hooks STATIC ${PSXGTE_SOURCES})
+target_include_directories(psxgte_hooks PUBLIC ${PROJECT_SOURCE_DIR}/include)
+set_target_properties(psxgte_hooks PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF
+  C_VISIBILITY_PRESET hidden)
+target_compile_options(psxgte_hooks PRIVATE ${PSXGTE_WARNINGS})
+target_compile_definitions(psxgte_hooks PRIVATE PSXGTE_BUILDING PUBLIC PSXGTE_ENABLE_HOOKS=1)
+# The vector reader again, against this library instead of psxgte.
+add_library(psxgte_hooks_tools STATIC ${PROJECT_SOURCE_DIR}/tools/util.c
+  ${PROJECT_SOURCE_DIR}/tools/vec.c)
+target_include_directories(psxgte_hooks_tools PUBLIC ${PROJECT_SOURCE_DIR}/tools)
+target_link_libraries(psxgte_hooks_tools PUBLIC psxgte_hooks)
+set_target_properties(psxgte_hooks_tools PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+target_compile_definitions(psxgte_hooks_tools PRIVATE _POSIX_C_SOURCE=200809L)
+
+# The same program against both libraries: each prints a digest of every
+# register after every vector and a random command stream; they must agree.
+psxgte_c_test(test_hooks_on SOURCES test_hooks.c LIBS psxgte_hooks_tools)
+psxgte_c_test(test_hooks_off SOURCES test_hooks.c LIBS psxgte_tools)
+if(PSXGTE_ENABLE_HOOKS)
+  # psxgte itself has the hooks: the "off" program then only leaves them unset.
+  target_compile_definitions(test_hooks_off PRIVATE PSXGTE_TEST_HOOKS_UNSET=1)
+endif()
+add_test(NAME hooks.on COMMAND test_hooks_on ${VEC_FILES})
+add_test(NAME hooks.same_results COMMAND ${CMAKE_COMMAND}
+  -DA=$<TARGET_FILE:test_hooks_on> -DB=$<TARGET_FILE:test_hooks_off>
+  "-DARGS=${VEC_FILES}" -P ${CMAKE_CURRENT_SOURCE_DIR}/same_output.cmake)
+
+# ---- exported symbols of the static library and of a shared build
+add_library(psxgte_shared_check SHARED ${PSXGTE_SOURCES})
+target_include_directories(psxgte_shared_check PUBLIC ${PROJECT_SOURCE_DIR}/include)
+set_target_properties(psxgte_shared_check PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF
+  C_VISIBILITY_PRESET hidden)
+target_compile_definitions(psxgte_shared_check PRIVATE PSXGTE_BUILDING PUBLIC PSXGTE_SHARED)
+find_program(PSXGTE_NM NAMES nm llvm-nm)
+if(PSXGTE_NM)
+  add_test(NAME package.symbols COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.sh
+    ${PSXGTE_NM} ${PROJECT_SOURCE_DIR}/include/psxgte.h
+    $<TARGET_FILE:psxgte> $<TARGET_FILE:psxgte_shared_check> $<TARGET_FILE:psxgte_hooks>)
+endif()
+
+# ---- API reference covers every public function
+add_test(NAME docs.api COMMAND ${CMAKE_COMMAND}
+  -DHEADER=${PROJECT_SOURCE_DIR}/include/psxgte.h -DDOC=${PROJECT_SOURCE_DIR}/docs/api.md
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_api_docs.cmake)
+
+# ---- examples
+add_subdirectory(${PROJECT_SOURCE_DIR}/examples/interpreter ${CMAKE_BINARY_DIR}/examples/interpreter)
+add_subdirectory(${PROJECT_SOURCE_DIR}/examples/savestate ${CMAKE_BINARY_DIR}/examples/savestate)
+add_test(NAME example.interpreter COMMAND psxgte_example_interpreter)
+add_test(NAME example.savestate COMMAND psxgte_example_savestate)
+
+# ---- consumers: installed package (CMake and pkg-config) and add_subdirectory
+set(PSXGTE_TEST_PREFIX ${CMAKE_BINARY_DIR}/test-install)
+set(PSXGTE_CONSUMER_ARGS
+  -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+  -DPREFIX=${PSXGTE_TEST_PREFIX} -DGENERATOR=${CMAKE_GENERATOR}
+  -DC_COMPILER=${CMAKE_C_COMPILER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+  "-DC_FLAGS=${CMAKE_C_FLAGS}" "-DLINK_FLAGS=${CMAKE_EXE_LINKER_FLAGS}")
+foreach(mode install package pkgconfig subdir)
+  add_test(NAME package.${mode} COMMAND ${CMAKE_COMMAND} -DMODE=${mode}
+    ${PSXGTE_CONSUMER_ARGS} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer.cmake)
+endforeach()
+set_tests_properties(package.install PROPERTIES FIXTURES_SETUP psxgte_installed)
+set_tests_properties(package.package package.pkgconfig PROPERTIES
+  FIXTURES_REQUIRED psxgte_installed)
+set_tests_properties(package.pkgconfig PROPERTIES
+  SKIP_REGULAR_EXPRESSION "pkg-config not found: skipped")
