@@ -98,14 +98,21 @@ static void walk_fields(stream *io, psxgte_state *s)
 }
 
 /* CRC-32 (IEEE 802.3, reflected): detects every error of up to 32
- * consecutive bits, so every single-bit flip. Bitwise: savestates are rare. */
+ * consecutive bits, so every single-bit flip. Four bits per step with a
+ * 16-entry table: small, and rewind-every-frame cheap. */
+static const uint32_t crc_nibble[16] = {
+    0x00000000u, 0x1DB71064u, 0x3B6E20C8u, 0x26D930ACu,
+    0x76DC4190u, 0x6B6B51F4u, 0x4DB26158u, 0x5005713Cu,
+    0xEDB88320u, 0xF00F9344u, 0xD6D6A3E8u, 0xCB61B38Cu,
+    0x9B64C2B0u, 0x86D3D2D4u, 0xA00AE278u, 0xBDBDF21Cu};
+
 static uint32_t crc32(const uint8_t *p, size_t n)
 {
     uint32_t crc = 0xFFFFFFFFu;
     for (size_t i = 0; i < n; i++) {
         crc ^= p[i];
-        for (unsigned b = 0; b < 8; b++)
-            crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+        crc = (crc >> 4) ^ crc_nibble[crc & 15u];
+        crc = (crc >> 4) ^ crc_nibble[crc & 15u];
     }
     return ~crc;
 }

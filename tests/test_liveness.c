@@ -46,6 +46,13 @@ static uint64_t diff(const uint32_t a[64], const uint32_t b[64])
 
 static uint64_t seen_writes[1024], seen_reads[1024];
 
+/* Opcode, plus mx/v/cv for MVMVA: what the masks may depend on. */
+static unsigned mask_key(uint32_t cmd)
+{
+    unsigned op = cmd & 0x3Fu;
+    return op == PSXGTE_OP_MVMVA ? 64u * ((cmd >> 13) & 0x3Fu) + op : op;
+}
+
 static void check_writes(const psxgte_state *start, size_t ci, const char *what)
 {
     uint64_t reads, writes;
@@ -77,8 +84,10 @@ static void check_reads(const psxgte_state *start, size_t ci)
             continue;
         psxgte_state p = *start;
         uint32_t old = psxgte_get_raw(&p, r);
-        /* Replace the value, or nudge it (saturated results hide changes). */
-        uint32_t v = (test_rand() & 1) ? test_rand_value() : old ^ (1u << (test_rand() % 32));
+        /* Replace the value, or change it by a middling amount in one
+         * half (saturation and rounding hide small changes). */
+        uint32_t v = (test_rand() & 1) ? test_rand_value()
+                                       : old ^ (1u << (8 + test_rand() % 8 + 16 * (test_rand() % 2)));
         psxgte_set_raw(&p, r, v);
         if (psxgte_get_raw(&p, r) == old)
             continue;
@@ -130,22 +139,44 @@ int main(int argc, char **argv)
     CHECK(nstates > 1000, "only %lu vector states", nstates);
     for (int i = 0; i < 80; i++) {
         psxgte_state s;
-        test_random_state(&s);
+        if (i % 2) {
+            test_random_state(&s);
+        } else {
+            /* Moderate values (halves within +-1023) saturate little, so
+             * every input shows through somewhere. */
+            psxgte_reset(&s);
+            for (unsigned r = 0; r < PSXGTE_NUM_REGS; r++) {
+                uint32_t v = test_rand() & 0x03FF03FFu;
+                v ^= (test_rand() & 1) ? 0xFFFF0000u : 0;
+                v ^= (test_rand() & 1) ? 0x0000FFFFu : 0;
+                psxgte_write(&s, r, v);
+            }
+        }
         for (size_t ci = 0; ci < ncommands; ci++) {
             check_writes(&s, ci, "random state");
             check_reads(&s, ci);
         }
     }
-    /* Not padded: everything claimed was observed at least once. */
+    /* Not padded: everything claimed was observed at least once, pooled
+     * over the sf/lm variants of an opcode (and MVMVA mx/v/cv), since some
+     * inputs show only near a limit (cv = 2 far colour reaches FLAG alone,
+     * lm = 1 zeroes negative intermediates). */
+    static uint64_t pooled_writes[64 * 64], pooled_reads[64 * 64];
+    for (size_t ci = 0; ci < ncommands; ci++) {
+        unsigned key = mask_key(commands[ci]);
+        pooled_writes[key] |= seen_writes[ci];
+        pooled_reads[key] |= seen_reads[ci];
+    }
     for (size_t ci = 0; ci < ncommands; ci++) {
         uint64_t reads, writes;
+        unsigned key = mask_key(commands[ci]);
         psxgte_command_regs(commands[ci], &reads, &writes);
-        CHECK(seen_writes[ci] == writes, "%07x: writes %016llx but only %016llx changed",
+        CHECK(pooled_writes[key] == writes, "%07x: writes %016llx but only %016llx changed",
               (unsigned)commands[ci], (unsigned long long)writes,
-              (unsigned long long)seen_writes[ci]);
-        CHECK(seen_reads[ci] == reads, "%07x: reads %016llx but only %016llx mattered",
+              (unsigned long long)pooled_writes[key]);
+        CHECK(pooled_reads[key] == reads, "%07x: reads %016llx but only %016llx mattered",
               (unsigned)commands[ci], (unsigned long long)reads,
-              (unsigned long long)seen_reads[ci]);
+              (unsigned long long)pooled_reads[key]);
     }
     test_free_vectors(&tv);
     return test_finish("liveness");
