@@ -14,6 +14,15 @@ install(TARGETS psxgte EXPORT psxgteTargets
   PUBLIC_HEADER DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 if(TARGET psxgte_cli AND PSXGTE_BUILD_TOOLS)
+  if(BUILD_SHARED_LIBS AND NOT WIN32 AND NOT IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+    # The installed tool finds the installed library wherever the prefix is.
+    file(RELATIVE_PATH PSXGTE_BIN_TO_LIB /root/${CMAKE_INSTALL_BINDIR} /root/${CMAKE_INSTALL_LIBDIR})
+    if(APPLE)
+      set_target_properties(psxgte_cli PROPERTIES INSTALL_RPATH "@loader_path/${PSXGTE_BIN_TO_LIB}")
+    else()
+      set_target_properties(psxgte_cli PROPERTIES INSTALL_RPATH "$ORIGIN/${PSXGTE_BIN_TO_LIB}")
+    endif()
+  endif()
   install(TARGETS psxgte_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
