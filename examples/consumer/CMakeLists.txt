@@ -10,7 +10,7 @@ if(PSXGTE_SOURCE_DIR)
   # Embedded: psxgte builds only its library (no tools, tests or installs).
   add_subdirectory(${PSXGTE_SOURCE_DIR} psxgte)
 else()
-  find_package(psxgte 0.1 CONFIG REQUIRED)
+  find_package(psxgte CONFIG REQUIRED)
 endif()
 
 add_executable(psxgte_consumer main.c)

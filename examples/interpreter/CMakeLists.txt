@@ -2,7 +2,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(psxgte_example_interpreter LANGUAGES C)
 if(NOT TARGET psxgte::psxgte)
-  find_package(psxgte 0.1 CONFIG REQUIRED)
+  find_package(psxgte CONFIG REQUIRED)
 endif()
 add_executable(psxgte_example_interpreter main.c)
 set_target_properties(psxgte_example_interpreter PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
