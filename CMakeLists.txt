@@ -93,5 +93,5 @@ endif()
 
 # ---------------------------------------------------------------- install
 if(PSXGTE_INSTALL)
-  include(cmake/install.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/install.cmake)
 endif()

@@ -6,7 +6,7 @@ include(CMakePackageConfigHelpers)
 
 set(PSXGTE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/psxgte)
 
-set_target_properties(psxgte PROPERTIES PUBLIC_HEADER include/psxgte.h)
+set_target_properties(psxgte PROPERTIES PUBLIC_HEADER ${PROJECT_SOURCE_DIR}/include/psxgte.h)
 install(TARGETS psxgte EXPORT psxgteTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
