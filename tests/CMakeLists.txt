@@ -62,3 +62,6 @@ if(CMAKE_CXX_COMPILER)
   target_compile_options(header_cxx PRIVATE -Wall -Wextra -Wpedantic -Werror)
   add_test(NAME unit.header_cxx COMMAND header_cxx)
 endif()
+
+# Library integration: savestates, timing, liveness, hooks, packaging, docs.
+include(${CMAKE_CURRENT_SOURCE_DIR}/integration.cmake)
