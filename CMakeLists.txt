@@ -62,6 +62,15 @@ if(PSXGTE_BUILD_TOOLS OR PSXGTE_BUILD_TESTS)
   target_compile_options(psxgte_cli PRIVATE ${PSXGTE_WARNINGS})
   target_compile_definitions(psxgte_cli PRIVATE _POSIX_C_SOURCE=200809L)
   target_link_libraries(psxgte_cli PRIVATE psxgte_tools)
+
+  # Lit scenes: 'psxgte scene' (docs/scene-format.md)
+  target_sources(psxgte_tools PRIVATE
+    tools/png.c tools/raster.c tools/scene.c tools/scene_mesh.c tools/scene_gte.c)
+  target_sources(psxgte_cli PRIVATE tools/cmd_scene.c)
+  find_library(PSXGTE_LIBM m)
+  if(PSXGTE_LIBM)
+    target_link_libraries(psxgte_tools PUBLIC ${PSXGTE_LIBM})
+  endif()
 endif()
 
 # ---------------------------------------------------------------- tests

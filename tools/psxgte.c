@@ -16,6 +16,7 @@ typedef struct subcommand {
 
 static const subcommand subcommands[] = {
     {"check", cmd_check, "replay .vec golden vectors and compare every read"},
+    {"scene", cmd_scene, "light and draw a scene on the GTE: trace and PNG"},
 };
 
 static void usage(FILE *f)
