@@ -494,6 +494,19 @@ static int finish(reader *r, scene *sc, const long seen[K_COUNT], long fog_line,
 int scene_load(const char *path, scene *sc, char *err, size_t errlen)
 {
     memset(sc, 0, sizeof *sc);
+
+    char *text;
+    size_t len;
+    if (util_read_file(path, &text, &len, err, errlen))
+        return -1;
+    int rc = scene_parse(path, text, len, sc, err, errlen);
+    free(text);
+    return rc;
+}
+
+int scene_parse(const char *path, char *text, size_t len, scene *sc, char *err, size_t errlen)
+{
+    memset(sc, 0, sizeof *sc);
     sc->width = 320;
     sc->height = 240;
     sc->h = 256;
@@ -503,10 +516,6 @@ int scene_load(const char *path, scene *sc, char *err, size_t errlen)
     sc->exponent = 1;
     base_name(path, sc->name, sizeof sc->name);
 
-    char *text;
-    size_t len;
-    if (util_read_file(path, &text, &len, err, errlen))
-        return -1;
     reader r = {path, 0, err, errlen, 0};
     long seen[K_COUNT] = {0};
     long fog_line = 0, exponent_line = 0, shading_line = 0;
@@ -532,7 +541,6 @@ int scene_load(const char *path, scene *sc, char *err, size_t errlen)
         }
         parse_line(&r, sc, tok, nt, seen, &fog_line, &exponent_line, &shading_line, &bg_set);
     }
-    free(text);
     if (!r.failed) {
         screen_default = !seen[K_SCREEN];
         if (screen_default) {

@@ -79,6 +79,9 @@ void textbuf_free(textbuf *b);
 /* Parse a scene file (and the OBJ file it names). On error returns -1 with
  * "FILE:LINE: what is wrong" in err. scene_free releases a parsed scene. */
 int scene_load(const char *path, scene *sc, char *err, size_t errlen);
+/* The same for a scene already in memory (text[len] must be NUL; text is
+ * modified); path names it in messages and anchors a relative OBJ path. */
+int scene_parse(const char *path, char *text, size_t len, scene *sc, char *err, size_t errlen);
 void scene_free(scene *sc);
 
 /* Mesh builders (scene_mesh.c). Each returns 0, or -1 with err set
@@ -87,6 +90,8 @@ int mesh_cube(mesh *m, double half);
 int mesh_sphere(mesh *m, double radius, int segments, int rings);
 int mesh_torus(mesh *m, double major, double minor, int segments, int sides);
 int mesh_load_obj(mesh *m, const char *path, char *err, size_t errlen);
+/* The same for OBJ text in memory (text[len] must be NUL; text is modified). */
+int mesh_parse_obj(mesh *m, const char *path, char *text, size_t len, char *err, size_t errlen);
 /* Compute the geometric normal of every triangle (zero if degenerate). */
 void mesh_face_normals(mesh *m);
 void mesh_free(mesh *m);

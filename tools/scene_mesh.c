@@ -284,9 +284,15 @@ int mesh_load_obj(mesh *m, const char *path, char *err, size_t errlen)
     size_t len;
     if (util_read_file(path, &text, &len, err, errlen))
         return -1;
+    int rc = mesh_parse_obj(m, path, text, len, err, errlen);
+    free(text);
+    return rc;
+}
+
+int mesh_parse_obj(mesh *m, const char *path, char *text, size_t len, char *err, size_t errlen)
+{
     if (strlen(text) != len) {
         snprintf(err, errlen, "%s:1: file contains a NUL byte", path);
-        free(text);
         return -1;
     }
     char what[160];
@@ -350,7 +356,6 @@ int mesh_load_obj(mesh *m, const char *path, char *err, size_t errlen)
             rc = -1;
         }
     }
-    free(text);
     if (!rc && m->ntri == 0) {
         snprintf(err, errlen, "%s:%ld: no faces", path, line);
         rc = -1;
