@@ -28,10 +28,21 @@ foreach(scene ${SCENE_EXAMPLES})
     COMMAND ${CMAKE_COMMAND} -DPSXGTE=$<TARGET_FILE:psxgte_cli> -DSCENE=${scene}
             -DGOLDEN=${SCENE_GOLDEN_DIR}/${stem} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scene-${stem}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/scene_golden.cmake)
-  # 'psxgte replay' checks every read of the golden trace (when built in)
+  # 'psxgte replay' checks every read of the golden trace, and 'psxgte
+  # needs' must list exactly the commands the scene's "# needs:" line names
+  # (when those commands are built in)
   if(EXISTS ${PROJECT_SOURCE_DIR}/tools/cmd_replay.c)
     add_test(NAME scene.replay.${stem}
       COMMAND psxgte_cli replay ${SCENE_GOLDEN_DIR}/${stem}.trace)
+  endif()
+  file(STRINGS ${scene} needs REGEX "^# needs: ")
+  if(EXISTS ${PROJECT_SOURCE_DIR}/tools/cmd_needs.c AND needs)
+    string(REGEX REPLACE "^# needs: " "" needs "${needs}")
+    string(REPLACE " " "." needs "${needs}")
+    add_test(NAME scene.needs.${stem}
+      COMMAND psxgte_cli needs ${SCENE_GOLDEN_DIR}/${stem}.trace)
+    set_tests_properties(scene.needs.${stem} PROPERTIES
+      PASS_REGULAR_EXPRESSION "PSXGTE_COMMANDS=${needs}(\n|$)")
   endif()
 endforeach()
 add_test(NAME scene.unit COMMAND test_scene ${SCENE_GOLDEN_TRACES})

@@ -110,7 +110,8 @@ int cmd_scene(int argc, char **argv)
     uint8_t *fb = NULL, *png = NULL;
     size_t pnglen = 0;
     int rc = EXIT_BAD_INPUT;
-    if (scene_run(&sc, &trace, &tris, &ntris)) {
+    scene_stats st;
+    if (scene_run(&sc, &trace, &tris, &ntris, &st)) {
         fprintf(stderr, "psxgte scene: out of memory\n");
         goto done;
     }
@@ -136,6 +137,10 @@ int cmd_scene(int argc, char **argv)
         discard(&pi);
         goto done;
     }
+    printf("%s: %zu triangles: %zu drawn, %zu back faces, %zu at or behind the eye; "
+           "%zu GTE commands, %zu register moves\n",
+           file, st.triangles, st.drawn, st.back_faces, st.behind_eye, st.commands,
+           st.statements - st.commands);
     rc = EXIT_PASS;
 done:
     free(png);

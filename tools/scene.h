@@ -121,8 +121,12 @@ int scene_parse_int(const char *tok, long min, long max, long *out);
 
 /* Run the scene's GTE program through the library, logging every register
  * move and command into trace, and collect the visible triangles for the
- * rasteriser (malloc'd into *tris, count *ntris). Returns 0, or -1 when out
- * of memory. */
-int scene_run(const scene *sc, textbuf *trace, raster_tri **tris, size_t *ntris);
+ * rasteriser (malloc'd into *tris, count *ntris), with counts in *stats.
+ * Returns 0, or -1 when out of memory. */
+typedef struct scene_stats {
+    size_t triangles, back_faces, behind_eye, drawn, commands, statements;
+} scene_stats;
+int scene_run(const scene *sc, textbuf *trace, raster_tri **tris, size_t *ntris,
+              scene_stats *stats);
 
 #endif

@@ -40,17 +40,20 @@ int scene_depth_cue(int32_t h, int32_t near_z, int32_t far_z, int32_t *dqa, int3
 typedef struct gte {
     psxgte_state s;
     textbuf *t;
+    size_t commands, statements;
 } gte;
 
 static void w(gte *g, unsigned reg, uint32_t v)
 {
     psxgte_write(&g->s, reg, v);
+    g->statements++;
     textbuf_printf(g->t, "w %s 0x%08x\n", psxgte_reg_name(reg), v);
 }
 
 static uint32_t r(gte *g, unsigned reg)
 {
     uint32_t v = psxgte_read(&g->s, reg);
+    g->statements++;
     textbuf_printf(g->t, "r %s 0x%08x\n", psxgte_reg_name(reg), v);
     return v;
 }
@@ -60,6 +63,8 @@ static uint32_t r(gte *g, unsigned reg)
 static void cmd(gte *g, unsigned op, unsigned lm)
 {
     psxgte_execute(&g->s, PSXGTE_CMD(op, 1, 0, 0, 0, lm));
+    g->commands++;
+    g->statements++;
     const char *name = psxgte_opcode_name(op);
     if (op == PSXGTE_OP_NCLIP || op == PSXGTE_OP_AVSZ3)
         textbuf_printf(g->t, "%s\n", name);
@@ -72,6 +77,8 @@ static void cmd(gte *g, unsigned op, unsigned lm)
 static void mvmva(gte *g, unsigned mx, unsigned v, unsigned cv, unsigned lm)
 {
     psxgte_execute(&g->s, PSXGTE_CMD(PSXGTE_OP_MVMVA, 1, mx, v, cv, lm));
+    g->commands++;
+    g->statements++;
     textbuf_printf(g->t, "MVMVA sf=1 mx=%u v=%u cv=%u lm=%u\n", mx, v, cv, lm);
 }
 
@@ -216,7 +223,8 @@ static uint32_t rgbc(const uint8_t c[3], uint32_t code)
     return (uint32_t)c[0] | (uint32_t)c[1] << 8 | (uint32_t)c[2] << 16 | code << 24;
 }
 
-int scene_run(const scene *sc, textbuf *trace, raster_tri **tris, size_t *ntris)
+int scene_run(const scene *sc, textbuf *trace, raster_tri **tris, size_t *ntris,
+              scene_stats *stats)
 {
     const mesh *m = &sc->m;
     raster_tri *out = malloc((m->ntri ? m->ntri : 1) * sizeof *out);
@@ -231,7 +239,10 @@ int scene_run(const scene *sc, textbuf *trace, raster_tri **tris, size_t *ntris)
             vtx[i][k] = (int32_t)scene_round(m->pos[i][k] * sc->scale);
 
     gte g;
+    memset(&g, 0, sizeof g);
     g.t = trace;
+    memset(stats, 0, sizeof *stats);
+    stats->triangles = m->ntri;
     static const char *const material_names[] = {"depth-cue", "colour-only", "precomputed"};
     textbuf_printf(trace, "# psxgte scene %s: material %s", sc->name, material_names[sc->material]);
     if (sc->material == MATERIAL_PRECOMPUTED)
@@ -257,11 +268,11 @@ int scene_run(const scene *sc, textbuf *trace, raster_tri **tris, size_t *ntris)
             write_vector(&g, k, vtx[c[k].pos]);
         cmd(&g, PSXGTE_OP_RTPT, 0);
         cmd(&g, PSXGTE_OP_NCLIP, 0);
-        if ((int32_t)r(&g, PSXGTE_MAC0) >= 0)
+        if ((int32_t)r(&g, PSXGTE_MAC0) >= 0 && ++stats->back_faces)
             continue; /* back face (front faces are counter-clockwise: MAC0 < 0) */
         cmd(&g, PSXGTE_OP_AVSZ3, 0);
         uint32_t otz = r(&g, PSXGTE_OTZ);
-        if (otz == 0)
+        if (otz == 0 && ++stats->behind_eye)
             continue; /* at or behind the eye: outside the ordering table */
         raster_tri *o = &out[n];
         for (unsigned k = 0; k < 3; k++) {
@@ -319,5 +330,8 @@ int scene_run(const scene *sc, textbuf *trace, raster_tri **tris, size_t *ntris)
     free(vtx);
     *tris = out;
     *ntris = n;
+    stats->drawn = n;
+    stats->commands = g.commands;
+    stats->statements = g.statements;
     return trace->failed ? -1 : 0;
 }

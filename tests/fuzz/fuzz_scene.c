@@ -41,8 +41,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         textbuf trace = {0};
         raster_tri *tris = NULL;
         size_t n = 0;
+        scene_stats st;
         /* keep each run short: big generated meshes are not more interesting */
-        if (sc.m.ntri <= 4096 && scene_run(&sc, &trace, &tris, &n) == 0) {
+        if (sc.m.ntri <= 4096 && scene_run(&sc, &trace, &tris, &n, &st) == 0) {
             uint8_t *fb = malloc((size_t)sc.width * sc.height * 3);
             if (fb) {
                 raster_clear(fb, sc.width, sc.height, sc.background);
