@@ -55,5 +55,10 @@ foreach(scene ${SCENE_BAD})
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bad-${stem}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/scene_bad.cmake)
 endforeach()
+add_test(NAME scene.unwritable
+  COMMAND ${CMAKE_COMMAND} -DPSXGTE=$<TARGET_FILE:psxgte_cli>
+          -DSCENE=${PROJECT_SOURCE_DIR}/examples/scenes/cube-saturate.scene
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/unwritable
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/scene_unwritable.cmake)
 add_test(NAME scene.usage COMMAND psxgte_cli scene)
 set_tests_properties(scene.usage PROPERTIES WILL_FAIL ON)

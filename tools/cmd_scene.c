@@ -129,10 +129,14 @@ int cmd_scene(int argc, char **argv)
         }
     }
     pending pt = {trace_path, "", 0}, pi = {image_path, "", 0};
-    if ((trace_path && stage(&pt, trace.p, trace.len)) || (image_path && stage(&pi, png, pnglen)) ||
-        (trace_path && rename(pt.tmp, pt.final)) || (image_path && rename(pi.tmp, pi.final))) {
-        if (errno)
-            fprintf(stderr, "psxgte scene: cannot write output: %s\n", strerror(errno));
+    int bad = (trace_path && stage(&pt, trace.p, trace.len)) ||
+              (image_path && stage(&pi, png, pnglen));
+    if (!bad && ((trace_path && rename(pt.tmp, pt.final)) ||
+                 (image_path && rename(pi.tmp, pi.final)))) {
+        fprintf(stderr, "psxgte scene: cannot rename output into place: %s\n", strerror(errno));
+        bad = 1;
+    }
+    if (bad) {
         discard(&pt);
         discard(&pi);
         goto done;

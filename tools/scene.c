@@ -193,11 +193,16 @@ static const char *const once_keys[K_COUNT] = {
     "fog", "colour", "colour-per", "material", "exponent", "shading", "background",
 };
 
+/* The file name for the trace's header comment, kept printable so the
+ * comment stays on one line. */
 static void base_name(const char *path, char *out, size_t outlen)
 {
     const char *b = strrchr(path, '/');
     b = b ? b + 1 : path;
     snprintf(out, outlen, "%s", b);
+    for (char *p = out; *p; p++)
+        if ((unsigned char)*p < 0x20 || (unsigned char)*p > 0x7E)
+            *p = '?';
 }
 
 /* The OBJ path is relative to the directory of the scene file. */
@@ -459,9 +464,9 @@ static int finish(reader *r, scene *sc, const long seen[K_COUNT], long fog_line,
         int32_t dqa, dqb;
         if (scene_depth_cue(sc->h, sc->fog_near, sc->fog_far, &dqa, &dqb)) {
             r->line = fog_line;
-            return fail(r, "fog %d..%d at h %d needs a DQA outside -32768..32767 "
-                        "(widen the range or raise h)", (int)sc->fog_near, (int)sc->fog_far,
-                        (int)sc->h);
+            return fail(r, "fog %d..%d at h %d gives a DQA outside -32768..-1 or a DQB "
+                        "outside 32 bits (widen the range or move it farther away)",
+                        (int)sc->fog_near, (int)sc->fog_far, (int)sc->h);
         }
     }
     const mesh *m = &sc->m;
