@@ -67,6 +67,11 @@ if(PSXGTE_BUILD_TOOLS OR PSXGTE_BUILD_TESTS)
   target_sources(psxgte_tools PRIVATE
     tools/png.c tools/raster.c tools/scene.c tools/scene_mesh.c tools/scene_gte.c)
   target_sources(psxgte_cli PRIVATE tools/cmd_scene.c)
+  if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+    # no fused multiply-add: the float conversions round the same everywhere
+    set_source_files_properties(tools/scene.c tools/scene_mesh.c tools/scene_gte.c
+      PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+  endif()
   find_library(PSXGTE_LIBM m)
   if(PSXGTE_LIBM)
     target_link_libraries(psxgte_tools PUBLIC ${PSXGTE_LIBM})

@@ -317,7 +317,8 @@ int mesh_parse_obj(mesh *m, const char *path, char *text, size_t len, char *err,
             double v[3];
             /* "v x y z [w]" and "v x y z r g b" are accepted; only xyz used */
             if (nt < 4 || (isn ? nt != 4 : (nt != 4 && nt != 5 && nt != 7))) {
-                snprintf(what, sizeof what, "'%s' needs 3 numbers", tok[0]);
+                snprintf(what, sizeof what, isn ? "'vn' takes x y z"
+                                                : "'v' takes x y z, x y z w or x y z r g b");
             } else {
                 for (int k = 0; k < 3 && !what[0]; k++)
                     if (!scene_parse_double(tok[1 + k], &v[k]) || fabs(v[k]) > 1e6)

@@ -12,7 +12,7 @@ add_executable(fuzz_scene
   ${PSXGTE_FUZZ_SCENE_SRC}/util.c)
 target_include_directories(fuzz_scene PRIVATE ${PSXGTE_FUZZ_SCENE_SRC})
 target_compile_definitions(fuzz_scene PRIVATE _POSIX_C_SOURCE=200809L)
-target_compile_options(fuzz_scene PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined
+target_compile_options(fuzz_scene PRIVATE -g -O1 -ffp-contract=off -fsanitize=fuzzer,address,undefined
                        -fno-sanitize-recover=all)
 target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(fuzz_scene PRIVATE psxgte m)
