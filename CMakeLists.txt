@@ -48,7 +48,11 @@ endif()
 if(PSXGTE_BUILD_TOOLS OR PSXGTE_BUILD_TESTS)
   add_library(psxgte_tools STATIC
     tools/util.c
-    tools/vec.c)
+    tools/vec.c
+    tools/lines.c
+    tools/trace.c
+    tools/cmdregs.c
+    tools/import.c)
   target_include_directories(psxgte_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
   target_link_libraries(psxgte_tools PUBLIC psxgte)
   set_target_properties(psxgte_tools PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
@@ -57,7 +61,11 @@ if(PSXGTE_BUILD_TOOLS OR PSXGTE_BUILD_TESTS)
 
   add_executable(psxgte_cli
     tools/psxgte.c
-    tools/cmd_check.c)
+    tools/cmd_check.c
+    tools/cmd_replay.c
+    tools/cmd_run.c
+    tools/cmd_needs.c
+    tools/cmd_import.c)
   set_target_properties(psxgte_cli PROPERTIES OUTPUT_NAME psxgte C_STANDARD 99 C_EXTENSIONS OFF)
   target_compile_options(psxgte_cli PRIVATE ${PSXGTE_WARNINGS})
   target_compile_definitions(psxgte_cli PRIVATE _POSIX_C_SOURCE=200809L)

@@ -10,5 +10,10 @@
 enum { EXIT_PASS = 0, EXIT_MISMATCH = 1, EXIT_BAD_INPUT = 2 };
 
 int cmd_check(int argc, char **argv);
+/* trace commands (docs/trace-format.md) */
+int cmd_replay(int argc, char **argv);
+int cmd_run(int argc, char **argv);
+int cmd_needs(int argc, char **argv);
+int cmd_import(int argc, char **argv);
 
 #endif

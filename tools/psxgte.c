@@ -16,6 +16,10 @@ typedef struct subcommand {
 
 static const subcommand subcommands[] = {
     {"check", cmd_check, "replay .vec golden vectors and compare every read"},
+    {"replay", cmd_replay, "execute traces, check expected reads per section"},
+    {"run", cmd_run, "execute a trace, print the final registers decoded"},
+    {"needs", cmd_needs, "commands, registers, FLAG use and limiters of a trace"},
+    {"import", cmd_import, "convert a PCSX or Avocado GTE log to a trace"},
 };
 
 static void usage(FILE *f)

@@ -154,3 +154,138 @@ int util_parse_opcode(const char *s)
         return -1;
     return (int)v;
 }
+
+int util_parse_value(const char *s, size_t len, uint32_t *out)
+{
+    if (len >= 2 && s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) {
+        int r = util_parse_hex32(s + 2, len - 2, out);
+        return r == UTIL_HEX_OK ? UTIL_VALUE_OK
+               : r == UTIL_HEX_OVERLONG ? UTIL_VALUE_OVERLONG
+                                        : UTIL_VALUE_BAD;
+    }
+    int neg = len > 0 && s[0] == '-';
+    size_t i = (size_t)neg;
+    if (i == len)
+        return UTIL_VALUE_BAD;
+    uint64_t v = 0;
+    for (; i < len; i++) {
+        if (s[i] < '0' || s[i] > '9')
+            return UTIL_VALUE_BAD;
+        v = v * 10 + (uint64_t)(s[i] - '0');
+        if (v > 0xFFFFFFFFull)
+            return UTIL_VALUE_RANGE;
+    }
+    if (neg) {
+        if (v > 0x80000000ull)
+            return UTIL_VALUE_RANGE;
+        v = (0x100000000ull - v) & 0xFFFFFFFFull;
+    }
+    *out = (uint32_t)v;
+    return UTIL_VALUE_OK;
+}
+
+/* Up to 8 characters folded to upper case, packed in a word: register
+ * names compare as integers, which keeps the per-statement lookup cheap. */
+static int pack_upper(const char *s, size_t len, uint64_t *key)
+{
+    if (len == 0 || len > 8)
+        return 0;
+    uint64_t k = 0;
+    for (size_t i = 0; i < len; i++) {
+        unsigned char c = (unsigned char)s[i];
+        if (c >= 'a' && c <= 'z')
+            c = (unsigned char)(c - 32);
+        k = (k << 8) | c;
+    }
+    *key = k;
+    return 1;
+}
+
+int util_parse_reg(const char *s, size_t len)
+{
+    static uint64_t keys[64];
+    static int ready; /* filled once from psxgte_reg_name; idempotent */
+    if (!ready) {
+        for (unsigned r = 0; r < 64; r++) {
+            const char *n = psxgte_reg_name(r);
+            pack_upper(n, strlen(n), &keys[r]);
+        }
+        ready = 1;
+    }
+    uint64_t k;
+    if (pack_upper(s, len, &k)) {
+        for (unsigned r = 0; r < 64; r++)
+            if (keys[r] == k)
+                return (int)r;
+    }
+    if (len >= 2) {
+        char c = s[0];
+        unsigned long n;
+        if ((c == 'r' || c == 'R') && util_parse_dec(s + 1, len - 1, 63, &n) && len <= 3)
+            return (int)n;
+        if ((c == 'd' || c == 'D') && util_parse_dec(s + 1, len - 1, 31, &n) && len <= 3)
+            return (int)n;
+        if ((c == 'c' || c == 'C') && util_parse_dec(s + 1, len - 1, 31, &n) && len <= 3)
+            return (int)n + 32;
+    }
+    return -1;
+}
+
+int util_parse_mnemonic(const char *s, size_t len)
+{
+    if (len == 0 || len > 5)
+        return -1;
+    char buf[6];
+    memcpy(buf, s, len);
+    buf[len] = '\0';
+    for (unsigned op = 0; op < 64; op++) {
+        const char *n = psxgte_opcode_name(op);
+        if (n && strcasecmp(n, buf) == 0)
+            return (int)op;
+    }
+    return -1;
+}
+
+int util_parse_vec_pair(const char *tok, size_t len, unsigned *reg, uint32_t *value, char *err,
+                        size_t errlen)
+{
+    const char *colon = memchr(tok, ':', len);
+    if (!colon) {
+        snprintf(err, errlen, "expected REG:VALUE, got '%.*s'", (int)(len > 40 ? 40 : len), tok);
+        return -1;
+    }
+    size_t rlen = (size_t)(colon - tok), vlen = len - rlen - 1;
+    unsigned long r;
+    if (!util_parse_dec(tok, rlen, 63, &r)) {
+        snprintf(err, errlen, "register '%.*s' is not a number 0..63",
+                 (int)(rlen > 20 ? 20 : rlen), tok);
+        return -1;
+    }
+    int h = util_parse_hex32(colon + 1, vlen, value);
+    if (h == UTIL_HEX_OVERLONG) {
+        snprintf(err, errlen, "value '%.*s' has more than 8 hex digits",
+                 (int)(vlen > 20 ? 20 : vlen), colon + 1);
+        return -1;
+    }
+    if (h != UTIL_HEX_OK) {
+        snprintf(err, errlen, "value '%.*s' is not hex", (int)(vlen > 20 ? 20 : vlen),
+                 colon + 1);
+        return -1;
+    }
+    *reg = (unsigned)r;
+    return 0;
+}
+
+void util_excerpt(const char *s, size_t len, char *out, size_t outlen)
+{
+    size_t n = 0, max = len > 40 ? 40 : len;
+    for (size_t i = 0; i < max && n + 1 < outlen; i++) {
+        unsigned char c = (unsigned char)s[i];
+        out[n++] = c < 0x20 || c >= 0x7F ? '?' : (char)c;
+    }
+    if (len > max && n + 3 < outlen) {
+        memcpy(out + n, "...", 3);
+        n += 3;
+    }
+    out[n] = '\0';
+}

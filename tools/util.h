@@ -26,4 +26,22 @@ void util_print_mismatch(FILE *f, unsigned reg, uint32_t expected, uint32_t actu
 /* Opcode from a mnemonic ("NCDS") or a number ("0x13", "19"); -1 if neither. */
 int util_parse_opcode(const char *s);
 
+/* ---- shared by the trace, .vec and log readers (tokens are not
+ * NUL-terminated: each call takes a pointer and a length) ---- */
+enum { UTIL_VALUE_OK = 0, UTIL_VALUE_BAD = 1, UTIL_VALUE_OVERLONG = 2, UTIL_VALUE_RANGE = 3 };
+/* Trace VALUE: "0x" + 1..8 hex digits, or decimal -2147483648..4294967295
+ * (negative numbers become 32-bit two's complement). */
+int util_parse_value(const char *s, size_t len, uint32_t *out);
+/* Register by name (case-insensitive, "RGB0"), or "rN" (0..63), "dN"
+ * (data 0..31), "cN" (control 0..31). Returns 0..63, or -1. */
+int util_parse_reg(const char *s, size_t len);
+/* Documented mnemonic (case-insensitive) to opcode, or -1. */
+int util_parse_mnemonic(const char *s, size_t len);
+/* One .vec "REG:VALUE" pair (REG decimal 0..63, VALUE 1..8 hex digits).
+ * Returns 0, or -1 with a message in err. */
+int util_parse_vec_pair(const char *tok, size_t len, unsigned *reg, uint32_t *value, char *err,
+                        size_t errlen);
+/* Printable copy of at most 40 bytes of a token, for error messages. */
+void util_excerpt(const char *s, size_t len, char *out, size_t outlen);
+
 #endif

@@ -59,21 +59,11 @@ static int parse_pairs(parser *p, const char *s, const char *end, vec_pair **out
         size_t len = next_token(&s, end, &tok);
         if (len == 0)
             return 0;
-        const char *colon = memchr(tok, ':', len);
-        if (!colon)
-            return fail(p, "expected REG:VALUE, got '%.*s'", (int)(len > 40 ? 40 : len), tok);
-        size_t rlen = (size_t)(colon - tok), vlen = len - rlen - 1;
-        unsigned long reg;
-        if (!util_parse_dec(tok, rlen, 63, &reg))
-            return fail(p, "register '%.*s' is not a number 0..63",
-                        (int)(rlen > 20 ? 20 : rlen), tok);
+        unsigned reg;
         uint32_t value;
-        int r = util_parse_hex32(colon + 1, vlen, &value);
-        if (r == UTIL_HEX_OVERLONG)
-            return fail(p, "value '%.*s' has more than 8 hex digits",
-                        (int)(vlen > 20 ? 20 : vlen), colon + 1);
-        if (r != UTIL_HEX_OK)
-            return fail(p, "value '%.*s' is not hex", (int)(vlen > 20 ? 20 : vlen), colon + 1);
+        char why[160];
+        if (util_parse_vec_pair(tok, len, &reg, &value, why, sizeof why))
+            return fail(p, "%s", why);
         if (*n == cap) {
             cap = cap ? cap * 2 : 16;
             vec_pair *grown = realloc(*out, cap * sizeof **out);

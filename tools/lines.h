@@ -1,0 +1,43 @@
+/*
+ * Bounded line reader for the text formats the tools read (traces, .vec
+ * files, emulator logs): memory stays constant however long the input, and
+ * a line longer than LINES_MAX is an error instead of a reason to grow.
+ * SPDX-License-Identifier: MIT
+ */
+#ifndef PSXGTE_TOOLS_LINES_H
+#define PSXGTE_TOOLS_LINES_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#define LINES_MAX 65536 /* bytes per line, newline excluded */
+
+typedef struct line_reader {
+    const char *name; /* for messages */
+    FILE *f;          /* NULL when reading from memory */
+    int own;          /* close f at the end */
+    const char *mem;  /* memory source */
+    size_t memlen, mempos;
+    char *buf;        /* file source: 2 * LINES_MAX + 2 bytes */
+    size_t start, end;
+    int eof;
+    long line;        /* number of the line last returned */
+    int newline;      /* 1 if that line ended with '\n' */
+    char err[256];
+} line_reader;
+
+/* Open a file ("-" is standard input). Returns 0, or -1 with err set. */
+int lines_open_file(line_reader *lr, const char *path);
+/* Read from a buffer the caller keeps alive; never fails. */
+void lines_open_mem(line_reader *lr, const char *name, const char *data, size_t len);
+/* Rewind to the first line; only for a regular file or memory. 0 or -1. */
+int lines_rewind(line_reader *lr);
+/* 1 if the source is a regular file or memory (so it can be read twice). */
+int lines_seekable(const line_reader *lr);
+/* Next line (without the newline; a trailing CR is kept) in line and len, valid
+ * until the next call. Returns 1, 0 at the end, -1 on error (err set:
+ * "NAME:LINE:COL: ..."). */
+int lines_next(line_reader *lr, const char **line, size_t *len);
+void lines_close(line_reader *lr);
+
+#endif
