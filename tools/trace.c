@@ -8,6 +8,7 @@
 
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "psxgte.h"
@@ -84,6 +85,8 @@ int trace_is_vec(const trace_reader *r)
 void trace_close(trace_reader *r)
 {
     lines_close(&r->lines);
+    free(r->pairs);
+    r->pairs = NULL;
 }
 
 static int is_space(char c)
@@ -342,20 +345,37 @@ static int parse_vec_line(trace_reader *r, const char *line, size_t len, trace_s
         return fail(r, (size_t)(tok - line) + 1, "expected the '%c' line of case '%s', got '%s'",
                     expect, r->section, ex);
     }
-    /* Check the whole line now, so no statement of a bad line is used. */
+    /* Parse the whole line now, so no statement of a bad line is used. */
+    if (!r->pairs) {
+        r->pairs = malloc((LINES_MAX / 4 + 1) * sizeof *r->pairs);
+        if (!r->pairs)
+            return fail(r, 1, "out of memory");
+    }
+    size_t n = 0;
     for (const char *p = pos;;) {
-        const char *t;
-        size_t n = next_token(&p, end, &t);
-        if (n == 0)
+        while (p < end && (*p == ' ' || *p == '\t' || *p == '\r'))
+            p++;
+        if (p == end)
             break;
         unsigned reg;
         uint32_t value;
-        char why[160];
-        if (util_parse_vec_pair(t, n, &reg, &value, why, sizeof why))
-            return fail(r, (size_t)(t - line) + 1, "%s", why);
+        const char *e = util_scan_vec_pair(p, end, &reg, &value);
+        if (!e) {
+            /* unusual but maybe valid (leading zeros), or an error */
+            const char *t;
+            size_t tlen2 = next_token(&p, end, &t);
+            char why[160];
+            if (util_parse_vec_pair(t, tlen2, &reg, &value, why, sizeof why))
+                return fail(r, (size_t)(t - line) + 1, "%s", why);
+            e = p;
+        }
+        r->pairs[n].reg = reg;
+        r->pairs[n].value = value;
+        n++;
+        p = e;
     }
-    r->pos = pos;
-    r->eol = end;
+    r->npairs = n;
+    r->next_pair = 0;
     r->vec_kind = expect;
     r->vec_pending = 1;
     r->vec_line = r->lines.line;
@@ -376,11 +396,10 @@ static int vec_queued(trace_reader *r, trace_stmt *st)
         return 1;
     }
     if (r->vec_pending) {
-        const char *t;
-        size_t n = next_token(&r->pos, r->eol, &t);
-        if (n) {
-            char why[8];
-            util_parse_vec_pair(t, n, &st->reg, &st->value, why, sizeof why);
+        if (r->next_pair < r->npairs) {
+            const struct trace_pair *pr = &r->pairs[r->next_pair++];
+            st->reg = pr->reg;
+            st->value = pr->value;
             st->op = r->vec_kind == 'w' ? TRACE_WRITE : TRACE_READ;
             st->checked = r->vec_kind == 'r';
             return 1;

@@ -42,8 +42,9 @@ typedef struct trace_reader {
     int vec_want;
     int vec_has_cmd;
     uint32_t vec_cmd;
-    int vec_pending;    /* statements still to hand out from the current line */
-    const char *pos, *eol;
+    int vec_pending;    /* pairs of the current line still to hand out */
+    struct trace_pair { uint32_t value; uint32_t reg; } *pairs; /* LINES_MAX / 4 + 1 */
+    size_t npairs, next_pair;
     int vec_kind;       /* 'w' or 'r' for the pairs of the current line */
     int vec_emit_reset; /* after the case's SECTION, a RESET */
     int vec_emit_cmd;   /* after the w line, the COMMAND */

@@ -289,3 +289,39 @@ void util_excerpt(const char *s, size_t len, char *out, size_t outlen)
     }
     out[n] = '\0';
 }
+
+/* 1 + value for a hex digit, 17 for a token end, 0 for anything else. */
+static const unsigned char hex_class[256] = {
+    ['0'] = 1, ['1'] = 2, ['2'] = 3, ['3'] = 4, ['4'] = 5, ['5'] = 6, ['6'] = 7, ['7'] = 8,
+    ['8'] = 9, ['9'] = 10, ['a'] = 11, ['b'] = 12, ['c'] = 13, ['d'] = 14, ['e'] = 15,
+    ['f'] = 16, ['A'] = 11, ['B'] = 12, ['C'] = 13, ['D'] = 14, ['E'] = 15, ['F'] = 16,
+    [' '] = 17, ['\t'] = 17, ['\r'] = 17,
+};
+
+const char *util_scan_vec_pair(const char *s, const char *end, unsigned *reg, uint32_t *value)
+{
+    unsigned r = 0, nd = 0;
+    while (s < end && *s >= '0' && *s <= '9' && nd < 3) { /* longer: slow path */
+        r = r * 10 + (unsigned)(*s++ - '0');
+        nd++;
+    }
+    if (nd == 0 || nd > 2 || r > 63 || s >= end || *s != ':')
+        return NULL;
+    s++;
+    uint32_t v = 0;
+    unsigned n = 0;
+    for (; s < end; s++) {
+        unsigned c = hex_class[(unsigned char)*s];
+        if (c == 17)
+            break;
+        if (c == 0 || n == 8)
+            return NULL;
+        v = (v << 4) | (c - 1);
+        n++;
+    }
+    if (n == 0)
+        return NULL;
+    *reg = r;
+    *value = v;
+    return s;
+}

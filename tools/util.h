@@ -41,6 +41,10 @@ int util_parse_mnemonic(const char *s, size_t len);
  * Returns 0, or -1 with a message in err. */
 int util_parse_vec_pair(const char *tok, size_t len, unsigned *reg, uint32_t *value, char *err,
                         size_t errlen);
+/* Fast path of util_parse_vec_pair for a token starting at s: scans up
+ * to the next space, tab, CR or end. Returns the token's end, or NULL when
+ * the token is not a valid pair (util_parse_vec_pair then says why). */
+const char *util_scan_vec_pair(const char *s, const char *end, unsigned *reg, uint32_t *value);
 /* Printable copy of at most 40 bytes of a token, for error messages. */
 void util_excerpt(const char *s, size_t len, char *out, size_t outlen);
 
