@@ -16,13 +16,13 @@
 static void replay_usage(FILE *f)
 {
     fprintf(f,
-            "usage: psxgte replay [--quiet] [--no-validate] [--bench] TRACE...\n"
+            "usage: psxgte replay [--quiet] [--stream] [--bench] TRACE...\n"
             "  Executes each trace (or .vec file) from the power-on state and checks\n"
             "  every read that gives an expected value. A section passes when all its\n"
             "  checked reads match. '-' reads standard input.\n"
             "  --quiet        print only the summary line\n"
-            "  --no-validate  do not read a regular file once for errors before\n"
-            "                 executing it (one pass; see docs/trace-format.md)\n"
+            "  --stream       print each mismatch at once; by default the report is\n"
+            "                 held back until every file has been read without error\n"
             "  --bench        measure throughput instead (nothing is checked)\n"
             "  Last line: 'N passed, N failed' (sections). Exit 0 all passed, 1 a\n"
             "  section failed, 2 unreadable or malformed input (no summary line).\n");
@@ -46,8 +46,9 @@ typedef struct tally {
     unsigned long passed, failed, commands, statements;
 } tally;
 
-/* Execute one open trace; -1 on malformed input (message printed). */
-static int execute(trace_reader *r, const char *file, int quiet, tally *t)
+/* Execute one open trace, mismatches to out (NULL: none); -1 on malformed
+ * input (message printed). */
+static int execute(trace_reader *r, FILE *out, tally *t)
 {
     psxgte_state s;
     psxgte_reset(&s);
@@ -78,9 +79,9 @@ static int execute(trace_reader *r, const char *file, int quiet, tally *t)
             uint32_t actual = psxgte_read(&s, st.reg);
             if (st.checked && actual != st.value) {
                 section_failed = 1;
-                if (!quiet) {
-                    printf("%s:%ld: %s:", file, st.line, section);
-                    util_print_mismatch(stdout, st.reg, st.value, actual);
+                if (out) {
+                    fprintf(out, "%s:%ld: %s:", r->name, st.line, section);
+                    util_print_mismatch(out, st.reg, st.value, actual);
                 }
             }
             break;
@@ -157,7 +158,7 @@ static int bench_pass(int pass, char **files, int nfiles, tally *t, unsigned lon
             fprintf(stderr, "%s\n", trace_error(&r));
             return -1;
         }
-        int bad = pass == PASS_PARSE ? validate(&r) : execute(&r, files[f], 1, t);
+        int bad = pass == PASS_PARSE ? validate(&r) : execute(&r, NULL, t);
         trace_close(&r);
         if (bad)
             return -1;
@@ -167,8 +168,8 @@ static int bench_pass(int pass, char **files, int nfiles, tally *t, unsigned lon
 
 static int bench(char **files, int nfiles)
 {
-    static const char *const names[NUM_PASSES] = {"read + tokenise", "parse (validate)",
-                                                  "parse + execute"};
+    static const char *const names[NUM_PASSES] = {"read + tokenise", "parse only",
+                                                  "replay (parse + execute)"};
     double secs[NUM_PASSES];
     unsigned long bytes = 0, tokens = 0, commands = 0, statements = 0;
     for (int p = 0; p < NUM_PASSES; p++) {
@@ -198,16 +199,12 @@ static int bench(char **files, int nfiles)
         printf("  %-28s %9.3f ms %9.1f MB/s %12.0f commands/s  %5.2fx tokenise\n", names[p],
                secs[p] * 1e3, (double)bytes / secs[p] / 1e6, (double)commands / secs[p],
                secs[p] / secs[PASS_TOKENISE]);
-    double both = secs[PASS_PARSE] + secs[PASS_EXECUTE];
-    printf("  %-28s %9.3f ms %9.1f MB/s %12.0f commands/s  %5.2fx tokenise\n",
-           "replay (validate, execute)", both * 1e3, (double)bytes / both / 1e6,
-           (double)commands / both, both / secs[PASS_TOKENISE]);
     return EXIT_PASS;
 }
 
 int cmd_replay(int argc, char **argv)
 {
-    int quiet = 0, validate_first = 1, do_bench = 0, first = argc;
+    int quiet = 0, stream = 0, do_bench = 0, first = argc;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
@@ -215,8 +212,8 @@ int cmd_replay(int argc, char **argv)
             return EXIT_PASS;
         } else if (!strcmp(a, "--quiet") || !strcmp(a, "-q")) {
             quiet = 1;
-        } else if (!strcmp(a, "--no-validate")) {
-            validate_first = 0;
+        } else if (!strcmp(a, "--stream")) {
+            stream = 1;
         } else if (!strcmp(a, "--bench")) {
             do_bench = 1;
         } else if (!strcmp(a, "--")) {
@@ -240,33 +237,38 @@ int cmd_replay(int argc, char **argv)
     if (do_bench)
         return bench(files, nfiles);
 
-    /* Every regular file is checked before anything runs, so malformed
-     * input gives exit 2 and no partial report. */
-    if (validate_first) {
-        for (int f = 0; f < nfiles; f++) {
-            trace_reader r;
-            if (trace_open_file(&r, files[f])) {
-                fprintf(stderr, "%s\n", trace_error(&r));
-                return EXIT_BAD_INPUT;
-            }
-            int bad = trace_seekable(&r) && validate(&r);
-            trace_close(&r);
-            if (bad)
-                return EXIT_BAD_INPUT;
-        }
-    }
+    /* One pass over the input. The report is held in a temporary file and
+     * shown only once every file has been read without error, so malformed
+     * input gives exit 2 and no partial report, in constant memory. */
+    FILE *out = NULL;
+    if (!quiet)
+        out = stream ? stdout : tmpfile();
+    if (!quiet && !out)
+        out = stdout; /* no temporary file: report as it comes */
     tally t = {0, 0, 0, 0};
-    for (int f = 0; f < nfiles; f++) {
+    int bad = 0;
+    for (int f = 0; f < nfiles && !bad; f++) {
         trace_reader r;
         if (trace_open_file(&r, files[f])) {
             fprintf(stderr, "%s\n", trace_error(&r));
-            return EXIT_BAD_INPUT;
+            bad = 1;
+            break;
         }
-        int bad = execute(&r, files[f], quiet, &t);
+        bad = execute(&r, out, &t) != 0;
         trace_close(&r);
-        if (bad)
-            return EXIT_BAD_INPUT;
     }
+    if (out && out != stdout) {
+        if (!bad) {
+            char buf[8192];
+            size_t n;
+            rewind(out);
+            while ((n = fread(buf, 1, sizeof buf, out)) > 0)
+                fwrite(buf, 1, n, stdout);
+        }
+        fclose(out);
+    }
+    if (bad)
+        return EXIT_BAD_INPUT;
     printf("%lu passed, %lu failed\n", t.passed, t.failed);
     return t.failed ? EXIT_MISMATCH : EXIT_PASS;
 }

@@ -1,0 +1,63 @@
+# Run one command and check what it did. Used by tests/CMakeLists.txt:
+#   cmake -DPROG=exe -DARGS=a|b|c [-DRC=n] [-DOUT1=regex ...] [-DERR1=regex ...]
+#         [-DNOT1=regex ...] [-DSAME_ARGS=x|y] [-DLONG_LINE=file]
+#         [-DNO_FILE=path] [-DTHEN_ARGS=x|y] -P expect.cmake
+# OUTn / ERRn must match stdout / stderr, NOTn must not match stdout,
+# SAME_ARGS is a second command whose stdout must be identical,
+# LONG_LINE is written first (a 1 MiB line), NO_FILE must not exist after
+# the run, THEN_ARGS runs after the first command and must exit 0; its
+# stdout is then the one OUTn and NOTn look at.
+cmake_minimum_required(VERSION 3.16)
+string(REPLACE "|" ";" args "${ARGS}")
+if(DEFINED LONG_LINE)
+  string(REPEAT "0123456789abcdef" 65536 chunk)
+  file(WRITE "${LONG_LINE}" "w RBK 0x${chunk}\n")
+endif()
+if(DEFINED NO_FILE)
+  file(REMOVE "${NO_FILE}")
+endif()
+execute_process(COMMAND ${PROG} ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                ERROR_VARIABLE err)
+if(NOT DEFINED RC)
+  set(RC 0)
+endif()
+set(bad "")
+if(NOT rc STREQUAL RC)
+  set(bad "${bad}exit status ${rc}, expected ${RC}\n")
+endif()
+if(DEFINED THEN_ARGS AND rc STREQUAL RC)
+  string(REPLACE "|" ";" args3 "${THEN_ARGS}")
+  execute_process(COMMAND ${PROG} ${args3} RESULT_VARIABLE rc3 OUTPUT_VARIABLE out3
+                  ERROR_VARIABLE err3)
+  if(NOT rc3 EQUAL 0)
+    set(bad "${bad}'${THEN_ARGS}' exited ${rc3}:\n${out3}${err3}\n")
+  endif()
+  set(out "${out3}")
+endif()
+foreach(i 1 2 3 4 5 6)
+  if(DEFINED OUT${i} AND NOT out MATCHES "${OUT${i}}")
+    set(bad "${bad}stdout does not match: ${OUT${i}}\n")
+  endif()
+  if(DEFINED ERR${i} AND NOT err MATCHES "${ERR${i}}")
+    set(bad "${bad}stderr does not match: ${ERR${i}}\n")
+  endif()
+  if(DEFINED NOT${i} AND out MATCHES "${NOT${i}}")
+    set(bad "${bad}stdout matches what it must not: ${NOT${i}}\n")
+  endif()
+endforeach()
+if(DEFINED SAME_ARGS)
+  string(REPLACE "|" ";" args2 "${SAME_ARGS}")
+  execute_process(COMMAND ${PROG} ${args2} OUTPUT_VARIABLE out2 ERROR_VARIABLE err2)
+  if(NOT out STREQUAL out2)
+    set(bad "${bad}output differs from '${SAME_ARGS}':\n${out2}\n")
+  endif()
+endif()
+if(DEFINED NO_FILE AND EXISTS "${NO_FILE}")
+  set(bad "${bad}${NO_FILE} was created\n")
+endif()
+if(DEFINED LONG_LINE)
+  file(REMOVE "${LONG_LINE}")
+endif()
+if(NOT bad STREQUAL "")
+  message(FATAL_ERROR "${bad}--- stdout:\n${out}--- stderr:\n${err}")
+endif()
