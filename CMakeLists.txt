@@ -77,3 +77,9 @@ if(PSXGTE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# ---------------------------------------------------------------- fuzzers
+option(PSXGTE_BUILD_FUZZERS "Build the libFuzzer parser targets (clang only)" OFF)
+if(PSXGTE_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
+endif()

@@ -1,0 +1,21 @@
+# libFuzzer targets, one per parser (configure with -DPSXGTE_BUILD_FUZZERS=ON
+# and clang; tests/fuzz/run.sh does both and runs them).
+if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "PSXGTE_BUILD_FUZZERS needs clang (CMAKE_C_COMPILER=clang)")
+endif()
+set(FUZZ_SAN -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
+set(FUZZ_TOOLS
+  ${PROJECT_SOURCE_DIR}/tools/util.c
+  ${PROJECT_SOURCE_DIR}/tools/vec.c
+  ${PROJECT_SOURCE_DIR}/tools/lines.c
+  ${PROJECT_SOURCE_DIR}/tools/trace.c
+  ${PROJECT_SOURCE_DIR}/tools/import.c)
+foreach(target fuzz_trace fuzz_vec fuzz_import_pcsx fuzz_import_avocado)
+  add_executable(${target} ${target}.c ${FUZZ_TOOLS})
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tools)
+  target_link_libraries(${target} PRIVATE psxgte)
+  set_target_properties(${target} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+  target_compile_definitions(${target} PRIVATE _POSIX_C_SOURCE=200809L)
+  target_compile_options(${target} PRIVATE ${PSXGTE_WARNINGS} -g -O1 ${FUZZ_SAN})
+  target_link_options(${target} PRIVATE ${FUZZ_SAN})
+endforeach()
