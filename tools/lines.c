@@ -8,7 +8,6 @@
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 #define BUF_SIZE (2 * LINES_MAX + 2)
 
@@ -46,33 +45,6 @@ void lines_open_mem(line_reader *lr, const char *name, const char *data, size_t 
     init(lr, name);
     lr->mem = data ? data : "";
     lr->memlen = data ? len : 0;
-}
-
-int lines_seekable(const line_reader *lr)
-{
-    if (!lr->f)
-        return 1;
-    struct stat st;
-    return fstat(fileno(lr->f), &st) == 0 && S_ISREG(st.st_mode);
-}
-
-int lines_rewind(line_reader *lr)
-{
-    lr->line = 0;
-    lr->newline = 0;
-    lr->err[0] = '\0';
-    if (!lr->f) {
-        lr->mempos = 0;
-        return 0;
-    }
-    lr->start = lr->end = 0;
-    lr->eof = 0;
-    if (!lines_seekable(lr) || fseek(lr->f, 0, SEEK_SET) != 0) {
-        snprintf(lr->err, sizeof lr->err, "%s:0:0: cannot rewind", lr->name);
-        return -1;
-    }
-    clearerr(lr->f);
-    return 0;
 }
 
 static int too_long(line_reader *lr)

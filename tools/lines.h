@@ -30,10 +30,6 @@ typedef struct line_reader {
 int lines_open_file(line_reader *lr, const char *path);
 /* Read from a buffer the caller keeps alive; never fails. */
 void lines_open_mem(line_reader *lr, const char *name, const char *data, size_t len);
-/* Rewind to the first line; only for a regular file or memory. 0 or -1. */
-int lines_rewind(line_reader *lr);
-/* 1 if the source is a regular file or memory (so it can be read twice). */
-int lines_seekable(const line_reader *lr);
 /* Next line (without the newline; a trailing CR is kept) in line and len, valid
  * until the next call. Returns 1, 0 at the end, -1 on error (err set:
  * "NAME:LINE:COL: ..."). */

@@ -25,20 +25,6 @@ static int fail(trace_reader *r, size_t col, const char *fmt, ...)
     return -1;
 }
 
-static void reset_state(trace_reader *r)
-{
-    r->vec = 0;
-    r->started = 0;
-    r->in_section = 0;
-    r->vec_want = 0;
-    r->vec_pending = 0;
-    r->vec_emit_reset = 0;
-    r->vec_emit_cmd = 0;
-    r->replay_line = 0;
-    r->section[0] = '\0';
-    r->err[0] = '\0';
-}
-
 int trace_open_file(trace_reader *r, const char *path)
 {
     memset(r, 0, sizeof *r);
@@ -60,21 +46,6 @@ void trace_open_mem(trace_reader *r, const char *name, const char *data, size_t 
 const char *trace_error(const trace_reader *r)
 {
     return r->err;
-}
-
-int trace_seekable(const trace_reader *r)
-{
-    return lines_seekable(&r->lines);
-}
-
-int trace_rewind(trace_reader *r)
-{
-    reset_state(r);
-    if (lines_rewind(&r->lines)) {
-        snprintf(r->err, sizeof r->err, "%s", r->lines.err);
-        return -1;
-    }
-    return 0;
 }
 
 int trace_is_vec(const trace_reader *r)
@@ -132,7 +103,9 @@ static void set_section(trace_reader *r, const char *name, size_t len)
 
 static int kw(const char *tok, size_t len, const char *word)
 {
-    size_t n = strlen(word);
+    size_t n = 0;
+    while (word[n])
+        n++;
     if (len != n)
         return 0;
     for (size_t i = 0; i < n; i++) {

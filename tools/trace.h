@@ -64,10 +64,6 @@ void trace_open_mem(trace_reader *r, const char *name, const char *data, size_t 
  * unreadable input ("FILE:LINE:COL: what is wrong" in trace_error()). */
 int trace_next(trace_reader *r, trace_stmt *st);
 const char *trace_error(const trace_reader *r);
-/* 1 if the input can be read a second time (regular file or memory). */
-int trace_seekable(const trace_reader *r);
-/* Start again from the first line. 0 or -1. */
-int trace_rewind(trace_reader *r);
 /* 1 once the first statement showed a .vec file. */
 int trace_is_vec(const trace_reader *r);
 void trace_close(trace_reader *r);

@@ -11,15 +11,18 @@
 
 #include "psxgte.h"
 
+/* 1 + value for a hex digit, 17 for a token end, 0 for anything else. */
+static const unsigned char hex_class[256] = {
+    ['0'] = 1, ['1'] = 2, ['2'] = 3, ['3'] = 4, ['4'] = 5, ['5'] = 6, ['6'] = 7, ['7'] = 8,
+    ['8'] = 9, ['9'] = 10, ['a'] = 11, ['b'] = 12, ['c'] = 13, ['d'] = 14, ['e'] = 15,
+    ['f'] = 16, ['A'] = 11, ['B'] = 12, ['C'] = 13, ['D'] = 14, ['E'] = 15, ['F'] = 16,
+    [' '] = 17, ['\t'] = 17, ['\r'] = 17,
+};
+
 static int hex_digit(char c)
 {
-    if (c >= '0' && c <= '9')
-        return c - '0';
-    if (c >= 'a' && c <= 'f')
-        return c - 'a' + 10;
-    if (c >= 'A' && c <= 'F')
-        return c - 'A' + 10;
-    return -1;
+    unsigned k = hex_class[(unsigned char)c];
+    return k >= 1 && k <= 16 ? (int)k - 1 : -1;
 }
 
 int util_parse_hex32(const char *s, size_t len, uint32_t *out)
@@ -201,31 +204,79 @@ static int pack_upper(const char *s, size_t len, uint64_t *key)
     return 1;
 }
 
+/* Names hashed by their packed key: 128 slots, linear probing. Built on
+ * first use from the library's own name tables; building twice gives the
+ * same table, so the lazy fill is harmless. */
+typedef struct name_table {
+    int ready;
+    uint64_t key[128];
+    signed char value[128];
+} name_table;
+
+static unsigned slot_of(uint64_t key)
+{
+    return (unsigned)((key * 0x9E3779B97F4A7C15ull) >> 57);
+}
+
+static void table_add(name_table *t, const char *name, int value)
+{
+    uint64_t k;
+    if (!name || !pack_upper(name, strlen(name), &k))
+        return;
+    unsigned i = slot_of(k);
+    while (t->value[i] >= 0 && t->key[i] != k)
+        i = (i + 1) & 127;
+    t->key[i] = k;
+    t->value[i] = (signed char)value;
+}
+
+static int table_find(const name_table *t, const char *s, size_t len)
+{
+    uint64_t k;
+    if (!pack_upper(s, len, &k))
+        return -1;
+    for (unsigned i = slot_of(k);; i = (i + 1) & 127) {
+        if (t->value[i] < 0)
+            return -1;
+        if (t->key[i] == k)
+            return t->value[i];
+    }
+}
+
+static void table_init(name_table *t, const char *(*name)(unsigned))
+{
+    memset(t->value, -1, sizeof t->value);
+    for (unsigned i = 0; i < 64; i++)
+        table_add(t, name(i), (int)i);
+    t->ready = 1;
+}
+
+static const char *reg_name_of(unsigned r)
+{
+    return psxgte_reg_name(r);
+}
+
+static const char *mnemonic_of(unsigned op)
+{
+    return psxgte_opcode_name(op);
+}
+
 int util_parse_reg(const char *s, size_t len)
 {
-    static uint64_t keys[64];
-    static int ready; /* filled once from psxgte_reg_name; idempotent */
-    if (!ready) {
-        for (unsigned r = 0; r < 64; r++) {
-            const char *n = psxgte_reg_name(r);
-            pack_upper(n, strlen(n), &keys[r]);
-        }
-        ready = 1;
-    }
-    uint64_t k;
-    if (pack_upper(s, len, &k)) {
-        for (unsigned r = 0; r < 64; r++)
-            if (keys[r] == k)
-                return (int)r;
-    }
-    if (len >= 2) {
+    static name_table regs;
+    if (!regs.ready)
+        table_init(&regs, reg_name_of);
+    int r = table_find(&regs, s, len);
+    if (r >= 0)
+        return r;
+    if (len >= 2 && len <= 3) {
         char c = s[0];
         unsigned long n;
-        if ((c == 'r' || c == 'R') && util_parse_dec(s + 1, len - 1, 63, &n) && len <= 3)
+        if ((c == 'r' || c == 'R') && util_parse_dec(s + 1, len - 1, 63, &n))
             return (int)n;
-        if ((c == 'd' || c == 'D') && util_parse_dec(s + 1, len - 1, 31, &n) && len <= 3)
+        if ((c == 'd' || c == 'D') && util_parse_dec(s + 1, len - 1, 31, &n))
             return (int)n;
-        if ((c == 'c' || c == 'C') && util_parse_dec(s + 1, len - 1, 31, &n) && len <= 3)
+        if ((c == 'c' || c == 'C') && util_parse_dec(s + 1, len - 1, 31, &n))
             return (int)n + 32;
     }
     return -1;
@@ -233,17 +284,10 @@ int util_parse_reg(const char *s, size_t len)
 
 int util_parse_mnemonic(const char *s, size_t len)
 {
-    if (len == 0 || len > 5)
-        return -1;
-    char buf[6];
-    memcpy(buf, s, len);
-    buf[len] = '\0';
-    for (unsigned op = 0; op < 64; op++) {
-        const char *n = psxgte_opcode_name(op);
-        if (n && strcasecmp(n, buf) == 0)
-            return (int)op;
-    }
-    return -1;
+    static name_table ops;
+    if (!ops.ready)
+        table_init(&ops, mnemonic_of);
+    return table_find(&ops, s, len);
 }
 
 int util_parse_vec_pair(const char *tok, size_t len, unsigned *reg, uint32_t *value, char *err,
@@ -289,14 +333,6 @@ void util_excerpt(const char *s, size_t len, char *out, size_t outlen)
     }
     out[n] = '\0';
 }
-
-/* 1 + value for a hex digit, 17 for a token end, 0 for anything else. */
-static const unsigned char hex_class[256] = {
-    ['0'] = 1, ['1'] = 2, ['2'] = 3, ['3'] = 4, ['4'] = 5, ['5'] = 6, ['6'] = 7, ['7'] = 8,
-    ['8'] = 9, ['9'] = 10, ['a'] = 11, ['b'] = 12, ['c'] = 13, ['d'] = 14, ['e'] = 15,
-    ['f'] = 16, ['A'] = 11, ['B'] = 12, ['C'] = 13, ['D'] = 14, ['E'] = 15, ['F'] = 16,
-    [' '] = 17, ['\t'] = 17, ['\r'] = 17,
-};
 
 const char *util_scan_vec_pair(const char *s, const char *end, unsigned *reg, uint32_t *value)
 {
