@@ -101,11 +101,9 @@ static void set_section(trace_reader *r, const char *name, size_t len)
     r->section[len] = '\0';
 }
 
-static int kw(const char *tok, size_t len, const char *word)
+/* Case-insensitive keyword match; n is the keyword's length. */
+static int kw_n(const char *tok, size_t len, const char *word, size_t n)
 {
-    size_t n = 0;
-    while (word[n])
-        n++;
     if (len != n)
         return 0;
     for (size_t i = 0; i < n; i++) {
@@ -117,6 +115,7 @@ static int kw(const char *tok, size_t len, const char *word)
     }
     return 1;
 }
+#define kw(tok, len, word) kw_n(tok, len, word, sizeof word - 1)
 
 static int parse_reg(trace_reader *r, const char *line, const char **pos, const char *end,
                      const char *what, unsigned *reg)
@@ -169,7 +168,7 @@ static int parse_fields(trace_reader *r, const char *line, const char **pos, con
         size_t klen = (size_t)(eq - tok);
         int k = -1;
         for (int i = 0; i < 5; i++)
-            if (kw(tok, klen, names[i]))
+            if (kw_n(tok, klen, names[i], i == 3 ? 1 : 2))
                 k = i;
         if (k < 0)
             return bad_token(r, line, tok, klen ? klen : len,
@@ -194,8 +193,17 @@ static int parse_fields(trace_reader *r, const char *line, const char **pos, con
 /* One statement line of the trace format; 1 if it gave a statement. */
 static int parse_trace_line(trace_reader *r, const char *line, size_t len, trace_stmt *st)
 {
-    const char *hash = memchr(line, '#', len);
-    const char *end = hash ? hash : line + len;
+    /* One pass finds the comment and any NUL (lines are short: a loop
+     * beats two library scans). */
+    const char *end = NULL;
+    for (size_t i = 0; i < len; i++) {
+        if (line[i] == '#' && !end)
+            end = line + i;
+        else if (line[i] == '\0')
+            return fail(r, i + 1, "binary data (NUL byte)");
+    }
+    if (!end)
+        end = line + len;
     const char *pos = line, *tok;
     size_t tlen = next_token(&pos, end, &tok);
     if (tlen == 0)
@@ -414,9 +422,11 @@ int trace_next(trace_reader *r, trace_stmt *st)
             }
             return 0;
         }
-        const char *nul = memchr(line, '\0', len);
-        if (nul)
-            return fail(r, (size_t)(nul - line) + 1, "binary data (NUL byte)");
+        if (!r->started || r->vec) {
+            const char *nul = memchr(line, '\0', len);
+            if (nul)
+                return fail(r, (size_t)(nul - line) + 1, "binary data (NUL byte)");
+        }
         if (!r->started) {
             const char *pos = line, *tok;
             size_t tlen = next_token(&pos, line + len, &tok);
