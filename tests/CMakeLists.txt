@@ -105,3 +105,15 @@ add_test(NAME trace.import.bad_avocado
   COMMAND ${EXPECT} "-DARGS=import|${TRACE_DATA}/bad/avocado-bad.log|-o|${CMAKE_CURRENT_BINARY_DIR}/avocado-bad.trace"
           -DRC=2 -DNO_FILE=${CMAKE_CURRENT_BINARY_DIR}/avocado-bad.trace
           "-DERR1=avocado-bad\\.log:3:32: expected a number 0..3" ${EXPECT_SCRIPT})
+
+# The report is held back when a later file is malformed; --stream is not.
+add_test(NAME trace.held_report
+  COMMAND ${EXPECT} "-DARGS=replay|${TRACE_DATA}/fail.trace|${TRACE_DATA}/bad/unknown_reg.trace"
+          -DRC=2 "-DERR1=unknown_reg\\.trace:2:3: unknown register" "-DNOT1=." ${EXPECT_SCRIPT})
+add_test(NAME trace.stream_report
+  COMMAND ${EXPECT} "-DARGS=replay|--stream|${TRACE_DATA}/fail.trace|${TRACE_DATA}/bad/unknown_reg.trace"
+          -DRC=2 "-DOUT1=fail\\.trace:24: wrong:  RGB0 " "-DNOT1=passed" ${EXPECT_SCRIPT})
+# The benchmark runs (its figures are not checked: it is not a timed test).
+add_test(NAME trace.bench_runs
+  COMMAND ${EXPECT} "-DARGS=replay|--bench|${TRACE_DATA}/fifo.trace"
+          "-DOUT1=^bench: 1 file\\(s\\)" "-DOUT2=replay \\(parse \\+ execute\\)" ${EXPECT_SCRIPT})

@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "commands.h"
@@ -86,6 +87,12 @@ int cmd_import(int argc, char **argv)
         }
         snprintf(tmp, n, "%s.tmpXXXXXX", out);
         int fd = mkstemp(tmp);
+        if (fd >= 0) {
+            /* mkstemp creates 0600; give OUT the mode a plain create would */
+            mode_t mask = umask(0);
+            umask(mask);
+            fchmod(fd, 0666 & ~mask);
+        }
         f = fd < 0 ? NULL : fdopen(fd, "w");
         if (!f) {
             fprintf(stderr, "%s: cannot create: %s\n", out, strerror(errno));
