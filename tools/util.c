@@ -11,15 +11,18 @@
 
 #include "psxgte.h"
 
+/* 1 + value for a hex digit, 17 for a token end, 0 for anything else. */
+static const unsigned char hex_class[256] = {
+    ['0'] = 1, ['1'] = 2, ['2'] = 3, ['3'] = 4, ['4'] = 5, ['5'] = 6, ['6'] = 7, ['7'] = 8,
+    ['8'] = 9, ['9'] = 10, ['a'] = 11, ['b'] = 12, ['c'] = 13, ['d'] = 14, ['e'] = 15,
+    ['f'] = 16, ['A'] = 11, ['B'] = 12, ['C'] = 13, ['D'] = 14, ['E'] = 15, ['F'] = 16,
+    [' '] = 17, ['\t'] = 17, ['\r'] = 17,
+};
+
 static int hex_digit(char c)
 {
-    if (c >= '0' && c <= '9')
-        return c - '0';
-    if (c >= 'a' && c <= 'f')
-        return c - 'a' + 10;
-    if (c >= 'A' && c <= 'F')
-        return c - 'A' + 10;
-    return -1;
+    unsigned k = hex_class[(unsigned char)c];
+    return k >= 1 && k <= 16 ? (int)k - 1 : -1;
 }
 
 int util_parse_hex32(const char *s, size_t len, uint32_t *out)
@@ -153,4 +156,208 @@ int util_parse_opcode(const char *s)
     if (errno || end == s || *end || v < 0 || v > 63)
         return -1;
     return (int)v;
+}
+
+int util_parse_value(const char *s, size_t len, uint32_t *out)
+{
+    if (len >= 2 && s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) {
+        int r = util_parse_hex32(s + 2, len - 2, out);
+        return r == UTIL_HEX_OK ? UTIL_VALUE_OK
+               : r == UTIL_HEX_OVERLONG ? UTIL_VALUE_OVERLONG
+                                        : UTIL_VALUE_BAD;
+    }
+    int neg = len > 0 && s[0] == '-';
+    size_t i = (size_t)neg;
+    if (i == len)
+        return UTIL_VALUE_BAD;
+    uint64_t v = 0;
+    for (; i < len; i++) {
+        if (s[i] < '0' || s[i] > '9')
+            return UTIL_VALUE_BAD;
+        v = v * 10 + (uint64_t)(s[i] - '0');
+        if (v > 0xFFFFFFFFull)
+            return UTIL_VALUE_RANGE;
+    }
+    if (neg) {
+        if (v > 0x80000000ull)
+            return UTIL_VALUE_RANGE;
+        v = (0x100000000ull - v) & 0xFFFFFFFFull;
+    }
+    *out = (uint32_t)v;
+    return UTIL_VALUE_OK;
+}
+
+/* Up to 8 characters folded to upper case, packed in a word: register
+ * names compare as integers, which keeps the per-statement lookup cheap. */
+static int pack_upper(const char *s, size_t len, uint64_t *key)
+{
+    if (len == 0 || len > 8)
+        return 0;
+    uint64_t k = 0;
+    for (size_t i = 0; i < len; i++) {
+        unsigned char c = (unsigned char)s[i];
+        if (c >= 'a' && c <= 'z')
+            c = (unsigned char)(c - 32);
+        k = (k << 8) | c;
+    }
+    *key = k;
+    return 1;
+}
+
+/* Names hashed by their packed key: 128 slots, linear probing. Built on
+ * first use from the library's own name tables; building twice gives the
+ * same table, so the lazy fill is harmless. */
+typedef struct name_table {
+    int ready;
+    uint64_t key[128];
+    signed char value[128];
+} name_table;
+
+static unsigned slot_of(uint64_t key)
+{
+    return (unsigned)((key * 0x9E3779B97F4A7C15ull) >> 57);
+}
+
+static void table_add(name_table *t, const char *name, int value)
+{
+    uint64_t k;
+    if (!name || !pack_upper(name, strlen(name), &k))
+        return;
+    unsigned i = slot_of(k);
+    while (t->value[i] >= 0 && t->key[i] != k)
+        i = (i + 1) & 127;
+    t->key[i] = k;
+    t->value[i] = (signed char)value;
+}
+
+static int table_find(const name_table *t, const char *s, size_t len)
+{
+    uint64_t k;
+    if (!pack_upper(s, len, &k))
+        return -1;
+    for (unsigned i = slot_of(k);; i = (i + 1) & 127) {
+        if (t->value[i] < 0)
+            return -1;
+        if (t->key[i] == k)
+            return t->value[i];
+    }
+}
+
+static void table_init(name_table *t, const char *(*name)(unsigned))
+{
+    memset(t->value, -1, sizeof t->value);
+    for (unsigned i = 0; i < 64; i++)
+        table_add(t, name(i), (int)i);
+    t->ready = 1;
+}
+
+static const char *reg_name_of(unsigned r)
+{
+    return psxgte_reg_name(r);
+}
+
+static const char *mnemonic_of(unsigned op)
+{
+    return psxgte_opcode_name(op);
+}
+
+int util_parse_reg(const char *s, size_t len)
+{
+    static name_table regs;
+    if (!regs.ready)
+        table_init(&regs, reg_name_of);
+    int r = table_find(&regs, s, len);
+    if (r >= 0)
+        return r;
+    if (len >= 2 && len <= 3) {
+        char c = s[0];
+        unsigned long n;
+        if ((c == 'r' || c == 'R') && util_parse_dec(s + 1, len - 1, 63, &n))
+            return (int)n;
+        if ((c == 'd' || c == 'D') && util_parse_dec(s + 1, len - 1, 31, &n))
+            return (int)n;
+        if ((c == 'c' || c == 'C') && util_parse_dec(s + 1, len - 1, 31, &n))
+            return (int)n + 32;
+    }
+    return -1;
+}
+
+int util_parse_mnemonic(const char *s, size_t len)
+{
+    static name_table ops;
+    if (!ops.ready)
+        table_init(&ops, mnemonic_of);
+    return table_find(&ops, s, len);
+}
+
+int util_parse_vec_pair(const char *tok, size_t len, unsigned *reg, uint32_t *value, char *err,
+                        size_t errlen)
+{
+    const char *colon = memchr(tok, ':', len);
+    if (!colon) {
+        snprintf(err, errlen, "expected REG:VALUE, got '%.*s'", (int)(len > 40 ? 40 : len), tok);
+        return -1;
+    }
+    size_t rlen = (size_t)(colon - tok), vlen = len - rlen - 1;
+    unsigned long r;
+    if (!util_parse_dec(tok, rlen, 63, &r)) {
+        snprintf(err, errlen, "register '%.*s' is not a number 0..63",
+                 (int)(rlen > 20 ? 20 : rlen), tok);
+        return -1;
+    }
+    int h = util_parse_hex32(colon + 1, vlen, value);
+    if (h == UTIL_HEX_OVERLONG) {
+        snprintf(err, errlen, "value '%.*s' has more than 8 hex digits",
+                 (int)(vlen > 20 ? 20 : vlen), colon + 1);
+        return -1;
+    }
+    if (h != UTIL_HEX_OK) {
+        snprintf(err, errlen, "value '%.*s' is not hex", (int)(vlen > 20 ? 20 : vlen),
+                 colon + 1);
+        return -1;
+    }
+    *reg = (unsigned)r;
+    return 0;
+}
+
+void util_excerpt(const char *s, size_t len, char *out, size_t outlen)
+{
+    size_t n = 0, max = len > 40 ? 40 : len;
+    for (size_t i = 0; i < max && n + 1 < outlen; i++) {
+        unsigned char c = (unsigned char)s[i];
+        out[n++] = c < 0x20 || c >= 0x7F ? '?' : (char)c;
+    }
+    if (len > max && n + 3 < outlen) {
+        memcpy(out + n, "...", 3);
+        n += 3;
+    }
+    out[n] = '\0';
+}
+
+const char *util_scan_vec_pair(const char *s, const char *end, unsigned *reg, uint32_t *value)
+{
+    unsigned r = 0, nd = 0;
+    while (s < end && *s >= '0' && *s <= '9' && nd < 3) { /* longer: slow path */
+        r = r * 10 + (unsigned)(*s++ - '0');
+        nd++;
+    }
+    if (nd == 0 || nd > 2 || r > 63 || s >= end || *s != ':')
+        return NULL;
+    s++;
+    uint32_t v = 0;
+    unsigned n = 0;
+    for (; s < end; s++) {
+        unsigned c = hex_class[(unsigned char)*s];
+        if (c == 17)
+            break;
+        if (c == 0 || n == 8)
+            return NULL;
+        v = (v << 4) | (c - 1);
+        n++;
+    }
+    if (n == 0)
+        return NULL;
+    *reg = r;
+    *value = v;
+    return s;
 }
