@@ -72,7 +72,6 @@ if(PSXGTE_BUILD_TOOLS OR PSXGTE_BUILD_TESTS)
     tools/vec.c
     tools/lines.c
     tools/trace.c
-    tools/cmdregs.c
     tools/import.c)
   target_include_directories(psxgte_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
   target_link_libraries(psxgte_tools PUBLIC psxgte)

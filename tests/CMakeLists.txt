@@ -166,7 +166,7 @@ add_test(NAME trace.needs_ncdt
           "-DOUT2=FLAG read after a command set it: yes, 2 time"
           "-DOUT3=\n  IR1 +2 command\\(s\\): NCDT\n"
           "-DOUT4=\ncommands: NCDT\nPSXGTE_COMMANDS=NCDT\n$"
-          "-DOUT5=registers the commands write: +IR1 IR2 IR3 RGB0 RGB1 RGB2 MAC1 MAC2 MAC3 FLAG\n"
+          "-DOUT5=registers the commands write: +IR1 IR2 IR3 RGB0 RGB1 RGB2 MAC1 MAC2 MAC3 IRGB ORGB FLAG\n"
           ${EXPECT_SCRIPT})
 add_test(NAME trace.needs_fifo
   COMMAND ${EXPECT} "-DARGS=needs|${TRACE_DATA}/fifo.trace"

@@ -8,7 +8,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cmdregs.h"
 #include "commands.h"
 #include "psxgte.h"
 #include "trace.h"
@@ -26,11 +25,21 @@ static void needs_usage(FILE *f)
             "  selects commands. Exit 0, or 2 for unreadable or malformed input.\n");
 }
 
+/* 1 if the command's result depends on sf and lm (not NCLIP/AVSZ3/AVSZ4
+ * nor the opcodes without a command). */
+static int uses_sf_lm(uint32_t c)
+{
+    unsigned op = PSXGTE_CMD_OPCODE(c);
+    if (op == PSXGTE_OP_NCLIP || op == PSXGTE_OP_AVSZ3 || op == PSXGTE_OP_AVSZ4)
+        return 0;
+    return op == 0x00 || op == 0x1A || psxgte_opcode_name(op) != NULL;
+}
+
 /* Variant index of the fields that matter for this command. */
 static unsigned variant(uint32_t c)
 {
     unsigned v = 0;
-    if (cmdregs_uses_sf_lm(c))
+    if (uses_sf_lm(c))
         v = PSXGTE_CMD_SF(c) | PSXGTE_CMD_LM(c) << 1;
     if (PSXGTE_CMD_OPCODE(c) == PSXGTE_OP_MVMVA)
         v |= PSXGTE_CMD_MX(c) << 2 | PSXGTE_CMD_V(c) << 4 | PSXGTE_CMD_CV(c) << 6;
@@ -119,7 +128,8 @@ static int scan(needs *n, const char *file)
             unsigned op = PSXGTE_CMD_OPCODE(st.command);
             n->commands++;
             n->count[op][variant(st.command)]++;
-            uint64_t in = cmdregs_reads(st.command), out = cmdregs_writes(st.command);
+            uint64_t in, out;
+            psxgte_command_regs(st.command, &in, &out);
             n->cmd_reads |= in;
             n->cmd_writes |= out;
             n->reset_reads |= in & ~n->written;
@@ -202,7 +212,7 @@ int cmd_needs(int argc, char **argv)
             int len = snprintf(text, sizeof text, "%s", command_name(op));
             if (op == 0x00 || op == 0x1A)
                 len += snprintf(text + len, sizeof text - (size_t)len, " (opcode 0x%02x)", op);
-            if (cmdregs_uses_sf_lm(op))
+            if (uses_sf_lm(op))
                 len += snprintf(text + len, sizeof text - (size_t)len, " sf=%u lm=%u", v & 1u,
                                 (v >> 1) & 1u);
             if (op == PSXGTE_OP_MVMVA)
