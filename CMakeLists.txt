@@ -23,12 +23,23 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
   endif()
 endif()
 
-# ---------------------------------------------------------------- library
-add_library(psxgte
+# ---------------------------------------------------------------- commands
+# PSXGTE_COMMANDS: the commands compiled in (docs/tiers.md); the rest return
+# PSXGTE_NOT_BUILT. psxgte_add_variant() builds the library for another list.
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/PsxgteCommands.cmake)
+set(PSXGTE_COMMANDS "${PSXGTE_ALL_COMMANDS}" CACHE STRING
+  "GTE commands to compile in (;-separated mnemonics, default all)")
+psxgte_write_config(${CMAKE_CURRENT_BINARY_DIR}/config ${PSXGTE_COMMANDS})
+set(PSXGTE_LIB_SOURCES
   src/regs.c
   src/geometry.c
   src/lighting.c
+  src/float_tier.c
   src/dispatch.c)
+
+# ---------------------------------------------------------------- library
+add_library(psxgte ${PSXGTE_LIB_SOURCES})
+target_include_directories(psxgte PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/config)
 add_library(psxgte::psxgte ALIAS psxgte)
 target_include_directories(psxgte PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

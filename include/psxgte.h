@@ -136,12 +136,17 @@ enum psxgte_opcode {
  *   NOFLAGS  every register but FLAG identical to EXACT; commands leave FLAG
  *            as it was (nothing is computed for it), so it is faster;
  *   PRECISE  EXACT, and every colour FIFO push also keeps the colour before
- *            the final >> 4 and clamp (psxgte_precise_colour). */
+ *            the final >> 4 and clamp (psxgte_precise_colour);
+ *   FLOAT    not exact: the formulas evaluated in double precision with no
+ *            wrap and no intermediate truncation, rounded to nearest and
+ *            clamped only when stored; FLAG from its own checks. A reference
+ *            point for error measurements (docs/tiers.md). */
 typedef enum psxgte_tier {
     PSXGTE_TIER_EXACT = 0,
     PSXGTE_TIER_NOFLAGS = 1,
     PSXGTE_TIER_PRECISE = 2,
-    PSXGTE_NUM_TIERS = 3
+    PSXGTE_TIER_FLOAT = 3,
+    PSXGTE_NUM_TIERS = 4
 } psxgte_tier;
 
 /* The whole GTE. Treat every field as private: use the calls below. The
@@ -196,7 +201,8 @@ PSXGTE_API void psxgte_set_raw(psxgte_state *s, unsigned reg, uint32_t value);
  * The 22 documented opcodes behave as on the hardware, FLAG included.
  * Opcode 0x00 executes exactly as RTPS (15 cycles) and 0x1A exactly as DCPL
  * (8 cycles). Every other opcode clears FLAG, changes nothing else and
- * returns PSXGTE_UNKNOWN_CYCLES. See docs/accuracy.md for why. */
+ * returns PSXGTE_UNKNOWN_CYCLES. See docs/accuracy.md for why. A command
+ * left out of the build returns PSXGTE_NOT_BUILT (below). */
 PSXGTE_API int psxgte_execute(psxgte_state *s, uint32_t command);
 
 /* psxgte_execute with an explicit tier for this one call. */
@@ -211,6 +217,16 @@ PSXGTE_API void psxgte_precise_colour(const psxgte_state *s, unsigned fifo, floa
 /* Cycle count of a command word without executing it. */
 PSXGTE_API int psxgte_command_cycles(uint32_t command);
 #define PSXGTE_UNKNOWN_CYCLES 1
+
+/* A command left out of the build (CMake option PSXGTE_COMMANDS): executing
+ * it changes no register, FLAG included, and psxgte_execute,
+ * psxgte_execute_tier, psxgte_cop2 and psxgte_command_cycles return
+ * PSXGTE_NOT_BUILT. Opcode 0x00 is built with RTPS, 0x1A with DCPL. */
+#define PSXGTE_NOT_BUILT (-2)
+/* 1 if opcode (0..63) runs in this build (unknown opcodes always do). */
+PSXGTE_API int psxgte_opcode_built(unsigned opcode);
+/* The mnemonics built in, space separated ("RTPS RTPT ..."). */
+PSXGTE_API const char *psxgte_commands_built(void);
 
 /* Mnemonic of an opcode ("RTPS", ...), or NULL for an opcode without one. */
 PSXGTE_API const char *psxgte_opcode_name(unsigned opcode);

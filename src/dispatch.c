@@ -12,6 +12,19 @@ PSXGTE_INLINE void unknown_body(psxgte_state *s, uint32_t cmd, unsigned mode)
     store_flag(s, 0, mode);
 }
 PSXGTE_DEFINE_CMD(unknown)
+void psxgte_i_unknown_fl(psxgte_state *s, uint32_t cmd)
+{
+    unknown_body(s, cmd, MODE_FLAGS);
+}
+
+/* A command left out by PSXGTE_COMMANDS: nothing changes, FLAG included;
+ * psxgte_execute returns PSXGTE_NOT_BUILT from the cycle table. */
+PSXGTE_INTERNAL void psxgte_i_not_built(psxgte_state *s, uint32_t cmd);
+void psxgte_i_not_built(psxgte_state *s, uint32_t cmd)
+{
+    (void)s;
+    (void)cmd;
+}
 
 /* X(opcode, handler, cycles, name) for every opcode with a behaviour of its
  * own; 0x00 and 0x1A are the aliases of RTPS and DCPL. */
@@ -43,10 +56,11 @@ PSXGTE_DEFINE_CMD(unknown)
 #    pragma GCC diagnostic ignored "-Winitializer-overrides"
 #  endif
 #endif
-#define ENTRY_EXACT(op, h, c, n) [op] = psxgte_i_##h,
-#define ENTRY_NF(op, h, c, n) [op] = psxgte_i_##h##_nf,
-#define ENTRY_PR(op, h, c, n) [op] = psxgte_i_##h##_pr,
-#define ENTRY_CYC(op, h, c, n) [op] = c,
+#define ENTRY_EXACT(op, h, c, n) [op] = PSXGTE_I_PICK(PSXGTE_I_HAVE_##h, psxgte_i_##h, psxgte_i_not_built),
+#define ENTRY_NF(op, h, c, n) [op] = PSXGTE_I_PICK(PSXGTE_I_HAVE_##h, psxgte_i_##h##_nf, psxgte_i_not_built),
+#define ENTRY_PR(op, h, c, n) [op] = PSXGTE_I_PICK(PSXGTE_I_HAVE_##h, psxgte_i_##h##_pr, psxgte_i_not_built),
+#define ENTRY_FL(op, h, c, n) [op] = PSXGTE_I_PICK(PSXGTE_I_HAVE_##h, psxgte_i_##h##_fl, psxgte_i_not_built),
+#define ENTRY_CYC(op, h, c, n) [op] = PSXGTE_I_PICK(PSXGTE_I_HAVE_##h, c, PSXGTE_NOT_BUILT),
 #define ENTRY_NAME(op, h, c, n) [op] = n,
 
 /* Indexed by tier, then opcode. */
@@ -54,8 +68,10 @@ PSXGTE_INTERNAL const psxgte_handler psxgte_i_tables[PSXGTE_NUM_TIERS][64] = {
     {FILL_UNKNOWN64(psxgte_i_unknown), PSXGTE_COMMANDS(ENTRY_EXACT)},
     {FILL_UNKNOWN64(psxgte_i_unknown_nf), PSXGTE_COMMANDS(ENTRY_NF)},
     {FILL_UNKNOWN64(psxgte_i_unknown_pr), PSXGTE_COMMANDS(ENTRY_PR)},
+    {FILL_UNKNOWN64(psxgte_i_unknown_fl), PSXGTE_COMMANDS(ENTRY_FL)},
 };
-static const uint8_t cycle_table[64] = {
+/* Signed: a command not built has PSXGTE_NOT_BUILT here. */
+static const int8_t cycle_table[64] = {
     FILL_UNKNOWN64(PSXGTE_UNKNOWN_CYCLES), PSXGTE_COMMANDS(ENTRY_CYC)};
 static const char *const name_table[64] = {PSXGTE_COMMANDS(ENTRY_NAME)};
 #if defined(__GNUC__)
@@ -97,6 +113,16 @@ void psxgte_precise_colour(const psxgte_state *s, unsigned fifo, float out[3])
 int psxgte_command_cycles(uint32_t command)
 {
     return cycle_table[command & 0x3Fu];
+}
+
+int psxgte_opcode_built(unsigned opcode)
+{
+    return opcode < 64 && cycle_table[opcode] != PSXGTE_NOT_BUILT;
+}
+
+const char *psxgte_commands_built(void)
+{
+    return PSXGTE_COMMANDS_BUILT;
 }
 
 const char *psxgte_opcode_name(unsigned opcode)

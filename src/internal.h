@@ -6,6 +6,7 @@
 #define PSXGTE_INTERNAL_H
 
 #include "arith.h"
+#include "psxgte_config.h" /* PSXGTE_HAVE_<NAME>: generated from PSXGTE_COMMANDS */
 
 #define PSXGTE_INTERNAL __attribute__((visibility("hidden")))
 
@@ -16,11 +17,26 @@ typedef void (*psxgte_handler)(psxgte_state *s, uint32_t cmd);
 #define MODE_FLAGS 1u   /* compute and store FLAG */
 #define MODE_PRECISE 2u /* record the unrounded colour of every push */
 
-/* One handler per command and tier: exact, no flags (_nf), precise (_pr). */
+/* One handler per command and tier: exact, no flags (_nf), precise (_pr),
+ * float (_fl, float_tier.c). */
 #define PSXGTE_DECLARE_CMD(name)                                              \
     PSXGTE_INTERNAL void psxgte_i_##name(psxgte_state *s, uint32_t cmd);      \
     PSXGTE_INTERNAL void psxgte_i_##name##_nf(psxgte_state *s, uint32_t cmd); \
-    PSXGTE_INTERNAL void psxgte_i_##name##_pr(psxgte_state *s, uint32_t cmd);
+    PSXGTE_INTERNAL void psxgte_i_##name##_pr(psxgte_state *s, uint32_t cmd); \
+    PSXGTE_INTERNAL void psxgte_i_##name##_fl(psxgte_state *s, uint32_t cmd);
+
+/* Compile-time selection on a 0/1 macro (the PSXGTE_I_HAVE_<name> of
+ * psxgte_config.h): PSXGTE_I_WHEN keeps its tokens only for 1, PSXGTE_I_PICK
+ * chooses one of two. Commands left out of PSXGTE_COMMANDS so leave no code. */
+#define PSXGTE_I_WHEN(c, ...) PSXGTE_I_WHEN_(c, __VA_ARGS__)
+#define PSXGTE_I_WHEN_(c, ...) PSXGTE_I_WHEN_##c(__VA_ARGS__)
+#define PSXGTE_I_WHEN_1(...) __VA_ARGS__
+#define PSXGTE_I_WHEN_0(...)
+#define PSXGTE_I_PICK(c, a, b) PSXGTE_I_PICK_(c, a, b)
+#define PSXGTE_I_PICK_(c, a, b) PSXGTE_I_PICK_##c(a, b)
+#define PSXGTE_I_PICK_1(a, b) a
+#define PSXGTE_I_PICK_0(a, b) b
+#define PSXGTE_I_HAVE_unknown 1
 
 /* geometry.c */
 PSXGTE_DECLARE_CMD(rtps)
@@ -50,8 +66,9 @@ PSXGTE_DECLARE_CMD(gpl)
 PSXGTE_DECLARE_CMD(unknown)
 
 /* Emit the per-tier entry points of an always-inline body
- * `name##_body(s, cmd, mode)`. */
-#define PSXGTE_DEFINE_CMD(name)                                               \
+ * `name##_body(s, cmd, mode)`, or nothing for a command not built. */
+#define PSXGTE_DEFINE_CMD(name) PSXGTE_I_WHEN(PSXGTE_I_HAVE_##name, PSXGTE_DEFINE_CMD_(name))
+#define PSXGTE_DEFINE_CMD_(name)                                              \
     void psxgte_i_##name(psxgte_state *s, uint32_t cmd)                       \
     {                                                                         \
         name##_body(s, cmd, MODE_FLAGS);                                      \

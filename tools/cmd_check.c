@@ -14,47 +14,111 @@
 static void check_usage(FILE *f)
 {
     fprintf(f,
-            "usage: psxgte check [--opcode OP[,OP...]]... [--quiet] FILE.vec...\n"
+            "usage: psxgte check [--opcode OP[,OP...]]... [--tier T] [--quiet] FILE.vec...\n"
             "  Replays each case from the power-on state: writes in order, the\n"
             "  command (if any), then compares every listed read.\n"
             "  --opcode OP  only cases whose command has this opcode (mnemonic or\n"
             "               number; 'none' selects register-only cases); repeatable\n"
+            "  --tier T     exact (default), noflags (FLAG reads are not compared),\n"
+            "               precise (also: each pushed colour's precise value must\n"
+            "               round back to its byte) or float (not exact)\n"
             "  --quiet      print only the summary line\n"
-            "  Last line: 'N passed, N failed'. Exit 0 all passed, 1 a case failed,\n"
-            "  2 unreadable or malformed input.\n");
+            "  Last line: 'N passed, N failed', plus ', N not built' when cases ran a\n"
+            "  command left out of this build (PSXGTE_COMMANDS); those count as not\n"
+            "  passed. Exit 0 all passed, 1 a case failed or was not built, 2\n"
+            "  unreadable or malformed input.\n");
 }
 
-/* Run one case; print its differences unless quiet. Returns 1 if it passed. */
-static int run_case(const char *file, const vec_case *c, int quiet)
+static const char *const tier_names[PSXGTE_NUM_TIERS] = {"exact", "noflags", "precise",
+                                                          "float"};
+
+/* Colour FIFO pushes of an opcode (0, 1 or 3). */
+static unsigned colour_pushes(unsigned op)
+{
+    switch (op) {
+    case PSXGTE_OP_NCT: case PSXGTE_OP_NCCT: case PSXGTE_OP_NCDT: case PSXGTE_OP_DPCT:
+        return 3;
+    case PSXGTE_OP_NCS: case PSXGTE_OP_NCCS: case PSXGTE_OP_NCDS: case PSXGTE_OP_CC:
+    case PSXGTE_OP_CDP: case PSXGTE_OP_DCPL: case 0x1A: case PSXGTE_OP_DPCS:
+    case PSXGTE_OP_INTPL: case PSXGTE_OP_GPF: case PSXGTE_OP_GPL:
+        return 1;
+    default:
+        return 0;
+    }
+}
+
+/* floor() and 0..255 clamp of a precise colour channel. */
+static uint32_t round_back(float v)
+{
+    if (!(v >= 0.0f))
+        return 0;
+    if (v >= 256.0f)
+        return 255;
+    return (uint32_t)v;
+}
+
+static void case_header(const char *tag, const char *file, const vec_case *c)
+{
+    const char *nm = c->has_command ? psxgte_opcode_name(c->command & 0x3F) : "none";
+    printf("%s %s (%s:%ld, %s", tag, c->name, file, c->line, nm ? nm : "opcode");
+    if (c->has_command)
+        printf(" %07x", c->command);
+    printf(")\n");
+}
+
+enum { CASE_FAIL = 0, CASE_PASS = 1, CASE_NOT_BUILT = 2 };
+
+/* Run one case; print its differences unless quiet. */
+static int run_case(const char *file, const vec_case *c, psxgte_tier tier, int quiet)
 {
     psxgte_state s;
     psxgte_reset(&s);
     for (size_t i = 0; i < c->nwrites; i++)
         psxgte_write(&s, c->writes[i].reg, c->writes[i].value);
-    if (c->has_command)
-        psxgte_execute(&s, c->command);
+    if (c->has_command && psxgte_execute_tier(&s, c->command, tier) == PSXGTE_NOT_BUILT) {
+        if (!quiet)
+            case_header("NOT BUILT", file, c);
+        return CASE_NOT_BUILT;
+    }
     int ok = 1;
     for (size_t i = 0; i < c->nreads; i++) {
         uint32_t actual = psxgte_read(&s, c->reads[i].reg);
         if (actual == c->reads[i].value)
             continue;
-        if (ok && !quiet) {
-            const char *nm = c->has_command ? psxgte_opcode_name(c->command & 0x3F) : "none";
-            printf("FAIL %s (%s:%ld, %s", c->name, file, c->line, nm ? nm : "opcode");
-            if (c->has_command)
-                printf(" %07x", c->command);
-            printf(")\n");
-        }
+        if (tier == PSXGTE_TIER_NOFLAGS && c->reads[i].reg == PSXGTE_FLAG)
+            continue;
+        if (ok && !quiet)
+            case_header("FAIL", file, c);
         ok = 0;
         if (!quiet)
             util_print_mismatch(stdout, c->reads[i].reg, c->reads[i].value, actual);
     }
-    return ok;
+    /* Precise: the pushed entries' precise colours round back to their bytes. */
+    unsigned pushes = c->has_command && tier == PSXGTE_TIER_PRECISE
+                          ? colour_pushes(c->command & 0x3Fu) : 0;
+    for (unsigned k = 3 - pushes; k < 3; k++) {
+        float p[3];
+        uint32_t rgb = psxgte_read(&s, PSXGTE_RGB0 + k);
+        psxgte_precise_colour(&s, k, p);
+        for (unsigned ch = 0; ch < 3; ch++) {
+            uint32_t byte = (rgb >> (8 * ch)) & 0xFFu;
+            if (round_back(p[ch]) == byte)
+                continue;
+            if (ok && !quiet)
+                case_header("FAIL", file, c);
+            ok = 0;
+            if (!quiet)
+                printf("  precise RGB%u channel %u = %.4f rounds to %u, byte is %u\n", k, ch,
+                       (double)p[ch], round_back(p[ch]), byte);
+        }
+    }
+    return ok ? CASE_PASS : CASE_FAIL;
 }
 
 int cmd_check(int argc, char **argv)
 {
     int quiet = 0, filtered = 0;
+    psxgte_tier tier = PSXGTE_TIER_EXACT;
     unsigned char want[65] = {0}; /* 64 = register-only cases */
     int first_file = argc;
     for (int i = 1; i < argc; i++) {
@@ -84,6 +148,17 @@ int cmd_check(int argc, char **argv)
             }
             free(copy);
             filtered = 1;
+        } else if (!strcmp(a, "--tier") || !strncmp(a, "--tier=", 7)) {
+            const char *name = a[6] == '=' ? a + 7 : (i + 1 < argc ? argv[++i] : NULL);
+            int found = -1;
+            for (int t = 0; name && t < PSXGTE_NUM_TIERS; t++)
+                if (!strcmp(name, tier_names[t]))
+                    found = t;
+            if (found < 0) {
+                fprintf(stderr, "psxgte check: --tier needs exact, noflags, precise or float\n");
+                return EXIT_BAD_INPUT;
+            }
+            tier = (psxgte_tier)found;
         } else if (!strcmp(a, "--")) {
             first_file = i + 1;
             break;
@@ -117,20 +192,26 @@ int cmd_check(int argc, char **argv)
             return EXIT_BAD_INPUT;
         }
     }
-    unsigned long passed = 0, failed = 0;
+    unsigned long passed = 0, failed = 0, not_built = 0;
     for (int f = 0; f < nfiles; f++) {
         for (size_t k = 0; k < files[f].ncases; k++) {
             const vec_case *c = &files[f].cases[k];
             if (filtered && !want[c->has_command ? (c->command & 0x3F) : 64])
                 continue;
-            if (run_case(argv[first_file + f], c, quiet))
+            int r = run_case(argv[first_file + f], c, tier, quiet);
+            if (r == CASE_PASS)
                 passed++;
+            else if (r == CASE_NOT_BUILT)
+                not_built++;
             else
                 failed++;
         }
         vec_free(&files[f]);
     }
     free(files);
-    printf("%lu passed, %lu failed\n", passed, failed);
-    return failed ? EXIT_MISMATCH : EXIT_PASS;
+    if (not_built)
+        printf("%lu passed, %lu failed, %lu not built\n", passed, failed, not_built);
+    else
+        printf("%lu passed, %lu failed\n", passed, failed);
+    return failed || not_built ? EXIT_MISMATCH : EXIT_PASS;
 }
