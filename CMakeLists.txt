@@ -59,7 +59,8 @@ endif()
 if(PSXGTE_BUILD_TOOLS OR PSXGTE_BUILD_TESTS)
   add_library(psxgte_tools STATIC
     tools/util.c
-    tools/vec.c)
+    tools/vec.c
+    tools/stiff.c)
   target_include_directories(psxgte_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
   target_link_libraries(psxgte_tools PUBLIC psxgte)
   set_target_properties(psxgte_tools PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)

@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "psxgte.h"
+#include "stiff.h"
 #include "util.h"
 #include "vec.h"
 
@@ -31,21 +32,6 @@ static void check_usage(FILE *f)
 
 static const char *const tier_names[PSXGTE_NUM_TIERS] = {"exact", "noflags", "precise",
                                                           "float"};
-
-/* Colour FIFO pushes of an opcode (0, 1 or 3). */
-static unsigned colour_pushes(unsigned op)
-{
-    switch (op) {
-    case PSXGTE_OP_NCT: case PSXGTE_OP_NCCT: case PSXGTE_OP_NCDT: case PSXGTE_OP_DPCT:
-        return 3;
-    case PSXGTE_OP_NCS: case PSXGTE_OP_NCCS: case PSXGTE_OP_NCDS: case PSXGTE_OP_CC:
-    case PSXGTE_OP_CDP: case PSXGTE_OP_DCPL: case 0x1A: case PSXGTE_OP_DPCS:
-    case PSXGTE_OP_INTPL: case PSXGTE_OP_GPF: case PSXGTE_OP_GPL:
-        return 1;
-    default:
-        return 0;
-    }
-}
 
 /* floor() and 0..255 clamp of a precise colour channel. */
 static uint32_t round_back(float v)
@@ -95,7 +81,7 @@ static int run_case(const char *file, const vec_case *c, psxgte_tier tier, int q
     }
     /* Precise: the pushed entries' precise colours round back to their bytes. */
     unsigned pushes = c->has_command && tier == PSXGTE_TIER_PRECISE
-                          ? colour_pushes(c->command & 0x3Fu) : 0;
+                          ? gen_colour_pushes(c->command & 0x3Fu) : 0;
     for (unsigned k = 3 - pushes; k < 3; k++) {
         float p[3];
         uint32_t rgb = psxgte_read(&s, PSXGTE_RGB0 + k);

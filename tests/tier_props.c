@@ -1,0 +1,156 @@
+/*
+ * tier_props FILE.vec...: properties every tier must keep, checked on every
+ * case of the given files and of the generated stiff/extreme suite, each
+ * run from the same start state in all four tiers:
+ *   NOFLAGS  every register but FLAG equal to EXACT, FLAG as it was;
+ *   PRECISE  every register equal to EXACT, and each pushed colour's precise
+ *            value finite and rounding back (floor, clamp) to its byte;
+ *   FLOAT    inside the documented bounds: IR1..3 s16 (and >= 0 with lm=1
+ *            where the command honours lm), IR0 0..0x1000, SZ/OTZ 0..0xFFFF,
+ *            SX2/SY2 -0x400..0x3FF, CODE kept, FLAG bits 11..0 clear and
+ *            bit 31 the summary of its bits.
+ * Exit 0 if all hold, 1 otherwise (the first failures are printed).
+ * SPDX-License-Identifier: MIT
+ */
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "psxgte.h"
+#include "stiff.h"
+#include "vec.h"
+
+typedef struct totals {
+    unsigned long cases, failures;
+} totals;
+
+static void fail(totals *t, const char *name, uint32_t cmd, const char *what, unsigned reg,
+                 uint32_t a, uint32_t b)
+{
+    if (t->failures++ < 20)
+        printf("FAIL %s (cmd %07x): %s %s: %08x vs %08x\n", name, cmd, what,
+               psxgte_reg_name(reg) ? psxgte_reg_name(reg) : "?", a, b);
+}
+
+static int in_s16(uint32_t v)
+{
+    return v == (uint32_t)(int32_t)(int16_t)(v & 0xFFFFu) &&
+           (v < 0x8000u || v >= 0xFFFF8000u);
+}
+
+static int is_finite(float v)
+{
+    return v == v && v - v == 0.0f;
+}
+
+/* Commands that write IR1..3 with the command's lm. */
+static int writes_ir(unsigned op)
+{
+    return psxgte_opcode_name(op) && op != PSXGTE_OP_NCLIP && op != PSXGTE_OP_AVSZ3 &&
+           op != PSXGTE_OP_AVSZ4;
+}
+
+static void check_state(totals *t, const char *name, const psxgte_state *s0, uint32_t cmd)
+{
+    psxgte_state e = *s0, n = *s0, p = *s0, f = *s0;
+    unsigned op = cmd & 0x3Fu;
+    t->cases++;
+    psxgte_execute_tier(&e, cmd, PSXGTE_TIER_EXACT);
+    psxgte_execute_tier(&n, cmd, PSXGTE_TIER_NOFLAGS);
+    psxgte_execute_tier(&p, cmd, PSXGTE_TIER_PRECISE);
+    psxgte_execute_tier(&f, cmd, PSXGTE_TIER_FLOAT);
+
+    for (unsigned r = 0; r < 64; r++) {
+        uint32_t ve = psxgte_read(&e, r);
+        if (r == PSXGTE_FLAG) {
+            if (psxgte_read(&n, r) != psxgte_read(s0, r))
+                fail(t, name, cmd, "noflags changed", r, psxgte_read(&n, r), psxgte_read(s0, r));
+        } else if (psxgte_read(&n, r) != ve) {
+            fail(t, name, cmd, "noflags differs from exact", r, psxgte_read(&n, r), ve);
+        }
+        if (psxgte_read(&p, r) != ve)
+            fail(t, name, cmd, "precise differs from exact", r, psxgte_read(&p, r), ve);
+    }
+    unsigned pushes = gen_colour_pushes(op);
+    for (unsigned k = 3 - pushes; k < 3; k++) {
+        float v[3];
+        uint32_t rgb = psxgte_read(&p, PSXGTE_RGB0 + k);
+        psxgte_precise_colour(&p, k, v);
+        for (unsigned c = 0; c < 3; c++) {
+            uint32_t byte = (rgb >> (8 * c)) & 0xFFu;
+            uint32_t back = !(v[c] >= 0.0f) ? 0 : v[c] >= 256.0f ? 255 : (uint32_t)v[c];
+            if (!is_finite(v[c]) || back != byte)
+                fail(t, name, cmd, "precise colour does not round back", PSXGTE_RGB0 + k, back,
+                     byte);
+        }
+        /* FLOAT keeps CODE of every push. */
+        uint32_t code = psxgte_read(&f, PSXGTE_RGB0 + k) >> 24;
+        if (code != psxgte_read(s0, PSXGTE_RGBC) >> 24)
+            fail(t, name, cmd, "float lost CODE", PSXGTE_RGB0 + k, code,
+                 psxgte_read(s0, PSXGTE_RGBC) >> 24);
+    }
+
+    /* FLOAT bounds. */
+    for (unsigned r = PSXGTE_IR1; r <= PSXGTE_IR3; r++) {
+        uint32_t v = psxgte_read(&f, r);
+        if (!in_s16(v))
+            fail(t, name, cmd, "float IR outside s16", r, v, 0);
+        if (writes_ir(op) && PSXGTE_CMD_LM(cmd) && v >= 0x80000000u)
+            fail(t, name, cmd, "float IR negative with lm=1", r, v, 0);
+    }
+    if (psxgte_read(&f, PSXGTE_IR0) > 0x1000 &&
+        (op == PSXGTE_OP_RTPS || op == PSXGTE_OP_RTPT || op == 0))
+        fail(t, name, cmd, "float IR0 outside 0..0x1000", PSXGTE_IR0, psxgte_read(&f, PSXGTE_IR0), 0);
+    for (unsigned r = PSXGTE_SZ0; r <= PSXGTE_SZ3; r++)
+        if (psxgte_read(&f, r) > 0xFFFF)
+            fail(t, name, cmd, "float SZ outside 0..0xFFFF", r, psxgte_read(&f, r), 0);
+    if (psxgte_read(&f, PSXGTE_OTZ) > 0xFFFF)
+        fail(t, name, cmd, "float OTZ outside 0..0xFFFF", PSXGTE_OTZ, psxgte_read(&f, PSXGTE_OTZ), 0);
+    if (op == PSXGTE_OP_RTPS || op == PSXGTE_OP_RTPT || op == 0) {
+        uint32_t sxy = psxgte_read(&f, PSXGTE_SXY2);
+        int32_t x = (int16_t)(sxy & 0xFFFFu), y = (int16_t)(sxy >> 16);
+        if (x < -0x400 || x > 0x3FF || y < -0x400 || y > 0x3FF)
+            fail(t, name, cmd, "float SXY2 outside -0x400..0x3FF", PSXGTE_SXY2, sxy, 0);
+    }
+    uint32_t fl = psxgte_read(&f, PSXGTE_FLAG);
+    int summary = (fl & PSXGTE_FLAG_ERROR_MASK) != 0;
+    if ((fl & 0xFFFu) || summary != ((fl >> 31) != 0))
+        fail(t, name, cmd, "float FLAG malformed", PSXGTE_FLAG, fl, 0);
+}
+
+static void on_generated(const gen_case *c, void *ctx)
+{
+    char name[64];
+    psxgte_state s;
+    gen_load(&s, c);
+    snprintf(name, sizeof name, "stiff.%s.%lu", c->family, c->index);
+    check_state(ctx, name, &s, c->command);
+}
+
+int main(int argc, char **argv)
+{
+    totals t = {0, 0};
+    char err[512];
+    for (int i = 1; i < argc; i++) {
+        vec_file vf;
+        if (vec_load(argv[i], &vf, err, sizeof err)) {
+            fprintf(stderr, "%s\n", err);
+            return 2;
+        }
+        for (size_t k = 0; k < vf.ncases; k++) {
+            const vec_case *c = &vf.cases[k];
+            if (!c->has_command)
+                continue;
+            psxgte_state s;
+            psxgte_reset(&s);
+            for (size_t w = 0; w < c->nwrites; w++)
+                psxgte_write(&s, c->writes[w].reg, c->writes[w].value);
+            check_state(&t, c->name, &s, c->command);
+        }
+        vec_free(&vf);
+    }
+    unsigned long from_files = t.cases;
+    unsigned long generated = stiff_generate(on_generated, &t);
+    printf("%lu cases (%lu from files, %lu generated), %lu failures\n", t.cases, from_files,
+           generated, t.failures);
+    return t.failures ? 1 : 0;
+}
