@@ -1,6 +1,7 @@
 # The set of GTE commands compiled into the library (option PSXGTE_COMMANDS).
 #
-# psxgte_write_config(DIR COMMANDS...) writes DIR/psxgte_config.h with one
+# psxgte_write_config(DIR COMMANDS...) (mnemonics, ';' or ',' separated,
+# case-insensitive, ALL for every command) writes DIR/psxgte_config.h with one
 # PSXGTE_HAVE_<NAME> macro (0 or 1) per command mnemonic, and the lower-case
 # aliases the library's X-macro tables paste together. An unknown mnemonic is
 # a configure error.
@@ -12,7 +13,9 @@ set(PSXGTE_ALL_COMMANDS
 
 function(psxgte_write_config dir)
   set(wanted)
-  foreach(c ${ARGN})
+  # Commas separate too, so a list can pass through a command line.
+  string(REPLACE "," ";" requested "${ARGN}")
+  foreach(c ${requested})
     string(STRIP "${c}" c)
     string(TOUPPER "${c}" c)
     if(c STREQUAL "")

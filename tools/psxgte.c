@@ -16,6 +16,7 @@ typedef struct subcommand {
 
 static const subcommand subcommands[] = {
     {"check", cmd_check, "replay .vec golden vectors and compare every read"},
+    {"report", cmd_report, "error against run time per tier, library size per configuration"},
 };
 
 static void usage(FILE *f)
