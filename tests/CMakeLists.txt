@@ -25,3 +25,32 @@ foreach(tier noflags precise)
   add_test(NAME tiers.${tier}.vectors
            COMMAND psxgte_cli check --quiet --tier ${tier} ${VEC_FILES} ${SPEC_VEC})
 endforeach()
+
+# ---------------------------------------------------------------- subset
+# A second build with only RTPT, NCDT, AVSZ3 and NCLIP compiled in: it must
+# pass every vector of those commands and report every other command's
+# vectors as not built.
+set(SUBSET_DIR ${CMAKE_CURRENT_BINARY_DIR}/subset)
+set(SUBSET_CLI ${SUBSET_DIR}/psxgte${CMAKE_EXECUTABLE_SUFFIX})
+add_test(NAME subset.build
+  COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${PROJECT_SOURCE_DIR} ${SUBSET_DIR}
+    --build-generator ${CMAKE_GENERATOR}
+    --build-options
+      -DPSXGTE_COMMANDS=RTPT,NCDT,AVSZ3,NCLIP
+      -DPSXGTE_BUILD_TESTS=OFF -DPSXGTE_BUILD_TOOLS=ON -DPSXGTE_SIZE_VARIANTS=OFF
+      -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
+      -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER}
+      "-DCMAKE_C_FLAGS=${CMAKE_C_FLAGS}"
+      "-DCMAKE_EXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+      -DPSXGTE_WERROR=${PSXGTE_WERROR})
+set_tests_properties(subset.build PROPERTIES FIXTURES_SETUP subset TIMEOUT 300)
+add_test(NAME subset.passes_its_commands
+  COMMAND ${SUBSET_CLI} check --quiet --opcode RTPT,NCDT,AVSZ3,NCLIP,none ${VEC_FILES} ${SPEC_VEC})
+set_tests_properties(subset.passes_its_commands PROPERTIES FIXTURES_REQUIRED subset
+  PASS_REGULAR_EXPRESSION "^[1-9][0-9]* passed, 0 failed\n$")
+add_test(NAME subset.refuses_the_rest
+  COMMAND ${SUBSET_CLI} check --quiet
+    --opcode 0x00,RTPS,OP,DPCS,INTPL,MVMVA,NCDS,CDP,0x1A,NCCS,CC,NCS,NCT,SQR,DCPL,DPCT,AVSZ4,GPF,GPL,NCCT
+    ${VEC_FILES} ${SPEC_VEC})
+set_tests_properties(subset.refuses_the_rest PROPERTIES FIXTURES_REQUIRED subset
+  PASS_REGULAR_EXPRESSION "^0 passed, 0 failed, [1-9][0-9]* not built\n$")

@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 
 #include "commands.h"
@@ -326,6 +327,11 @@ static const char *fmt_err(char *buf, size_t n, double v)
     return buf;
 }
 
+static int built(unsigned i)
+{
+    return !rows[i][0].set[SET_SCENE].not_built;
+}
+
 static int has_colour(unsigned i)
 {
     return gen_colour_pushes(commands[i].word & 0x3Fu) > 0;
@@ -444,7 +450,7 @@ static void write_svg(FILE *f)
     const double pw = W - L - R, ph = H - T - B;
     double xmax = 0, emin = 1e9, emax = 0;
     for (unsigned i = 0; i < NUM_CMDS; i++)
-        for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++)
+        for (unsigned t = 0; t < PSXGTE_NUM_TIERS && built(i); t++)
             for (unsigned set = SET_SCENE; set <= SET_STIFF; set++) {
                 double e = plot_error(i, t, set);
                 if (rows[i][t].ns > xmax)
@@ -496,13 +502,15 @@ static void write_svg(FILE *f)
                "abs. error vs exact (colour, 8-bit units; MVMVA: IR units)</text>\n", T + ph / 2);
     /* One grey line per command through its tiers, then the points. */
     for (unsigned i = 0; i < NUM_CMDS; i++) {
+        if (!built(i))
+            continue;
         fprintf(f, "<polyline fill=\"none\" stroke=\"#bbb\" points=\"");
         for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++)
             fprintf(f, "%.1f,%.1f ", XPOS(rows[i][t].ns), YPOS(plot_error(i, t, SET_SCENE)));
         fprintf(f, "\"/>\n");
     }
     for (unsigned i = 0; i < NUM_CMDS; i++)
-        for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++) {
+        for (unsigned t = 0; t < PSXGTE_NUM_TIERS && built(i); t++) {
             double x = XPOS(rows[i][t].ns), y = YPOS(plot_error(i, t, SET_SCENE));
             double ys = YPOS(plot_error(i, t, SET_STIFF));
             if (has_colour(i)) {
@@ -544,7 +552,8 @@ static void report_usage(FILE *f)
             "  MVMVA DCPL DPCS DPCT INTPL): differences from the exact tier on the\n"
             "  hardware vectors (DIR/*.vec, default %s/vectors), on a generated realistic\n"
             "  scene corpus and on the generated stiff/extreme suite, and ns per command.\n"
-            "  Writes report.md, report.csv and report.svg into --out DIR (default '.').\n",
+            "  Writes report.md, report.csv and report.svg into --out DIR (default '.',\n"
+            "  created if missing). Exit 0 written, 2 unusable input or output.\n",
             REPORT_SOURCE_DIR);
 }
 
@@ -643,6 +652,10 @@ int cmd_report(int argc, char **argv)
     double seconds = (now_ns() - t0) / 1e9;
 
     out_file md, csv, svg;
+    if (mkdir(out, 0777) != 0 && errno != EEXIST) {
+        fprintf(stderr, "psxgte report: cannot create %s: %s\n", out, strerror(errno));
+        return EXIT_BAD_INPUT;
+    }
     if (out_open(&md, out, "report.md"))
         return EXIT_BAD_INPUT;
     if (out_open(&csv, out, "report.csv")) {
