@@ -56,19 +56,21 @@ static void emit(gen *g, const char *family, const uint32_t reg[64], uint32_t cm
     g->fn(&c, g->ctx);
 }
 
-static uint32_t pair(int32_t lo, int32_t hi)
+/* Arguments are unsigned so that callers may pass wrapped sums (only the
+ * low 16 bits of each are kept). */
+static uint32_t pair(uint32_t lo, uint32_t hi)
 {
-    return ((uint32_t)lo & 0xFFFFu) | ((uint32_t)hi << 16);
+    return (lo & 0xFFFFu) | (hi << 16);
 }
 
 /* Diagonal matrix d at base (RT 32, LLM 40, LCM 48). */
-static void diag(uint32_t *reg, unsigned base, int32_t d)
+static void diag(uint32_t *reg, unsigned base, uint32_t d)
 {
     reg[base] = pair(d, 0);
     reg[base + 1] = 0;
     reg[base + 2] = pair(d, 0);
     reg[base + 3] = 0;
-    reg[base + 4] = (uint32_t)d & 0xFFFFu;
+    reg[base + 4] = d & 0xFFFFu;
 }
 
 static void set3(uint32_t *reg, unsigned first, uint32_t v)
@@ -76,11 +78,11 @@ static void set3(uint32_t *reg, unsigned first, uint32_t v)
     reg[first] = reg[first + 1] = reg[first + 2] = v;
 }
 
-static void vectors(uint32_t *reg, int32_t x, int32_t y, int32_t z)
+static void vectors(uint32_t *reg, uint32_t x, uint32_t y, uint32_t z)
 {
     for (unsigned k = 0; k < 3; k++) {
         reg[2 * k] = pair(x, y);
-        reg[2 * k + 1] = (uint32_t)z;
+        reg[2 * k + 1] = z;
     }
 }
 
@@ -175,7 +177,7 @@ static void family_limits(gen *g)
             /* MVMVA with an identity matrix: MAC = V, and V + TR for 0x8000. */
             memset(reg, 0, sizeof reg);
             diag(reg, 32, 1);
-            vectors(reg, t[i], t[i] + 1, t[i] - 1);
+            vectors(reg, (uint32_t)t[i], (uint32_t)t[i] + 1u, (uint32_t)t[i] - 1u);
             reg[PSXGTE_TRX] = 0;
             emit(g, "limits", reg, PSXGTE_CMD(PSXGTE_OP_MVMVA, 0, 0, 0, 3, lm));
             reg[PSXGTE_TRX] = 1;
