@@ -67,7 +67,18 @@ PSXGTE_DECLARE_CMD(unknown)
 
 /* Emit the per-tier entry points of an always-inline body
  * `name##_body(s, cmd, mode)`, or nothing for a command not built. */
-#define PSXGTE_DEFINE_CMD(name) PSXGTE_I_WHEN(PSXGTE_I_HAVE_##name, PSXGTE_DEFINE_CMD_(name))
+#define PSXGTE_DEFINE_CMD(name)                                               \
+    PSXGTE_I_PICK(PSXGTE_I_HAVE_##name, PSXGTE_DEFINE_CMD_(name), PSXGTE_SKIP_CMD_(name))
+/* A left-out body is referenced only from an unused, never emitted stub:
+ * no code and no unused-function warning. */
+#if defined(__GNUC__)
+#  define PSXGTE_I_UNUSED __attribute__((unused))
+#else
+#  define PSXGTE_I_UNUSED
+#endif
+#define PSXGTE_SKIP_CMD_(name)                                                \
+    static void psxgte_i_skip_##name(void) PSXGTE_I_UNUSED;                   \
+    static void psxgte_i_skip_##name(void) { (void)&name##_body; }
 #define PSXGTE_DEFINE_CMD_(name)                                              \
     void psxgte_i_##name(psxgte_state *s, uint32_t cmd)                       \
     {                                                                         \
