@@ -54,3 +54,11 @@ add_test(NAME subset.refuses_the_rest
     ${VEC_FILES} ${SPEC_VEC})
 set_tests_properties(subset.refuses_the_rest PROPERTIES FIXTURES_REQUIRED subset
   PASS_REGULAR_EXPRESSION "^0 passed, 0 failed, [1-9][0-9]* not built\n$")
+if(PSXGTE_SIZE_VARIANTS)
+  add_test(NAME subset.code_left_out
+    COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:psxgte_size_scene>
+      -DFULL=$<TARGET_FILE:psxgte_size_all>
+      -DBUILT=rtpt,ncdt,avsz3,nclip
+      -DLEFT_OUT=rtps,avsz4,mvmva,sqr,op,ncs,nct,nccs,ncct,ncds,cc,cdp,dcpl,dpcs,dpct,intpl,gpf,gpl
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_subset_lib.cmake)
+endif()
