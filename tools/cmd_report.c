@@ -360,6 +360,40 @@ static void write_md_table(FILE *f, unsigned set)
         }
 }
 
+/* One row per command: time per tier, scene error of the inexact outputs. */
+static void write_summary(FILE *f)
+{
+    char a[32], b[32], c[32], d[32];
+    fprintf(f, "## Summary (realistic scene corpus)\n\n");
+    fprintf(f, "ns per command, and the error against exact (mean / max; colour in 8-bit "
+               "units, MVMVA: IR units). EXACT and NOFLAGS have no error in any register but "
+               "FLAG; PRECISE's bytes are exact, its error is that of its unrounded colour.\n\n");
+    fprintf(f, "| command | exact ns | noflags ns | precise ns | float ns | precise error | "
+               "float error |\n|---|--:|--:|--:|--:|--:|--:|\n");
+    for (unsigned i = 0; i < NUM_CMDS; i++) {
+        const row *r = rows[i];
+        if (!built(i)) {
+            fprintf(f, "| %s | not built | | | | | |\n", commands[i].name);
+            continue;
+        }
+        const stats *p = &r[PSXGTE_TIER_PRECISE].set[SET_SCENE];
+        const stats *x = &r[PSXGTE_TIER_FLOAT].set[SET_SCENE];
+        if (has_colour(i))
+            fprintf(f, "| %s | %.1f | %.1f | %.1f | %.1f | %s / %s | %s / %s |\n",
+                    commands[i].name, r[0].ns, r[1].ns, r[2].ns, r[3].ns,
+                    fmt_err(a, sizeof a, mean(p->col_sum, p->col_n)),
+                    fmt_err(b, sizeof b, p->col_max),
+                    fmt_err(c, sizeof c, mean(x->col_sum, x->col_n)),
+                    fmt_err(d, sizeof d, x->col_max));
+        else
+            fprintf(f, "| %s | %.1f | %.1f | %.1f | %.1f | 0 / 0 | %s / %s (IR) |\n",
+                    commands[i].name, r[0].ns, r[1].ns, r[2].ns, r[3].ns,
+                    fmt_err(c, sizeof c, mean(x->ir_sum, x->ir_n)),
+                    fmt_err(d, sizeof d, x->ir_max));
+    }
+    fprintf(f, "\n");
+}
+
 typedef struct size_row {
     const char *name, *commands, *path;
 } size_row;
@@ -376,6 +410,7 @@ static void write_md(FILE *f, unsigned long hw_cases, double seconds)
                "error of the pushed colours in 8-bit units (the precise tier: its unrounded "
                "colour clamped to 0..255); *IR*: absolute error of IR1..3 in IR units.\n\n",
             PSXGTE_VERSION_STRING, seconds, TIME_REPEATS, TIME_STATES);
+    write_summary(f);
     fprintf(f, "## Realistic scene corpus (%u states per command, fixed seed)\n\n", SCENE_CASES);
     write_md_table(f, SET_SCENE);
     fprintf(f, "\n## Hardware vectors (%lu cases of these commands)\n\n", hw_cases);
