@@ -26,12 +26,16 @@ typedef void (*psxgte_handler)(psxgte_state *s, uint32_t cmd);
     PSXGTE_INTERNAL void psxgte_i_##name##_fl(psxgte_state *s, uint32_t cmd);
 
 /* Compile-time selection on a 0/1 macro (the PSXGTE_I_HAVE_<name> of
- * psxgte_config.h): PSXGTE_I_WHEN keeps its tokens only for 1, PSXGTE_I_PICK
- * chooses one of two. Commands left out of PSXGTE_COMMANDS so leave no code. */
+ * psxgte_config.h): PSXGTE_I_WHEN keeps its tokens only for 1, PSXGTE_I_UNLESS
+ * only for 0, PSXGTE_I_PICK chooses one of two (comma-free) alternatives. Commands left out of PSXGTE_COMMANDS so leave no code. */
 #define PSXGTE_I_WHEN(c, ...) PSXGTE_I_WHEN_(c, __VA_ARGS__)
 #define PSXGTE_I_WHEN_(c, ...) PSXGTE_I_WHEN_##c(__VA_ARGS__)
 #define PSXGTE_I_WHEN_1(...) __VA_ARGS__
 #define PSXGTE_I_WHEN_0(...)
+#define PSXGTE_I_UNLESS(c, ...) PSXGTE_I_UNLESS_(c, __VA_ARGS__)
+#define PSXGTE_I_UNLESS_(c, ...) PSXGTE_I_UNLESS_##c(__VA_ARGS__)
+#define PSXGTE_I_UNLESS_1(...)
+#define PSXGTE_I_UNLESS_0(...) __VA_ARGS__
 #define PSXGTE_I_PICK(c, a, b) PSXGTE_I_PICK_(c, a, b)
 #define PSXGTE_I_PICK_(c, a, b) PSXGTE_I_PICK_##c(a, b)
 #define PSXGTE_I_PICK_1(a, b) a
@@ -68,7 +72,8 @@ PSXGTE_DECLARE_CMD(unknown)
 /* Emit the per-tier entry points of an always-inline body
  * `name##_body(s, cmd, mode)`, or nothing for a command not built. */
 #define PSXGTE_DEFINE_CMD(name)                                               \
-    PSXGTE_I_PICK(PSXGTE_I_HAVE_##name, PSXGTE_DEFINE_CMD_(name), PSXGTE_SKIP_CMD_(name))
+    PSXGTE_I_WHEN(PSXGTE_I_HAVE_##name, PSXGTE_DEFINE_CMD_(name))               \
+    PSXGTE_I_UNLESS(PSXGTE_I_HAVE_##name, PSXGTE_SKIP_CMD_(name))
 /* A left-out body is referenced only from an unused, never emitted stub:
  * no code and no unused-function warning. */
 #if defined(__GNUC__)
