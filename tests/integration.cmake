@@ -24,7 +24,8 @@ add_test(NAME api.version COMMAND test_version)
 
 # ---- precision hooks: a second build of the library with them compiled in
 add_library(psxgte_hooks STATIC ${PSXGTE_SOURCES})
-target_include_directories(psxgte_hooks PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(psxgte_hooks PUBLIC ${PROJECT_SOURCE_DIR}/include
+  PRIVATE ${PSXGTE_CONFIG_DIR})
 set_target_properties(psxgte_hooks PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF
   C_VISIBILITY_PRESET hidden)
 target_compile_options(psxgte_hooks PRIVATE ${PSXGTE_WARNINGS})
@@ -52,7 +53,8 @@ add_test(NAME hooks.same_results COMMAND ${CMAKE_COMMAND}
 
 # ---- exported symbols of the static library and of a shared build
 add_library(psxgte_shared_check SHARED ${PSXGTE_SOURCES})
-target_include_directories(psxgte_shared_check PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(psxgte_shared_check PUBLIC ${PROJECT_SOURCE_DIR}/include
+  PRIVATE ${PSXGTE_CONFIG_DIR})
 set_target_properties(psxgte_shared_check PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF
   C_VISIBILITY_PRESET hidden)
 target_compile_definitions(psxgte_shared_check PRIVATE PSXGTE_BUILDING PUBLIC PSXGTE_SHARED)

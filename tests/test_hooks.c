@@ -11,6 +11,8 @@
  */
 #include "test_util.h"
 
+#define BIT_EXACT_TIERS (PSXGTE_TIER_PRECISE + 1)
+
 #if defined(PSXGTE_ENABLE_HOOKS) && PSXGTE_ENABLE_HOOKS && !defined(PSXGTE_TEST_HOOKS_UNSET)
 #define WITH_HOOKS 1
 #else
@@ -140,7 +142,8 @@ int main(int argc, char **argv)
     test_vectors tv;
     test_load_vectors(&tv, argc, argv);
     unsigned long cases = 0, failed = 0;
-    for (unsigned tier = 0; tier < PSXGTE_NUM_TIERS; tier++) {
+    /* The bit-exact tiers; the float tier computes no hook values. */
+    for (unsigned tier = 0; tier < BIT_EXACT_TIERS; tier++) {
         for (size_t f = 0; f < tv.nfiles; f++) {
             for (size_t k = 0; k < tv.files[f].ncases; k++) {
                 const vec_case *c = &tv.files[f].cases[k];
@@ -163,11 +166,11 @@ int main(int argc, char **argv)
         }
     }
     CHECK(failed == 0, "%lu vector cases failed", failed);
-    /* A random command stream over random states, every tier. */
+    /* A random command stream over random states, every bit-exact tier. */
     for (int i = 0; i < 3000; i++) {
         psxgte_state s;
         test_random_state(&s);
-        psxgte_set_tier(&s, (psxgte_tier)(test_rand() % PSXGTE_NUM_TIERS));
+        psxgte_set_tier(&s, (psxgte_tier)(test_rand() % BIT_EXACT_TIERS));
         for (int j = 0; j < 4; j++) {
             run(&s, test_rand());
             digest_state(&s);

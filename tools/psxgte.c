@@ -16,12 +16,12 @@ typedef struct subcommand {
 
 static const subcommand subcommands[] = {
     {"check", cmd_check, "replay .vec golden vectors and compare every read"},
-    {"scene", cmd_scene, "light and draw a scene on the GTE: trace and PNG"},
-
     {"replay", cmd_replay, "execute traces, check expected reads per section"},
     {"run", cmd_run, "execute a trace, print the final registers decoded"},
     {"needs", cmd_needs, "commands, registers, FLAG use and limiters of a trace"},
     {"import", cmd_import, "convert a PCSX or Avocado GTE log to a trace"},
+    {"scene", cmd_scene, "light and draw a scene on the GTE: trace and PNG"},
+    {"report", cmd_report, "error against run time per tier, library size per configuration"},
 };
 
 static void usage(FILE *f)

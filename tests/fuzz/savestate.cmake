@@ -8,7 +8,8 @@ if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
   return()
 endif()
 add_executable(fuzz_savestate ${CMAKE_CURRENT_LIST_DIR}/fuzz_savestate.c ${PSXGTE_SOURCES})
-target_include_directories(fuzz_savestate PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(fuzz_savestate PRIVATE ${PROJECT_SOURCE_DIR}/include
+  ${PSXGTE_CONFIG_DIR})
 set_target_properties(fuzz_savestate PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 target_compile_definitions(fuzz_savestate PRIVATE PSXGTE_BUILDING)
 target_compile_options(fuzz_savestate PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined
