@@ -238,6 +238,9 @@ add_test(NAME tiers.properties COMMAND tier_props ${VEC_FILES} ${SPEC_VEC})
 foreach(tier noflags precise)
   add_test(NAME tiers.${tier}.vectors
            COMMAND psxgte_cli check --quiet --tier ${tier} ${VEC_FILES} ${SPEC_VEC})
+  add_test(NAME tiers.${tier}.replay
+           COMMAND psxgte_cli replay --quiet --tier ${tier} ${VEC_FILES} ${SPEC_VEC})
+  set_tests_properties(tiers.${tier}.replay PROPERTIES PASS_REGULAR_EXPRESSION "^1376 passed, 0 failed")
 endforeach()
 
 # ---------------------------------------------------------------- subset

@@ -30,9 +30,6 @@ static void check_usage(FILE *f)
             "  unreadable or malformed input.\n");
 }
 
-static const char *const tier_names[PSXGTE_NUM_TIERS] = {"exact", "noflags", "precise",
-                                                          "float"};
-
 /* floor() and 0..255 clamp of a precise colour channel. */
 static uint32_t round_back(float v)
 {
@@ -136,10 +133,7 @@ int cmd_check(int argc, char **argv)
             filtered = 1;
         } else if (!strcmp(a, "--tier") || !strncmp(a, "--tier=", 7)) {
             const char *name = a[6] == '=' ? a + 7 : (i + 1 < argc ? argv[++i] : NULL);
-            int found = -1;
-            for (int t = 0; name && t < PSXGTE_NUM_TIERS; t++)
-                if (!strcmp(name, tier_names[t]))
-                    found = t;
+            int found = util_parse_tier(name);
             if (found < 0) {
                 fprintf(stderr, "psxgte check: --tier needs exact, noflags, precise or float\n");
                 return EXIT_BAD_INPUT;

@@ -16,13 +16,15 @@
 static void replay_usage(FILE *f)
 {
     fprintf(f,
-            "usage: psxgte replay [--quiet] [--stream] [--bench] TRACE...\n"
+            "usage: psxgte replay [--quiet] [--stream] [--tier T] [--bench] TRACE...\n"
             "  Executes each trace (or .vec file) from the power-on state and checks\n"
             "  every read that gives an expected value. A section passes when all its\n"
             "  checked reads match. '-' reads standard input.\n"
             "  --quiet        print only the summary line\n"
             "  --stream       print each mismatch at once; by default the report is\n"
             "                 held back until every file has been read without error\n"
+            "  --tier T       exact (default), noflags (FLAG reads are not compared),\n"
+            "                 precise or float\n"
             "  --bench        measure throughput instead (nothing is checked)\n"
             "  Last line: 'N passed, N failed' (sections). Exit 0 all passed, 1 a\n"
             "  section failed, 2 unreadable or malformed input (no summary line).\n");
@@ -48,10 +50,11 @@ typedef struct tally {
 
 /* Execute one open trace, mismatches to out (NULL: none); -1 on malformed
  * input (message printed). */
-static int execute(trace_reader *r, FILE *out, tally *t)
+static int execute(trace_reader *r, FILE *out, tally *t, psxgte_tier tier)
 {
     psxgte_state s;
     psxgte_reset(&s);
+    psxgte_set_tier(&s, tier);
     trace_stmt st;
     int got, open_section = 0, section_failed = 0;
     char section[TRACE_NAME_MAX + 1] = "";
@@ -71,13 +74,15 @@ static int execute(trace_reader *r, FILE *out, tally *t)
             break;
         case TRACE_RESET:
             psxgte_reset(&s);
+            psxgte_set_tier(&s, tier);
             break;
         case TRACE_WRITE:
             psxgte_write(&s, st.reg, st.value);
             break;
         case TRACE_READ: {
             uint32_t actual = psxgte_read(&s, st.reg);
-            if (st.checked && actual != st.value) {
+            if (st.checked && actual != st.value &&
+                !(tier == PSXGTE_TIER_NOFLAGS && st.reg == PSXGTE_FLAG)) {
                 section_failed = 1;
                 if (out) {
                     fprintf(out, "%s:%ld: %s:", r->name, st.line, section);
@@ -158,7 +163,7 @@ static int bench_pass(int pass, char **files, int nfiles, tally *t, unsigned lon
             fprintf(stderr, "%s\n", trace_error(&r));
             return -1;
         }
-        int bad = pass == PASS_PARSE ? validate(&r) : execute(&r, NULL, t);
+        int bad = pass == PASS_PARSE ? validate(&r) : execute(&r, NULL, t, PSXGTE_TIER_EXACT);
         trace_close(&r);
         if (bad)
             return -1;
@@ -205,6 +210,7 @@ static int bench(char **files, int nfiles)
 int cmd_replay(int argc, char **argv)
 {
     int quiet = 0, stream = 0, do_bench = 0, first = argc;
+    psxgte_tier tier = PSXGTE_TIER_EXACT;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
@@ -216,6 +222,14 @@ int cmd_replay(int argc, char **argv)
             stream = 1;
         } else if (!strcmp(a, "--bench")) {
             do_bench = 1;
+        } else if (!strcmp(a, "--tier") || !strncmp(a, "--tier=", 7)) {
+            const char *name = a[6] == '=' ? a + 7 : (i + 1 < argc ? argv[++i] : NULL);
+            int found = util_parse_tier(name);
+            if (found < 0) {
+                fprintf(stderr, "psxgte replay: --tier needs exact, noflags, precise or float\n");
+                return EXIT_BAD_INPUT;
+            }
+            tier = (psxgte_tier)found;
         } else if (!strcmp(a, "--")) {
             first = i + 1;
             break;
@@ -254,7 +268,7 @@ int cmd_replay(int argc, char **argv)
             bad = 1;
             break;
         }
-        bad = execute(&r, out, &t) != 0;
+        bad = execute(&r, out, &t, tier) != 0;
         trace_close(&r);
     }
     if (out && out != stdout) {

@@ -361,3 +361,19 @@ const char *util_scan_vec_pair(const char *s, const char *end, unsigned *reg, ui
     *value = v;
     return s;
 }
+
+static const char *const tier_names[PSXGTE_NUM_TIERS] = {"exact", "noflags", "precise",
+                                                          "float"};
+
+int util_parse_tier(const char *name)
+{
+    for (int t = 0; name && t < PSXGTE_NUM_TIERS; t++)
+        if (!strcmp(name, tier_names[t]))
+            return t;
+    return -1;
+}
+
+const char *util_tier_name(int tier)
+{
+    return tier >= 0 && tier < PSXGTE_NUM_TIERS ? tier_names[tier] : NULL;
+}

@@ -23,6 +23,10 @@ int util_read_file(const char *path, char **buf, size_t *len, char *err, size_t 
 void util_flag_names(uint32_t mask, char *out, size_t outlen);
 /* Print one register mismatch line, FLAG decoded by bit name. */
 void util_print_mismatch(FILE *f, unsigned reg, uint32_t expected, uint32_t actual);
+/* Tier from its command-line name (exact, noflags, precise, float); -1 if
+ * none. util_tier_name is the reverse. */
+int util_parse_tier(const char *name);
+const char *util_tier_name(int tier);
 /* Opcode from a mnemonic ("NCDS") or a number ("0x13", "19"); -1 if neither. */
 int util_parse_opcode(const char *s);
 
