@@ -60,23 +60,6 @@ void trace_close(trace_reader *r)
     r->pairs = NULL;
 }
 
-static int is_space(char c)
-{
-    return c == ' ' || c == '\t' || c == '\r';
-}
-
-static size_t next_token(const char **pos, const char *end, const char **tok)
-{
-    const char *s = *pos;
-    while (s < end && is_space(*s))
-        s++;
-    const char *t = s;
-    while (s < end && !is_space(*s))
-        s++;
-    *tok = t;
-    *pos = s;
-    return (size_t)(s - t);
-}
 
 /* Report a token that did not parse: as binary data when it holds a
  * control byte (that is what it most likely is), else with msg. */
@@ -121,7 +104,7 @@ static int parse_reg(trace_reader *r, const char *line, const char **pos, const 
                      const char *what, unsigned *reg)
 {
     const char *tok;
-    size_t len = next_token(pos, end, &tok);
+    size_t len = util_next_token(pos, end, &tok);
     if (len == 0)
         return fail(r, (size_t)(tok - line) + 1, "'%s' needs a register", what);
     int n = util_parse_reg(tok, len);
@@ -144,7 +127,7 @@ static int value_error(trace_reader *r, const char *line, const char *tok, size_
 static int no_more(trace_reader *r, const char *line, const char **pos, const char *end)
 {
     const char *tok;
-    size_t len = next_token(pos, end, &tok);
+    size_t len = util_next_token(pos, end, &tok);
     if (len)
         return bad_token(r, line, tok, len, "unexpected text");
     return 0;
@@ -159,7 +142,7 @@ static int parse_fields(trace_reader *r, const char *line, const char **pos, con
     unsigned val[5] = {0}, seen = 0;
     for (;;) {
         const char *tok;
-        size_t len = next_token(pos, end, &tok);
+        size_t len = util_next_token(pos, end, &tok);
         if (len == 0)
             break;
         const char *eq = memchr(tok, '=', len);
@@ -205,7 +188,7 @@ static int parse_trace_line(trace_reader *r, const char *line, size_t len, trace
     if (!end)
         end = line + len;
     const char *pos = line, *tok;
-    size_t tlen = next_token(&pos, end, &tok);
+    size_t tlen = util_next_token(&pos, end, &tok);
     if (tlen == 0)
         return 0;
     st->line = r->lines.line;
@@ -215,7 +198,7 @@ static int parse_trace_line(trace_reader *r, const char *line, size_t len, trace
         if (parse_reg(r, line, &pos, end, "w", &st->reg))
             return -1;
         const char *v;
-        size_t vlen = next_token(&pos, end, &v);
+        size_t vlen = util_next_token(&pos, end, &v);
         if (vlen == 0)
             return fail(r, (size_t)(v - line) + 1, "'w' needs a value");
         int code = util_parse_value(v, vlen, &st->value);
@@ -226,7 +209,7 @@ static int parse_trace_line(trace_reader *r, const char *line, size_t len, trace
         if (parse_reg(r, line, &pos, end, "r", &st->reg))
             return -1;
         const char *v;
-        size_t vlen = next_token(&pos, end, &v);
+        size_t vlen = util_next_token(&pos, end, &v);
         if (vlen) {
             int code = util_parse_value(v, vlen, &st->value);
             if (code)
@@ -235,7 +218,7 @@ static int parse_trace_line(trace_reader *r, const char *line, size_t len, trace
         }
     } else if (kw(tok, tlen, "section")) {
         const char *n;
-        size_t nlen = next_token(&pos, end, &n);
+        size_t nlen = util_next_token(&pos, end, &n);
         if (nlen == 0)
             return fail(r, (size_t)(n - line) + 1, "'section' needs a name");
         for (size_t i = 0; i < nlen; i++) {
@@ -254,7 +237,7 @@ static int parse_trace_line(trace_reader *r, const char *line, size_t len, trace
         st->op = TRACE_RESET;
     } else if (kw(tok, tlen, "cmd")) {
         const char *v;
-        size_t vlen = next_token(&pos, end, &v);
+        size_t vlen = util_next_token(&pos, end, &v);
         if (vlen == 0)
             return fail(r, (size_t)(v - line) + 1, "'cmd' needs a hex command word");
         const char *h = v;
@@ -289,18 +272,18 @@ static int parse_trace_line(trace_reader *r, const char *line, size_t len, trace
 static int parse_vec_line(trace_reader *r, const char *line, size_t len, trace_stmt *st)
 {
     const char *end = line + len, *pos = line, *tok;
-    size_t tlen = next_token(&pos, end, &tok);
+    size_t tlen = util_next_token(&pos, end, &tok);
     if (tlen == 0 || tok[0] == '#')
         return 0;
     if (r->vec_want == 0) {
         if (tlen != 4 || memcmp(tok, "case", 4) != 0)
             return bad_token(r, line, tok, tlen, "expected 'case NAME OPCODE', got");
         const char *nm, *op, *extra;
-        size_t nlen = next_token(&pos, end, &nm);
-        size_t olen = next_token(&pos, end, &op);
+        size_t nlen = util_next_token(&pos, end, &nm);
+        size_t olen = util_next_token(&pos, end, &op);
         if (nlen == 0 || olen == 0)
             return fail(r, (size_t)(op - line) + 1, "'case' needs a name and an opcode");
-        if (next_token(&pos, end, &extra) != 0)
+        if (util_next_token(&pos, end, &extra) != 0)
             return fail(r, (size_t)(extra - line) + 1, "unexpected text after the opcode");
         if (olen == 4 && memcmp(op, "none", 4) == 0) {
             r->vec_has_cmd = 0;
@@ -344,7 +327,7 @@ static int parse_vec_line(trace_reader *r, const char *line, size_t len, trace_s
         if (!e) {
             /* unusual but maybe valid (leading zeros), or an error */
             const char *t;
-            size_t tlen2 = next_token(&p, end, &t);
+            size_t tlen2 = util_next_token(&p, end, &t);
             char why[160];
             if (util_parse_vec_pair(t, tlen2, &reg, &value, why, sizeof why))
                 return fail(r, (size_t)(t - line) + 1, "%s", why);
@@ -429,7 +412,7 @@ int trace_next(trace_reader *r, trace_stmt *st)
         }
         if (!r->started) {
             const char *pos = line, *tok;
-            size_t tlen = next_token(&pos, line + len, &tok);
+            size_t tlen = util_next_token(&pos, line + len, &tok);
             if (tlen && tok[0] != '#') {
                 r->started = 1;
                 r->vec = tlen == 4 && memcmp(tok, "case", 4) == 0;

@@ -19,6 +19,24 @@ static const unsigned char hex_class[256] = {
     [' '] = 17, ['\t'] = 17, ['\r'] = 17,
 };
 
+int util_is_space(char c)
+{
+    return c == ' ' || c == '\t' || c == '\r';
+}
+
+size_t util_next_token(const char **pos, const char *end, const char **tok)
+{
+    const char *s = *pos;
+    while (s < end && util_is_space(*s))
+        s++;
+    const char *t = s;
+    while (s < end && !util_is_space(*s))
+        s++;
+    *tok = t;
+    *pos = s;
+    return (size_t)(s - t);
+}
+
 static int hex_digit(char c)
 {
     unsigned k = hex_class[(unsigned char)c];

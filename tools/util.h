@@ -12,6 +12,11 @@
 
 enum { UTIL_HEX_OK = 0, UTIL_HEX_BAD = 1, UTIL_HEX_OVERLONG = 2 };
 
+/* Space, tab or CR: the separators of the line formats. */
+int util_is_space(char c);
+/* Next separator-delimited token of [*pos, end): sets *tok, advances *pos,
+ * returns the token's length (0 at the end of the line). */
+size_t util_next_token(const char **pos, const char *end, const char **tok);
 /* Hex digits only (no 0x), 1..8 of them. */
 int util_parse_hex32(const char *s, size_t len, uint32_t *out);
 /* Decimal digits only, value <= max; returns 1 on success. */

@@ -30,24 +30,6 @@ static int fail(parser *p, const char *fmt, ...)
     return -1;
 }
 
-static int is_space(char c)
-{
-    return c == ' ' || c == '\t' || c == '\r';
-}
-
-/* Next whitespace-separated token of [*pos, end); returns its length. */
-static size_t next_token(const char **pos, const char *end, const char **tok)
-{
-    const char *s = *pos;
-    while (s < end && is_space(*s))
-        s++;
-    const char *t = s;
-    while (s < end && !is_space(*s))
-        s++;
-    *tok = t;
-    *pos = s;
-    return (size_t)(s - t);
-}
 
 static int parse_pairs(parser *p, const char *s, const char *end, vec_pair **out, size_t *n)
 {
@@ -56,7 +38,7 @@ static int parse_pairs(parser *p, const char *s, const char *end, vec_pair **out
     *n = 0;
     for (;;) {
         const char *tok;
-        size_t len = next_token(&s, end, &tok);
+        size_t len = util_next_token(&s, end, &tok);
         if (len == 0)
             return 0;
         unsigned reg;
@@ -118,7 +100,7 @@ int vec_parse(const char *name, const char *buf, size_t len, vec_file *out, char
         const char *eol = nl ? nl : end;
         p.line++;
         const char *pos = s, *tok;
-        size_t tlen = next_token(&pos, eol, &tok);
+        size_t tlen = util_next_token(&pos, eol, &tok);
         s = nl ? nl + 1 : end;
         if (tlen == 0 || tok[0] == '#')
             continue;
@@ -129,13 +111,13 @@ int vec_parse(const char *name, const char *buf, size_t len, vec_file *out, char
                 goto error;
             }
             const char *nm, *op, *extra;
-            size_t nlen = next_token(&pos, eol, &nm);
-            size_t olen = next_token(&pos, eol, &op);
+            size_t nlen = util_next_token(&pos, eol, &nm);
+            size_t olen = util_next_token(&pos, eol, &op);
             if (nlen == 0 || olen == 0) {
                 fail(&p, "'case' needs a name and an opcode");
                 goto error;
             }
-            if (next_token(&pos, eol, &extra) != 0) {
+            if (util_next_token(&pos, eol, &extra) != 0) {
                 fail(&p, "unexpected text after the opcode");
                 goto error;
             }

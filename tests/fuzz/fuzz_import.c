@@ -1,6 +1,7 @@
 /*
- * Fuzz the pcsx log importer: a log is refused with a positioned error,
- * or converted to a trace that the trace reader accepts in full.
+ * Fuzz a log importer (FUZZ_IMPORT_FORMAT: IMPORT_PCSX or IMPORT_AVOCADO,
+ * one fuzzer each): a log is refused with a positioned error, or converted
+ * to a trace that the trace reader accepts in full.
  * SPDX-License-Identifier: MIT
  */
 #include <stdint.h>
@@ -21,7 +22,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     FILE *out = open_memstream(&buf, &len);
     if (!out)
         abort();
-    import_format format = IMPORT_PCSX;
+    import_format format = FUZZ_IMPORT_FORMAT;
     char err[400];
     int bad = import_convert(&in, &format, out, err, sizeof err);
     lines_close(&in);
