@@ -57,7 +57,9 @@ static void check_one(const char *what, const psxgte_state *before, uint32_t cmd
         }
         /* Only the precise tier moves the precise FIFO. */
         int32_t want[3][3];
-        memcpy(want, t == PSXGTE_TIER_PRECISE ? ref.precise : before->precise_rgb, sizeof want);
+        memcpy(want, t == PSXGTE_TIER_PRECISE ? (const void *)ref.precise
+                                              : (const void *)before->precise_rgb,
+               sizeof want);
         for (unsigned f = 0; f < 3; f++)
             for (unsigned c = 0; c < 3; c++)
                 if (s.precise_rgb[f][c] != want[f][c])
