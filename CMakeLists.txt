@@ -28,7 +28,8 @@ add_library(psxgte
   src/regs.c
   src/geometry.c
   src/lighting.c
-  src/dispatch.c)
+  src/dispatch.c
+  src/decode.c)
 add_library(psxgte::psxgte ALIAS psxgte)
 target_include_directories(psxgte PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -57,7 +58,8 @@ if(PSXGTE_BUILD_TOOLS OR PSXGTE_BUILD_TESTS)
 
   add_executable(psxgte_cli
     tools/psxgte.c
-    tools/cmd_check.c)
+    tools/cmd_check.c
+    tools/cmd_bench.c)
   set_target_properties(psxgte_cli PROPERTIES OUTPUT_NAME psxgte C_STANDARD 99 C_EXTENSIONS OFF)
   target_compile_options(psxgte_cli PRIVATE ${PSXGTE_WARNINGS})
   target_compile_definitions(psxgte_cli PRIVATE _POSIX_C_SOURCE=200809L)

@@ -230,6 +230,33 @@ PSXGTE_API int psxgte_cop2(psxgte_state *s, uint32_t instruction, uint32_t *gpr)
 /* Register name ("VXY0", "FLAG", ...) of 0..63, or NULL. */
 PSXGTE_API const char *psxgte_reg_name(unsigned reg);
 
+/* ------------------------------------------------------------------------
+ * Decode once, run many times (interpreters, recompilers)
+ * ---------------------------------------------------------------------- */
+
+/* A command word turned into a handler specialised for its opcode and
+ * fields (sf, lm and, for MVMVA, mx, v and cv) in one tier. Plain data:
+ * copy it, cache it next to the instruction; it stays valid for the life
+ * of the library. Running it equals psxgte_execute_tier(s, command, tier)
+ * in every register, FLAG included (NOFLAGS: FLAG untouched). */
+typedef struct psxgte_decoded {
+    void (*run)(psxgte_state *s, uint32_t command);
+    uint32_t command;  /* the 25-bit command word */
+    int cycles;        /* what psxgte_execute would return */
+} psxgte_decoded;
+
+/* Decode a command word (bits 25..31 ignored) for a tier (out of range:
+ * EXACT). Never fails: unknown opcodes decode to their documented
+ * behaviour. */
+PSXGTE_API psxgte_decoded psxgte_decode(uint32_t command, psxgte_tier tier);
+
+/* Run a decoded command; returns its cycle count. */
+static inline int psxgte_run_decoded(psxgte_state *s, const psxgte_decoded *d)
+{
+    d->run(s, d->command);
+    return d->cycles;
+}
+
 #ifdef __cplusplus
 }
 #endif

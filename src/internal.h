@@ -49,6 +49,9 @@ PSXGTE_DECLARE_CMD(gpl)
 /* dispatch.c */
 PSXGTE_DECLARE_CMD(unknown)
 
+/* dispatch.c: handlers indexed by tier, then opcode. */
+PSXGTE_INTERNAL extern const psxgte_handler psxgte_i_tables[PSXGTE_NUM_TIERS][64];
+
 /* Emit the per-tier entry points of an always-inline body
  * `name##_body(s, cmd, mode)`. */
 #define PSXGTE_DEFINE_CMD(name)                                               \

@@ -16,6 +16,7 @@ typedef struct subcommand {
 
 static const subcommand subcommands[] = {
     {"check", cmd_check, "replay .vec golden vectors and compare every read"},
+    {"bench", cmd_bench, "time every command and tier, or run one command N times"},
 };
 
 static void usage(FILE *f)
