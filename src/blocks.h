@@ -149,4 +149,174 @@ PSXGTE_INLINE void light(psxgte_state *s, unsigned k, unsigned sh, int lm, uint3
     matvec(s, m, v, bk, sh, lm, fl);
 }
 
+
+/* ------------------------------------------------------------------------
+ * Fast-path blocks. Values stay in locals (only the final MAC/IR/colour
+ * reach the state) and FLAG is built once per command:
+ *  - a product of two s16 is at most 2^30, so without a translation no sum
+ *    of three can leave 44 bits; with T << 12 none can while every |T| is
+ *    below 2^31 - 2^20 (tr_fits), otherwise the command takes its full
+ *    path. Wrapping never changes a result: MAC = bits sh..sh+31 of the sum;
+ *  - every limiter ORs (limited ^ unlimited) into a per-channel word, which
+ *    is non-zero exactly when some stage of that channel saturated.
+ * ---------------------------------------------------------------------- */
+
+#if defined(__GNUC__)
+#  define PSXGTE_NOINLINE static __attribute__((noinline, cold))
+#else
+#  define PSXGTE_NOINLINE static
+#endif
+
+typedef struct fdirt {
+    uint32_t ir[3];  /* IR1..3 saturation, FLAG bits 24..22 */
+    uint32_t col[3]; /* colour R, G, B saturation, FLAG bits 21..19 */
+} fdirt;
+
+#define FDIRT_INIT {{0, 0, 0}, {0, 0, 0}}
+
+/* All three words of a translation below 2^31 - 2^20 in magnitude. */
+PSXGTE_INLINE int tr_fits(const psxgte_state *s, unsigned base)
+{
+    uint32_t a = s->reg[base] + 0x80100000u;
+    uint32_t b = s->reg[base + 1] + 0x80100000u;
+    uint32_t c = s->reg[base + 2] + 0x80100000u;
+    uint32_t m = a < b ? a : b;
+    m = m < c ? m : c;
+    return m >= 0x00200000u;
+}
+
+/* IR limiter with lower bound lo (0 or -0x8000). */
+PSXGTE_INLINE int32_t fclamp(int32_t x, int32_t lo, uint32_t *dirt)
+{
+    int32_t v = x < lo ? lo : x;
+    v = v > 0x7FFF ? 0x7FFF : v;
+    *dirt |= (uint32_t)v ^ (uint32_t)x;
+    return v;
+}
+
+PSXGTE_INLINE void fclamp3(const int32_t mac[3], int32_t lo, int32_t ir[3], fdirt *d)
+{
+    for (unsigned r = 0; r < 3; r++)
+        ir[r] = fclamp(mac[r], lo, &d->ir[r]);
+}
+
+/* mac = (t + M * v) >> sh, t NULL for none; no 44-bit checks (see above). */
+PSXGTE_INLINE void fmatvec(const int32_t m[9], const int32_t v[3], const int64_t *t, unsigned sh,
+                           int32_t mac[3])
+{
+    for (unsigned r = 0; r < 3; r++) {
+        int64_t a = (t ? t[r] : 0) + (int64_t)(m[3 * r] * v[0]) + (int64_t)(m[3 * r + 1] * v[1]) +
+                    (int64_t)(m[3 * r + 2] * v[2]);
+        mac[r] = s32(asr64(a, sh));
+    }
+}
+
+/* IR1..3 as stored (already sign-extended). */
+PSXGTE_INLINE void fload_ir(const psxgte_state *s, int32_t v[3])
+{
+    for (unsigned r = 0; r < 3; r++)
+        v[r] = s32(s->reg[PSXGTE_IR1 + r]);
+}
+
+PSXGTE_INLINE void fstore_mac_ir(psxgte_state *s, const int32_t mac[3], const int32_t ir[3])
+{
+    for (unsigned r = 0; r < 3; r++) {
+        s->reg[PSXGTE_MAC1 + r] = (uint32_t)mac[r];
+        s->reg[PSXGTE_IR1 + r] = (uint32_t)ir[r];
+    }
+}
+
+/* The colour word of MAC1..3 (CODE from bits 24..31 of `code`). */
+PSXGTE_INLINE uint32_t fcolour(const int32_t mac[3], uint32_t code, fdirt *d)
+{
+    uint32_t out = code & 0xFF000000u;
+    for (unsigned r = 0; r < 3; r++) {
+        int32_t c = (int32_t)asr64(mac[r], 4);
+        int32_t v = c < 0 ? 0 : c;
+        v = v > 0xFF ? 0xFF : v;
+        d->col[r] |= (uint32_t)v ^ (uint32_t)c;
+        out |= (uint32_t)v << (8 * r);
+    }
+    return out;
+}
+
+/* One colour FIFO push of MAC1..3 (single-vector commands). */
+PSXGTE_INLINE void fpush(psxgte_state *s, const int32_t mac[3], fdirt *d, unsigned mode)
+{
+    uint32_t c = fcolour(mac, s->reg[PSXGTE_RGBC], d);
+    s->reg[PSXGTE_RGB0] = s->reg[PSXGTE_RGB1];
+    s->reg[PSXGTE_RGB1] = s->reg[PSXGTE_RGB2];
+    s->reg[PSXGTE_RGB2] = c;
+    PSXGTE_HOOK_COLOUR(s, mac[0], mac[1], mac[2]);
+    if (mode & MODE_PRECISE) {
+        for (unsigned r = 0; r < 3; r++) {
+            s->precise_rgb[0][r] = s->precise_rgb[1][r];
+            s->precise_rgb[1][r] = s->precise_rgb[2][r];
+            s->precise_rgb[2][r] = mac[r];
+        }
+    }
+}
+
+/* Push k (0..2) of a triple command: after three pushes the FIFO holds
+ * exactly the three colours, so each is stored in its final place. */
+PSXGTE_INLINE void fpush_at(psxgte_state *s, unsigned k, const int32_t mac[3], fdirt *d,
+                            unsigned mode)
+{
+    s->reg[PSXGTE_RGB0 + k] = fcolour(mac, s->reg[PSXGTE_RGBC], d);
+    PSXGTE_HOOK_COLOUR(s, mac[0], mac[1], mac[2]);
+    if (mode & MODE_PRECISE)
+        for (unsigned r = 0; r < 3; r++)
+            s->precise_rgb[k][r] = mac[r];
+}
+
+/* FLAG from the dirt words plus any other bits (exact tiers only). */
+PSXGTE_INLINE void fstore_flag(psxgte_state *s, const fdirt *d, uint32_t other, unsigned mode)
+{
+    if (!(mode & MODE_FLAGS))
+        return;
+    uint32_t fl = other;
+    fl |= (d->ir[0] ? PSXGTE_FLAG_IR1_SAT : 0u) | (d->ir[1] ? PSXGTE_FLAG_IR2_SAT : 0u) |
+          (d->ir[2] ? PSXGTE_FLAG_IR3_SAT : 0u) | (d->col[0] ? PSXGTE_FLAG_R_SAT : 0u) |
+          (d->col[1] ? PSXGTE_FLAG_G_SAT : 0u) | (d->col[2] ? PSXGTE_FLAG_B_SAT : 0u);
+    s->reg[PSXGTE_FLAG] = flag_final(fl);
+}
+
+/* Stage 1 of the lighting commands: IR = limB(LLM * Vk). */
+PSXGTE_INLINE void flight1(const psxgte_state *s, const int32_t llm[9], unsigned k, unsigned sh,
+                           int32_t lo, int32_t ir[3], fdirt *d)
+{
+    int32_t v[3], mac[3];
+    load_vector(s, k, v);
+    fmatvec(llm, v, NULL, sh, mac);
+    fclamp3(mac, lo, ir, d);
+}
+
+/* Stage 2: MAC = BK + LCM * IR, IR = limB(MAC). */
+PSXGTE_INLINE void flight2(const int32_t lcm[9], const int64_t bk[3], int32_t ir[3], unsigned sh,
+                           int32_t lo, int32_t mac[3], fdirt *d)
+{
+    int32_t v[3] = {ir[0], ir[1], ir[2]};
+    fmatvec(lcm, v, bk, sh, mac);
+    fclamp3(mac, lo, ir, d);
+}
+
+/* Depth cue of base towards FC by IR0 (base = colour << 16, C*IR << 4 or
+ * IR << 12, all below 2^27 in magnitude): MAC and limited IR. */
+PSXGTE_INLINE void fdepthcue(const int64_t fc[3], const int64_t base[3], int32_t ir0, unsigned sh,
+                             int32_t lo, int32_t mac[3], int32_t ir[3], fdirt *d)
+{
+    for (unsigned r = 0; r < 3; r++) {
+        int32_t t = fclamp(s32(asr64(fc[r] - base[r], sh)), -0x8000, &d->ir[r]);
+        mac[r] = s32(asr64((int64_t)t * ir0 + base[r], sh));
+        ir[r] = fclamp(mac[r], lo, &d->ir[r]);
+    }
+}
+
+/* base = (C * IR) << 4 from RGBC. */
+PSXGTE_INLINE void fcolour_times(uint32_t rgbc, const int32_t ir[3], int64_t base[3])
+{
+    for (unsigned r = 0; r < 3; r++)
+        base[r] = (int64_t)(colour_byte(rgbc, r) * 16 * ir[r]);
+}
+
 #endif

@@ -1,6 +1,12 @@
 /*
  * Lighting and colour commands: NCS/NCT, NCCS/NCCT, NCDS/NCDT, CC, CDP,
  * DCPL, DPCS/DPCT, INTPL, GPF and GPL. Every one ends in a colour FIFO push.
+ *
+ * Each command has a full body (every partial sum checked against 44 bits,
+ * the hardware's order of operations step by step) and a fast body (see
+ * the fast-path blocks in blocks.h) that falls back to the full one only
+ * in the exact tiers and only when a translation is too large to rule out
+ * a MAC overflow flag.
  * SPDX-License-Identifier: MIT
  */
 #include "blocks.h"
@@ -32,14 +38,14 @@ PSXGTE_INLINE void ncd_pass(psxgte_state *s, unsigned k, unsigned sh, int lm, ui
     push_colour(s, fl, mode);
 }
 
-PSXGTE_INLINE void ncs_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void ncs_full_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     CMD_ARGS;
     nc_pass(s, 0, sh, lm, &fl, mode);
     store_flag(s, fl, mode);
 }
 
-PSXGTE_INLINE void nct_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void nct_full_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     CMD_ARGS;
     for (unsigned k = 0; k < 3; k++)
@@ -47,14 +53,14 @@ PSXGTE_INLINE void nct_body(psxgte_state *s, uint32_t cmd, unsigned mode)
     store_flag(s, fl, mode);
 }
 
-PSXGTE_INLINE void nccs_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void nccs_full_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     CMD_ARGS;
     ncc_pass(s, 0, sh, lm, &fl, mode);
     store_flag(s, fl, mode);
 }
 
-PSXGTE_INLINE void ncct_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void ncct_full_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     CMD_ARGS;
     for (unsigned k = 0; k < 3; k++)
@@ -62,14 +68,14 @@ PSXGTE_INLINE void ncct_body(psxgte_state *s, uint32_t cmd, unsigned mode)
     store_flag(s, fl, mode);
 }
 
-PSXGTE_INLINE void ncds_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void ncds_full_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     CMD_ARGS;
     ncd_pass(s, 0, sh, lm, &fl, mode);
     store_flag(s, fl, mode);
 }
 
-PSXGTE_INLINE void ncdt_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void ncdt_full_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     CMD_ARGS;
     for (unsigned k = 0; k < 3; k++)
@@ -88,7 +94,7 @@ PSXGTE_INLINE void light_colour(psxgte_state *s, unsigned sh, int lm, uint32_t *
     matvec(s, m, v, bk, sh, lm, fl);
 }
 
-PSXGTE_INLINE void cc_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void cc_full_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     CMD_ARGS;
     light_colour(s, sh, lm, &fl);
@@ -97,7 +103,7 @@ PSXGTE_INLINE void cc_body(psxgte_state *s, uint32_t cmd, unsigned mode)
     store_flag(s, fl, mode);
 }
 
-PSXGTE_INLINE void cdp_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void cdp_full_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     CMD_ARGS;
     int64_t base[3];
@@ -108,7 +114,7 @@ PSXGTE_INLINE void cdp_body(psxgte_state *s, uint32_t cmd, unsigned mode)
     store_flag(s, fl, mode);
 }
 
-PSXGTE_INLINE void dcpl_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void dcpl_full_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     CMD_ARGS;
     int64_t base[3];
@@ -129,7 +135,7 @@ PSXGTE_INLINE void dpc_pass(psxgte_state *s, uint32_t colour, unsigned sh, int l
     push_colour(s, fl, mode);
 }
 
-PSXGTE_INLINE void dpcs_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void dpcs_full_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     CMD_ARGS;
     dpc_pass(s, s->reg[PSXGTE_RGBC], sh, lm, &fl, mode);
@@ -137,7 +143,7 @@ PSXGTE_INLINE void dpcs_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 }
 
 /* Each pass reads RGB0, which the previous pass's push has just moved on. */
-PSXGTE_INLINE void dpct_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void dpct_full_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     CMD_ARGS;
     for (unsigned k = 0; k < 3; k++)
@@ -145,7 +151,7 @@ PSXGTE_INLINE void dpct_body(psxgte_state *s, uint32_t cmd, unsigned mode)
     store_flag(s, fl, mode);
 }
 
-PSXGTE_INLINE void intpl_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void intpl_full_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     CMD_ARGS;
     int64_t base[3];
@@ -156,7 +162,7 @@ PSXGTE_INLINE void intpl_body(psxgte_state *s, uint32_t cmd, unsigned mode)
     store_flag(s, fl, mode);
 }
 
-PSXGTE_INLINE void gpf_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void gpf_full_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     CMD_ARGS;
     int32_t mac[3];
@@ -168,7 +174,7 @@ PSXGTE_INLINE void gpf_body(psxgte_state *s, uint32_t cmd, unsigned mode)
     store_flag(s, fl, mode);
 }
 
-PSXGTE_INLINE void gpl_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void gpl_full_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     CMD_ARGS;
     int32_t mac[3];
@@ -180,6 +186,314 @@ PSXGTE_INLINE void gpl_body(psxgte_state *s, uint32_t cmd, unsigned mode)
     store_mac_ir(s, mac, lm, &fl);
     push_colour(s, &fl, mode);
     store_flag(s, fl, mode);
+}
+
+/* Full bodies as out-of-line functions for the rare fallback. */
+#define DEFINE_FULL(name)                                                     \
+    PSXGTE_NOINLINE void name##_full(psxgte_state *s, uint32_t cmd, unsigned mode) \
+    {                                                                         \
+        name##_full_body(s, cmd, mode);                                       \
+    }
+DEFINE_FULL(ncs)
+DEFINE_FULL(nct)
+DEFINE_FULL(nccs)
+DEFINE_FULL(ncct)
+DEFINE_FULL(ncds)
+DEFINE_FULL(ncdt)
+DEFINE_FULL(cc)
+DEFINE_FULL(cdp)
+DEFINE_FULL(dcpl)
+DEFINE_FULL(dpcs)
+DEFINE_FULL(dpct)
+DEFINE_FULL(intpl)
+
+DEFINE_FULL(gpl)
+
+#define FAST_ARGS                                                             \
+    unsigned sh = cmd_sh(cmd);                                                \
+    int32_t lo = PSXGTE_CMD_LM(cmd) ? 0 : -0x8000;                            \
+    fdirt d = FDIRT_INIT
+
+/* Fall back to the full body when FLAG is wanted and `fits` is false. */
+#define NEED_FULL(name, fits)                                                 \
+    do {                                                                      \
+        if ((mode & MODE_FLAGS) && !(fits)) {                                 \
+            name##_full(s, cmd, mode);                                        \
+            return;                                                           \
+        }                                                                     \
+    } while (0)
+
+/* The matrices and vectors of the lighting pipeline, loaded once. */
+typedef struct lightset {
+    int32_t llm[9], lcm[9];
+    int64_t bk[3], fc[3];
+} lightset;
+
+PSXGTE_INLINE void load_lightset(const psxgte_state *s, lightset *ls, int need_llm, int need_fc)
+{
+    if (need_llm)
+        load_matrix(s, MAT_LLM, ls->llm);
+    load_matrix(s, MAT_LCM, ls->lcm);
+    load_translation(s, PSXGTE_RBK, ls->bk);
+    if (need_fc)
+        load_translation(s, PSXGTE_RFC, ls->fc);
+}
+
+/* NC: IR = limB(LLM * Vk), MAC = BK + LCM * IR. */
+PSXGTE_INLINE void fnc(const psxgte_state *s, const lightset *ls, unsigned k, unsigned sh,
+                       int32_t lo, int32_t mac[3], int32_t ir[3], fdirt *d)
+{
+    flight1(s, ls->llm, k, sh, lo, ir, d);
+    flight2(ls->lcm, ls->bk, ir, sh, lo, mac, d);
+}
+
+/* Colour multiply: MAC = (C * IR) << 4 >> sh. */
+PSXGTE_INLINE void fcolmul(uint32_t rgbc, unsigned sh, int32_t lo, int32_t mac[3], int32_t ir[3],
+                           fdirt *d)
+{
+    int64_t base[3];
+    fcolour_times(rgbc, ir, base);
+    for (unsigned r = 0; r < 3; r++)
+        mac[r] = s32(asr64(base[r], sh));
+    fclamp3(mac, lo, ir, d);
+}
+
+/* Depth cue of (C * IR) << 4 towards FC. */
+PSXGTE_INLINE void fcoldepth(const int64_t fc[3], uint32_t rgbc, int32_t ir0, unsigned sh,
+                             int32_t lo, int32_t mac[3], int32_t ir[3], fdirt *d)
+{
+    int64_t base[3];
+    fcolour_times(rgbc, ir, base);
+    fdepthcue(fc, base, ir0, sh, lo, mac, ir, d);
+}
+
+PSXGTE_INLINE void ncs_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    FAST_ARGS;
+    NEED_FULL(ncs, tr_fits(s, PSXGTE_RBK));
+    lightset ls;
+    int32_t mac[3], ir[3];
+    load_lightset(s, &ls, 1, 0);
+    fnc(s, &ls, 0, sh, lo, mac, ir, &d);
+    fstore_mac_ir(s, mac, ir);
+    fpush(s, mac, &d, mode);
+    fstore_flag(s, &d, 0, mode);
+}
+
+PSXGTE_INLINE void nct_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    FAST_ARGS;
+    NEED_FULL(nct, tr_fits(s, PSXGTE_RBK));
+    lightset ls;
+    int32_t mac[3], ir[3];
+    load_lightset(s, &ls, 1, 0);
+    for (unsigned k = 0; k < 3; k++) {
+        fnc(s, &ls, k, sh, lo, mac, ir, &d);
+        fpush_at(s, k, mac, &d, mode);
+    }
+    fstore_mac_ir(s, mac, ir);
+    fstore_flag(s, &d, 0, mode);
+}
+
+PSXGTE_INLINE void nccs_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    FAST_ARGS;
+    NEED_FULL(nccs, tr_fits(s, PSXGTE_RBK));
+    lightset ls;
+    int32_t mac[3], ir[3];
+    uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    load_lightset(s, &ls, 1, 0);
+    fnc(s, &ls, 0, sh, lo, mac, ir, &d);
+    fcolmul(rgbc, sh, lo, mac, ir, &d);
+    fstore_mac_ir(s, mac, ir);
+    fpush(s, mac, &d, mode);
+    fstore_flag(s, &d, 0, mode);
+}
+
+PSXGTE_INLINE void ncct_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    FAST_ARGS;
+    NEED_FULL(ncct, tr_fits(s, PSXGTE_RBK));
+    lightset ls;
+    int32_t mac[3], ir[3];
+    uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    load_lightset(s, &ls, 1, 0);
+    for (unsigned k = 0; k < 3; k++) {
+        fnc(s, &ls, k, sh, lo, mac, ir, &d);
+        fcolmul(rgbc, sh, lo, mac, ir, &d);
+        fpush_at(s, k, mac, &d, mode);
+    }
+    fstore_mac_ir(s, mac, ir);
+    fstore_flag(s, &d, 0, mode);
+}
+
+PSXGTE_INLINE void ncds_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    FAST_ARGS;
+    NEED_FULL(ncds, tr_fits(s, PSXGTE_RBK) & tr_fits(s, PSXGTE_RFC));
+    lightset ls;
+    int32_t mac[3], ir[3];
+    uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    int32_t ir0 = s32(s->reg[PSXGTE_IR0]);
+    load_lightset(s, &ls, 1, 1);
+    fnc(s, &ls, 0, sh, lo, mac, ir, &d);
+    fcoldepth(ls.fc, rgbc, ir0, sh, lo, mac, ir, &d);
+    fstore_mac_ir(s, mac, ir);
+    fpush(s, mac, &d, mode);
+    fstore_flag(s, &d, 0, mode);
+}
+
+PSXGTE_INLINE void ncdt_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    FAST_ARGS;
+    NEED_FULL(ncdt, tr_fits(s, PSXGTE_RBK) & tr_fits(s, PSXGTE_RFC));
+    lightset ls;
+    int32_t mac[3], ir[3];
+    uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    int32_t ir0 = s32(s->reg[PSXGTE_IR0]);
+    load_lightset(s, &ls, 1, 1);
+    for (unsigned k = 0; k < 3; k++) {
+        fnc(s, &ls, k, sh, lo, mac, ir, &d);
+        fcoldepth(ls.fc, rgbc, ir0, sh, lo, mac, ir, &d);
+        fpush_at(s, k, mac, &d, mode);
+    }
+    fstore_mac_ir(s, mac, ir);
+    fstore_flag(s, &d, 0, mode);
+}
+
+PSXGTE_INLINE void cc_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    FAST_ARGS;
+    NEED_FULL(cc, tr_fits(s, PSXGTE_RBK));
+    lightset ls;
+    int32_t mac[3], ir[3];
+    uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    load_lightset(s, &ls, 0, 0);
+    fload_ir(s, ir);
+    flight2(ls.lcm, ls.bk, ir, sh, lo, mac, &d);
+    fcolmul(rgbc, sh, lo, mac, ir, &d);
+    fstore_mac_ir(s, mac, ir);
+    fpush(s, mac, &d, mode);
+    fstore_flag(s, &d, 0, mode);
+}
+
+PSXGTE_INLINE void cdp_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    FAST_ARGS;
+    NEED_FULL(cdp, tr_fits(s, PSXGTE_RBK) & tr_fits(s, PSXGTE_RFC));
+    lightset ls;
+    int32_t mac[3], ir[3];
+    uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    int32_t ir0 = s32(s->reg[PSXGTE_IR0]);
+    load_lightset(s, &ls, 0, 1);
+    fload_ir(s, ir);
+    flight2(ls.lcm, ls.bk, ir, sh, lo, mac, &d);
+    fcoldepth(ls.fc, rgbc, ir0, sh, lo, mac, ir, &d);
+    fstore_mac_ir(s, mac, ir);
+    fpush(s, mac, &d, mode);
+    fstore_flag(s, &d, 0, mode);
+}
+
+PSXGTE_INLINE void dcpl_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    FAST_ARGS;
+    NEED_FULL(dcpl, tr_fits(s, PSXGTE_RFC));
+    int32_t mac[3], ir[3];
+    int64_t fc[3];
+    load_translation(s, PSXGTE_RFC, fc);
+    fload_ir(s, ir);
+    fcoldepth(fc, s->reg[PSXGTE_RGBC], s32(s->reg[PSXGTE_IR0]), sh, lo, mac, ir, &d);
+    fstore_mac_ir(s, mac, ir);
+    fpush(s, mac, &d, mode);
+    fstore_flag(s, &d, 0, mode);
+}
+
+/* base = colour bytes << 16 (IR fixed at 1.0). */
+PSXGTE_INLINE void fcolour_base(uint32_t colour, int64_t base[3])
+{
+    for (unsigned r = 0; r < 3; r++)
+        base[r] = (int64_t)colour_byte(colour, r) * 65536;
+}
+
+PSXGTE_INLINE void dpcs_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    FAST_ARGS;
+    NEED_FULL(dpcs, tr_fits(s, PSXGTE_RFC));
+    int32_t mac[3], ir[3];
+    int64_t fc[3], base[3];
+    load_translation(s, PSXGTE_RFC, fc);
+    fcolour_base(s->reg[PSXGTE_RGBC], base);
+    fdepthcue(fc, base, s32(s->reg[PSXGTE_IR0]), sh, lo, mac, ir, &d);
+    fstore_mac_ir(s, mac, ir);
+    fpush(s, mac, &d, mode);
+    fstore_flag(s, &d, 0, mode);
+}
+
+/* Pass k reads RGBk, which the hardware sees as RGB0 after k pushes. */
+PSXGTE_INLINE void dpct_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    FAST_ARGS;
+    NEED_FULL(dpct, tr_fits(s, PSXGTE_RFC));
+    int32_t mac[3], ir[3];
+    int64_t fc[3], base[3];
+    int32_t ir0 = s32(s->reg[PSXGTE_IR0]);
+    load_translation(s, PSXGTE_RFC, fc);
+    for (unsigned k = 0; k < 3; k++) {
+        fcolour_base(s->reg[PSXGTE_RGB0 + k], base);
+        fdepthcue(fc, base, ir0, sh, lo, mac, ir, &d);
+        fpush_at(s, k, mac, &d, mode);
+    }
+    fstore_mac_ir(s, mac, ir);
+    fstore_flag(s, &d, 0, mode);
+}
+
+PSXGTE_INLINE void intpl_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    FAST_ARGS;
+    NEED_FULL(intpl, tr_fits(s, PSXGTE_RFC));
+    int32_t mac[3], ir[3];
+    int64_t fc[3], base[3];
+    load_translation(s, PSXGTE_RFC, fc);
+    fload_ir(s, ir);
+    for (unsigned r = 0; r < 3; r++)
+        base[r] = (int64_t)ir[r] * 4096;
+    fdepthcue(fc, base, s32(s->reg[PSXGTE_IR0]), sh, lo, mac, ir, &d);
+    fstore_mac_ir(s, mac, ir);
+    fpush(s, mac, &d, mode);
+    fstore_flag(s, &d, 0, mode);
+}
+
+/* GPF: MAC = IR * IR0 >> sh (at most 2^30: never a MAC overflow). */
+PSXGTE_INLINE void gpf_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    FAST_ARGS;
+    int32_t mac[3], ir[3];
+    int32_t ir0 = s32(s->reg[PSXGTE_IR0]);
+    fload_ir(s, ir);
+    for (unsigned r = 0; r < 3; r++)
+        mac[r] = s32(asr64((int64_t)(ir[r] * ir0), sh));
+    fclamp3(mac, lo, ir, &d);
+    fstore_mac_ir(s, mac, ir);
+    fpush(s, mac, &d, mode);
+    fstore_flag(s, &d, 0, mode);
+}
+
+/* GPL: MAC = (MAC << sh + IR * IR0) >> sh; MAC << 12 is a translation. */
+PSXGTE_INLINE void gpl_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    FAST_ARGS;
+    NEED_FULL(gpl, tr_fits(s, PSXGTE_MAC1));
+    int32_t mac[3], ir[3];
+    int32_t ir0 = s32(s->reg[PSXGTE_IR0]);
+    fload_ir(s, ir);
+    for (unsigned r = 0; r < 3; r++) {
+        int64_t m = (int64_t)s32(s->reg[PSXGTE_MAC1 + r]) * ((int64_t)1 << sh);
+        mac[r] = s32(asr64(m + (int64_t)(ir[r] * ir0), sh));
+    }
+    fclamp3(mac, lo, ir, &d);
+    fstore_mac_ir(s, mac, ir);
+    fpush(s, mac, &d, mode);
+    fstore_flag(s, &d, 0, mode);
 }
 
 PSXGTE_DEFINE_CMD(ncs)
