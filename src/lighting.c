@@ -267,7 +267,7 @@ PSXGTE_INLINE void fcoldepth(const int64_t fc[3], uint32_t rgbc, int32_t ir0, un
     fdepthcue(fc, base, ir0, sh, lo, mac, ir, d);
 }
 
-PSXGTE_INLINE void ncs_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void ncs_scalar_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     FAST_ARGS;
     NEED_FULL(ncs, tr_fits(s, PSXGTE_RBK));
@@ -280,7 +280,7 @@ PSXGTE_INLINE void ncs_body(psxgte_state *s, uint32_t cmd, unsigned mode)
     fstore_flag(s, &d, 0, mode);
 }
 
-PSXGTE_INLINE void nct_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void nct_scalar_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     FAST_ARGS;
     NEED_FULL(nct, tr_fits(s, PSXGTE_RBK));
@@ -295,7 +295,7 @@ PSXGTE_INLINE void nct_body(psxgte_state *s, uint32_t cmd, unsigned mode)
     fstore_flag(s, &d, 0, mode);
 }
 
-PSXGTE_INLINE void nccs_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void nccs_scalar_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     FAST_ARGS;
     NEED_FULL(nccs, tr_fits(s, PSXGTE_RBK));
@@ -310,7 +310,7 @@ PSXGTE_INLINE void nccs_body(psxgte_state *s, uint32_t cmd, unsigned mode)
     fstore_flag(s, &d, 0, mode);
 }
 
-PSXGTE_INLINE void ncct_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void ncct_scalar_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     FAST_ARGS;
     NEED_FULL(ncct, tr_fits(s, PSXGTE_RBK));
@@ -327,7 +327,7 @@ PSXGTE_INLINE void ncct_body(psxgte_state *s, uint32_t cmd, unsigned mode)
     fstore_flag(s, &d, 0, mode);
 }
 
-PSXGTE_INLINE void ncds_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void ncds_scalar_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     FAST_ARGS;
     NEED_FULL(ncds, tr_fits(s, PSXGTE_RBK) & tr_fits(s, PSXGTE_RFC));
@@ -343,7 +343,7 @@ PSXGTE_INLINE void ncds_body(psxgte_state *s, uint32_t cmd, unsigned mode)
     fstore_flag(s, &d, 0, mode);
 }
 
-PSXGTE_INLINE void ncdt_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void ncdt_scalar_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     FAST_ARGS;
     NEED_FULL(ncdt, tr_fits(s, PSXGTE_RBK) & tr_fits(s, PSXGTE_RFC));
@@ -361,7 +361,7 @@ PSXGTE_INLINE void ncdt_body(psxgte_state *s, uint32_t cmd, unsigned mode)
     fstore_flag(s, &d, 0, mode);
 }
 
-PSXGTE_INLINE void cc_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void cc_scalar_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     FAST_ARGS;
     NEED_FULL(cc, tr_fits(s, PSXGTE_RBK));
@@ -377,7 +377,7 @@ PSXGTE_INLINE void cc_body(psxgte_state *s, uint32_t cmd, unsigned mode)
     fstore_flag(s, &d, 0, mode);
 }
 
-PSXGTE_INLINE void cdp_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void cdp_scalar_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     FAST_ARGS;
     NEED_FULL(cdp, tr_fits(s, PSXGTE_RBK) & tr_fits(s, PSXGTE_RFC));
@@ -394,7 +394,7 @@ PSXGTE_INLINE void cdp_body(psxgte_state *s, uint32_t cmd, unsigned mode)
     fstore_flag(s, &d, 0, mode);
 }
 
-PSXGTE_INLINE void dcpl_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void dcpl_scalar_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     FAST_ARGS;
     NEED_FULL(dcpl, tr_fits(s, PSXGTE_RFC));
@@ -415,7 +415,7 @@ PSXGTE_INLINE void fcolour_base(uint32_t colour, int64_t base[3])
         base[r] = (int64_t)colour_byte(colour, r) * 65536;
 }
 
-PSXGTE_INLINE void dpcs_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void dpcs_scalar_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     FAST_ARGS;
     NEED_FULL(dpcs, tr_fits(s, PSXGTE_RFC));
@@ -430,7 +430,7 @@ PSXGTE_INLINE void dpcs_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 }
 
 /* Pass k reads RGBk, which the hardware sees as RGB0 after k pushes. */
-PSXGTE_INLINE void dpct_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void dpct_scalar_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     FAST_ARGS;
     NEED_FULL(dpct, tr_fits(s, PSXGTE_RFC));
@@ -447,7 +447,7 @@ PSXGTE_INLINE void dpct_body(psxgte_state *s, uint32_t cmd, unsigned mode)
     fstore_flag(s, &d, 0, mode);
 }
 
-PSXGTE_INLINE void intpl_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void intpl_scalar_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     FAST_ARGS;
     NEED_FULL(intpl, tr_fits(s, PSXGTE_RFC));
@@ -494,6 +494,288 @@ PSXGTE_INLINE void gpl_body(psxgte_state *s, uint32_t cmd, unsigned mode)
     fstore_mac_ir(s, mac, ir);
     fpush(s, mac, &d, mode);
     fstore_flag(s, &d, 0, mode);
+}
+
+#if defined(__SSE2__) && !defined(PSXGTE_NO_SIMD)
+/* SSE2 bodies (simd_sse2.h): the same order of operations in channel
+ * lanes. Results are stored only once the command is known to be exact on
+ * this path; otherwise it is redone on its full path. */
+#include "simd_sse2.h"
+
+/* NC in lanes: IR = limB(LLM * Vk), MAC = BK + LCM * IR. */
+PSXGTE_INLINE __m128i vnc(const psxgte_state *s, const vmat *llm, const vmat *lcm, __m128i bk,
+                          unsigned k, vctx *c, __m128i *ir, __m128i *packed)
+{
+    __m128i xy, z, p;
+    vload_vector(s, k, &xy, &z);
+    (void)vlimit(_mm_sra_epi32(vmatvec(llm, xy, z, c), c->sh), c->lo, &c->dir, &p);
+    vpairs(p, &xy, &z);
+    __m128i mac = vshift_tr(bk, vmatvec(lcm, xy, z, c), c);
+    *ir = vlimit(mac, c->lo, &c->dir, packed);
+    return mac;
+}
+
+/* BK + LCM * IR from the IR registers (CC, CDP). */
+PSXGTE_INLINE __m128i vlight_colour(const psxgte_state *s, const vmat *lcm, __m128i bk, vctx *c,
+                                    __m128i *ir, __m128i *packed)
+{
+    __m128i p, xy, z;
+    (void)vload_ir(s, &p);
+    vpairs(p, &xy, &z);
+    __m128i mac = vshift_tr(bk, vmatvec(lcm, xy, z, c), c);
+    *ir = vlimit(mac, c->lo, &c->dir, packed);
+    return mac;
+}
+
+/* MAC = (C * IR) << 4 >> sh, IR = limB(MAC). */
+PSXGTE_INLINE __m128i vcolmul(uint32_t rgbc, vctx *c, __m128i *ir, __m128i *packed)
+{
+    __m128i mac = _mm_sra_epi32(vcolour_times(rgbc, *ir), c->sh);
+    *ir = vlimit(mac, c->lo, &c->dir, packed);
+    return mac;
+}
+
+PSXGTE_INLINE __m128i vir0(const psxgte_state *s)
+{
+    return _mm_set1_epi16((short)s32(s->reg[PSXGTE_IR0]));
+}
+
+#define VEC_START                                                             \
+    vctx c;                                                                   \
+    vctx_init(&c, cmd);                                                       \
+    __m128i mac, ir, p;                                                       \
+    (void)p
+
+#define VEC_FULL_IF_NEEDED(name)                                              \
+    do {                                                                      \
+        if (vneed_full(&c)) {                                                 \
+            name##_full(s, cmd, mode);                                        \
+            return;                                                           \
+        }                                                                     \
+    } while (0)
+
+#define VEC_FINISH_SINGLE(name, colour)                                       \
+    VEC_FULL_IF_NEEDED(name);                                                 \
+    vstore_mac_ir(s, mac, ir);                                                \
+    vpush(s, mac, colour, mode);                                              \
+    vstore_flag(s, &c, mode)
+
+#define VEC_FINISH_TRIPLE(name)                                               \
+    VEC_FULL_IF_NEEDED(name);                                                 \
+    for (unsigned k = 0; k < 3; k++)                                          \
+        vpush_at(s, k, macs[k], cols[k], mode);                               \
+    vstore_mac_ir(s, mac, ir);                                                \
+    vstore_flag(s, &c, mode)
+
+PSXGTE_INLINE void ncs_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    VEC_START;
+    vmat llm = vload_matrix(s, MAT_LLM), lcm = vload_matrix(s, MAT_LCM);
+    __m128i bk = vload_tr(s, PSXGTE_RBK, &c, mode);
+    mac = vnc(s, &llm, &lcm, bk, 0, &c, &ir, &p);
+    uint32_t col = vcolour(mac, s->reg[PSXGTE_RGBC], &c);
+    VEC_FINISH_SINGLE(ncs, col);
+}
+
+PSXGTE_INLINE void nct_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    VEC_START;
+    __m128i macs[3];
+    uint32_t cols[3];
+    vmat llm = vload_matrix(s, MAT_LLM), lcm = vload_matrix(s, MAT_LCM);
+    __m128i bk = vload_tr(s, PSXGTE_RBK, &c, mode);
+    uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    for (unsigned k = 0; k < 3; k++) {
+        macs[k] = mac = vnc(s, &llm, &lcm, bk, k, &c, &ir, &p);
+        cols[k] = vcolour(mac, rgbc, &c);
+    }
+    VEC_FINISH_TRIPLE(nct);
+}
+
+PSXGTE_INLINE void nccs_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    VEC_START;
+    vmat llm = vload_matrix(s, MAT_LLM), lcm = vload_matrix(s, MAT_LCM);
+    __m128i bk = vload_tr(s, PSXGTE_RBK, &c, mode);
+    uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    (void)vnc(s, &llm, &lcm, bk, 0, &c, &ir, &p);
+    mac = vcolmul(rgbc, &c, &ir, &p);
+    uint32_t col = vcolour(mac, rgbc, &c);
+    VEC_FINISH_SINGLE(nccs, col);
+}
+
+PSXGTE_INLINE void ncct_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    VEC_START;
+    __m128i macs[3];
+    uint32_t cols[3];
+    vmat llm = vload_matrix(s, MAT_LLM), lcm = vload_matrix(s, MAT_LCM);
+    __m128i bk = vload_tr(s, PSXGTE_RBK, &c, mode);
+    uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    for (unsigned k = 0; k < 3; k++) {
+        (void)vnc(s, &llm, &lcm, bk, k, &c, &ir, &p);
+        macs[k] = mac = vcolmul(rgbc, &c, &ir, &p);
+        cols[k] = vcolour(mac, rgbc, &c);
+    }
+    VEC_FINISH_TRIPLE(ncct);
+}
+
+PSXGTE_INLINE void ncds_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    VEC_START;
+    vmat llm = vload_matrix(s, MAT_LLM), lcm = vload_matrix(s, MAT_LCM);
+    __m128i bk = vload_tr(s, PSXGTE_RBK, &c, mode);
+    __m128i fc = vload_tr(s, PSXGTE_RFC, &c, mode);
+    uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    (void)vnc(s, &llm, &lcm, bk, 0, &c, &ir, &p);
+    mac = vdepthcue(fc, vcolour_times(rgbc, ir), vir0(s), &c, &ir, &p);
+    uint32_t col = vcolour(mac, rgbc, &c);
+    VEC_FINISH_SINGLE(ncds, col);
+}
+
+PSXGTE_INLINE void ncdt_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    VEC_START;
+    __m128i macs[3];
+    uint32_t cols[3];
+    vmat llm = vload_matrix(s, MAT_LLM), lcm = vload_matrix(s, MAT_LCM);
+    __m128i bk = vload_tr(s, PSXGTE_RBK, &c, mode);
+    __m128i fc = vload_tr(s, PSXGTE_RFC, &c, mode);
+    __m128i ir0 = vir0(s);
+    uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    for (unsigned k = 0; k < 3; k++) {
+        (void)vnc(s, &llm, &lcm, bk, k, &c, &ir, &p);
+        macs[k] = mac = vdepthcue(fc, vcolour_times(rgbc, ir), ir0, &c, &ir, &p);
+        cols[k] = vcolour(mac, rgbc, &c);
+    }
+    VEC_FINISH_TRIPLE(ncdt);
+}
+
+PSXGTE_INLINE void cc_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    VEC_START;
+    vmat lcm = vload_matrix(s, MAT_LCM);
+    __m128i bk = vload_tr(s, PSXGTE_RBK, &c, mode);
+    uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    (void)vlight_colour(s, &lcm, bk, &c, &ir, &p);
+    mac = vcolmul(rgbc, &c, &ir, &p);
+    uint32_t col = vcolour(mac, rgbc, &c);
+    VEC_FINISH_SINGLE(cc, col);
+}
+
+PSXGTE_INLINE void cdp_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    VEC_START;
+    vmat lcm = vload_matrix(s, MAT_LCM);
+    __m128i bk = vload_tr(s, PSXGTE_RBK, &c, mode);
+    __m128i fc = vload_tr(s, PSXGTE_RFC, &c, mode);
+    uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    (void)vlight_colour(s, &lcm, bk, &c, &ir, &p);
+    mac = vdepthcue(fc, vcolour_times(rgbc, ir), vir0(s), &c, &ir, &p);
+    uint32_t col = vcolour(mac, rgbc, &c);
+    VEC_FINISH_SINGLE(cdp, col);
+}
+
+PSXGTE_INLINE void dcpl_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    VEC_START;
+    __m128i fc = vload_tr(s, PSXGTE_RFC, &c, mode);
+    uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    ir = vload_ir(s, &p);
+    mac = vdepthcue(fc, vcolour_times(rgbc, ir), vir0(s), &c, &ir, &p);
+    uint32_t col = vcolour(mac, rgbc, &c);
+    VEC_FINISH_SINGLE(dcpl, col);
+}
+
+PSXGTE_INLINE void dpcs_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    VEC_START;
+    __m128i fc = vload_tr(s, PSXGTE_RFC, &c, mode);
+    uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    mac = vdepthcue(fc, _mm_slli_epi32(vbytes(rgbc), 16), vir0(s), &c, &ir, &p);
+    uint32_t col = vcolour(mac, rgbc, &c);
+    VEC_FINISH_SINGLE(dpcs, col);
+}
+
+/* Pass k reads RGBk, which the hardware sees as RGB0 after k pushes. */
+PSXGTE_INLINE void dpct_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    VEC_START;
+    __m128i macs[3];
+    uint32_t cols[3];
+    __m128i fc = vload_tr(s, PSXGTE_RFC, &c, mode);
+    __m128i ir0 = vir0(s);
+    uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    for (unsigned k = 0; k < 3; k++) {
+        __m128i base = _mm_slli_epi32(vbytes(s->reg[PSXGTE_RGB0 + k]), 16);
+        macs[k] = mac = vdepthcue(fc, base, ir0, &c, &ir, &p);
+        cols[k] = vcolour(mac, rgbc, &c);
+    }
+    VEC_FINISH_TRIPLE(dpct);
+}
+
+PSXGTE_INLINE void intpl_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    VEC_START;
+    __m128i fc = vload_tr(s, PSXGTE_RFC, &c, mode);
+    ir = vload_ir(s, &p);
+    mac = vdepthcue(fc, _mm_slli_epi32(ir, 12), vir0(s), &c, &ir, &p);
+    uint32_t col = vcolour(mac, s->reg[PSXGTE_RGBC], &c);
+    VEC_FINISH_SINGLE(intpl, col);
+}
+
+#define BODY(name) name##_vec_body
+#else
+#define BODY(name) name##_scalar_body
+#endif
+
+PSXGTE_INLINE void ncs_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    BODY(ncs)(s, cmd, mode);
+}
+PSXGTE_INLINE void nct_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    BODY(nct)(s, cmd, mode);
+}
+PSXGTE_INLINE void nccs_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    BODY(nccs)(s, cmd, mode);
+}
+PSXGTE_INLINE void ncct_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    BODY(ncct)(s, cmd, mode);
+}
+PSXGTE_INLINE void ncds_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    BODY(ncds)(s, cmd, mode);
+}
+PSXGTE_INLINE void ncdt_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    BODY(ncdt)(s, cmd, mode);
+}
+PSXGTE_INLINE void cc_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    BODY(cc)(s, cmd, mode);
+}
+PSXGTE_INLINE void cdp_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    BODY(cdp)(s, cmd, mode);
+}
+PSXGTE_INLINE void dcpl_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    BODY(dcpl)(s, cmd, mode);
+}
+PSXGTE_INLINE void dpcs_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    BODY(dpcs)(s, cmd, mode);
+}
+PSXGTE_INLINE void dpct_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    BODY(dpct)(s, cmd, mode);
+}
+PSXGTE_INLINE void intpl_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    BODY(intpl)(s, cmd, mode);
 }
 
 PSXGTE_DEFINE_CMD(ncs)

@@ -1,0 +1,233 @@
+/*
+ * SSE2 lane blocks of the lighting pipeline: one vector holds the three
+ * channels (lanes 0..2; lane 3 is ignored). SSE2 is part of every x86-64
+ * CPU, so this needs nothing beyond the target's baseline.
+ *
+ * Everything is exact in 32-bit lanes:
+ *  - a matrix row is two pmaddwd (pairs (m1, m2)(v1, v2) and (m3, 0)(v3, x));
+ *    the sum of three s16 products is exact modulo 2^32, which is all sf = 0
+ *    needs; with sf = 1 a sum that left 32 bits is detected (`ov`) and the
+ *    command redone on its full path;
+ *  - (T << 12 + S) >> sh equals (T << (12 - sh)) + (S >> sh) modulo 2^32 for
+ *    sh = 0 and 12, since T << 12 has no bits below 12;
+ *  - the IR limiters are packssdw (lm = 0) plus pmaxsw (lm = 1), the colour
+ *    limiter packssdw + packuswb;
+ *  - FLAG: every limiter ORs (limited ^ unlimited) into a dirt vector,
+ *    turned into bits once per command.
+ * SPDX-License-Identifier: MIT
+ */
+#ifndef PSXGTE_SIMD_SSE2_H
+#define PSXGTE_SIMD_SSE2_H
+
+#include <emmintrin.h>
+
+#include "blocks.h"
+
+typedef struct vctx {
+    __m128i sh;   /* shift count sh */
+    __m128i tsh;  /* shift count 12 - sh */
+    __m128i lo;   /* IR lower bound in every s16 lane: 0 or -0x8000 */
+    __m128i dir;  /* IR1..3 limiter dirt */
+    __m128i dcol; /* colour limiter dirt */
+    __m128i ov;   /* sign bit set: take the full path */
+} vctx;
+
+PSXGTE_INLINE void vctx_init(vctx *c, uint32_t cmd)
+{
+    unsigned sh = cmd_sh(cmd);
+    c->sh = _mm_cvtsi32_si128((int)sh);
+    c->tsh = _mm_cvtsi32_si128((int)(12u - sh));
+    c->lo = _mm_set1_epi16(PSXGTE_CMD_LM(cmd) ? 0 : -0x8000);
+    c->dir = _mm_setzero_si128();
+    c->dcol = _mm_setzero_si128();
+    c->ov = _mm_setzero_si128();
+}
+
+/* A matrix as row pairs a = (m_r1, m_r2) and third column c = (m_r3, 0). */
+typedef struct vmat {
+    __m128i a, c;
+} vmat;
+
+PSXGTE_INLINE vmat vload_matrix(const psxgte_state *s, unsigned base)
+{
+    vmat m;
+    /* words: (m11,m12) (m13,m21) (m22,m23) (m31,m32) (m33,-) */
+    __m128i w = _mm_loadu_si128((const __m128i *)(const void *)&s->reg[base]);
+    __m128i t = _mm_srli_si128(w, 2); /* dword 1 = (m21,m22), dword 2 = (m23,m31) */
+    m.a = _mm_unpacklo_epi32(_mm_shuffle_epi32(w, 0xCC), _mm_shuffle_epi32(t, 0x55));
+    __m128i x = _mm_unpacklo_epi32(_mm_shuffle_epi32(w, 1), _mm_shuffle_epi32(t, 2));
+    x = _mm_unpacklo_epi64(x, _mm_cvtsi32_si128((int)s->reg[base + 4]));
+    m.c = _mm_and_si128(x, _mm_set1_epi32(0xFFFF));
+    return m;
+}
+
+/* Translation (TR, BK or FC) as lanes; in the exact tiers a word too large
+ * to rule out a 44-bit overflow flag marks the command for its full path. */
+PSXGTE_INLINE __m128i vload_tr(const psxgte_state *s, unsigned base, vctx *c, unsigned mode)
+{
+    __m128i t = _mm_loadu_si128((const __m128i *)(const void *)&s->reg[base]);
+    if (mode & MODE_FLAGS) {
+        __m128i e = _mm_srai_epi32(t, 20);
+        c->ov = _mm_or_si128(c->ov, _mm_or_si128(_mm_cmpeq_epi32(e, _mm_set1_epi32(-2048)),
+                                                 _mm_cmpeq_epi32(e, _mm_set1_epi32(2047))));
+    }
+    return t;
+}
+
+/* Sum of M * v (exact modulo 2^32); ov records a sum that left 32 bits. */
+PSXGTE_INLINE __m128i vmatvec(const vmat *m, __m128i xy, __m128i z, vctx *c)
+{
+    __m128i q = _mm_madd_epi16(m->a, xy);
+    __m128i p = _mm_madd_epi16(m->c, z);
+    __m128i sum = _mm_add_epi32(q, p);
+    __m128i o = _mm_and_si128(_mm_xor_si128(q, sum), _mm_xor_si128(p, sum));
+    o = _mm_or_si128(o, _mm_cmpeq_epi32(q, _mm_set1_epi32(INT32_MIN)));
+    c->ov = _mm_or_si128(c->ov, o);
+    return sum;
+}
+
+/* (T << 12 + sum) >> sh, as 32-bit lanes. */
+PSXGTE_INLINE __m128i vshift_tr(__m128i t, __m128i sum, const vctx *c)
+{
+    return _mm_add_epi32(_mm_sll_epi32(t, c->tsh), _mm_sra_epi32(sum, c->sh));
+}
+
+/* IR limiter with lower bound lo16 (s16 lanes); also returns the packed
+ * s16 form in *packed. */
+PSXGTE_INLINE __m128i vlimit(__m128i x, __m128i lo16, __m128i *dirt, __m128i *packed)
+{
+    __m128i p = _mm_max_epi16(_mm_packs_epi32(x, x), lo16);
+    __m128i v = _mm_srai_epi32(_mm_unpacklo_epi16(p, p), 16);
+    *dirt = _mm_or_si128(*dirt, _mm_xor_si128(v, x));
+    *packed = p;
+    return v;
+}
+
+/* Broadcast vector pairs (v1, v2) and (v3, -) from packed s16 lanes. */
+PSXGTE_INLINE void vpairs(__m128i packed, __m128i *xy, __m128i *z)
+{
+    *xy = _mm_shuffle_epi32(packed, 0x00);
+    *z = _mm_shuffle_epi32(packed, 0x55);
+}
+
+/* Vk from VXYk / VZk. */
+PSXGTE_INLINE void vload_vector(const psxgte_state *s, unsigned k, __m128i *xy, __m128i *z)
+{
+    *xy = _mm_set1_epi32((int)s->reg[PSXGTE_VXY0 + 2 * k]);
+    *z = _mm_set1_epi32((int)s->reg[PSXGTE_VZ0 + 2 * k]);
+}
+
+/* IR1..3 as lanes (stored sign-extended) and their packed pairs. */
+PSXGTE_INLINE __m128i vload_ir(const psxgte_state *s, __m128i *packed)
+{
+    __m128i ir = _mm_loadu_si128((const __m128i *)(const void *)&s->reg[PSXGTE_IR1]);
+    *packed = _mm_packs_epi32(ir, ir);
+    return ir;
+}
+
+/* Colour bytes of a word as lanes (lane 3 = CODE). */
+PSXGTE_INLINE __m128i vbytes(uint32_t w)
+{
+    __m128i z = _mm_setzero_si128();
+    return _mm_unpacklo_epi16(_mm_unpacklo_epi8(_mm_cvtsi32_si128((int)w), z), z);
+}
+
+/* (C * IR) << 4: C16 has zero upper halves, so pmaddwd is one product. */
+PSXGTE_INLINE __m128i vcolour_times(uint32_t rgbc, __m128i ir)
+{
+    return _mm_madd_epi16(_mm_slli_epi32(vbytes(rgbc), 4), ir);
+}
+
+/* Depth cue of base towards FC by IR0 (ir0x2 = IR0 in every s16 lane):
+ * returns MAC, *ir the limited IR, *packed its s16 form. */
+PSXGTE_INLINE __m128i vdepthcue(__m128i fc, __m128i base, __m128i ir0x2, vctx *c, __m128i *ir,
+                                __m128i *packed)
+{
+    __m128i neg = _mm_sub_epi32(_mm_setzero_si128(), base);
+    __m128i t = vshift_tr(fc, neg, c);
+    __m128i tp;
+    (void)vlimit(t, _mm_set1_epi16(-0x8000), &c->dir, &tp);
+    __m128i prod = _mm_madd_epi16(_mm_unpacklo_epi16(tp, _mm_setzero_si128()), ir0x2);
+    __m128i mac = _mm_sra_epi32(_mm_add_epi32(prod, base), c->sh);
+    *ir = vlimit(mac, c->lo, &c->dir, packed);
+    return mac;
+}
+
+/* Colour word of MAC lanes, CODE from rgbc. */
+PSXGTE_INLINE uint32_t vcolour(__m128i mac, uint32_t rgbc, vctx *c)
+{
+    __m128i col = _mm_srai_epi32(mac, 4);
+    __m128i b = _mm_packus_epi16(_mm_packs_epi32(col, col), _mm_setzero_si128());
+    __m128i z = _mm_setzero_si128();
+    __m128i back = _mm_unpacklo_epi16(_mm_unpacklo_epi8(b, z), z);
+    c->dcol = _mm_or_si128(c->dcol, _mm_xor_si128(back, col));
+    return ((uint32_t)_mm_cvtsi128_si32(b) & 0xFFFFFFu) | (rgbc & 0xFF000000u);
+}
+
+PSXGTE_INLINE int32_t vlane(__m128i v, int k)
+{
+    return _mm_cvtsi128_si32(k == 0 ? v : k == 1 ? _mm_shuffle_epi32(v, 1) : _mm_shuffle_epi32(v, 2));
+}
+
+/* Three lanes to three consecutive registers. */
+PSXGTE_INLINE void vstore3(uint32_t *dst, __m128i v)
+{
+    _mm_storel_epi64((__m128i *)(void *)dst, v);
+    dst[2] = (uint32_t)_mm_cvtsi128_si32(_mm_shuffle_epi32(v, 2));
+}
+
+PSXGTE_INLINE void vstore_mac_ir(psxgte_state *s, __m128i mac, __m128i ir)
+{
+    vstore3(&s->reg[PSXGTE_MAC1], mac);
+    vstore3(&s->reg[PSXGTE_IR1], ir);
+}
+
+PSXGTE_INLINE void vpush(psxgte_state *s, __m128i mac, uint32_t colour, unsigned mode)
+{
+    s->reg[PSXGTE_RGB0] = s->reg[PSXGTE_RGB1];
+    s->reg[PSXGTE_RGB1] = s->reg[PSXGTE_RGB2];
+    s->reg[PSXGTE_RGB2] = colour;
+    PSXGTE_HOOK_COLOUR(s, vlane(mac, 0), vlane(mac, 1), vlane(mac, 2));
+    if (mode & MODE_PRECISE) {
+        for (unsigned r = 0; r < 3; r++) {
+            s->precise_rgb[0][r] = s->precise_rgb[1][r];
+            s->precise_rgb[1][r] = s->precise_rgb[2][r];
+        }
+        vstore3((uint32_t *)(void *)s->precise_rgb[2], mac);
+    }
+}
+
+/* Push k of a triple: the FIFO ends holding exactly the three colours. */
+PSXGTE_INLINE void vpush_at(psxgte_state *s, unsigned k, __m128i mac, uint32_t colour,
+                            unsigned mode)
+{
+    s->reg[PSXGTE_RGB0 + k] = colour;
+    PSXGTE_HOOK_COLOUR(s, vlane(mac, 0), vlane(mac, 1), vlane(mac, 2));
+    if (mode & MODE_PRECISE)
+        vstore3((uint32_t *)(void *)s->precise_rgb[k], mac);
+}
+
+/* 1 when some lane of ov asks for the full path. */
+PSXGTE_INLINE int vneed_full(const vctx *c)
+{
+    return (_mm_movemask_ps(_mm_castsi128_ps(c->ov)) & 7) != 0;
+}
+
+/* FLAG bits of the saturated channels, indexed by the clean-lane mask. */
+PSXGTE_INLINE void vstore_flag(psxgte_state *s, const vctx *c, unsigned mode)
+{
+    static const uint32_t ir_bits[8] = {
+        0x81C00000u, 0x80C00000u, 0x81400000u, 0x00400000u,
+        0x81800000u, 0x80800000u, 0x81000000u, 0x00000000u};
+    static const uint32_t col_bits[8] = {
+        0x00380000u, 0x00180000u, 0x00280000u, 0x00080000u,
+        0x00300000u, 0x00100000u, 0x00200000u, 0x00000000u};
+    if (!(mode & MODE_FLAGS))
+        return;
+    __m128i z = _mm_setzero_si128();
+    int mi = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(c->dir, z))) & 7;
+    int mc = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(c->dcol, z))) & 7;
+    s->reg[PSXGTE_FLAG] = ir_bits[mi] | col_bits[mc];
+}
+
+#endif
