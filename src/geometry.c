@@ -5,6 +5,9 @@
  */
 #include "blocks.h"
 #include "unr_table.h"
+#if defined(__SSE2__) && !defined(PSXGTE_NO_SIMD)
+#  include "simd_sse2.h"
+#endif
 
 /* E: the UNR reciprocal divide H / SZ3 (17-bit result, 16 fraction bits). */
 PSXGTE_INLINE uint32_t unr_divide(uint32_t h, uint32_t z, uint32_t *fl)
@@ -143,7 +146,7 @@ PSXGTE_INLINE void avsz4_body(psxgte_state *s, uint32_t cmd, unsigned mode)
     avsz(s, lo16(s->reg[PSXGTE_ZSF4]), sum, mode);
 }
 
-PSXGTE_INLINE void mvmva_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void mvmva_full_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     uint32_t fl = 0;
     unsigned sh = cmd_sh(cmd);
@@ -188,6 +191,109 @@ PSXGTE_INLINE void mvmva_body(psxgte_state *s, uint32_t cmd, unsigned mode)
         store_mac_ir(s, mac, lm, &fl);
     }
     store_flag(s, fl, mode);
+}
+
+PSXGTE_NOINLINE void mvmva_full(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    mvmva_full_body(s, cmd, mode);
+}
+
+/* MVMVA with its matrix, vector and translation known at compile time.
+ * mx = 3 and cv = 2 (the hardware's odd cases) always take the full path. */
+PSXGTE_INLINE void mvmva_fields(psxgte_state *s, uint32_t cmd, unsigned mode, unsigned mx,
+                                unsigned vs, unsigned cv)
+{
+    if (mx == PSXGTE_MX_BAD || cv == PSXGTE_CV_FC) {
+        mvmva_full(s, cmd, mode);
+        return;
+    }
+#if defined(__SSE2__) && !defined(PSXGTE_NO_SIMD)
+    vctx c;
+    vctx_init(&c, cmd);
+    vmat m = vload_matrix(s, MAT_RT + 8u * mx);
+    __m128i xy, z, p, mac;
+    if (vs == PSXGTE_V_IR) {
+        (void)vload_ir(s, &p);
+        vpairs(p, &xy, &z);
+    } else {
+        vload_vector(s, vs, &xy, &z);
+    }
+    __m128i sum = vmatvec(&m, xy, z, &c);
+    if (cv == PSXGTE_CV_NONE)
+        mac = _mm_sra_epi32(sum, c.sh);
+    else
+        mac = vshift_tr(vload_tr(s, cv == PSXGTE_CV_TR ? PSXGTE_TRX : PSXGTE_RBK, &c, mode), sum, &c);
+    __m128i ir = vlimit(mac, c.lo, &c.dir, &p);
+    if (vneed_full(&c)) {
+        mvmva_full(s, cmd, mode);
+        return;
+    }
+    vstore_mac_ir(s, mac, ir);
+    vstore_flag(s, &c, mode);
+#else
+    unsigned sh = cmd_sh(cmd);
+    int32_t lo = PSXGTE_CMD_LM(cmd) ? 0 : -0x8000;
+    fdirt d = FDIRT_INIT;
+    int32_t m[9], v[3], mac[3], ir[3];
+    int64_t t[3];
+    if ((mode & MODE_FLAGS) && cv != PSXGTE_CV_NONE &&
+        !tr_fits(s, cv == PSXGTE_CV_TR ? PSXGTE_TRX : PSXGTE_RBK)) {
+        mvmva_full(s, cmd, mode);
+        return;
+    }
+    load_matrix(s, MAT_RT + 8u * mx, m);
+    if (vs == PSXGTE_V_IR)
+        fload_ir(s, v);
+    else
+        load_vector(s, vs, v);
+    if (cv != PSXGTE_CV_NONE)
+        load_translation(s, cv == PSXGTE_CV_TR ? PSXGTE_TRX : PSXGTE_RBK, t);
+    fmatvec(m, v, cv != PSXGTE_CV_NONE ? t : NULL, sh, mac);
+    fclamp3(mac, lo, ir, &d);
+    fstore_mac_ir(s, mac, ir);
+    fstore_flag(s, &d, 0, mode);
+#endif
+}
+
+/* One handler per (mx, v, cv) and tier; index = command bits 13..18. The
+ * precise tier has no colour to record, so it shares the exact handlers. */
+#define MVMVA_VARIANT(mx, vs, cv)                                             \
+    static void mvmva_##mx##vs##cv(psxgte_state *s, uint32_t cmd)             \
+    {                                                                         \
+        mvmva_fields(s, cmd, MODE_FLAGS, mx, vs, cv);                         \
+    }                                                                         \
+    static void mvmva_##mx##vs##cv##_nf(psxgte_state *s, uint32_t cmd)        \
+    {                                                                         \
+        mvmva_fields(s, cmd, 0, mx, vs, cv);                                  \
+    }
+#define MVMVA_V(mx, vs) MVMVA_VARIANT(mx, vs, 0) MVMVA_VARIANT(mx, vs, 1) MVMVA_VARIANT(mx, vs, 3)
+#define MVMVA_MX(mx) MVMVA_V(mx, 0) MVMVA_V(mx, 1) MVMVA_V(mx, 2) MVMVA_V(mx, 3)
+MVMVA_MX(0)
+MVMVA_MX(1)
+MVMVA_MX(2)
+
+static void mvmva_other(psxgte_state *s, uint32_t cmd)
+{
+    mvmva_full(s, cmd, MODE_FLAGS);
+}
+static void mvmva_other_nf(psxgte_state *s, uint32_t cmd)
+{
+    mvmva_full(s, cmd, 0);
+}
+
+/* index = mx << 4 | v << 2 | cv */
+#define MV_ROW(mx, vs, sfx) \
+    mvmva_##mx##vs##0##sfx, mvmva_##mx##vs##1##sfx, mvmva_other##sfx, mvmva_##mx##vs##3##sfx
+#define MV_MX(mx, sfx) MV_ROW(mx, 0, sfx), MV_ROW(mx, 1, sfx), MV_ROW(mx, 2, sfx), MV_ROW(mx, 3, sfx)
+#define MV_OTHER4(sfx) mvmva_other##sfx, mvmva_other##sfx, mvmva_other##sfx, mvmva_other##sfx
+#define MV_TABLE(sfx)                                                         \
+    {MV_MX(0, sfx), MV_MX(1, sfx), MV_MX(2, sfx), MV_OTHER4(sfx), MV_OTHER4(sfx), \
+     MV_OTHER4(sfx), MV_OTHER4(sfx)}
+PSXGTE_INTERNAL const psxgte_handler psxgte_i_mvmva_variants[2][64] = {MV_TABLE(), MV_TABLE(_nf)};
+
+PSXGTE_INLINE void mvmva_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    psxgte_i_mvmva_variants[(mode & MODE_FLAGS) ? 0 : 1][(cmd >> 13) & 63u](s, cmd);
 }
 
 PSXGTE_INLINE void sqr_body(psxgte_state *s, uint32_t cmd, unsigned mode)

@@ -52,6 +52,10 @@ PSXGTE_DECLARE_CMD(unknown)
 /* dispatch.c: handlers indexed by tier, then opcode. */
 PSXGTE_INTERNAL extern const psxgte_handler psxgte_i_tables[PSXGTE_NUM_TIERS][64];
 
+/* geometry.c: MVMVA handlers by command bits 13..18 (mx, v, cv); row 0
+ * computes FLAG (exact and precise tiers), row 1 does not. */
+PSXGTE_INTERNAL extern const psxgte_handler psxgte_i_mvmva_variants[2][64];
+
 /* Emit the per-tier entry points of an always-inline body
  * `name##_body(s, cmd, mode)`. */
 #define PSXGTE_DEFINE_CMD(name)                                               \
