@@ -67,9 +67,9 @@ PSXGTE_INLINE __m128i vload_tr(const psxgte_state *s, unsigned base, vctx *c, un
 {
     __m128i t = _mm_loadu_si128((const __m128i *)(const void *)&s->reg[base]);
     if (mode & MODE_FLAGS) {
-        __m128i e = _mm_srai_epi32(t, 20);
-        c->ov = _mm_or_si128(c->ov, _mm_or_si128(_mm_cmpeq_epi32(e, _mm_set1_epi32(-2048)),
-                                                 _mm_cmpeq_epi32(e, _mm_set1_epi32(2047))));
+        /* |t| >= 2^31 - 2^20, with |t| as t ^ (t >> 31) */
+        __m128i a = _mm_xor_si128(t, _mm_srai_epi32(t, 31));
+        c->ov = _mm_or_si128(c->ov, _mm_cmpgt_epi32(a, _mm_set1_epi32(0x7FEFFFFF)));
     }
     return t;
 }
@@ -145,8 +145,10 @@ PSXGTE_INLINE __m128i vdepthcue(__m128i fc, __m128i base, __m128i ir0x2, vctx *c
 {
     __m128i neg = _mm_sub_epi32(_mm_setzero_si128(), base);
     __m128i t = vshift_tr(fc, neg, c);
-    __m128i tp;
-    (void)vlimit(t, _mm_set1_epi16(-0x8000), &c->dir, &tp);
+    /* lm = 0 limiter: the saturating pack itself; t is outside s16 exactly
+     * when (t + 0x8000) >> 16 is not zero. */
+    __m128i tp = _mm_packs_epi32(t, t);
+    c->dir = _mm_or_si128(c->dir, _mm_srai_epi32(_mm_add_epi32(t, _mm_set1_epi32(0x8000)), 16));
     __m128i prod = _mm_madd_epi16(_mm_unpacklo_epi16(tp, _mm_setzero_si128()), ir0x2);
     __m128i mac = _mm_sra_epi32(_mm_add_epi32(prod, base), c->sh);
     *ir = vlimit(mac, c->lo, &c->dir, packed);
@@ -158,9 +160,8 @@ PSXGTE_INLINE uint32_t vcolour(__m128i mac, uint32_t rgbc, vctx *c)
 {
     __m128i col = _mm_srai_epi32(mac, 4);
     __m128i b = _mm_packus_epi16(_mm_packs_epi32(col, col), _mm_setzero_si128());
-    __m128i z = _mm_setzero_si128();
-    __m128i back = _mm_unpacklo_epi16(_mm_unpacklo_epi8(b, z), z);
-    c->dcol = _mm_or_si128(c->dcol, _mm_xor_si128(back, col));
+    /* outside 0..255 exactly when col >> 8 is not zero */
+    c->dcol = _mm_or_si128(c->dcol, _mm_srai_epi32(col, 8));
     return ((uint32_t)_mm_cvtsi128_si32(b) & 0xFFFFFFu) | (rgbc & 0xFF000000u);
 }
 
@@ -213,21 +214,40 @@ PSXGTE_INLINE int vneed_full(const vctx *c)
     return (_mm_movemask_ps(_mm_castsi128_ps(c->ov)) & 7) != 0;
 }
 
-/* FLAG bits of the saturated channels, indexed by the clean-lane mask. */
+/* FLAG from the dirt: one mask, bits 0..2 = IR1..3 clean, bits 4..6 =
+ * R, G, B clean (packs keeps non-zero lanes non-zero). */
 PSXGTE_INLINE void vstore_flag(psxgte_state *s, const vctx *c, unsigned mode)
 {
-    static const uint32_t ir_bits[8] = {
-        0x81C00000u, 0x80C00000u, 0x81400000u, 0x00400000u,
-        0x81800000u, 0x80800000u, 0x81000000u, 0x00000000u};
-    static const uint32_t col_bits[8] = {
-        0x00380000u, 0x00180000u, 0x00280000u, 0x00080000u,
-        0x00300000u, 0x00100000u, 0x00200000u, 0x00000000u};
+    static const uint32_t bits[128] = {
+        0x81F80000u, 0x80F80000u, 0x81780000u, 0x00780000u, 0x81B80000u, 0x80B80000u,
+        0x81380000u, 0x00380000u, 0x81F80000u, 0x80F80000u, 0x81780000u, 0x00780000u,
+        0x81B80000u, 0x80B80000u, 0x81380000u, 0x00380000u, 0x81D80000u, 0x80D80000u,
+        0x81580000u, 0x00580000u, 0x81980000u, 0x80980000u, 0x81180000u, 0x00180000u,
+        0x81D80000u, 0x80D80000u, 0x81580000u, 0x00580000u, 0x81980000u, 0x80980000u,
+        0x81180000u, 0x00180000u, 0x81E80000u, 0x80E80000u, 0x81680000u, 0x00680000u,
+        0x81A80000u, 0x80A80000u, 0x81280000u, 0x00280000u, 0x81E80000u, 0x80E80000u,
+        0x81680000u, 0x00680000u, 0x81A80000u, 0x80A80000u, 0x81280000u, 0x00280000u,
+        0x81C80000u, 0x80C80000u, 0x81480000u, 0x00480000u, 0x81880000u, 0x80880000u,
+        0x81080000u, 0x00080000u, 0x81C80000u, 0x80C80000u, 0x81480000u, 0x00480000u,
+        0x81880000u, 0x80880000u, 0x81080000u, 0x00080000u, 0x81F00000u, 0x80F00000u,
+        0x81700000u, 0x00700000u, 0x81B00000u, 0x80B00000u, 0x81300000u, 0x00300000u,
+        0x81F00000u, 0x80F00000u, 0x81700000u, 0x00700000u, 0x81B00000u, 0x80B00000u,
+        0x81300000u, 0x00300000u, 0x81D00000u, 0x80D00000u, 0x81500000u, 0x00500000u,
+        0x81900000u, 0x80900000u, 0x81100000u, 0x00100000u, 0x81D00000u, 0x80D00000u,
+        0x81500000u, 0x00500000u, 0x81900000u, 0x80900000u, 0x81100000u, 0x00100000u,
+        0x81E00000u, 0x80E00000u, 0x81600000u, 0x00600000u, 0x81A00000u, 0x80A00000u,
+        0x81200000u, 0x00200000u, 0x81E00000u, 0x80E00000u, 0x81600000u, 0x00600000u,
+        0x81A00000u, 0x80A00000u, 0x81200000u, 0x00200000u, 0x81C00000u, 0x80C00000u,
+        0x81400000u, 0x00400000u, 0x81800000u, 0x80800000u, 0x81000000u, 0x00000000u,
+        0x81C00000u, 0x80C00000u, 0x81400000u, 0x00400000u, 0x81800000u, 0x80800000u,
+        0x81000000u, 0x00000000u,
+    };
     if (!(mode & MODE_FLAGS))
         return;
-    __m128i z = _mm_setzero_si128();
-    int mi = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(c->dir, z))) & 7;
-    int mc = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(c->dcol, z))) & 7;
-    s->reg[PSXGTE_FLAG] = ir_bits[mi] | col_bits[mc];
+    __m128i d = _mm_packs_epi32(c->dir, c->dcol);
+    __m128i clean = _mm_cmpeq_epi16(d, _mm_setzero_si128());
+    int m = _mm_movemask_epi8(_mm_packs_epi16(clean, clean)) & 0x77;
+    s->reg[PSXGTE_FLAG] = bits[m];
 }
 
 #endif
