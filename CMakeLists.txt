@@ -29,7 +29,8 @@ add_library(psxgte
   src/geometry.c
   src/lighting.c
   src/dispatch.c
-  src/decode.c)
+  src/decode.c
+  src/batch.c)
 add_library(psxgte::psxgte ALIAS psxgte)
 target_include_directories(psxgte PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

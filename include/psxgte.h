@@ -257,6 +257,30 @@ static inline int psxgte_run_decoded(psxgte_state *s, const psxgte_decoded *d)
     return d->cycles;
 }
 
+/* ------------------------------------------------------------------------
+ * Batch: one command (or a pair, such as RTPT then NCDT) over many inputs
+ * ---------------------------------------------------------------------- */
+
+/* For every element: write in_regs (psxgte_write, in order) from the
+ * element's n_in input words, run command and then command2 (if
+ * has_command2), read out_regs (psxgte_read) into its n_out output words.
+ * The result, outputs and final state, is exactly that of doing so by hand
+ * with single calls; the commands are decoded once for the whole batch.
+ * List PSXGTE_FLAG in out_regs for a FLAG per element. */
+typedef struct psxgte_batch {
+    uint32_t command;
+    uint32_t command2;
+    int has_command2;
+    unsigned n_in;
+    const uint8_t *in_regs;
+    unsigned n_out;
+    const uint8_t *out_regs;
+} psxgte_batch;
+
+/* in: n * b->n_in words; out: n * b->n_out words. Uses the state's tier. */
+PSXGTE_API void psxgte_run_batch(psxgte_state *s, const psxgte_batch *b, size_t n,
+                                 const uint32_t *in, uint32_t *out);
+
 #ifdef __cplusplus
 }
 #endif
