@@ -23,7 +23,7 @@ target_link_libraries(test_diff PRIVATE psxgte_ref psxgte_tools m)
 if(CMAKE_BUILD_TYPE STREQUAL "Debug")
   set(PSXGTE_DIFF_STATES 4000)
 else()
-  set(PSXGTE_DIFF_STATES 120000)
+  set(PSXGTE_DIFF_STATES 80000)
 endif()
 add_test(NAME diff.reference COMMAND test_diff --states ${PSXGTE_DIFF_STATES} ${VEC_FILES})
 

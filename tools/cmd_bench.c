@@ -40,9 +40,9 @@ static const bench_cmd bench_cmds[] = {
 #define NUM_INPUTS 8
 #define NUM_REFRESH 28 /* data registers 0..27 */
 
-enum { PATH_EXECUTE, PATH_DECODED };
+enum { PATH_EXECUTE, PATH_DECODED, PATH_BATCH };
 static const char *const tier_names[] = {"exact", "noflags", "precise"};
-static const char *const path_names[] = {"execute", "decoded"};
+static const char *const path_names[] = {"execute", "decoded", "batch"};
 
 typedef struct bench_setup {
     psxgte_state state;
@@ -141,6 +141,27 @@ static void run_decoded(bench_setup *b, const psxgte_decoded *d, unsigned long n
     }
 }
 
+/* Batch path: per element the nine input words of the refresh that the
+ * lighting commands read (V0..V2, IR1..3), RGB2 and FLAG out. */
+static const uint8_t batch_in[9] = {PSXGTE_VXY0, PSXGTE_VZ0, PSXGTE_VXY1, PSXGTE_VZ1, PSXGTE_VXY2,
+                                    PSXGTE_VZ2, PSXGTE_IR1, PSXGTE_IR2, PSXGTE_IR3};
+static const uint8_t batch_out[2] = {PSXGTE_RGB2, PSXGTE_FLAG};
+
+static void run_batch(bench_setup *b, uint32_t word, unsigned long n)
+{
+    enum { CHUNK = 256 };
+    static uint32_t in[CHUNK * 9], out[CHUNK * 2];
+    for (unsigned e = 0; e < CHUNK; e++)
+        for (unsigned i = 0; i < 9; i++)
+            in[e * 9 + i] = b->inputs[e % NUM_INPUTS][batch_in[i]];
+    psxgte_batch batch = {word, 0, 0, 9, batch_in, 2, batch_out};
+    while (n) {
+        unsigned long m = n < CHUNK ? n : CHUNK;
+        psxgte_run_batch(&b->state, &batch, m, in, out);
+        n -= m;
+    }
+}
+
 static void run_none(bench_setup *b, unsigned long n)
 {
     psxgte_state *s = &b->state;
@@ -180,6 +201,8 @@ static double time_once(psxgte_tier tier, int path, long word, unsigned long n, 
         run_none(&b, n);
     else if (path == PATH_DECODED)
         run_decoded(&b, &d, n);
+    else if (path == PATH_BATCH)
+        run_batch(&b, (uint32_t)word, n);
     else
         run_execute(&b, (uint32_t)word, n);
     double t1 = now_ns();
@@ -209,7 +232,9 @@ static void bench_usage(FILE *f)
             "  differs between two N only by the commands run. C is a mnemonic (NCDS,\n"
             "  MVMVA, ...), a hex command word (0x0E80413), or 'none' (refresh only).\n"
             "  --tier exact|noflags|precise (default exact)\n"
-            "  --path execute|decoded   psxgte_execute (default) or psxgte_run_decoded\n");
+            "  --path execute|decoded|batch   psxgte_execute (default), psxgte_run_decoded,\n"
+            "               or psxgte_run_batch (9 input words, RGB2 and FLAG out per\n"
+            "               element, instead of the refresh)\n");
 }
 
 static int parse_ulong(const char *s, unsigned long *out)
@@ -284,8 +309,10 @@ int cmd_bench(int argc, char **argv)
                 path = PATH_EXECUTE;
             else if (!strcmp(v, "decoded"))
                 path = PATH_DECODED;
+            else if (!strcmp(v, "batch"))
+                path = PATH_BATCH;
             else {
-                fprintf(stderr, "psxgte bench: --path must be execute or decoded\n");
+                fprintf(stderr, "psxgte bench: --path must be execute, decoded or batch\n");
                 return EXIT_BAD_INPUT;
             }
         } else if (!strcmp(a, "--iterations")) {
@@ -317,6 +344,8 @@ int cmd_bench(int argc, char **argv)
         } else if (path == PATH_DECODED) {
             psxgte_decoded d = psxgte_decode((uint32_t)word, tier);
             run_decoded(&b, &d, iterations);
+        } else if (path == PATH_BATCH) {
+            run_batch(&b, (uint32_t)word, iterations);
         } else {
             run_execute(&b, (uint32_t)word, iterations);
         }
@@ -347,10 +376,11 @@ int cmd_bench(int argc, char **argv)
     int first = 1;
     for (size_t c = 0; c < NUM_BENCH_CMDS; c++) {
         for (unsigned ti = 0; ti < 3; ti++) {
-            for (int p = PATH_EXECUTE; p <= PATH_DECODED; p++) {
+            for (int p = PATH_EXECUTE; p <= PATH_BATCH; p++) {
                 for (unsigned long r = 0; r < repeats; r++) {
+                    /* the batch path does its own input writes instead of the refresh */
                     t[r] = time_once((psxgte_tier)ti, p, (long)bench_cmds[c].word, iterations,
-                                     &sum) - base;
+                                     &sum) - (p == PATH_BATCH ? 0 : base);
                     if (t[r] < 0)
                         t[r] = 0;
                 }
