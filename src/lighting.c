@@ -162,18 +162,6 @@ PSXGTE_INLINE void intpl_full_body(psxgte_state *s, uint32_t cmd, unsigned mode)
     store_flag(s, fl, mode);
 }
 
-PSXGTE_INLINE void gpf_full_body(psxgte_state *s, uint32_t cmd, unsigned mode)
-{
-    CMD_ARGS;
-    int32_t mac[3];
-    int64_t ir0 = lo16(s->reg[PSXGTE_IR0]);
-    for (unsigned r = 0; r < 3; r++)
-        mac[r] = s32(asr64(a44(lo16(s->reg[PSXGTE_IR1 + r]) * ir0, (int)r + 1, &fl), sh));
-    store_mac_ir(s, mac, lm, &fl);
-    push_colour(s, &fl, mode);
-    store_flag(s, fl, mode);
-}
-
 PSXGTE_INLINE void gpl_full_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     CMD_ARGS;
@@ -223,6 +211,41 @@ DEFINE_FULL(gpl)
         }                                                                     \
     } while (0)
 
+/* GPF: MAC = IR * IR0 >> sh (at most 2^30: never a MAC overflow). */
+PSXGTE_INLINE void gpf_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    FAST_ARGS;
+    int32_t mac[3], ir[3];
+    int32_t ir0 = s32(s->reg[PSXGTE_IR0]);
+    fload_ir(s, ir);
+    for (unsigned r = 0; r < 3; r++)
+        mac[r] = s32(asr64((int64_t)(ir[r] * ir0), sh));
+    fclamp3(mac, lo, ir, &d);
+    fstore_mac_ir(s, mac, ir);
+    fpush(s, mac, &d, mode);
+    fstore_flag(s, &d, 0, mode);
+}
+
+/* GPL: MAC = (MAC << sh + IR * IR0) >> sh; MAC << 12 is a translation. */
+PSXGTE_INLINE void gpl_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    FAST_ARGS;
+    NEED_FULL(gpl, tr_fits(s, PSXGTE_MAC1));
+    int32_t mac[3], ir[3];
+    int32_t ir0 = s32(s->reg[PSXGTE_IR0]);
+    fload_ir(s, ir);
+    for (unsigned r = 0; r < 3; r++) {
+        int64_t m = (int64_t)s32(s->reg[PSXGTE_MAC1 + r]) * ((int64_t)1 << sh);
+        mac[r] = s32(asr64(m + (int64_t)(ir[r] * ir0), sh));
+    }
+    fclamp3(mac, lo, ir, &d);
+    fstore_mac_ir(s, mac, ir);
+    fpush(s, mac, &d, mode);
+    fstore_flag(s, &d, 0, mode);
+}
+
+#if !defined(__SSE2__) || defined(PSXGTE_NO_SIMD)
+/* Portable bodies for targets without SSE2 (and PSXGTE_NO_SIMD builds). */
 /* The matrices and vectors of the lighting pipeline, loaded once. */
 typedef struct lightset {
     int32_t llm[9], lcm[9];
@@ -463,38 +486,7 @@ PSXGTE_INLINE void intpl_scalar_body(psxgte_state *s, uint32_t cmd, unsigned mod
     fstore_flag(s, &d, 0, mode);
 }
 
-/* GPF: MAC = IR * IR0 >> sh (at most 2^30: never a MAC overflow). */
-PSXGTE_INLINE void gpf_body(psxgte_state *s, uint32_t cmd, unsigned mode)
-{
-    FAST_ARGS;
-    int32_t mac[3], ir[3];
-    int32_t ir0 = s32(s->reg[PSXGTE_IR0]);
-    fload_ir(s, ir);
-    for (unsigned r = 0; r < 3; r++)
-        mac[r] = s32(asr64((int64_t)(ir[r] * ir0), sh));
-    fclamp3(mac, lo, ir, &d);
-    fstore_mac_ir(s, mac, ir);
-    fpush(s, mac, &d, mode);
-    fstore_flag(s, &d, 0, mode);
-}
-
-/* GPL: MAC = (MAC << sh + IR * IR0) >> sh; MAC << 12 is a translation. */
-PSXGTE_INLINE void gpl_body(psxgte_state *s, uint32_t cmd, unsigned mode)
-{
-    FAST_ARGS;
-    NEED_FULL(gpl, tr_fits(s, PSXGTE_MAC1));
-    int32_t mac[3], ir[3];
-    int32_t ir0 = s32(s->reg[PSXGTE_IR0]);
-    fload_ir(s, ir);
-    for (unsigned r = 0; r < 3; r++) {
-        int64_t m = (int64_t)s32(s->reg[PSXGTE_MAC1 + r]) * ((int64_t)1 << sh);
-        mac[r] = s32(asr64(m + (int64_t)(ir[r] * ir0), sh));
-    }
-    fclamp3(mac, lo, ir, &d);
-    fstore_mac_ir(s, mac, ir);
-    fpush(s, mac, &d, mode);
-    fstore_flag(s, &d, 0, mode);
-}
+#endif
 
 #if defined(__SSE2__) && !defined(PSXGTE_NO_SIMD)
 /* SSE2 bodies (simd_sse2.h): the same order of operations in channel
