@@ -34,10 +34,14 @@ typedef struct vctx {
 
 PSXGTE_INLINE void vctx_init(vctx *c, uint32_t cmd)
 {
-    unsigned sh = cmd_sh(cmd);
-    c->sh = _mm_cvtsi32_si128((int)sh);
-    c->tsh = _mm_cvtsi32_si128((int)(12u - sh));
-    c->lo = _mm_set1_epi16(PSXGTE_CMD_LM(cmd) ? 0 : -0x8000);
+    /* Fields straight from the word in a vector (lanes 1..3 zero, so the
+     * low 64 bits are a valid shift count): sf (bit 19) -> 12 or 0, lm
+     * (bit 10) -> lower bound 0 or -0x8000 in every s16 lane. */
+    __m128i w = _mm_cvtsi32_si128((int)cmd);
+    c->sh = _mm_and_si128(_mm_srai_epi32(_mm_slli_epi32(w, 12), 31), _mm_cvtsi32_si128(12));
+    c->tsh = _mm_xor_si128(c->sh, _mm_cvtsi32_si128(12));
+    __m128i lm = _mm_shuffle_epi32(_mm_srai_epi32(_mm_slli_epi32(w, 21), 31), 0);
+    c->lo = _mm_andnot_si128(lm, _mm_set1_epi16(-0x8000));
     c->dir = _mm_setzero_si128();
     c->dcol = _mm_setzero_si128();
     c->ov = _mm_setzero_si128();
