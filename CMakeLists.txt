@@ -31,7 +31,9 @@ add_library(psxgte
   src/lighting.c
   src/dispatch.c
   src/decode.c
-  src/batch.c)
+  src/batch.c
+  src/batch_sse41.c
+  src/batch_avx2.c)
 add_library(psxgte::psxgte ALIAS psxgte)
 target_include_directories(psxgte PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -281,6 +281,46 @@ typedef struct psxgte_batch {
 PSXGTE_API void psxgte_run_batch(psxgte_state *s, const psxgte_batch *b, size_t n,
                                  const uint32_t *in, uint32_t *out);
 
+/* Lighting batch: a lighting command over n elements that share the
+ * state's matrices, colours and IR0, in SIMD lanes where the CPU has them
+ * (AVX2 or SSE4.1, chosen at run time; never needed at build time).
+ * Per element, in holds
+ *   NCS, NCCS, NCDS: 2 words  VXY0, VZ0
+ *   NCT, NCCT, NCDT: 6 words  VXY0, VZ0, VXY1, VZ1, VXY2, VZ2
+ *   CC, CDP:         3 words  IR1, IR2, IR3
+ * and receives its colours in rgb (1 word, RGB2; or 3 words, RGB0..2 for
+ * the triples) and, if flag is not NULL, the FLAG after it. Outputs and
+ * the final state are exactly those of writing each element's inputs with
+ * psxgte_write, calling psxgte_execute(command) and reading the registers,
+ * in every tier (the PRECISE tier runs that sequence as it is). */
+typedef enum psxgte_batch_impl {
+    PSXGTE_BATCH_AUTO = 0,   /* the best the CPU has */
+    PSXGTE_BATCH_SCALAR = 1, /* portable: single commands one by one */
+    PSXGTE_BATCH_SSE41 = 2,
+    PSXGTE_BATCH_AVX2 = 3
+} psxgte_batch_impl;
+#define PSXGTE_BATCH_UNSUPPORTED (-1) /* command or arguments not handled; nothing done */
+#define PSXGTE_BATCH_UNAVAILABLE (-2) /* impl not available on this CPU; nothing done */
+
+/* 1 if impl can run on this CPU and build. */
+PSXGTE_API int psxgte_batch_impl_available(psxgte_batch_impl impl);
+
+/* Returns 0, or one of the negative codes above. rgb must not be NULL. */
+PSXGTE_API int psxgte_light_batch(psxgte_state *s, uint32_t command, size_t n,
+                                  const uint32_t *in, uint32_t *rgb, uint32_t *flag,
+                                  psxgte_batch_impl impl);
+
+/* Whole triangles: per triangle, rtpt (an RTPT word) on three vertices,
+ * then colour (NCT, NCCT or NCDT, which uses the IR0 that RTPT left) on
+ * three normals. in: 12 words per triangle, VXY0, VZ0, VXY1, VZ1, VXY2,
+ * VZ2 of the vertices then of the normals. geometry (or NULL): 7 words per
+ * triangle, SXY0..2, SZ1..3 and FLAG after RTPT; rgb: RGB0..2; flag (or
+ * NULL): FLAG after the colour command. Exactly the single-call sequence
+ * write vertices, RTPT, write normals, colour. */
+PSXGTE_API int psxgte_triangle_batch(psxgte_state *s, uint32_t rtpt, uint32_t colour, size_t n,
+                                     const uint32_t *in, uint32_t *geometry, uint32_t *rgb,
+                                     uint32_t *flag, psxgte_batch_impl impl);
+
 #ifdef __cplusplus
 }
 #endif

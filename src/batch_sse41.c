@@ -1,0 +1,45 @@
+/*
+ * SSE4.1 lighting block kernel (4 lanes). Compiled with a target attribute,
+ * not a global flag: the library still runs on any x86-64, and batch.c calls
+ * this only when the CPU reports SSE4.1.
+ * SPDX-License-Identifier: MIT
+ */
+#include "batch_impl.h"
+
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__)) && !defined(PSXGTE_NO_SIMD)
+#include <immintrin.h>
+
+#define KTARGET __attribute__((target("sse4.1")))
+#define KFN static inline __attribute__((always_inline, target("sse4.1")))
+#define KNAME(x) x##_sse41_k
+#define psxgte_i_batch_block_sse41_k psxgte_i_batch_block_sse41
+typedef __m128i VT;
+#define VW 4
+#define VLOAD(p) _mm_loadu_si128((const __m128i *)(const void *)(p))
+#define VSTORE(p, v) _mm_storeu_si128((__m128i *)(void *)(p), (v))
+#define VSET1(x) _mm_set1_epi32(x)
+#define VZERO _mm_setzero_si128()
+#define VADD _mm_add_epi32
+#define VSUB _mm_sub_epi32
+#define VSLLI _mm_slli_epi32
+#define VSRAI(v, n) _mm_sra_epi32((v), _mm_cvtsi32_si128(n))
+#define VMADD _mm_madd_epi16
+#define VMAX _mm_max_epi32
+#define VMIN _mm_min_epi32
+#define VAND _mm_and_si128
+#define VANDN _mm_andnot_si128
+#define VOR _mm_or_si128
+#define VXOR _mm_xor_si128
+#define VCMPEQ _mm_cmpeq_epi32
+#define VANY(v) (_mm_movemask_ps(_mm_castsi128_ps(v)) != 0)
+
+#include "batch_kernel.h"
+
+#else
+int psxgte_i_batch_block_sse41(const psxgte_i_bconst *k, psxgte_i_block *b)
+{
+    (void)k;
+    (void)b;
+    return 1;
+}
+#endif
