@@ -9,8 +9,9 @@
  *    are computed in lanes and the last one runs as a single command on the
  *    state, after the colour FIFO has been given the contents the earlier
  *    pushes would have left: the final state is that of N single calls.
- *    Lanes that could be inexact (a sum of products leaving 32 bits with
- *    sf = 1) are redone one by one on a scratch copy of the state.
+ *    Lanes are used only where they are exact for every input: sf = 0, or
+ *    every LLM / LCM entry within +-0x5555 (then no sum of three s16
+ *    products leaves 32 bits); otherwise the batch is single calls.
  * SPDX-License-Identifier: MIT
  */
 #include <string.h>
@@ -35,7 +36,7 @@ void psxgte_run_batch(psxgte_state *s, const psxgte_batch *b, size_t n, const ui
     }
 }
 
-typedef int (*block_fn)(const psxgte_i_bconst *k, psxgte_i_block *b);
+typedef const psxgte_i_block_fn (*block_table)[BATCH_SHAPES];
 
 int psxgte_batch_impl_available(psxgte_batch_impl impl)
 {
@@ -54,20 +55,20 @@ int psxgte_batch_impl_available(psxgte_batch_impl impl)
     }
 }
 
-/* The block kernel of an implementation; NULL for the scalar path. */
-static block_fn pick(psxgte_batch_impl impl)
+/* The kernel table of an implementation; NULL for the scalar path. */
+static block_table pick(psxgte_batch_impl impl)
 {
     if (impl == PSXGTE_BATCH_AUTO) {
         if (psxgte_batch_impl_available(PSXGTE_BATCH_AVX2))
-            return psxgte_i_batch_block_avx2;
+            return psxgte_i_batch_blocks_avx2;
         if (psxgte_batch_impl_available(PSXGTE_BATCH_SSE41))
-            return psxgte_i_batch_block_sse41;
+            return psxgte_i_batch_blocks_sse41;
         return NULL;
     }
     if (impl == PSXGTE_BATCH_AVX2)
-        return psxgte_i_batch_block_avx2;
+        return psxgte_i_batch_blocks_avx2;
     if (impl == PSXGTE_BATCH_SSE41)
-        return psxgte_i_batch_block_sse41;
+        return psxgte_i_batch_blocks_sse41;
     return NULL;
 }
 
@@ -80,16 +81,20 @@ static uint32_t pair(uint32_t lo, uint32_t hi)
 static int shape(uint32_t cmd, psxgte_i_bconst *k)
 {
     switch (cmd & 0x3Fu) {
-    case PSXGTE_OP_NCS: k->colour = BATCH_NC; k->light1 = 1; k->passes = 1; return 1;
-    case PSXGTE_OP_NCT: k->colour = BATCH_NC; k->light1 = 1; k->passes = 3; return 1;
-    case PSXGTE_OP_NCCS: k->colour = BATCH_NCC; k->light1 = 1; k->passes = 1; return 1;
-    case PSXGTE_OP_NCCT: k->colour = BATCH_NCC; k->light1 = 1; k->passes = 3; return 1;
-    case PSXGTE_OP_NCDS: k->colour = BATCH_NCD; k->light1 = 1; k->passes = 1; return 1;
-    case PSXGTE_OP_NCDT: k->colour = BATCH_NCD; k->light1 = 1; k->passes = 3; return 1;
-    case PSXGTE_OP_CC: k->colour = BATCH_NCC; k->light1 = 0; k->passes = 1; return 1;
-    case PSXGTE_OP_CDP: k->colour = BATCH_NCD; k->light1 = 0; k->passes = 1; return 1;
+    case PSXGTE_OP_NCS: k->shape = BATCH_SHAPE_NC1; k->colour = BATCH_NC; break;
+    case PSXGTE_OP_NCT: k->shape = BATCH_SHAPE_NC3; k->colour = BATCH_NC; break;
+    case PSXGTE_OP_NCCS: k->shape = BATCH_SHAPE_NCC1; k->colour = BATCH_NCC; break;
+    case PSXGTE_OP_NCCT: k->shape = BATCH_SHAPE_NCC3; k->colour = BATCH_NCC; break;
+    case PSXGTE_OP_NCDS: k->shape = BATCH_SHAPE_NCD1; k->colour = BATCH_NCD; break;
+    case PSXGTE_OP_NCDT: k->shape = BATCH_SHAPE_NCD3; k->colour = BATCH_NCD; break;
+    case PSXGTE_OP_CC: k->shape = BATCH_SHAPE_CC; k->colour = BATCH_NCC; break;
+    case PSXGTE_OP_CDP: k->shape = BATCH_SHAPE_CDP; k->colour = BATCH_NCD; break;
     default: return 0;
     }
+    k->light1 = k->shape != BATCH_SHAPE_CC && k->shape != BATCH_SHAPE_CDP;
+    k->passes = k->shape == BATCH_SHAPE_NC3 || k->shape == BATCH_SHAPE_NCC3 ||
+                k->shape == BATCH_SHAPE_NCD3 ? 3 : 1;
+    return 1;
 }
 
 /* Shared constants from the state; 0 when lanes cannot give FLAG exactly
@@ -120,7 +125,19 @@ static int prepare(const psxgte_state *s, uint32_t cmd, psxgte_i_bconst *k)
         k->c16[c] = ((r[PSXGTE_RGBC] >> (8 * c)) & 0xFFu) * 16u;
     }
     int fits = tr_fits(s, PSXGTE_RBK) && (k->colour != BATCH_NCD || tr_fits(s, PSXGTE_RFC));
+    if (k->sh) {
+        for (unsigned i = 0; i < 5; i++) {
+            for (unsigned h = 0; h < 2; h++) {
+                int32_t a = lo16(r[PSXGTE_L11L12 + i] >> (16 * h));
+                int32_t b = lo16(r[PSXGTE_LR1LR2 + i] >> (16 * h));
+                if ((i < 4 || h == 0) && (a < -0x5555 || a > 0x5555 || b < -0x5555 || b > 0x5555))
+                    return 0;
+            }
+        }
+    }
     k->code = r[PSXGTE_RGBC] & 0xFF000000u;
+    k->ir0 = r[PSXGTE_IR0] & 0xFFFFu;
+    k->flagval = r[PSXGTE_FLAG];
     if (s->tier == PSXGTE_TIER_NOFLAGS)
         return 1;
     return s->tier == PSXGTE_TIER_EXACT && fits;
@@ -159,67 +176,33 @@ static size_t in_words(const psxgte_i_bconst *k)
     return k->light1 ? 2u * (size_t)k->passes : 3u;
 }
 
-/* Gather up to BATCH_LANES elements into lanes (unused lanes repeat the
- * first element). ir0 NULL: the state's IR0 in every lane. */
-static void gather(const psxgte_state *s, const psxgte_i_bconst *k, const uint32_t *in,
-                   size_t stride, const uint32_t *ir0, size_t cnt, psxgte_i_block *b)
-{
-    for (size_t l = 0; l < BATCH_LANES; l++) {
-        size_t e = l < cnt ? l : 0;
-        const uint32_t *w = in + e * stride;
-        if (k->light1) {
-            for (int p = 0; p < k->passes; p++) {
-                b->xy[p][l] = w[2 * p];
-                b->z[p][l] = sext16(w[2 * p + 1]);
-            }
-        } else {
-            for (unsigned c = 0; c < 3; c++)
-                b->z[c][l] = sext16(w[c]);
-        }
-        b->ir0[l] = (ir0 ? ir0[e] : s->reg[PSXGTE_IR0]) & 0xFFFFu;
-        b->flag[l] = 0;
-    }
-}
-
-static void scatter(const psxgte_state *s, const psxgte_i_bconst *k, const psxgte_i_block *b,
-                    size_t cnt, uint32_t *rgb, uint32_t *flag)
-{
-    for (size_t l = 0; l < cnt; l++) {
-        if (rgb)
-            for (int p = 0; p < k->passes; p++)
-                rgb[l * (size_t)k->passes + (size_t)p] = b->rgb[p][l];
-        if (flag)
-            flag[l] = k->flags ? b->flag[l] : s->reg[PSXGTE_FLAG];
-    }
-}
-
 /* Elements [0, m) of a lighting batch in lanes (or one by one on a scratch
- * state when lanes are unavailable or inexact). ir0 per element or NULL. */
-static void lanes(const psxgte_state *s, const psxgte_i_bconst *k, block_fn fn,
-                  const psxgte_decoded *d, size_t m, const uint32_t *in, size_t stride,
-                  const uint32_t *ir0, uint32_t *rgb, uint32_t *flag)
+ * state when lanes are unavailable or inexact). ir0 per element or NULL;
+ * the short last block goes through padded copies. */
+static void lanes(const psxgte_i_bconst *k, block_table tab, size_t m, const uint32_t *in,
+                  size_t stride, const uint32_t *ir0, uint32_t *rgb, uint32_t *flag)
 {
-    psxgte_state tmp = *s;
-    psxgte_i_block b;
+    psxgte_i_block_fn fn = tab[k->flags][k->shape];
+    size_t passes = (size_t)k->passes;
     for (size_t e = 0; e < m; e += BATCH_LANES) {
         size_t cnt = m - e < BATCH_LANES ? m - e : BATCH_LANES;
-        uint32_t *rgb_e = rgb ? rgb + e * (size_t)k->passes : NULL;
+        uint32_t *rgb_e = rgb + e * passes;
         uint32_t *flag_e = flag ? flag + e : NULL;
-        if (fn) {
-            gather(s, k, in + e * stride, stride, ir0 ? ir0 + e : NULL, cnt, &b);
-            if (!fn(k, &b)) {
-                scatter(s, k, &b, cnt, rgb_e, flag_e);
-                continue;
-            }
+        if (cnt == BATCH_LANES) {
+            fn(k, in + e * stride, stride, ir0 ? ir0 + e : NULL, rgb_e, flag_e);
+            continue;
         }
-        for (size_t l = 0; l < cnt; l++) {
-            if (ir0)
-                psxgte_write(&tmp, PSXGTE_IR0, ir0[e + l]);
-            write_inputs(&tmp, k, in + (e + l) * stride);
-            psxgte_run_decoded(&tmp, d);
-            read_outputs(&tmp, k, rgb_e ? rgb_e + l * (size_t)k->passes : NULL,
-                         flag_e ? flag_e + l : NULL);
+        uint32_t pin[BATCH_LANES * 12], pir0[BATCH_LANES];
+        uint32_t prgb[BATCH_LANES * 3], pflag[BATCH_LANES];
+        for (size_t l = 0; l < BATCH_LANES; l++) {
+            size_t src = l < cnt ? l : 0;
+            memcpy(pin + l * stride, in + (e + src) * stride, stride * sizeof pin[0]);
+            pir0[l] = ir0 ? ir0[e + src] : 0;
         }
+        fn(k, pin, stride, ir0 ? pir0 : NULL, prgb, pflag);
+        memcpy(rgb_e, prgb, cnt * passes * sizeof prgb[0]);
+        if (flag_e)
+            memcpy(flag_e, pflag, cnt * sizeof pflag[0]);
     }
 }
 
@@ -233,7 +216,7 @@ int psxgte_light_batch(psxgte_state *s, uint32_t command, size_t n, const uint32
         return PSXGTE_BATCH_UNAVAILABLE;
     psxgte_decoded d = psxgte_decode(command, psxgte_get_tier(s));
     size_t stride = in_words(&k);
-    block_fn fn = prepare(s, command, &k) ? pick(impl) : NULL;
+    block_table fn = prepare(s, command, &k) ? pick(impl) : NULL;
     if (!fn || n < 2) {
         /* the plain sequence of single calls */
         for (size_t e = 0; e < n; e++) {
@@ -244,7 +227,7 @@ int psxgte_light_batch(psxgte_state *s, uint32_t command, size_t n, const uint32
         return 0;
     }
     size_t m = n - 1;
-    lanes(s, &k, fn, &d, m, in, stride, NULL, rgb, flag);
+    lanes(&k, fn, m, in, stride, NULL, rgb, flag);
     if (k.passes == 1) {
         /* the FIFO after m pushes: the last three of RGB0..2, c[0..m-1] */
         uint32_t f[3];
@@ -292,7 +275,7 @@ int psxgte_triangle_batch(psxgte_state *s, uint32_t rtpt, uint32_t colour, size_
         return PSXGTE_BATCH_UNAVAILABLE;
     psxgte_tier tier = psxgte_get_tier(s);
     psxgte_decoded dr = psxgte_decode(rtpt, tier), dc = psxgte_decode(colour, tier);
-    block_fn fn = prepare(s, colour, &k) ? pick(impl) : NULL;
+    block_table fn = prepare(s, colour, &k) ? pick(impl) : NULL;
     uint32_t ir0[BATCH_LANES];
     size_t first = 0; /* first triangle whose colour is still to do */
     for (size_t e = 0; e < n; e++) {
@@ -304,7 +287,7 @@ int psxgte_triangle_batch(psxgte_state *s, uint32_t rtpt, uint32_t colour, size_
             /* RTPT leaves the colour command nothing but IR0, so the
              * pending colours can be done now, then this one in place */
             if (e > first)
-                lanes(s, &k, fn, &dc, e - first, in + 12 * first + 6, 12, ir0, rgb + 3 * first,
+                lanes(&k, fn, e - first, in + 12 * first + 6, 12, ir0, rgb + 3 * first,
                       flag ? flag + first : NULL);
             write_vertices(s, w + 6);
             psxgte_run_decoded(s, &dc);
@@ -312,9 +295,9 @@ int psxgte_triangle_batch(psxgte_state *s, uint32_t rtpt, uint32_t colour, size_
             first = e + 1;
             continue;
         }
-        ir0[e - first] = s->reg[PSXGTE_IR0];
+        ir0[e - first] = s->reg[PSXGTE_IR0] & 0xFFFFu;
         if (e + 1 - first == BATCH_LANES) {
-            lanes(s, &k, fn, &dc, BATCH_LANES, in + 12 * first + 6, 12, ir0, rgb + 3 * first,
+            lanes(&k, fn, BATCH_LANES, in + 12 * first + 6, 12, ir0, rgb + 3 * first,
                   flag ? flag + first : NULL);
             first = e + 1;
         }

@@ -12,7 +12,7 @@
 #define KTARGET __attribute__((target("avx2")))
 #define KFN static inline __attribute__((always_inline, target("avx2")))
 #define KNAME(x) x##_avx2_k
-#define psxgte_i_batch_block_avx2_k psxgte_i_batch_block_avx2
+#define psxgte_i_batch_blocks_avx2_k psxgte_i_batch_blocks_avx2
 typedef __m256i VT;
 #define VW 8
 #define VLOAD(p) _mm256_loadu_si256((const __m256i *)(const void *)(p))
@@ -23,6 +23,7 @@ typedef __m256i VT;
 #define VSUB _mm256_sub_epi32
 #define VSLLI _mm256_slli_epi32
 #define VSRAI(v, n) _mm256_sra_epi32((v), _mm_cvtsi32_si128(n))
+#define VSRA _mm256_sra_epi32
 #define VMADD _mm256_madd_epi16
 #define VMAX _mm256_max_epi32
 #define VMIN _mm256_min_epi32
@@ -31,15 +32,11 @@ typedef __m256i VT;
 #define VOR _mm256_or_si256
 #define VXOR _mm256_xor_si256
 #define VCMPEQ _mm256_cmpeq_epi32
-#define VANY(v) (_mm256_movemask_ps(_mm256_castsi256_ps(v)) != 0)
+#define VGATHER(p, s) _mm256_i32gather_epi32((const int *)(const void *)(p), _mm256_mullo_epi32(_mm256_set1_epi32((int)(s)), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)), 4)
 
 #include "batch_kernel.h"
 
 #else
-int psxgte_i_batch_block_avx2(const psxgte_i_bconst *k, psxgte_i_block *b)
-{
-    (void)k;
-    (void)b;
-    return 1;
-}
+/* Never selected without the CPU check; present so the tables link. */
+PSXGTE_INTERNAL const psxgte_i_block_fn psxgte_i_batch_blocks_avx2[2][BATCH_SHAPES];
 #endif

@@ -25,18 +25,24 @@ typedef struct psxgte_i_bconst {
     uint32_t bks[3], fcs[3]; /* BK, FC << (12 - sh), modulo 2^32 */
     uint32_t c16[3];         /* colour bytes of RGBC * 16 */
     uint32_t code;           /* RGBC & 0xFF000000 */
+    uint32_t ir0;            /* IR0 & 0xFFFF, for elements without their own */
+    uint32_t flagval;        /* FLAG as it stays (no-flags tier) */
+    int shape;               /* BATCH_SHAPE_* */
 } psxgte_i_bconst;
 
-typedef struct psxgte_i_block {
-    uint32_t xy[3][BATCH_LANES]; /* VXYk per pass (NC*) */
-    uint32_t z[3][BATCH_LANES];  /* VZk sign-extended, or IR1..3 (CC, CDP) */
-    uint32_t ir0[BATCH_LANES];   /* IR0 low 16 bits, high 16 bits zero */
-    uint32_t rgb[3][BATCH_LANES];
-    uint32_t flag[BATCH_LANES];
-} psxgte_i_block;
+/* Shapes (index of the kernel tables). */
+enum {
+    BATCH_SHAPE_NC1, BATCH_SHAPE_NC3, BATCH_SHAPE_NCC1, BATCH_SHAPE_NCC3,
+    BATCH_SHAPE_NCD1, BATCH_SHAPE_NCD3, BATCH_SHAPE_CC, BATCH_SHAPE_CDP, BATCH_SHAPES
+};
 
-/* Return 1 (outputs unusable) when some lane left 32 bits (sf = 1). */
-PSXGTE_INTERNAL int psxgte_i_batch_block_sse41(const psxgte_i_bconst *k, psxgte_i_block *b);
-PSXGTE_INTERNAL int psxgte_i_batch_block_avx2(const psxgte_i_bconst *k, psxgte_i_block *b);
+/* BATCH_LANES elements from in (stride words each; ir0 per element or
+ * NULL for k->ir0) to rgb (1 or 3 words each) and flag (or NULL). */
+typedef void (*psxgte_i_block_fn)(const psxgte_i_bconst *k, const uint32_t *in, size_t stride,
+                                 const uint32_t *ir0, uint32_t *rgb, uint32_t *flag);
+
+/* batch_sse41.c, batch_avx2.c: [flags][shape] */
+PSXGTE_INTERNAL extern const psxgte_i_block_fn psxgte_i_batch_blocks_sse41[2][BATCH_SHAPES];
+PSXGTE_INTERNAL extern const psxgte_i_block_fn psxgte_i_batch_blocks_avx2[2][BATCH_SHAPES];
 
 #endif

@@ -4,100 +4,141 @@
  * VW, the V* operations, KFN / KTARGET (target attributes) and KNAME.
  * Lanes are elements; each channel has its own vector. The arithmetic is
  * the exact 32-bit lane form of simd_sse2.h (see there), with the limiters
- * as max/min and FLAG bits ORed per lane.
+ * as max/min and FLAG bits ORed per lane. batch.c only uses lanes when no
+ * sum of three products can leave 32 bits (sf = 0, or every matrix entry
+ * within +-0x5555), so no lane ever needs its full path.
  * SPDX-License-Identifier: MIT
  */
 
-/* Clamp to [lo, 0x7FFF]; FLAG bit where it changed the value. */
-KFN VT KNAME(lim)(VT x, VT lo, VT *fl, int flags, uint32_t bit)
+/* Clamp to [lo, 0x7FFF]; dirt non-zero where it saturated: (x - lo) >> w
+ * is zero exactly inside the range (w = 15 for lo = 0, 16 for -0x8000). */
+KFN VT KNAME(lim)(VT x, VT lo, __m128i w, VT *dirt, int flags)
 {
-    VT v = VMIN(VMAX(x, lo), VSET1(0x7FFF));
     if (flags)
-        *fl = VOR(*fl, VANDN(VCMPEQ(v, x), VSET1((int)bit)));
-    return v;
+        *dirt = VOR(*dirt, VSRA(VSUB(x, lo), w));
+    return VMIN(VMAX(x, lo), VSET1(0x7FFF));
 }
 
-/* One matrix row: (m1, m2) . (x, y) + (m3, 0) . (z, -); ov records a sum
- * that left 32 bits. */
-KFN VT KNAME(row)(uint32_t m12, uint32_t m3, VT xy, VT z, VT *ov)
+/* FLAG bit where dirt is non-zero. */
+KFN VT KNAME(bit)(VT dirt, uint32_t bit)
 {
-    VT q = VMADD(xy, VSET1((int)m12));
-    VT p = VMADD(z, VSET1((int)m3));
-    VT s = VADD(q, p);
-    *ov = VOR(*ov, VOR(VAND(VXOR(q, s), VXOR(p, s)), VCMPEQ(q, VSET1(INT32_MIN))));
-    return s;
+    return VANDN(VCMPEQ(dirt, VZERO), VSET1((int)bit));
 }
 
-/* One pass over VW lanes starting at lane `at`; returns 0 or 1 (ov). */
-KFN int KNAME(pass)(const psxgte_i_bconst *k, psxgte_i_block *b, int pass, int at)
+/* One matrix row: (m1, m2) . (x, y) + (m3, 0) . (z, -). */
+KFN VT KNAME(row)(uint32_t m12, uint32_t m3, VT xy, VT z)
 {
-    const int flags = k->flags, sh = k->sh;
-    VT ov = VZERO, fl = VZERO;
-    VT lo = VSET1(k->lo);
-    VT ir[3], mac[3];
-    if (k->light1) {
-        VT xy = VLOAD(&b->xy[pass][at]), z = VLOAD(&b->z[pass][at]);
-        for (int r = 0; r < 3; r++)
-            ir[r] = KNAME(lim)(VSRAI(KNAME(row)(k->llm12[r], k->llm3[r], xy, z, &ov), sh), lo, &fl,
-                               flags, 1u << (24 - r));
-    } else {
-        for (int r = 0; r < 3; r++)
-            ir[r] = VLOAD(&b->z[r][at]);
-    }
-    /* BK + LCM * IR */
-    VT p12 = VOR(VAND(ir[0], VSET1(0xFFFF)), VSLLI(ir[1], 16));
-    for (int r = 0; r < 3; r++) {
-        VT s = KNAME(row)(k->lcm12[r], k->lcm3[r], p12, ir[2], &ov);
-        mac[r] = VADD(VSET1((int)k->bks[r]), VSRAI(s, sh));
-    }
-    for (int r = 0; r < 3; r++)
-        ir[r] = KNAME(lim)(mac[r], lo, &fl, flags, 1u << (24 - r));
-    if (k->colour != BATCH_NC) {
-        VT ir0 = VLOAD(&b->ir0[at]);
+    return VADD(VMADD(xy, VSET1((int)m12)), VMADD(z, VSET1((int)m3)));
+}
+
+/* VW words p[0], p[stride], ... */
+KFN VT KNAME(gather)(const uint32_t *p, size_t stride)
+{
+    return VGATHER(p, stride);
+}
+
+/* One block of VW elements of one shape. */
+KFN void KNAME(block)(const psxgte_i_bconst *k, const uint32_t *in, size_t stride,
+                     const uint32_t *ir0p, uint32_t *rgb, uint32_t *flag, int colour, int light1,
+                     int passes, int flags)
+{
+    const int sh = k->sh;
+    VT fl = VZERO;
+    VT lo = VSET1(k->lo), lo0 = VSET1(-0x8000);
+    __m128i w = _mm_cvtsi32_si128(k->lo ? 16 : 15), w16 = _mm_cvtsi32_si128(16);
+    VT ir0 = ir0p ? VAND(VLOAD(ir0p), VSET1(0xFFFF)) : VSET1((int)k->ir0);
+    VT words[3];
+    for (int pass = 0; pass < passes; pass++) {
+        VT ir[3], dirt[3] = {VZERO, VZERO, VZERO};
+        if (light1) {
+            VT xy = KNAME(gather)(in + 2 * pass, stride);
+            VT z = KNAME(gather)(in + 2 * pass + 1, stride);
+            z = VSRAI(VSLLI(z, 16), 16);
+            for (int r = 0; r < 3; r++)
+                ir[r] = KNAME(lim)(VSRAI(KNAME(row)(k->llm12[r], k->llm3[r], xy, z), sh), lo, w,
+                                   &dirt[r], flags);
+        } else {
+            for (int r = 0; r < 3; r++)
+                ir[r] = VSRAI(VSLLI(KNAME(gather)(in + r, stride), 16), 16);
+        }
+        /* from here on each channel is on its own */
+        VT p12 = VOR(VAND(ir[0], VSET1(0xFFFF)), VSLLI(ir[1], 16)), ir3 = ir[2];
+        VT word = VSET1((int)k->code);
         for (int r = 0; r < 3; r++) {
-            /* (C * IR) << 4: C16 has a zero upper half, so pmaddwd is one product */
-            VT base = VMADD(ir[r], VSET1((int)k->c16[r]));
-            if (k->colour == BATCH_NCC) {
-                mac[r] = VSRAI(base, sh);
-            } else {
-                VT t = VADD(VSET1((int)k->fcs[r]), VSRAI(VSUB(VZERO, base), sh));
-                t = KNAME(lim)(t, VSET1(-0x8000), &fl, flags, 1u << (24 - r));
-                mac[r] = VSRAI(VADD(VMADD(t, ir0), base), sh);
+            /* BK + LCM * IR */
+            VT s = KNAME(row)(k->lcm12[r], k->lcm3[r], p12, ir3);
+            VT mac = VADD(VSET1((int)k->bks[r]), VSRAI(s, sh));
+            VT i = KNAME(lim)(mac, lo, w, &dirt[r], flags);
+            if (colour != BATCH_NC) {
+                /* (C * IR) << 4: C16 has a zero upper half: one product */
+                VT base = VMADD(i, VSET1((int)k->c16[r]));
+                if (colour == BATCH_NCC) {
+                    mac = VSRAI(base, sh);
+                } else {
+                    VT t = VADD(VSET1((int)k->fcs[r]), VSRAI(VSUB(VZERO, base), sh));
+                    t = KNAME(lim)(t, lo0, w16, &dirt[r], flags);
+                    mac = VSRAI(VADD(VMADD(t, ir0), base), sh);
+                }
+                if (flags)
+                    (void)KNAME(lim)(mac, lo, w, &dirt[r], flags);
             }
-            ir[r] = KNAME(lim)(mac[r], lo, &fl, flags, 1u << (24 - r));
+            /* colour push: outside 0..255 exactly when c >> 8 is not zero */
+            VT c = VSRAI(mac, 4);
+            word = VOR(word, VSLLI(VMIN(VMAX(c, VZERO), VSET1(0xFF)), 8 * r));
+            if (flags)
+                fl = VOR(fl, VOR(KNAME(bit)(dirt[r], 1u << (24 - r)),
+                                 KNAME(bit)(VSRAI(c, 8), 1u << (21 - r))));
+        }
+        words[pass] = word;
+    }
+    if (passes == 1) {
+        VSTORE(rgb, words[0]);
+    } else {
+        uint32_t tmp[3][VW];
+        for (int pass = 0; pass < 3; pass++)
+            VSTORE(tmp[pass], words[pass]);
+        for (int l = 0; l < VW; l++)
+            for (int pass = 0; pass < 3; pass++)
+                rgb[3 * l + pass] = tmp[pass][l];
+    }
+    if (flag) {
+        if (flags) {
+            /* bit 31: any of bits 30..23, 18..13 */
+            VT err = VANDN(VCMPEQ(VAND(fl, VSET1((int)PSXGTE_FLAG_ERROR_MASK)), VZERO),
+                           VSET1((int)PSXGTE_FLAG_ERROR));
+            VSTORE(flag, VOR(fl, err));
+        } else {
+            VSTORE(flag, VSET1((int)k->flagval));
         }
     }
-    /* colour push */
-    VT word = VSET1((int)k->code);
-    for (int r = 0; r < 3; r++) {
-        VT c = VSRAI(mac[r], 4);
-        VT v = VMIN(VMAX(c, VZERO), VSET1(0xFF));
-        if (flags)
-            fl = VOR(fl, VANDN(VCMPEQ(v, c), VSET1((int)(1u << (21 - r)))));
-        word = VOR(word, VSLLI(v, 8 * r));
-    }
-    VSTORE(&b->rgb[pass][at], word);
-    if (flags) {
-        VT prev = pass ? VLOAD(&b->flag[at]) : VZERO;
-        VSTORE(&b->flag[at], VOR(prev, fl));
-    }
-    return sh && VANY(ov);
 }
 
-KTARGET int KNAME(psxgte_i_batch_block)(const psxgte_i_bconst *k, psxgte_i_block *b)
-{
-    int bad = 0;
-    for (int at = 0; at < BATCH_LANES; at += VW)
-        for (int pass = 0; pass < k->passes; pass++)
-            bad |= KNAME(pass)(k, b, pass, at);
-    if (k->flags) {
-        /* bit 31: any of bits 30..23, 18..13 */
-        for (int at = 0; at < BATCH_LANES; at += VW) {
-            VT f = VLOAD(&b->flag[at]);
-            VT err = VANDN(VCMPEQ(VAND(f, VSET1((int)PSXGTE_FLAG_ERROR_MASK)), VZERO),
-                           VSET1((int)PSXGTE_FLAG_ERROR));
-            VSTORE(&b->flag[at], VOR(f, err));
-        }
+/* BATCH_LANES elements = BATCH_LANES / VW blocks. */
+#define KSHAPE(name, colour, light1, passes, flags)                           \
+    KTARGET static void KNAME(name)(const psxgte_i_bconst *k, const uint32_t *in, size_t stride, \
+                                    const uint32_t *ir0, uint32_t *rgb, uint32_t *flag) \
+    {                                                                         \
+        for (int at = 0; at < BATCH_LANES; at += VW)                          \
+            KNAME(block)(k, in + (size_t)at * stride, stride, ir0 ? ir0 + at : NULL, \
+                         rgb + at * (passes), flag ? flag + at : NULL, colour, light1, passes, \
+                         flags);                                              \
     }
-    return bad;
-}
+#define KSHAPES(flags, sfx)                                                   \
+    KSHAPE(nc1##sfx, BATCH_NC, 1, 1, flags)                                   \
+    KSHAPE(nc3##sfx, BATCH_NC, 1, 3, flags)                                   \
+    KSHAPE(ncc1##sfx, BATCH_NCC, 1, 1, flags)                                 \
+    KSHAPE(ncc3##sfx, BATCH_NCC, 1, 3, flags)                                 \
+    KSHAPE(ncd1##sfx, BATCH_NCD, 1, 1, flags)                                 \
+    KSHAPE(ncd3##sfx, BATCH_NCD, 1, 3, flags)                                 \
+    KSHAPE(cc##sfx, BATCH_NCC, 0, 1, flags)                                   \
+    KSHAPE(cdp##sfx, BATCH_NCD, 0, 1, flags)
+KSHAPES(1, _f)
+KSHAPES(0, _n)
+
+/* Indexed by flags, then BATCH_SHAPE_*. */
+PSXGTE_INTERNAL const psxgte_i_block_fn KNAME(psxgte_i_batch_blocks)[2][BATCH_SHAPES] = {
+    {KNAME(nc1_n), KNAME(nc3_n), KNAME(ncc1_n), KNAME(ncc3_n), KNAME(ncd1_n), KNAME(ncd3_n),
+     KNAME(cc_n), KNAME(cdp_n)},
+    {KNAME(nc1_f), KNAME(nc3_f), KNAME(ncc1_f), KNAME(ncc3_f), KNAME(ncd1_f), KNAME(ncd3_f),
+     KNAME(cc_f), KNAME(cdp_f)},
+};

@@ -12,7 +12,7 @@
 #define KTARGET __attribute__((target("sse4.1")))
 #define KFN static inline __attribute__((always_inline, target("sse4.1")))
 #define KNAME(x) x##_sse41_k
-#define psxgte_i_batch_block_sse41_k psxgte_i_batch_block_sse41
+#define psxgte_i_batch_blocks_sse41_k psxgte_i_batch_blocks_sse41
 typedef __m128i VT;
 #define VW 4
 #define VLOAD(p) _mm_loadu_si128((const __m128i *)(const void *)(p))
@@ -23,6 +23,7 @@ typedef __m128i VT;
 #define VSUB _mm_sub_epi32
 #define VSLLI _mm_slli_epi32
 #define VSRAI(v, n) _mm_sra_epi32((v), _mm_cvtsi32_si128(n))
+#define VSRA _mm_sra_epi32
 #define VMADD _mm_madd_epi16
 #define VMAX _mm_max_epi32
 #define VMIN _mm_min_epi32
@@ -31,15 +32,11 @@ typedef __m128i VT;
 #define VOR _mm_or_si128
 #define VXOR _mm_xor_si128
 #define VCMPEQ _mm_cmpeq_epi32
-#define VANY(v) (_mm_movemask_ps(_mm_castsi128_ps(v)) != 0)
+#define VGATHER(p, s) _mm_set_epi32((int)(p)[3 * (s)], (int)(p)[2 * (s)], (int)(p)[s], (int)(p)[0])
 
 #include "batch_kernel.h"
 
 #else
-int psxgte_i_batch_block_sse41(const psxgte_i_bconst *k, psxgte_i_block *b)
-{
-    (void)k;
-    (void)b;
-    return 1;
-}
+/* Never selected without the CPU check; present so the tables link. */
+PSXGTE_INTERNAL const psxgte_i_block_fn psxgte_i_batch_blocks_sse41[2][BATCH_SHAPES];
 #endif

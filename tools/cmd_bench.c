@@ -141,23 +141,37 @@ static void run_decoded(bench_setup *b, const psxgte_decoded *d, unsigned long n
     }
 }
 
-/* Batch path: per element the nine input words of the refresh that the
- * lighting commands read (V0..V2, IR1..3), RGB2 and FLAG out. */
+/* Batch path: psxgte_light_batch for the commands it takes (inputs from the
+ * same eight input sets: V0 or V0..V2, or IR1..3), otherwise
+ * psxgte_run_batch writing V0..V2 and IR1..3; RGB and FLAG out. */
 static const uint8_t batch_in[9] = {PSXGTE_VXY0, PSXGTE_VZ0, PSXGTE_VXY1, PSXGTE_VZ1, PSXGTE_VXY2,
                                     PSXGTE_VZ2, PSXGTE_IR1, PSXGTE_IR2, PSXGTE_IR3};
 static const uint8_t batch_out[2] = {PSXGTE_RGB2, PSXGTE_FLAG};
+static psxgte_batch_impl bench_impl = PSXGTE_BATCH_AUTO;
 
 static void run_batch(bench_setup *b, uint32_t word, unsigned long n)
 {
     enum { CHUNK = 256 };
-    static uint32_t in[CHUNK * 9], out[CHUNK * 2];
+    static uint32_t in[CHUNK * 9], out[CHUNK * 3], flag[CHUNK];
+    unsigned op = word & 0x3Fu;
+    int ir_in = op == PSXGTE_OP_CC || op == PSXGTE_OP_CDP;
+    int triple = op == PSXGTE_OP_NCT || op == PSXGTE_OP_NCCT || op == PSXGTE_OP_NCDT;
+    unsigned words = ir_in ? 3 : triple ? 6 : 2;
+    const uint8_t *regs = ir_in ? batch_in + 6 : batch_in;
+    uint32_t probe = 0;
+    int light = psxgte_light_batch(&b->state, word, 0, in, &probe, NULL, bench_impl) == 0;
+    if (!light)
+        words = 9, regs = batch_in;
     for (unsigned e = 0; e < CHUNK; e++)
-        for (unsigned i = 0; i < 9; i++)
-            in[e * 9 + i] = b->inputs[e % NUM_INPUTS][batch_in[i]];
+        for (unsigned i = 0; i < words; i++)
+            in[e * words + i] = b->inputs[e % NUM_INPUTS][regs[i]];
     psxgte_batch batch = {word, 0, 0, 9, batch_in, 2, batch_out};
     while (n) {
         unsigned long m = n < CHUNK ? n : CHUNK;
-        psxgte_run_batch(&b->state, &batch, m, in, out);
+        if (light)
+            psxgte_light_batch(&b->state, word, m, in, out, flag, bench_impl);
+        else
+            psxgte_run_batch(&b->state, &batch, m, in, out);
         n -= m;
     }
 }
@@ -233,8 +247,11 @@ static void bench_usage(FILE *f)
             "  MVMVA, ...), a hex command word (0x0E80413), or 'none' (refresh only).\n"
             "  --tier exact|noflags|precise (default exact)\n"
             "  --path execute|decoded|batch   psxgte_execute (default), psxgte_run_decoded,\n"
-            "               or psxgte_run_batch (9 input words, RGB2 and FLAG out per\n"
-            "               element, instead of the refresh)\n");
+            "               or the batch path: psxgte_light_batch for NCS/NCT/NCCS/NCCT/\n"
+            "               NCDS/NCDT/CC/CDP (inputs V0, V0..V2 or IR1..3 per element,\n"
+            "               colours and FLAG out), psxgte_run_batch for the others; it\n"
+            "               does its own input writes instead of the refresh\n"
+            "  --impl auto|scalar|sse4.1|avx2   batch implementation (default auto)\n");
 }
 
 static int parse_ulong(const char *s, unsigned long *out)
@@ -315,6 +332,17 @@ int cmd_bench(int argc, char **argv)
                 fprintf(stderr, "psxgte bench: --path must be execute, decoded or batch\n");
                 return EXIT_BAD_INPUT;
             }
+        } else if (!strcmp(a, "--impl")) {
+            static const char *const impls[] = {"auto", "scalar", "sse4.1", "avx2"};
+            unsigned m = 0;
+            while (m < 4 && strcmp(v, impls[m]))
+                m++;
+            if (m == 4 || !psxgte_batch_impl_available((psxgte_batch_impl)m)) {
+                fprintf(stderr, "psxgte bench: --impl must be auto, scalar, sse4.1 or avx2 "
+                                "(and available on this CPU)\n");
+                return EXIT_BAD_INPUT;
+            }
+            bench_impl = (psxgte_batch_impl)m;
         } else if (!strcmp(a, "--iterations")) {
             if (!parse_ulong(v, &iterations) || iterations == 0) {
                 fprintf(stderr, "psxgte bench: --iterations must be a positive number\n");
