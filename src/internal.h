@@ -72,6 +72,61 @@ PSXGTE_INTERNAL extern const psxgte_handler psxgte_i_mvmva_variants[2][64];
         name##_body(s, cmd, MODE_FLAGS | MODE_PRECISE);                       \
     }
 
+/* Decode-once handlers with sf and lm fixed at compile time, for the exact
+ * and no-flags tiers: psxgte_i_spec_NAME[flag-less][sf << 1 | lm]. The
+ * handler ignores its command argument (the fields are built in). */
+#if !defined(PSXGTE_NO_DECODE_SPECIALISED)
+#define PSXGTE_SPEC_VARIANT(name, op, sf, lm, sfx, mode)                      \
+    static void name##_spec_##sf##lm##sfx(psxgte_state *s, uint32_t cmd)     \
+    {                                                                         \
+        (void)cmd;                                                            \
+        name##_body(s, PSXGTE_CMD(op, sf, 0, 0, 0, lm), mode);                \
+    }
+#define PSXGTE_DEFINE_SPEC(name, op)                                          \
+    PSXGTE_SPEC_VARIANT(name, op, 0, 0, , MODE_FLAGS)                         \
+    PSXGTE_SPEC_VARIANT(name, op, 0, 1, , MODE_FLAGS)                         \
+    PSXGTE_SPEC_VARIANT(name, op, 1, 0, , MODE_FLAGS)                         \
+    PSXGTE_SPEC_VARIANT(name, op, 1, 1, , MODE_FLAGS)                         \
+    PSXGTE_SPEC_VARIANT(name, op, 0, 0, _nf, 0)                               \
+    PSXGTE_SPEC_VARIANT(name, op, 0, 1, _nf, 0)                               \
+    PSXGTE_SPEC_VARIANT(name, op, 1, 0, _nf, 0)                               \
+    PSXGTE_SPEC_VARIANT(name, op, 1, 1, _nf, 0)                               \
+    PSXGTE_INTERNAL const psxgte_handler psxgte_i_spec_##name[2][4] = {       \
+        {name##_spec_00, name##_spec_01, name##_spec_10, name##_spec_11},     \
+        {name##_spec_00_nf, name##_spec_01_nf, name##_spec_10_nf, name##_spec_11_nf}};
+#define PSXGTE_DECLARE_SPEC(name)                                             \
+    PSXGTE_INTERNAL extern const psxgte_handler psxgte_i_spec_##name[2][4];
+/* Tier entry points that hand over to the variant of the command's sf and
+ * lm: a tail jump, cheaper than the run-time field handling it saves. The
+ * precise tier keeps the plain body. */
+#define PSXGTE_SPEC_INDEX(cmd) (PSXGTE_CMD_SF(cmd) << 1 | PSXGTE_CMD_LM(cmd))
+#define PSXGTE_DEFINE_CMD_SPEC(name, op)                                      \
+    PSXGTE_DEFINE_SPEC(name, op)                                              \
+    void psxgte_i_##name(psxgte_state *s, uint32_t cmd)                       \
+    {                                                                         \
+        psxgte_i_spec_##name[0][PSXGTE_SPEC_INDEX(cmd)](s, cmd);              \
+    }                                                                         \
+    void psxgte_i_##name##_nf(psxgte_state *s, uint32_t cmd)                  \
+    {                                                                         \
+        psxgte_i_spec_##name[1][PSXGTE_SPEC_INDEX(cmd)](s, cmd);              \
+    }                                                                         \
+    void psxgte_i_##name##_pr(psxgte_state *s, uint32_t cmd)                  \
+    {                                                                         \
+        name##_body(s, cmd, MODE_FLAGS | MODE_PRECISE);                       \
+    }
+#else
+#define PSXGTE_DEFINE_SPEC(name, op)
+#define PSXGTE_DECLARE_SPEC(name)
+#define PSXGTE_DEFINE_CMD_SPEC(name, op) PSXGTE_DEFINE_CMD(name)
+#endif
+PSXGTE_DECLARE_SPEC(rtps) PSXGTE_DECLARE_SPEC(rtpt) PSXGTE_DECLARE_SPEC(nclip)
+PSXGTE_DECLARE_SPEC(avsz3) PSXGTE_DECLARE_SPEC(avsz4) PSXGTE_DECLARE_SPEC(sqr)
+PSXGTE_DECLARE_SPEC(op) PSXGTE_DECLARE_SPEC(ncs) PSXGTE_DECLARE_SPEC(nct)
+PSXGTE_DECLARE_SPEC(nccs) PSXGTE_DECLARE_SPEC(ncct) PSXGTE_DECLARE_SPEC(ncds)
+PSXGTE_DECLARE_SPEC(ncdt) PSXGTE_DECLARE_SPEC(cc) PSXGTE_DECLARE_SPEC(cdp)
+PSXGTE_DECLARE_SPEC(dcpl) PSXGTE_DECLARE_SPEC(dpcs) PSXGTE_DECLARE_SPEC(dpct)
+PSXGTE_DECLARE_SPEC(intpl) PSXGTE_DECLARE_SPEC(gpf) PSXGTE_DECLARE_SPEC(gpl)
+
 /* Shift amount selected by sf. */
 PSXGTE_INLINE unsigned cmd_sh(uint32_t cmd)
 {
