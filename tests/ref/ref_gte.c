@@ -45,10 +45,6 @@ REF_INLINE int32_t hi16(uint32_t w)
 {
     return lo16(w >> 16);
 }
-REF_INLINE uint32_t sext16(uint32_t w)
-{
-    return (uint32_t)lo16(w);
-}
 
 /* Wrap to 44 bits, sign taken from bit 43. */
 REF_INLINE int64_t wrap44(int64_t x)
