@@ -124,7 +124,14 @@ PSXGTE_INLINE void vload_vector(const psxgte_state *s, unsigned k, __m128i *xy, 
 /* IR1..3 as lanes (stored sign-extended) and their packed pairs. */
 PSXGTE_INLINE __m128i vload_ir(const psxgte_state *s, __m128i *packed)
 {
-    __m128i ir = _mm_loadu_si128((const __m128i *)(const void *)&s->reg[PSXGTE_IR1]);
+    /* Three word loads, not one 16-byte load: IR1..3 are usually written
+     * (MTC2, or the previous command) just before, and a load spanning
+     * several recent stores cannot be forwarded from them (a stall of
+     * more cycles than the two extra instructions). */
+    __m128i ir = _mm_unpacklo_epi64(
+        _mm_unpacklo_epi32(_mm_cvtsi32_si128((int)s->reg[PSXGTE_IR1]),
+                           _mm_cvtsi32_si128((int)s->reg[PSXGTE_IR2])),
+        _mm_cvtsi32_si128((int)s->reg[PSXGTE_IR3]));
     *packed = _mm_packs_epi32(ir, ir);
     return ir;
 }
