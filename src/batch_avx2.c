@@ -24,15 +24,40 @@ typedef __m256i VT;
 #define VSLLI _mm256_slli_epi32
 #define VSRAI(v, n) _mm256_sra_epi32((v), _mm_cvtsi32_si128(n))
 #define VSRA _mm256_sra_epi32
+/* Words 0, 2, .., 14 and 1, 3, .., 15 of p. */
+#define VDEINT2(p, e, o)                                                      \
+    do {                                                                      \
+        __m256 a_ = _mm256_castsi256_ps(VLOAD(p)), b_ = _mm256_castsi256_ps(VLOAD((p) + 8)); \
+        (e) = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(a_, b_, 0x88)), 0xD8); \
+        (o) = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(a_, b_, 0xDD)), 0xD8); \
+    } while (0)
+/* Words 0, 3, .., 21 / 1, 4, .., 22 / 2, 5, .., 23 of p: blend, then order. */
+#define VDEINT3(p, x, y, z)                                                   \
+    do {                                                                      \
+        __m256i a_ = VLOAD(p), b_ = VLOAD((p) + 8), c_ = VLOAD((p) + 16);     \
+        (x) = _mm256_permutevar8x32_epi32(                                    \
+            _mm256_blend_epi32(_mm256_blend_epi32(a_, b_, 0x92), c_, 0x24),   \
+            _mm256_setr_epi32(0, 3, 6, 1, 4, 7, 2, 5));                       \
+        (y) = _mm256_permutevar8x32_epi32(                                    \
+            _mm256_blend_epi32(_mm256_blend_epi32(a_, b_, 0x24), c_, 0x49),   \
+            _mm256_setr_epi32(1, 4, 7, 2, 5, 0, 3, 6));                       \
+        (z) = _mm256_permutevar8x32_epi32(                                    \
+            _mm256_blend_epi32(_mm256_blend_epi32(a_, b_, 0x49), c_, 0x92),   \
+            _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7));                       \
+    } while (0)
 #define VMADD _mm256_madd_epi16
 #define VMAX _mm256_max_epi32
+#define VMINU _mm256_min_epu32
 #define VMIN _mm256_min_epi32
 #define VAND _mm256_and_si256
 #define VANDN _mm256_andnot_si256
 #define VOR _mm256_or_si256
 #define VXOR _mm256_xor_si256
 #define VCMPEQ _mm256_cmpeq_epi32
-#define VGATHER(p, s) _mm256_i32gather_epi32((const int *)(const void *)(p), _mm256_mullo_epi32(_mm256_set1_epi32((int)(s)), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)), 4)
+/* Eight word loads rather than vpgatherdd, which is slow on many CPUs. */
+#define VGATHER(p, s)                                                         \
+    _mm256_setr_epi32((int)(p)[0], (int)(p)[s], (int)(p)[2 * (s)], (int)(p)[3 * (s)],      \
+                      (int)(p)[4 * (s)], (int)(p)[5 * (s)], (int)(p)[6 * (s)], (int)(p)[7 * (s)])
 
 #include "batch_kernel.h"
 

@@ -19,10 +19,10 @@ KFN VT KNAME(lim)(VT x, VT lo, __m128i w, VT *dirt, int flags)
     return VMIN(VMAX(x, lo), VSET1(0x7FFF));
 }
 
-/* FLAG bit where dirt is non-zero. */
-KFN VT KNAME(bit)(VT dirt, uint32_t bit)
+/* FLAG bit `pos` where dirt is non-zero: min(dirt, 1) as unsigned. */
+KFN VT KNAME(bit)(VT dirt, int pos)
 {
-    return VANDN(VCMPEQ(dirt, VZERO), VSET1((int)bit));
+    return VSLLI(VMINU(dirt, VSET1(1)), pos);
 }
 
 /* One matrix row: (m1, m2) . (x, y) + (m3, 0) . (z, -). */
@@ -51,15 +51,26 @@ KFN void KNAME(block)(const psxgte_i_bconst *k, const uint32_t *in, size_t strid
     for (int pass = 0; pass < passes; pass++) {
         VT ir[3], dirt[3] = {VZERO, VZERO, VZERO};
         if (light1) {
-            VT xy = KNAME(gather)(in + 2 * pass, stride);
-            VT z = KNAME(gather)(in + 2 * pass + 1, stride);
+            VT xy, z;
+            if (passes == 1 && stride == 2) {
+                VDEINT2(in, xy, z);
+            } else {
+                xy = KNAME(gather)(in + 2 * pass, stride);
+                z = KNAME(gather)(in + 2 * pass + 1, stride);
+            }
             z = VSRAI(VSLLI(z, 16), 16);
             for (int r = 0; r < 3; r++)
                 ir[r] = KNAME(lim)(VSRAI(KNAME(row)(k->llm12[r], k->llm3[r], xy, z), sh), lo, w,
                                    &dirt[r], flags);
         } else {
+            if (stride == 3) {
+                VDEINT3(in, ir[0], ir[1], ir[2]);
+            } else {
+                for (int r = 0; r < 3; r++)
+                    ir[r] = KNAME(gather)(in + r, stride);
+            }
             for (int r = 0; r < 3; r++)
-                ir[r] = VSRAI(VSLLI(KNAME(gather)(in + r, stride), 16), 16);
+                ir[r] = VSRAI(VSLLI(ir[r], 16), 16);
         }
         /* from here on each channel is on its own */
         VT p12 = VOR(VAND(ir[0], VSET1(0xFFFF)), VSLLI(ir[1], 16)), ir3 = ir[2];
@@ -86,8 +97,7 @@ KFN void KNAME(block)(const psxgte_i_bconst *k, const uint32_t *in, size_t strid
             VT c = VSRAI(mac, 4);
             word = VOR(word, VSLLI(VMIN(VMAX(c, VZERO), VSET1(0xFF)), 8 * r));
             if (flags)
-                fl = VOR(fl, VOR(KNAME(bit)(dirt[r], 1u << (24 - r)),
-                                 KNAME(bit)(VSRAI(c, 8), 1u << (21 - r))));
+                fl = VOR(fl, VOR(KNAME(bit)(dirt[r], 24 - r), KNAME(bit)(VSRAI(c, 8), 21 - r)));
         }
         words[pass] = word;
     }

@@ -24,8 +24,24 @@ typedef __m128i VT;
 #define VSLLI _mm_slli_epi32
 #define VSRAI(v, n) _mm_sra_epi32((v), _mm_cvtsi32_si128(n))
 #define VSRA _mm_sra_epi32
+/* Words 0, 2, 4, 6 and 1, 3, 5, 7 of p. */
+#define VDEINT2(p, e, o)                                                      \
+    do {                                                                      \
+        __m128 a_ = _mm_castsi128_ps(VLOAD(p)), b_ = _mm_castsi128_ps(VLOAD((p) + 4)); \
+        (e) = _mm_castps_si128(_mm_shuffle_ps(a_, b_, 0x88));                 \
+        (o) = _mm_castps_si128(_mm_shuffle_ps(a_, b_, 0xDD));                 \
+    } while (0)
+/* Words 0, 3, 6, 9 / 1, 4, 7, 10 / 2, 5, 8, 11 of p: blend, then order. */
+#define VDEINT3(p, x, y, z)                                                   \
+    do {                                                                      \
+        __m128i a_ = VLOAD(p), b_ = VLOAD((p) + 4), c_ = VLOAD((p) + 8);      \
+        (x) = _mm_shuffle_epi32(_mm_blend_epi16(_mm_blend_epi16(a_, b_, 0x30), c_, 0x0C), 0x6C); \
+        (y) = _mm_shuffle_epi32(_mm_blend_epi16(_mm_blend_epi16(a_, b_, 0xC3), c_, 0x30), 0xB1); \
+        (z) = _mm_shuffle_epi32(_mm_blend_epi16(_mm_blend_epi16(a_, b_, 0x0C), c_, 0xC3), 0xC6); \
+    } while (0)
 #define VMADD _mm_madd_epi16
 #define VMAX _mm_max_epi32
+#define VMINU _mm_min_epu32
 #define VMIN _mm_min_epi32
 #define VAND _mm_and_si128
 #define VANDN _mm_andnot_si128
