@@ -16,9 +16,14 @@ PSXGTE_INLINE uint32_t unr_divide(uint32_t h, uint32_t z, uint32_t *fl)
         *fl |= PSXGTE_FLAG_DIV_OVF;
         return 0x1FFFF;
     }
+    /* z >= 1 here (h >= 2z when z is 0); shift = leading zeros in 16 bits */
+#if defined(__GNUC__)
+    unsigned shift = (unsigned)__builtin_clz(z) - 16u;
+#else
     unsigned shift = 0;
     while (!(z & (0x8000u >> shift)))
         shift++;
+#endif
     uint64_t n = (uint64_t)h << shift;
     int64_t d = (int64_t)(z << shift);
     int64_t u = (int64_t)psxgte_unr_table[(d - 0x7FC0) >> 7] + 0x101;
@@ -83,7 +88,7 @@ PSXGTE_INLINE void rtp_vertex(psxgte_state *s, const int32_t rt[9], const int64_
     }
 }
 
-PSXGTE_INLINE void rtps_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void rtps_full_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     uint32_t fl = 0;
     int32_t rt[9];
@@ -94,7 +99,7 @@ PSXGTE_INLINE void rtps_body(psxgte_state *s, uint32_t cmd, unsigned mode)
     store_flag(s, fl, mode);
 }
 
-PSXGTE_INLINE void rtpt_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+PSXGTE_INLINE void rtpt_full_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     uint32_t fl = 0;
     int32_t rt[9];
@@ -106,6 +111,128 @@ PSXGTE_INLINE void rtpt_body(psxgte_state *s, uint32_t cmd, unsigned mode)
     rtp_vertex(s, rt, tr, 0, sh, lm, 0, &fl);
     rtp_vertex(s, rt, tr, 1, sh, lm, 0, &fl);
     rtp_vertex(s, rt, tr, 2, sh, lm, 1, &fl);
+    store_flag(s, fl, mode);
+}
+
+PSXGTE_NOINLINE void rtps_full(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    rtps_full_body(s, cmd, mode);
+}
+
+PSXGTE_NOINLINE void rtpt_full(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    rtpt_full_body(s, cmd, mode);
+}
+
+/* Results of one fast RTP vertex. */
+typedef struct rtp_out {
+    int32_t mac[3], ir[3];
+    uint32_t sz, sxy;
+    int64_t q; /* the divide result, for the depth cue */
+} rtp_out;
+
+/* One vertex without 44-bit checks (TR fits, see the fast-path blocks):
+ * every limiter sets its FLAG bit from a comparison, no branches. */
+PSXGTE_INLINE void frtp_vertex(psxgte_state *s, const int32_t rt[9], const int64_t tr[3],
+                               unsigned k, unsigned sh, int32_t lo, rtp_out *o, uint32_t *fl)
+{
+    int32_t v[3];
+    int64_t acc[3];
+    load_vector(s, k, v);
+    for (unsigned r = 0; r < 3; r++) {
+        acc[r] = tr[r] + (int64_t)(rt[3 * r] * v[0]) + (int64_t)(rt[3 * r + 1] * v[1]) +
+                 (int64_t)(rt[3 * r + 2] * v[2]);
+        o->mac[r] = s32(asr64(acc[r], sh));
+    }
+    uint32_t d = 0;
+    o->ir[0] = fclamp(o->mac[0], lo, &d);
+    *fl |= d ? PSXGTE_FLAG_IR1_SAT : 0u;
+    d = 0;
+    o->ir[1] = fclamp(o->mac[1], lo, &d);
+    *fl |= d ? PSXGTE_FLAG_IR2_SAT : 0u;
+    /* IR3: the flag from acc >> 12 against the lm = 0 range, the value from
+     * MAC3 with the real lm and no flag */
+    int32_t z = s32(asr64(acc[2], 12));
+    *fl |= (z < -0x8000 || z > 0x7FFF) ? PSXGTE_FLAG_IR3_SAT : 0u;
+    d = 0;
+    o->ir[2] = fclamp(o->mac[2], lo, &d);
+    int32_t sz = z < 0 ? 0 : z > 0xFFFF ? 0xFFFF : z;
+    *fl |= sz != z ? PSXGTE_FLAG_SZ3_OTZ_SAT : 0u;
+    o->sz = (uint32_t)sz;
+    int64_t q = unr_divide(s->reg[PSXGTE_H] & 0xFFFFu, (uint32_t)sz, fl);
+    int64_t x = chk_mac0(q * o->ir[0] + s32(s->reg[PSXGTE_OFX]), fl);
+    int64_t y = chk_mac0(q * o->ir[1] + s32(s->reg[PSXGTE_OFY]), fl);
+    PSXGTE_HOOK_SXY(s, x, y);
+    int64_t sx = asr64(x, 16), sy = asr64(y, 16);
+    int64_t csx = sx < -0x400 ? -0x400 : sx > 0x3FF ? 0x3FF : sx;
+    int64_t csy = sy < -0x400 ? -0x400 : sy > 0x3FF ? 0x3FF : sy;
+    *fl |= (csx != sx ? PSXGTE_FLAG_SX2_SAT : 0u) | (csy != sy ? PSXGTE_FLAG_SY2_SAT : 0u);
+    o->sxy = ((uint32_t)csx & 0xFFFFu) | ((uint32_t)csy << 16);
+    o->q = q;
+}
+
+/* Depth cue of the last vertex: MAC0 = q * DQA + DQB, IR0 = limH(MAC0 >> 12). */
+PSXGTE_INLINE void frtp_depth(psxgte_state *s, int64_t q, uint32_t *fl)
+{
+    int64_t d = chk_mac0(q * lo16(s->reg[PSXGTE_DQA]) + s32(s->reg[PSXGTE_DQB]), fl);
+    s->reg[PSXGTE_MAC0] = (uint32_t)s32(d);
+    s->reg[PSXGTE_IR0] = (uint32_t)lim_ir0(asr64(d, 12), fl);
+}
+
+PSXGTE_INLINE void frtp_store(psxgte_state *s, const rtp_out *o)
+{
+    fstore_mac_ir(s, o->mac, o->ir);
+}
+
+PSXGTE_INLINE void rtps_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    if ((mode & MODE_FLAGS) && !tr_fits(s, PSXGTE_TRX)) {
+        rtps_full(s, cmd, mode);
+        return;
+    }
+    uint32_t fl = 0;
+    int32_t rt[9];
+    int64_t tr[3];
+    rtp_out o;
+    load_matrix(s, MAT_RT, rt);
+    load_translation(s, PSXGTE_TRX, tr);
+    frtp_vertex(s, rt, tr, 0, cmd_sh(cmd), PSXGTE_CMD_LM(cmd) ? 0 : -0x8000, &o, &fl);
+    frtp_store(s, &o);
+    s->reg[PSXGTE_SZ0] = s->reg[PSXGTE_SZ1];
+    s->reg[PSXGTE_SZ1] = s->reg[PSXGTE_SZ2];
+    s->reg[PSXGTE_SZ2] = s->reg[PSXGTE_SZ3];
+    s->reg[PSXGTE_SZ3] = o.sz;
+    s->reg[PSXGTE_SXY0] = s->reg[PSXGTE_SXY1];
+    s->reg[PSXGTE_SXY1] = s->reg[PSXGTE_SXY2];
+    s->reg[PSXGTE_SXY2] = o.sxy;
+    frtp_depth(s, o.q, &fl);
+    store_flag(s, fl, mode);
+}
+
+/* Three vertices: the FIFOs end holding SZ3 (old) and the three new SZ,
+ * and the three new SXY, so each is stored in its final place. */
+PSXGTE_INLINE void rtpt_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    if ((mode & MODE_FLAGS) && !tr_fits(s, PSXGTE_TRX)) {
+        rtpt_full(s, cmd, mode);
+        return;
+    }
+    uint32_t fl = 0;
+    int32_t rt[9];
+    int64_t tr[3];
+    unsigned sh = cmd_sh(cmd);
+    int32_t lo = PSXGTE_CMD_LM(cmd) ? 0 : -0x8000;
+    rtp_out o;
+    load_matrix(s, MAT_RT, rt);
+    load_translation(s, PSXGTE_TRX, tr);
+    s->reg[PSXGTE_SZ0] = s->reg[PSXGTE_SZ3];
+    for (unsigned k = 0; k < 3; k++) {
+        frtp_vertex(s, rt, tr, k, sh, lo, &o, &fl);
+        s->reg[PSXGTE_SZ1 + k] = o.sz;
+        s->reg[PSXGTE_SXY0 + k] = o.sxy;
+    }
+    frtp_store(s, &o);
+    frtp_depth(s, o.q, &fl);
     store_flag(s, fl, mode);
 }
 

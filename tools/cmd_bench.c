@@ -166,6 +166,19 @@ static void run_batch(bench_setup *b, uint32_t word, unsigned long n)
         for (unsigned i = 0; i < words; i++)
             in[e * words + i] = b->inputs[e % NUM_INPUTS][regs[i]];
     psxgte_batch batch = {word, 0, 0, 9, batch_in, 2, batch_out};
+    if (op == PSXGTE_OP_RTPT) {
+        /* whole triangles: RTPT then NCDT, vertices and normals from the sets */
+        static uint32_t tri[CHUNK * 12], geom[CHUNK * 7];
+        for (unsigned e = 0; e < CHUNK; e++)
+            for (unsigned i = 0; i < 12; i++)
+                tri[e * 12 + i] = b->inputs[e % NUM_INPUTS][batch_in[i % 6]];
+        while (n) {
+            unsigned long m = n < CHUNK ? n : CHUNK;
+            psxgte_triangle_batch(&b->state, word, 0x0F80416, m, tri, geom, out, flag, bench_impl);
+            n -= m;
+        }
+        return;
+    }
     while (n) {
         unsigned long m = n < CHUNK ? n : CHUNK;
         if (light)
@@ -250,7 +263,8 @@ static void bench_usage(FILE *f)
             "               or the batch path: psxgte_light_batch for NCS/NCT/NCCS/NCCT/\n"
             "               NCDS/NCDT/CC/CDP (inputs V0, V0..V2 or IR1..3 per element,\n"
             "               colours and FLAG out), psxgte_run_batch for the others; it\n"
-            "               does its own input writes instead of the refresh\n"
+            "               does its own input writes instead of the refresh; for RTPT,\n"
+            "               psxgte_triangle_batch of RTPT then NCDT (one triangle each)\n"
             "  --impl auto|scalar|sse4.1|avx2   batch implementation (default auto)\n");
 }
 
