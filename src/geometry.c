@@ -226,11 +226,16 @@ PSXGTE_INLINE void rtpt_body(psxgte_state *s, uint32_t cmd, unsigned mode)
     load_matrix(s, MAT_RT, rt);
     load_translation(s, PSXGTE_TRX, tr);
     s->reg[PSXGTE_SZ0] = s->reg[PSXGTE_SZ3];
-    for (unsigned k = 0; k < 3; k++) {
-        frtp_vertex(s, rt, tr, k, sh, lo, &o, &fl);
-        s->reg[PSXGTE_SZ1 + k] = o.sz;
-        s->reg[PSXGTE_SXY0 + k] = o.sxy;
-    }
+    /* written out: the loop would keep o in memory */
+    frtp_vertex(s, rt, tr, 0, sh, lo, &o, &fl);
+    s->reg[PSXGTE_SZ1] = o.sz;
+    s->reg[PSXGTE_SXY0] = o.sxy;
+    frtp_vertex(s, rt, tr, 1, sh, lo, &o, &fl);
+    s->reg[PSXGTE_SZ2] = o.sz;
+    s->reg[PSXGTE_SXY1] = o.sxy;
+    frtp_vertex(s, rt, tr, 2, sh, lo, &o, &fl);
+    s->reg[PSXGTE_SZ3] = o.sz;
+    s->reg[PSXGTE_SXY2] = o.sxy;
     frtp_store(s, &o);
     frtp_depth(s, o.q, &fl);
     store_flag(s, fl, mode);
