@@ -19,6 +19,17 @@
 #include "batch_impl.h"
 #include "blocks.h"
 
+/* Lanes do not call the precision hooks (hooks.h), so a build with hooks
+ * runs every batch as single calls. The test compares the hook's
+ * expansion with the compiled-out one, whatever switches the hooks on;
+ * it folds to a constant. */
+#define BATCH_STR(x) #x
+#define BATCH_XSTR(x) BATCH_STR(x)
+static int hooks_compiled_out(void)
+{
+    return strcmp(BATCH_XSTR(PSXGTE_HOOK_COLOUR(s, r, g, b)), "((void)0)") == 0;
+}
+
 void psxgte_run_batch(psxgte_state *s, const psxgte_batch *b, size_t n, const uint32_t *in,
                       uint32_t *out)
 {
@@ -135,6 +146,8 @@ static int prepare(const psxgte_state *s, uint32_t cmd, psxgte_i_bconst *k)
             }
         }
     }
+    if (!hooks_compiled_out())
+        return 0;
     k->code = r[PSXGTE_RGBC] & 0xFF000000u;
     k->ir0 = r[PSXGTE_IR0] & 0xFFFFu;
     k->flagval = r[PSXGTE_FLAG];
