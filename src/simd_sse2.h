@@ -226,10 +226,11 @@ PSXGTE_INLINE int vneed_full(const vctx *c)
 }
 
 /* FLAG from the dirt: one mask, bits 0..2 = IR1..3 clean, bits 4..6 =
- * R, G, B clean (packs keeps non-zero lanes non-zero). */
+ * R, G, B clean (packs keeps non-zero lanes non-zero); bits 3 and 7 come
+ * from the unused lane and are ignored by the table. */
 PSXGTE_INLINE void vstore_flag(psxgte_state *s, const vctx *c, unsigned mode)
 {
-    static const uint32_t bits[128] = {
+    static const uint32_t bits[256] = {
         0x81F80000u, 0x80F80000u, 0x81780000u, 0x00780000u, 0x81B80000u, 0x80B80000u,
         0x81380000u, 0x00380000u, 0x81F80000u, 0x80F80000u, 0x81780000u, 0x00780000u,
         0x81B80000u, 0x80B80000u, 0x81380000u, 0x00380000u, 0x81D80000u, 0x80D80000u,
@@ -251,13 +252,35 @@ PSXGTE_INLINE void vstore_flag(psxgte_state *s, const vctx *c, unsigned mode)
         0x81A00000u, 0x80A00000u, 0x81200000u, 0x00200000u, 0x81C00000u, 0x80C00000u,
         0x81400000u, 0x00400000u, 0x81800000u, 0x80800000u, 0x81000000u, 0x00000000u,
         0x81C00000u, 0x80C00000u, 0x81400000u, 0x00400000u, 0x81800000u, 0x80800000u,
-        0x81000000u, 0x00000000u,
+        0x81000000u, 0x00000000u, 0x81F80000u, 0x80F80000u, 0x81780000u, 0x00780000u,
+        0x81B80000u, 0x80B80000u, 0x81380000u, 0x00380000u, 0x81F80000u, 0x80F80000u,
+        0x81780000u, 0x00780000u, 0x81B80000u, 0x80B80000u, 0x81380000u, 0x00380000u,
+        0x81D80000u, 0x80D80000u, 0x81580000u, 0x00580000u, 0x81980000u, 0x80980000u,
+        0x81180000u, 0x00180000u, 0x81D80000u, 0x80D80000u, 0x81580000u, 0x00580000u,
+        0x81980000u, 0x80980000u, 0x81180000u, 0x00180000u, 0x81E80000u, 0x80E80000u,
+        0x81680000u, 0x00680000u, 0x81A80000u, 0x80A80000u, 0x81280000u, 0x00280000u,
+        0x81E80000u, 0x80E80000u, 0x81680000u, 0x00680000u, 0x81A80000u, 0x80A80000u,
+        0x81280000u, 0x00280000u, 0x81C80000u, 0x80C80000u, 0x81480000u, 0x00480000u,
+        0x81880000u, 0x80880000u, 0x81080000u, 0x00080000u, 0x81C80000u, 0x80C80000u,
+        0x81480000u, 0x00480000u, 0x81880000u, 0x80880000u, 0x81080000u, 0x00080000u,
+        0x81F00000u, 0x80F00000u, 0x81700000u, 0x00700000u, 0x81B00000u, 0x80B00000u,
+        0x81300000u, 0x00300000u, 0x81F00000u, 0x80F00000u, 0x81700000u, 0x00700000u,
+        0x81B00000u, 0x80B00000u, 0x81300000u, 0x00300000u, 0x81D00000u, 0x80D00000u,
+        0x81500000u, 0x00500000u, 0x81900000u, 0x80900000u, 0x81100000u, 0x00100000u,
+        0x81D00000u, 0x80D00000u, 0x81500000u, 0x00500000u, 0x81900000u, 0x80900000u,
+        0x81100000u, 0x00100000u, 0x81E00000u, 0x80E00000u, 0x81600000u, 0x00600000u,
+        0x81A00000u, 0x80A00000u, 0x81200000u, 0x00200000u, 0x81E00000u, 0x80E00000u,
+        0x81600000u, 0x00600000u, 0x81A00000u, 0x80A00000u, 0x81200000u, 0x00200000u,
+        0x81C00000u, 0x80C00000u, 0x81400000u, 0x00400000u, 0x81800000u, 0x80800000u,
+        0x81000000u, 0x00000000u, 0x81C00000u, 0x80C00000u, 0x81400000u, 0x00400000u,
+        0x81800000u, 0x80800000u, 0x81000000u, 0x00000000u,
     };
     if (!(mode & MODE_FLAGS))
         return;
-    __m128i d = _mm_packs_epi32(c->dir, c->dcol);
-    __m128i clean = _mm_cmpeq_epi16(d, _mm_setzero_si128());
-    int m = _mm_movemask_epi8(_mm_packs_epi16(clean, clean)) & 0x77;
+    __m128i z = _mm_setzero_si128();
+    __m128i clean = _mm_cmpeq_epi16(_mm_packs_epi32(c->dir, c->dcol), z);
+    /* packing with zero leaves bits 8..15 of the mask clear: m < 256 */
+    int m = _mm_movemask_epi8(_mm_packs_epi16(clean, z));
     s->reg[PSXGTE_FLAG] = bits[m];
 }
 
