@@ -43,7 +43,8 @@ PSXGTE_INLINE int32_t s32(int64_t x)
 /* Low / high half of a word, sign-extended (matrix pairs, VXY, SXY). */
 PSXGTE_INLINE int32_t lo16(uint32_t w)
 {
-    return (int32_t)(w & 0xFFFFu) - (int32_t)((w & 0x8000u) << 1);
+    /* flip-and-subtract: one movsx, and no pattern the vectoriser takes */
+    return (int32_t)((w & 0xFFFFu) ^ 0x8000u) - 0x8000;
 }
 PSXGTE_INLINE int32_t hi16(uint32_t w)
 {

@@ -14,13 +14,19 @@
 #define MAT_LLM 40u
 #define MAT_LCM 48u
 
+/* Written out: as a loop, gcc vectorises it into more work than it saves. */
 PSXGTE_INLINE void load_matrix(const psxgte_state *s, unsigned base, int32_t m[9])
 {
-    for (unsigned k = 0; k < 8; k++) {
-        uint32_t w = s->reg[base + k / 2];
-        m[k] = (k & 1) ? hi16(w) : lo16(w);
-    }
-    m[8] = lo16(s->reg[base + 4]);
+    const uint32_t *w = &s->reg[base];
+    m[0] = lo16(w[0]);
+    m[1] = hi16(w[0]);
+    m[2] = lo16(w[1]);
+    m[3] = hi16(w[1]);
+    m[4] = lo16(w[2]);
+    m[5] = hi16(w[2]);
+    m[6] = lo16(w[3]);
+    m[7] = hi16(w[3]);
+    m[8] = lo16(w[4]);
 }
 
 /* Vector k (0..2) from VXYk / VZk. */
