@@ -108,9 +108,23 @@ static int shape(uint32_t cmd, psxgte_i_bconst *k)
     return 1;
 }
 
-/* Shared constants from the state; 0 when lanes cannot give FLAG exactly
- * (a translation near 2^31 in the exact tiers) or the tier is not
- * EXACT / NOFLAGS. */
+/* Every entry of the matrix at base within +-0x5555. */
+static int small_matrix(const uint32_t *r, unsigned base)
+{
+    int32_t m[9];
+    for (unsigned i = 0; i < 9; i++)
+        m[i] = i & 1 ? hi16(r[base + i / 2]) : lo16(r[base + i / 2]);
+    for (unsigned i = 0; i < 9; i++)
+        if (m[i] < -0x5555 || m[i] > 0x5555)
+            return 0;
+    return 1;
+}
+
+/* Shared constants from the state. Returns 1 when the lanes give exactly
+ * the single-call results: tier EXACT or NOFLAGS, precision hooks compiled
+ * out, no sum of products that can leave 32 bits (sf = 0 or small LLM and
+ * LCM), and in the exact tier BK (and FC for a depth cue) too small for a
+ * MAC overflow flag. */
 static int prepare(const psxgte_state *s, uint32_t cmd, psxgte_i_bconst *k)
 {
     const uint32_t *r = s->reg;
@@ -136,16 +150,8 @@ static int prepare(const psxgte_state *s, uint32_t cmd, psxgte_i_bconst *k)
         k->c16[c] = ((r[PSXGTE_RGBC] >> (8 * c)) & 0xFFu) * 16u;
     }
     int fits = tr_fits(s, PSXGTE_RBK) && (k->colour != BATCH_NCD || tr_fits(s, PSXGTE_RFC));
-    if (k->sh) {
-        for (unsigned i = 0; i < 5; i++) {
-            for (unsigned h = 0; h < 2; h++) {
-                int32_t a = lo16(r[PSXGTE_L11L12 + i] >> (16 * h));
-                int32_t b = lo16(r[PSXGTE_LR1LR2 + i] >> (16 * h));
-                if ((i < 4 || h == 0) && (a < -0x5555 || a > 0x5555 || b < -0x5555 || b > 0x5555))
-                    return 0;
-            }
-        }
-    }
+    if (k->sh && !(small_matrix(r, PSXGTE_L11L12) && small_matrix(r, PSXGTE_LR1LR2)))
+        return 0;
     if (!hooks_compiled_out())
         return 0;
     k->code = r[PSXGTE_RGBC] & 0xFF000000u;
