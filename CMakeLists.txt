@@ -20,6 +20,8 @@ file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/include/psxgte.h PSXGTE_HEADER_VERSION
 if(NOT PSXGTE_HEADER_VERSION MATCHES "\"${PROJECT_VERSION}\"")
   message(FATAL_ERROR "include/psxgte.h says ${PSXGTE_HEADER_VERSION}, project() says ${PROJECT_VERSION}")
 endif()
+option(PSXGTE_NO_SIMD "Use the portable scalar command bodies even where SSE2 exists" OFF)
+option(PSXGTE_DECODE_SPECIALISED "psxgte_decode returns handlers with sf and lm built in (larger library)" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES AND PSXGTE_TOP_LEVEL)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -49,6 +51,10 @@ set(PSXGTE_SOURCES
   src/lighting.c
   src/float_tier.c
   src/dispatch.c
+  src/decode.c
+  src/batch.c
+  src/batch_sse41.c
+  src/batch_avx2.c
   src/version.c
   src/savestate.c
   src/timing.c
@@ -56,6 +62,15 @@ set(PSXGTE_SOURCES
   src/hooks.c)
 list(TRANSFORM PSXGTE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set(PSXGTE_LIB_SOURCES ${PSXGTE_SOURCES})
+# Compile definitions every build of the library sources shares (the
+# library itself, and the test and fuzz builds made from PSXGTE_SOURCES).
+set(PSXGTE_SOURCE_DEFS)
+if(PSXGTE_NO_SIMD)
+  list(APPEND PSXGTE_SOURCE_DEFS PSXGTE_NO_SIMD)
+endif()
+if(NOT PSXGTE_DECODE_SPECIALISED)
+  list(APPEND PSXGTE_SOURCE_DEFS PSXGTE_NO_DECODE_SPECIALISED)
+endif()
 add_library(psxgte ${PSXGTE_SOURCES})
 target_include_directories(psxgte PRIVATE ${PSXGTE_CONFIG_DIR})
 add_library(psxgte::psxgte ALIAS psxgte)
@@ -69,6 +84,7 @@ set_target_properties(psxgte PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 target_compile_options(psxgte PRIVATE ${PSXGTE_WARNINGS})
 target_compile_definitions(psxgte PRIVATE PSXGTE_BUILDING)
+target_compile_definitions(psxgte PRIVATE ${PSXGTE_SOURCE_DEFS})
 if(BUILD_SHARED_LIBS)
   target_compile_definitions(psxgte PUBLIC PSXGTE_SHARED)
 endif()
@@ -91,7 +107,7 @@ function(psxgte_add_variant name)
   set_target_properties(psxgte_size_${name} PROPERTIES
     C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF C_VISIBILITY_PRESET hidden)
   target_compile_options(psxgte_size_${name} PRIVATE ${PSXGTE_WARNINGS})
-  target_compile_definitions(psxgte_size_${name} PRIVATE PSXGTE_BUILDING)
+  target_compile_definitions(psxgte_size_${name} PRIVATE PSXGTE_BUILDING ${PSXGTE_SOURCE_DEFS})
   string(REPLACE ";" " " label "${ARGN}")
   set(PSXGTE_VARIANTS ${PSXGTE_VARIANTS}
     "{\"${name}\", \"${label}\", \"$<TARGET_FILE:psxgte_size_${name}>\"},"
@@ -120,7 +136,8 @@ if(PSXGTE_BUILD_TOOLS OR PSXGTE_BUILD_TESTS)
     tools/cmd_run.c
     tools/cmd_needs.c
     tools/cmd_import.c
-    tools/cmd_report.c)
+    tools/cmd_report.c
+    tools/cmd_bench.c)
   set_target_properties(psxgte_cli PROPERTIES OUTPUT_NAME psxgte C_STANDARD 99 C_EXTENSIONS OFF)
   target_compile_options(psxgte_cli PRIVATE ${PSXGTE_WARNINGS})
   target_compile_definitions(psxgte_cli PRIVATE _POSIX_C_SOURCE=200809L)

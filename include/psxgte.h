@@ -346,6 +346,97 @@ PSXGTE_API void psxgte_set_hooks(psxgte_state *s, psxgte_sxy_hook sxy,
                                  psxgte_colour_hook colour, void *user);
 #endif
 
+/* ------------------------------------------------------------------------
+ * Decode once, run many times (interpreters, recompilers)
+ * ---------------------------------------------------------------------- */
+
+/* A command word turned into a handler specialised for its opcode and
+ * fields (sf, lm and, for MVMVA, mx, v and cv) in one tier. Plain data:
+ * copy it, cache it next to the instruction; it stays valid for the life
+ * of the library. Running it equals psxgte_execute_tier(s, command, tier)
+ * in every register, FLAG included (NOFLAGS: FLAG untouched). */
+typedef struct psxgte_decoded {
+    void (*run)(psxgte_state *s, uint32_t command);
+    uint32_t command;  /* the 25-bit command word */
+    int cycles;        /* what psxgte_execute would return */
+} psxgte_decoded;
+
+/* Decode a command word (bits 25..31 ignored) for a tier (out of range:
+ * EXACT). Never fails: unknown opcodes decode to their documented
+ * behaviour. */
+PSXGTE_API psxgte_decoded psxgte_decode(uint32_t command, psxgte_tier tier);
+
+/* Run a decoded command; returns its cycle count. */
+static inline int psxgte_run_decoded(psxgte_state *s, const psxgte_decoded *d)
+{
+    d->run(s, d->command);
+    return d->cycles;
+}
+
+/* ------------------------------------------------------------------------
+ * Batch: one command (or a pair, such as RTPT then NCDT) over many inputs
+ * ---------------------------------------------------------------------- */
+
+/* For every element: write in_regs (psxgte_write, in order) from the
+ * element's n_in input words, run command and then command2 (if
+ * has_command2), read out_regs (psxgte_read) into its n_out output words.
+ * The result, outputs and final state, is exactly that of doing so by hand
+ * with single calls; the commands are decoded once for the whole batch.
+ * List PSXGTE_FLAG in out_regs for a FLAG per element. */
+typedef struct psxgte_batch {
+    uint32_t command;
+    uint32_t command2;
+    int has_command2;
+    unsigned n_in;
+    const uint8_t *in_regs;
+    unsigned n_out;
+    const uint8_t *out_regs;
+} psxgte_batch;
+
+/* in: n * b->n_in words; out: n * b->n_out words. Uses the state's tier. */
+PSXGTE_API void psxgte_run_batch(psxgte_state *s, const psxgte_batch *b, size_t n,
+                                 const uint32_t *in, uint32_t *out);
+
+/* Lighting batch: a lighting command over n elements that share the
+ * state's matrices, colours and IR0, in SIMD lanes where the CPU has them
+ * (AVX2 or SSE4.1, chosen at run time; never needed at build time).
+ * Per element, in holds
+ *   NCS, NCCS, NCDS: 2 words  VXY0, VZ0
+ *   NCT, NCCT, NCDT: 6 words  VXY0, VZ0, VXY1, VZ1, VXY2, VZ2
+ *   CC, CDP:         3 words  IR1, IR2, IR3
+ * and receives its colours in rgb (1 word, RGB2; or 3 words, RGB0..2 for
+ * the triples) and, if flag is not NULL, the FLAG after it. Outputs and
+ * the final state are exactly those of writing each element's inputs with
+ * psxgte_write, calling psxgte_execute(command) and reading the registers,
+ * in every tier (the PRECISE tier runs that sequence as it is). */
+typedef enum psxgte_batch_impl {
+    PSXGTE_BATCH_AUTO = 0,   /* the best the CPU has */
+    PSXGTE_BATCH_SCALAR = 1, /* portable: single commands one by one */
+    PSXGTE_BATCH_SSE41 = 2,
+    PSXGTE_BATCH_AVX2 = 3
+} psxgte_batch_impl;
+#define PSXGTE_BATCH_UNSUPPORTED (-1) /* command or arguments not handled; nothing done */
+#define PSXGTE_BATCH_UNAVAILABLE (-2) /* impl not available on this CPU; nothing done */
+
+/* 1 if impl can run on this CPU and build. */
+PSXGTE_API int psxgte_batch_impl_available(psxgte_batch_impl impl);
+
+/* Returns 0, or one of the negative codes above. rgb must not be NULL. */
+PSXGTE_API int psxgte_light_batch(psxgte_state *s, uint32_t command, size_t n,
+                                  const uint32_t *in, uint32_t *rgb, uint32_t *flag,
+                                  psxgte_batch_impl impl);
+
+/* Whole triangles: per triangle, rtpt (an RTPT word) on three vertices,
+ * then colour (NCT, NCCT or NCDT, which uses the IR0 that RTPT left) on
+ * three normals. in: 12 words per triangle, VXY0, VZ0, VXY1, VZ1, VXY2,
+ * VZ2 of the vertices then of the normals. geometry (or NULL): 7 words per
+ * triangle, SXY0..2, SZ1..3 and FLAG after RTPT; rgb: RGB0..2; flag (or
+ * NULL): FLAG after the colour command. Exactly the single-call sequence
+ * write vertices, RTPT, write normals, colour. */
+PSXGTE_API int psxgte_triangle_batch(psxgte_state *s, uint32_t rtpt, uint32_t colour, size_t n,
+                                     const uint32_t *in, uint32_t *geometry, uint32_t *rgb,
+                                     uint32_t *flag, psxgte_batch_impl impl);
+
 #ifdef __cplusplus
 }
 #endif

@@ -29,7 +29,8 @@ target_include_directories(psxgte_hooks PUBLIC ${PROJECT_SOURCE_DIR}/include
 set_target_properties(psxgte_hooks PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF
   C_VISIBILITY_PRESET hidden)
 target_compile_options(psxgte_hooks PRIVATE ${PSXGTE_WARNINGS})
-target_compile_definitions(psxgte_hooks PRIVATE PSXGTE_BUILDING PUBLIC PSXGTE_ENABLE_HOOKS=1)
+target_compile_definitions(psxgte_hooks PRIVATE PSXGTE_BUILDING ${PSXGTE_SOURCE_DEFS}
+  PUBLIC PSXGTE_ENABLE_HOOKS=1)
 # The vector reader again, against this library instead of psxgte.
 add_library(psxgte_hooks_tools STATIC ${PROJECT_SOURCE_DIR}/tools/util.c
   ${PROJECT_SOURCE_DIR}/tools/vec.c)
@@ -57,7 +58,8 @@ target_include_directories(psxgte_shared_check PUBLIC ${PROJECT_SOURCE_DIR}/incl
   PRIVATE ${PSXGTE_CONFIG_DIR})
 set_target_properties(psxgte_shared_check PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF
   C_VISIBILITY_PRESET hidden)
-target_compile_definitions(psxgte_shared_check PRIVATE PSXGTE_BUILDING PUBLIC PSXGTE_SHARED)
+target_compile_definitions(psxgte_shared_check PRIVATE PSXGTE_BUILDING ${PSXGTE_SOURCE_DEFS}
+  PUBLIC PSXGTE_SHARED)
 find_program(PSXGTE_NM NAMES nm llvm-nm)
 if(PSXGTE_NM)
   add_test(NAME package.symbols COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.sh

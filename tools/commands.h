@@ -19,5 +19,7 @@ int cmd_import(int argc, char **argv);
 int cmd_scene(int argc, char **argv);
 /* error against run time (docs/tiers.md) */
 int cmd_report(int argc, char **argv);
+/* speed (docs/performance.md) */
+int cmd_bench(int argc, char **argv);
 
 #endif

@@ -22,6 +22,7 @@ static const subcommand subcommands[] = {
     {"import", cmd_import, "convert a PCSX or Avocado GTE log to a trace"},
     {"scene", cmd_scene, "light and draw a scene on the GTE: trace and PNG"},
     {"report", cmd_report, "error against run time per tier, library size per configuration"},
+    {"bench", cmd_bench, "time every command and tier, or run one command N times"},
 };
 
 static void usage(FILE *f)

@@ -1,0 +1,325 @@
+/*
+ * Batch paths.
+ *  - psxgte_run_batch: any command (or pair) with per-element register
+ *    writes and reads, decoded once.
+ *  - psxgte_light_batch / psxgte_triangle_batch: lighting commands over
+ *    many elements sharing the matrices, in SIMD lanes (one element per
+ *    lane, batch_kernel.h). Every element's colours and FLAG depend only on
+ *    its own inputs and the shared registers, so all elements but the last
+ *    are computed in lanes and the last one runs as a single command on the
+ *    state, after the colour FIFO has been given the contents the earlier
+ *    pushes would have left: the final state is that of N single calls.
+ *    Lanes are used only where they are exact for every input: sf = 0, or
+ *    every LLM / LCM entry within +-0x5555 (then no sum of three s16
+ *    products leaves 32 bits); otherwise the batch is single calls.
+ * SPDX-License-Identifier: MIT
+ */
+#include <string.h>
+
+#include "batch_impl.h"
+#include "blocks.h"
+
+/* Lanes do not call the precision hooks (hooks.h), so a build with hooks
+ * runs every batch as single calls. The test compares the hook's
+ * expansion with the compiled-out one, whatever switches the hooks on;
+ * it folds to a constant. */
+#define BATCH_STR(x) #x
+#define BATCH_XSTR(x) BATCH_STR(x)
+static int hooks_compiled_out(void)
+{
+    return strcmp(BATCH_XSTR(PSXGTE_HOOK_COLOUR(s, r, g, b)), "((void)0)") == 0;
+}
+
+void psxgte_run_batch(psxgte_state *s, const psxgte_batch *b, size_t n, const uint32_t *in,
+                      uint32_t *out)
+{
+    psxgte_tier tier = psxgte_get_tier(s);
+    psxgte_decoded d1 = psxgte_decode(b->command, tier);
+    psxgte_decoded d2 = psxgte_decode(b->command2, tier);
+    for (size_t e = 0; e < n; e++) {
+        for (unsigned i = 0; i < b->n_in; i++)
+            psxgte_write(s, b->in_regs[i], *in++);
+        psxgte_run_decoded(s, &d1);
+        if (b->has_command2)
+            psxgte_run_decoded(s, &d2);
+        for (unsigned i = 0; i < b->n_out; i++)
+            *out++ = psxgte_read(s, b->out_regs[i]);
+    }
+}
+
+typedef const psxgte_i_block_fn (*block_table)[BATCH_SHAPES];
+
+int psxgte_batch_impl_available(psxgte_batch_impl impl)
+{
+    switch (impl) {
+    case PSXGTE_BATCH_AUTO:
+    case PSXGTE_BATCH_SCALAR:
+        return 1;
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__)) && !defined(PSXGTE_NO_SIMD)
+    case PSXGTE_BATCH_SSE41:
+        return __builtin_cpu_supports("sse4.1") != 0;
+    case PSXGTE_BATCH_AVX2:
+        return __builtin_cpu_supports("avx2") != 0;
+#endif
+    default:
+        return 0;
+    }
+}
+
+/* The kernel table of an implementation; NULL for the scalar path. */
+static block_table pick(psxgte_batch_impl impl)
+{
+    if (impl == PSXGTE_BATCH_AUTO) {
+        if (psxgte_batch_impl_available(PSXGTE_BATCH_AVX2))
+            return psxgte_i_batch_blocks_avx2;
+        if (psxgte_batch_impl_available(PSXGTE_BATCH_SSE41))
+            return psxgte_i_batch_blocks_sse41;
+        return NULL;
+    }
+    if (impl == PSXGTE_BATCH_AVX2)
+        return psxgte_i_batch_blocks_avx2;
+    if (impl == PSXGTE_BATCH_SSE41)
+        return psxgte_i_batch_blocks_sse41;
+    return NULL;
+}
+
+static uint32_t pair(uint32_t lo, uint32_t hi)
+{
+    return (lo & 0xFFFFu) | (hi << 16);
+}
+
+/* Shape of a supported command; 0 for the others. */
+static int shape(uint32_t cmd, psxgte_i_bconst *k)
+{
+    switch (cmd & 0x3Fu) {
+    case PSXGTE_OP_NCS: k->shape = BATCH_SHAPE_NC1; k->colour = BATCH_NC; break;
+    case PSXGTE_OP_NCT: k->shape = BATCH_SHAPE_NC3; k->colour = BATCH_NC; break;
+    case PSXGTE_OP_NCCS: k->shape = BATCH_SHAPE_NCC1; k->colour = BATCH_NCC; break;
+    case PSXGTE_OP_NCCT: k->shape = BATCH_SHAPE_NCC3; k->colour = BATCH_NCC; break;
+    case PSXGTE_OP_NCDS: k->shape = BATCH_SHAPE_NCD1; k->colour = BATCH_NCD; break;
+    case PSXGTE_OP_NCDT: k->shape = BATCH_SHAPE_NCD3; k->colour = BATCH_NCD; break;
+    case PSXGTE_OP_CC: k->shape = BATCH_SHAPE_CC; k->colour = BATCH_NCC; break;
+    case PSXGTE_OP_CDP: k->shape = BATCH_SHAPE_CDP; k->colour = BATCH_NCD; break;
+    default: return 0;
+    }
+    k->light1 = k->shape != BATCH_SHAPE_CC && k->shape != BATCH_SHAPE_CDP;
+    k->passes = k->shape == BATCH_SHAPE_NC3 || k->shape == BATCH_SHAPE_NCC3 ||
+                k->shape == BATCH_SHAPE_NCD3 ? 3 : 1;
+    return 1;
+}
+
+/* Every entry of the matrix at base within +-0x5555. */
+static int small_matrix(const uint32_t *r, unsigned base)
+{
+    int32_t m[9];
+    for (unsigned i = 0; i < 9; i++)
+        m[i] = i & 1 ? hi16(r[base + i / 2]) : lo16(r[base + i / 2]);
+    for (unsigned i = 0; i < 9; i++)
+        if (m[i] < -0x5555 || m[i] > 0x5555)
+            return 0;
+    return 1;
+}
+
+/* Shared constants from the state. Returns 1 when the lanes give exactly
+ * the single-call results: tier EXACT or NOFLAGS, precision hooks compiled
+ * out, no sum of products that can leave 32 bits (sf = 0 or small LLM and
+ * LCM), and in the exact tier BK (and FC for a depth cue) too small for a
+ * MAC overflow flag. */
+static int prepare(const psxgte_state *s, uint32_t cmd, psxgte_i_bconst *k)
+{
+    const uint32_t *r = s->reg;
+    k->flags = s->tier == PSXGTE_TIER_EXACT;
+    k->sh = (int)PSXGTE_CMD_SF(cmd) * 12;
+    k->lo = PSXGTE_CMD_LM(cmd) ? 0 : -0x8000;
+    unsigned tsh = 12u - (unsigned)k->sh;
+    k->llm12[0] = r[PSXGTE_L11L12];
+    k->llm12[1] = pair(r[PSXGTE_L13L21] >> 16, r[PSXGTE_L22L23]);
+    k->llm12[2] = r[PSXGTE_L31L32];
+    k->llm3[0] = r[PSXGTE_L13L21] & 0xFFFFu;
+    k->llm3[1] = r[PSXGTE_L22L23] >> 16;
+    k->llm3[2] = r[PSXGTE_L33] & 0xFFFFu;
+    k->lcm12[0] = r[PSXGTE_LR1LR2];
+    k->lcm12[1] = pair(r[PSXGTE_LR3LG1] >> 16, r[PSXGTE_LG2LG3]);
+    k->lcm12[2] = r[PSXGTE_LB1LB2];
+    k->lcm3[0] = r[PSXGTE_LR3LG1] & 0xFFFFu;
+    k->lcm3[1] = r[PSXGTE_LG2LG3] >> 16;
+    k->lcm3[2] = r[PSXGTE_LB3] & 0xFFFFu;
+    for (unsigned c = 0; c < 3; c++) {
+        k->bks[c] = r[PSXGTE_RBK + c] << tsh;
+        k->fcs[c] = r[PSXGTE_RFC + c] << tsh;
+        k->c16[c] = ((r[PSXGTE_RGBC] >> (8 * c)) & 0xFFu) * 16u;
+    }
+    int fits = tr_fits(s, PSXGTE_RBK) && (k->colour != BATCH_NCD || tr_fits(s, PSXGTE_RFC));
+    if (k->sh && !(small_matrix(r, PSXGTE_L11L12) && small_matrix(r, PSXGTE_LR1LR2)))
+        return 0;
+    if (!hooks_compiled_out())
+        return 0;
+    k->code = r[PSXGTE_RGBC] & 0xFF000000u;
+    k->ir0 = r[PSXGTE_IR0] & 0xFFFFu;
+    k->flagval = r[PSXGTE_FLAG];
+    if (s->tier == PSXGTE_TIER_NOFLAGS)
+        return 1;
+    return s->tier == PSXGTE_TIER_EXACT && fits;
+}
+
+/* Element inputs into the registers a single call reads. */
+static void write_inputs(psxgte_state *s, const psxgte_i_bconst *k, const uint32_t *in)
+{
+    if (k->light1) {
+        for (int p = 0; p < k->passes; p++) {
+            psxgte_write(s, PSXGTE_VXY0 + 2u * (unsigned)p, in[2 * p]);
+            psxgte_write(s, PSXGTE_VZ0 + 2u * (unsigned)p, in[2 * p + 1]);
+        }
+    } else {
+        for (unsigned c = 0; c < 3; c++)
+            psxgte_write(s, PSXGTE_IR1 + c, in[c]);
+    }
+}
+
+static void read_outputs(const psxgte_state *s, const psxgte_i_bconst *k, uint32_t *rgb,
+                         uint32_t *flag)
+{
+    if (rgb) {
+        if (k->passes == 3)
+            for (unsigned p = 0; p < 3; p++)
+                rgb[p] = s->reg[PSXGTE_RGB0 + p];
+        else
+            rgb[0] = s->reg[PSXGTE_RGB2];
+    }
+    if (flag)
+        *flag = s->reg[PSXGTE_FLAG];
+}
+
+static size_t in_words(const psxgte_i_bconst *k)
+{
+    return k->light1 ? 2u * (size_t)k->passes : 3u;
+}
+
+/* Elements [0, m) of a lighting batch in lanes (or one by one on a scratch
+ * state when lanes are unavailable or inexact). ir0 per element or NULL;
+ * the short last block goes through padded copies. */
+static void lanes(const psxgte_i_bconst *k, block_table tab, size_t m, const uint32_t *in,
+                  size_t stride, const uint32_t *ir0, uint32_t *rgb, uint32_t *flag)
+{
+    psxgte_i_block_fn fn = tab[k->flags][k->shape];
+    size_t passes = (size_t)k->passes;
+    for (size_t e = 0; e < m; e += BATCH_LANES) {
+        size_t cnt = m - e < BATCH_LANES ? m - e : BATCH_LANES;
+        uint32_t *rgb_e = rgb + e * passes;
+        uint32_t *flag_e = flag ? flag + e : NULL;
+        if (cnt == BATCH_LANES) {
+            fn(k, in + e * stride, stride, ir0 ? ir0 + e : NULL, rgb_e, flag_e);
+            continue;
+        }
+        uint32_t pin[BATCH_LANES * 12], pir0[BATCH_LANES];
+        uint32_t prgb[BATCH_LANES * 3], pflag[BATCH_LANES];
+        for (size_t l = 0; l < BATCH_LANES; l++) {
+            size_t src = l < cnt ? l : 0;
+            memcpy(pin + l * stride, in + (e + src) * stride, stride * sizeof pin[0]);
+            pir0[l] = ir0 ? ir0[e + src] : 0;
+        }
+        fn(k, pin, stride, ir0 ? pir0 : NULL, prgb, pflag);
+        memcpy(rgb_e, prgb, cnt * passes * sizeof prgb[0]);
+        if (flag_e)
+            memcpy(flag_e, pflag, cnt * sizeof pflag[0]);
+    }
+}
+
+int psxgte_light_batch(psxgte_state *s, uint32_t command, size_t n, const uint32_t *in,
+                       uint32_t *rgb, uint32_t *flag, psxgte_batch_impl impl)
+{
+    psxgte_i_bconst k;
+    if (!shape(command, &k) || !rgb || !psxgte_opcode_built(command & 0x3Fu))
+        return PSXGTE_BATCH_UNSUPPORTED;
+    if (!psxgte_batch_impl_available(impl))
+        return PSXGTE_BATCH_UNAVAILABLE;
+    psxgte_decoded d = psxgte_decode(command, psxgte_get_tier(s));
+    size_t stride = in_words(&k);
+    block_table fn = prepare(s, command, &k) ? pick(impl) : NULL;
+    if (!fn || n < 2) {
+        /* the plain sequence of single calls */
+        for (size_t e = 0; e < n; e++) {
+            write_inputs(s, &k, in + e * stride);
+            psxgte_run_decoded(s, &d);
+            read_outputs(s, &k, rgb ? rgb + e * (size_t)k.passes : NULL, flag ? flag + e : NULL);
+        }
+        return 0;
+    }
+    size_t m = n - 1;
+    lanes(&k, fn, m, in, stride, NULL, rgb, flag);
+    if (k.passes == 1) {
+        /* the FIFO after m pushes: the last three of RGB0..2, c[0..m-1] */
+        uint32_t f[3];
+        for (unsigned i = 0; i < 3; i++) {
+            size_t back = 3 - i; /* position from the end */
+            f[i] = back <= m ? rgb[m - back] : s->reg[PSXGTE_RGB0 + (unsigned)(m + i)];
+        }
+        memcpy(&s->reg[PSXGTE_RGB0], f, sizeof f);
+    }
+    write_inputs(s, &k, in + m * stride);
+    psxgte_run_decoded(s, &d);
+    read_outputs(s, &k, rgb ? rgb + m * (size_t)k.passes : NULL, flag ? flag + m : NULL);
+    return 0;
+}
+
+/* Geometry outputs of RTPT: SXY0..2, SZ1..3, FLAG. */
+static void read_geometry(const psxgte_state *s, uint32_t *g)
+{
+    if (!g)
+        return;
+    for (unsigned i = 0; i < 3; i++) {
+        g[i] = s->reg[PSXGTE_SXY0 + i];
+        g[3 + i] = s->reg[PSXGTE_SZ1 + i];
+    }
+    g[6] = s->reg[PSXGTE_FLAG];
+}
+
+static void write_vertices(psxgte_state *s, const uint32_t *w)
+{
+    for (unsigned v = 0; v < 3; v++) {
+        psxgte_write(s, PSXGTE_VXY0 + 2 * v, w[2 * v]);
+        psxgte_write(s, PSXGTE_VZ0 + 2 * v, w[2 * v + 1]);
+    }
+}
+
+int psxgte_triangle_batch(psxgte_state *s, uint32_t rtpt, uint32_t colour, size_t n,
+                          const uint32_t *in, uint32_t *geometry, uint32_t *rgb, uint32_t *flag,
+                          psxgte_batch_impl impl)
+{
+    psxgte_i_bconst k;
+    if (!shape(colour, &k) || k.passes != 3 || !k.light1 || (rtpt & 0x3Fu) != PSXGTE_OP_RTPT ||
+        !rgb || !psxgte_opcode_built(PSXGTE_OP_RTPT) || !psxgte_opcode_built(colour & 0x3Fu))
+        return PSXGTE_BATCH_UNSUPPORTED;
+    if (!psxgte_batch_impl_available(impl))
+        return PSXGTE_BATCH_UNAVAILABLE;
+    psxgte_tier tier = psxgte_get_tier(s);
+    psxgte_decoded dr = psxgte_decode(rtpt, tier), dc = psxgte_decode(colour, tier);
+    block_table fn = prepare(s, colour, &k) ? pick(impl) : NULL;
+    uint32_t ir0[BATCH_LANES];
+    size_t first = 0; /* first triangle whose colour is still to do */
+    for (size_t e = 0; e < n; e++) {
+        const uint32_t *w = in + 12 * e;
+        write_vertices(s, w);
+        psxgte_run_decoded(s, &dr);
+        read_geometry(s, geometry ? geometry + 7 * e : NULL);
+        if (!fn || e == n - 1) {
+            /* RTPT leaves the colour command nothing but IR0, so the
+             * pending colours can be done now, then this one in place */
+            if (e > first)
+                lanes(&k, fn, e - first, in + 12 * first + 6, 12, ir0, rgb + 3 * first,
+                      flag ? flag + first : NULL);
+            write_vertices(s, w + 6);
+            psxgte_run_decoded(s, &dc);
+            read_outputs(s, &k, rgb + 3 * e, flag ? flag + e : NULL);
+            first = e + 1;
+            continue;
+        }
+        ir0[e - first] = s->reg[PSXGTE_IR0] & 0xFFFFu;
+        if (e + 1 - first == BATCH_LANES) {
+            lanes(&k, fn, BATCH_LANES, in + 12 * first + 6, 12, ir0, rgb + 3 * first,
+                  flag ? flag + first : NULL);
+            first = e + 1;
+        }
+    }
+    return 0;
+}

@@ -1,0 +1,48 @@
+/*
+ * Internal interface of the lighting batch: constants prepared once per
+ * batch, blocks of 8 elements in lanes (structure of arrays), and the SIMD
+ * block kernels (batch_sse41.c, batch_avx2.c; only called after a run-time
+ * CPU check).
+ * SPDX-License-Identifier: MIT
+ */
+#ifndef PSXGTE_BATCH_IMPL_H
+#define PSXGTE_BATCH_IMPL_H
+
+#include "internal.h"
+
+#define BATCH_LANES 8
+
+enum { BATCH_NC = 0, BATCH_NCC = 1, BATCH_NCD = 2 };
+
+typedef struct psxgte_i_bconst {
+    int colour;   /* BATCH_NC, BATCH_NCC (colour multiply) or BATCH_NCD (depth cue) */
+    int light1;   /* 1: LLM * V first (NC*), 0: start from IR1..3 (CC, CDP) */
+    int passes;   /* 1 or 3 vectors per element */
+    int flags;    /* compute FLAG */
+    int sh;       /* 0 or 12 */
+    int32_t lo;   /* IR lower bound: 0 or -0x8000 */
+    uint32_t llm12[3], llm3[3], lcm12[3], lcm3[3]; /* row pairs (m1, m2), (m3, 0) */
+    uint32_t bks[3], fcs[3]; /* BK, FC << (12 - sh), modulo 2^32 */
+    uint32_t c16[3];         /* colour bytes of RGBC * 16 */
+    uint32_t code;           /* RGBC & 0xFF000000 */
+    uint32_t ir0;            /* IR0 & 0xFFFF, for elements without their own */
+    uint32_t flagval;        /* FLAG as it stays (no-flags tier) */
+    int shape;               /* BATCH_SHAPE_* */
+} psxgte_i_bconst;
+
+/* Shapes (index of the kernel tables). */
+enum {
+    BATCH_SHAPE_NC1, BATCH_SHAPE_NC3, BATCH_SHAPE_NCC1, BATCH_SHAPE_NCC3,
+    BATCH_SHAPE_NCD1, BATCH_SHAPE_NCD3, BATCH_SHAPE_CC, BATCH_SHAPE_CDP, BATCH_SHAPES
+};
+
+/* BATCH_LANES elements from in (stride words each; ir0 per element or
+ * NULL for k->ir0) to rgb (1 or 3 words each) and flag (or NULL). */
+typedef void (*psxgte_i_block_fn)(const psxgte_i_bconst *k, const uint32_t *in, size_t stride,
+                                 const uint32_t *ir0, uint32_t *rgb, uint32_t *flag);
+
+/* batch_sse41.c, batch_avx2.c: [flags][shape] */
+PSXGTE_INTERNAL extern const psxgte_i_block_fn psxgte_i_batch_blocks_sse41[2][BATCH_SHAPES];
+PSXGTE_INTERNAL extern const psxgte_i_block_fn psxgte_i_batch_blocks_avx2[2][BATCH_SHAPES];
+
+#endif
