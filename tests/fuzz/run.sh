@@ -42,9 +42,15 @@ run() {
   shift
   local corpus="$build/corpus/$name"
   mkdir -p "$corpus"
-  echo "== $name (${seconds} s)"
-  "$build/tests/fuzz/$name" -max_total_time="$seconds" -max_len=16384 -detect_leaks=1 \
-    -print_final_stats=1 -artifact_prefix="$build/$name-" "$corpus" "$@"
+  local log="$build/$name.log"
+  echo "== $name (${seconds} s, log in $log)"
+  if ! "$build/tests/fuzz/$name" -max_total_time="$seconds" -max_len=16384 -detect_leaks=1 \
+    -print_final_stats=1 -artifact_prefix="$build/$name-" "$corpus" "$@" > "$log" 2>&1; then
+    tail -n 60 "$log"
+    echo "$name: FINDING (see $log and $build/$name-*)"
+    exit 1
+  fi
+  grep -E '^stat::number_of_executed_units|^Done ' "$log" || true
 }
 run fuzz_trace tests/data tests/data/bad
 run fuzz_vec vectors tests/data/bad
