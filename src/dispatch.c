@@ -74,24 +74,77 @@ PSXGTE_INTERNAL const psxgte_handler psxgte_i_tables[PSXGTE_NUM_TIERS][64] = {
 static const int8_t cycle_table[64] = {
     FILL_UNKNOWN64(PSXGTE_UNKNOWN_CYCLES), PSXGTE_COMMANDS(ENTRY_CYC)};
 static const char *const name_table[64] = {PSXGTE_COMMANDS(ENTRY_NAME)};
+
+/* The cycle table agrees with the counts the handlers return. */
+#define CHECK_CYC(op, h, c, n) typedef char psxgte_i_cycles_##op[(c) == PSXGTE_I_CYCLES_##h ? 1 : -1];
+PSXGTE_COMMANDS(CHECK_CYC)
+
+/* psxgte_execute's handlers for a tier handler without a cycle count of
+ * its own (precise and float tiers, unknown opcodes, MVMVA's precise tier,
+ * every command without sf/lm variants). */
+#define EXEC_WRAP1(h, sfx)                                                    \
+    static int exec_##h##sfx(psxgte_state *s, uint32_t cmd) PSXGTE_I_UNUSED;  \
+    static int exec_##h##sfx(psxgte_state *s, uint32_t cmd)                   \
+    {                                                                         \
+        psxgte_i_##h##sfx(s, cmd & 0x1FFFFFFu);                               \
+        return PSXGTE_I_CYCLES_##h;                                           \
+    }
+#define EXEC_WRAP(h)                                                          \
+    PSXGTE_I_WHEN(PSXGTE_I_HAVE_##h, EXEC_WRAP1(h, ) EXEC_WRAP1(h, _nf)       \
+                  EXEC_WRAP1(h, _pr) EXEC_WRAP1(h, _fl))
+EXEC_WRAP(rtps) EXEC_WRAP(rtpt) EXEC_WRAP(nclip) EXEC_WRAP(avsz3) EXEC_WRAP(avsz4)
+EXEC_WRAP(sqr) EXEC_WRAP(op) EXEC_WRAP(ncs) EXEC_WRAP(nct) EXEC_WRAP(nccs)
+EXEC_WRAP(ncct) EXEC_WRAP(ncds) EXEC_WRAP(ncdt) EXEC_WRAP(cc) EXEC_WRAP(cdp)
+EXEC_WRAP(dcpl) EXEC_WRAP(dpcs) EXEC_WRAP(dpct) EXEC_WRAP(intpl) EXEC_WRAP(gpf)
+EXEC_WRAP(gpl) EXEC_WRAP(unknown)
+PSXGTE_I_WHEN(PSXGTE_I_HAVE_mvmva, EXEC_WRAP1(mvmva, _pr) EXEC_WRAP1(mvmva, _fl))
+#define exec_mvmva psxgte_i_mvmva_x
+#define exec_mvmva_nf psxgte_i_mvmva_x_nf
+
+static int exec_not_built(psxgte_state *s, uint32_t cmd) PSXGTE_I_UNUSED;
+static int exec_not_built(psxgte_state *s, uint32_t cmd)
+{
+    (void)s;
+    (void)cmd;
+    return PSXGTE_NOT_BUILT;
+}
+
+/* Entry for index block b (= sf << 1 | lm, variant suffix k) of a tier:
+ * the sf/lm variant in the exact and no-flags tiers where there is one. */
+#define XSPEC(h, k, sfx)                                                      \
+    PSXGTE_I_PICK(PSXGTE_I_HAVE_##h,                                          \
+                  PSXGTE_I_PICK(PSXGTE_I_SPEC_##h, psxgte_i_##h##_s##k##sfx, exec_##h##sfx), \
+                  exec_not_built)
+#define XPLAIN(h, sfx) PSXGTE_I_PICK(PSXGTE_I_HAVE_##h, exec_##h##sfx, exec_not_built)
+#define XE0(op, h, c, n) [op][0] = XSPEC(h, 00, ), [op][1] = XSPEC(h, 00, _nf),
+#define XE1(op, h, c, n) [64 + op][0] = XSPEC(h, 01, ), [64 + op][1] = XSPEC(h, 01, _nf),
+#define XE2(op, h, c, n) [128 + op][0] = XSPEC(h, 10, ), [128 + op][1] = XSPEC(h, 10, _nf),
+#define XE3(op, h, c, n) [192 + op][0] = XSPEC(h, 11, ), [192 + op][1] = XSPEC(h, 11, _nf),
+#define XPF1(i, h) [i][2] = XPLAIN(h, _pr), [i][3] = XPLAIN(h, _fl),
+#define XPF(op, h, c, n) XPF1(op, h) XPF1(64 + op, h) XPF1(128 + op, h) XPF1(192 + op, h)
+#define UNKNOWN_ROW {exec_unknown, exec_unknown_nf, exec_unknown_pr, exec_unknown_fl}
+#define ROWS8 UNKNOWN_ROW, UNKNOWN_ROW, UNKNOWN_ROW, UNKNOWN_ROW, UNKNOWN_ROW, UNKNOWN_ROW, \
+    UNKNOWN_ROW, UNKNOWN_ROW
+#define ROWS64 ROWS8, ROWS8, ROWS8, ROWS8, ROWS8, ROWS8, ROWS8, ROWS8
+
+PSXGTE_INTERNAL const psxgte_i_exec_fn psxgte_i_exec[256][PSXGTE_NUM_TIERS] = {
+    ROWS64, ROWS64, ROWS64, ROWS64, PSXGTE_COMMANDS(XE0) PSXGTE_COMMANDS(XE1) PSXGTE_COMMANDS(XE2)
+    PSXGTE_COMMANDS(XE3) PSXGTE_COMMANDS(XPF)};
 #if defined(__GNUC__)
 #  pragma GCC diagnostic pop
 #endif
 
+/* One indirect tail jump: the tier (validated when set), the opcode and
+ * the sf and lm bits select the handler, which returns the cycle count. */
 int psxgte_execute(psxgte_state *s, uint32_t command)
 {
-    unsigned op = command & 0x3Fu;
-    /* The tier is validated when set, so it indexes the table directly. */
-    psxgte_i_tables[s->tier][op](s, command & 0x1FFFFFFu);
-    return cycle_table[op];
+    return psxgte_i_exec[PSXGTE_I_EXEC_INDEX(command)][s->tier](s, command);
 }
 
 int psxgte_execute_tier(psxgte_state *s, uint32_t command, psxgte_tier tier)
 {
-    unsigned op = command & 0x3Fu;
     unsigned t = (unsigned)tier < PSXGTE_NUM_TIERS ? (unsigned)tier : PSXGTE_TIER_EXACT;
-    psxgte_i_tables[t][op](s, command & 0x1FFFFFFu);
-    return cycle_table[op];
+    return psxgte_i_exec[PSXGTE_I_EXEC_INDEX(command)][t](s, command);
 }
 
 void psxgte_set_tier(psxgte_state *s, psxgte_tier tier)

@@ -391,13 +391,18 @@ PSXGTE_INLINE void mvmva_fields(psxgte_state *s, uint32_t cmd, unsigned mode, un
 /* One handler per (mx, v, cv) and tier; index = command bits 13..18. The
  * precise tier has no colour to record, so it shares the exact handlers. */
 #define MVMVA_VARIANT(mx, vs, cv)                                             \
-    static void mvmva_##mx##vs##cv(psxgte_state *s, uint32_t cmd)             \
+    MVMVA_VARIANT_(mx, vs, cv, , MODE_FLAGS) MVMVA_VARIANT_(mx, vs, cv, _nf, 0)
+/* mvmva_x* returns the cycle count (psxgte_execute), mvmva_* is the
+ * decoded handler: a tail jump to it. */
+#define MVMVA_VARIANT_(mx, vs, cv, sfx, mode)                                 \
+    PSXGTE_I_NOINLINE static int mvmva_x##mx##vs##cv##sfx(psxgte_state *s, uint32_t cmd) \
     {                                                                         \
-        mvmva_fields(s, cmd, MODE_FLAGS, mx, vs, cv);                         \
+        mvmva_fields(s, cmd, mode, mx, vs, cv);                               \
+        return PSXGTE_I_CYCLES_mvmva;                                         \
     }                                                                         \
-    static void mvmva_##mx##vs##cv##_nf(psxgte_state *s, uint32_t cmd)        \
+    static void mvmva_##mx##vs##cv##sfx(psxgte_state *s, uint32_t cmd)        \
     {                                                                         \
-        mvmva_fields(s, cmd, 0, mx, vs, cv);                                  \
+        (void)mvmva_x##mx##vs##cv##sfx(s, cmd);                               \
     }
 #define MVMVA_V(mx, vs) MVMVA_VARIANT(mx, vs, 0) MVMVA_VARIANT(mx, vs, 1) MVMVA_VARIANT(mx, vs, 3)
 #define MVMVA_MX(mx) MVMVA_V(mx, 0) MVMVA_V(mx, 1) MVMVA_V(mx, 2) MVMVA_V(mx, 3)
@@ -413,6 +418,16 @@ static void mvmva_other_nf(psxgte_state *s, uint32_t cmd)
 {
     mvmva_full(s, cmd, 0);
 }
+static int mvmva_xother(psxgte_state *s, uint32_t cmd)
+{
+    mvmva_full(s, cmd, MODE_FLAGS);
+    return PSXGTE_I_CYCLES_mvmva;
+}
+static int mvmva_xother_nf(psxgte_state *s, uint32_t cmd)
+{
+    mvmva_full(s, cmd, 0);
+    return PSXGTE_I_CYCLES_mvmva;
+}
 
 /* index = mx << 4 | v << 2 | cv */
 #define MV_ROW(mx, vs, sfx) \
@@ -423,6 +438,21 @@ static void mvmva_other_nf(psxgte_state *s, uint32_t cmd)
     {MV_MX(0, sfx), MV_MX(1, sfx), MV_MX(2, sfx), MV_OTHER4(sfx), MV_OTHER4(sfx), \
      MV_OTHER4(sfx), MV_OTHER4(sfx)}
 PSXGTE_INTERNAL const psxgte_handler psxgte_i_mvmva_variants[2][64] = {MV_TABLE(), MV_TABLE(_nf)};
+#undef MV_ROW
+#undef MV_OTHER4
+#define MV_ROW(mx, vs, sfx)                                                   \
+    mvmva_x##mx##vs##0##sfx, mvmva_x##mx##vs##1##sfx, mvmva_xother##sfx, mvmva_x##mx##vs##3##sfx
+#define MV_OTHER4(sfx) mvmva_xother##sfx, mvmva_xother##sfx, mvmva_xother##sfx, mvmva_xother##sfx
+static const psxgte_i_exec_fn mvmva_exec_variants[2][64] = {MV_TABLE(), MV_TABLE(_nf)};
+
+int psxgte_i_mvmva_x(psxgte_state *s, uint32_t cmd)
+{
+    return mvmva_exec_variants[0][(cmd >> 13) & 63u](s, cmd);
+}
+int psxgte_i_mvmva_x_nf(psxgte_state *s, uint32_t cmd)
+{
+    return mvmva_exec_variants[1][(cmd >> 13) & 63u](s, cmd);
+}
 
 PSXGTE_INLINE void mvmva_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
