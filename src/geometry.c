@@ -356,7 +356,7 @@ PSXGTE_INLINE void mvmva_fields(psxgte_state *s, uint32_t cmd, unsigned mode, un
         mac = _mm_sra_epi32(sum, c.sh);
     else
         mac = vshift_tr(vload_tr(s, cv == PSXGTE_CV_TR ? PSXGTE_TRX : PSXGTE_RBK, &c, mode), sum, &c);
-    __m128i ir = vlimit(mac, c.lo, &c.dir, &p);
+    __m128i ir = vlimit_c(mac, &c, &p);
     if (vneed_full(&c)) {
         mvmva_full(s, cmd, mode);
         return;

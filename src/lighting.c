@@ -500,10 +500,10 @@ PSXGTE_INLINE __m128i vnc(const psxgte_state *s, const vmat *llm, const vmat *lc
 {
     __m128i xy, z, p;
     vload_vector(s, k, &xy, &z);
-    (void)vlimit(_mm_sra_epi32(vmatvec(llm, xy, z, c), c->sh), c->lo, &c->dir, &p);
+    (void)vlimit_c(_mm_sra_epi32(vmatvec(llm, xy, z, c), c->sh), c, &p);
     vpairs(p, &xy, &z);
     __m128i mac = vshift_tr(bk, vmatvec(lcm, xy, z, c), c);
-    *ir = vlimit(mac, c->lo, &c->dir, packed);
+    *ir = vlimit_c(mac, c, packed);
     return mac;
 }
 
@@ -511,11 +511,10 @@ PSXGTE_INLINE __m128i vnc(const psxgte_state *s, const vmat *llm, const vmat *lc
 PSXGTE_INLINE __m128i vlight_colour(const psxgte_state *s, const vmat *lcm, __m128i bk, vctx *c,
                                     __m128i *ir, __m128i *packed)
 {
-    __m128i p, xy, z;
-    (void)vload_ir(s, &p);
-    vpairs(p, &xy, &z);
+    __m128i xy, z;
+    vpairs(vload_ir_packed(s), &xy, &z);
     __m128i mac = vshift_tr(bk, vmatvec(lcm, xy, z, c), c);
-    *ir = vlimit(mac, c->lo, &c->dir, packed);
+    *ir = vlimit_c(mac, c, packed);
     return mac;
 }
 
@@ -523,7 +522,7 @@ PSXGTE_INLINE __m128i vlight_colour(const psxgte_state *s, const vmat *lcm, __m1
 PSXGTE_INLINE __m128i vcolmul(uint32_t rgbc, vctx *c, __m128i *ir, __m128i *packed)
 {
     __m128i mac = _mm_sra_epi32(vcolour_times(rgbc, *ir), c->sh);
-    *ir = vlimit(mac, c->lo, &c->dir, packed);
+    *ir = vlimit_c(mac, c, packed);
     return mac;
 }
 
@@ -646,7 +645,7 @@ PSXGTE_INLINE void ncdt_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 PSXGTE_INLINE void cc_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     VEC_START;
-    vmat lcm = vload_matrix(s, MAT_LCM);
+    vmat lcm = vload_matrix_z(s, MAT_LCM, 1);
     __m128i bk = vload_tr(s, PSXGTE_RBK, &c, mode);
     uint32_t rgbc = s->reg[PSXGTE_RGBC];
     (void)vlight_colour(s, &lcm, bk, &c, &ir, &p);
@@ -658,7 +657,7 @@ PSXGTE_INLINE void cc_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 PSXGTE_INLINE void cdp_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     VEC_START;
-    vmat lcm = vload_matrix(s, MAT_LCM);
+    vmat lcm = vload_matrix_z(s, MAT_LCM, 1);
     __m128i bk = vload_tr(s, PSXGTE_RBK, &c, mode);
     __m128i fc = vload_tr(s, PSXGTE_RFC, &c, mode);
     uint32_t rgbc = s->reg[PSXGTE_RGBC];

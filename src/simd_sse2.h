@@ -30,7 +30,16 @@ typedef struct vctx {
     __m128i dir;  /* IR1..3 limiter dirt */
     __m128i dcol; /* colour limiter dirt */
     __m128i ov;   /* sign bit set: take the full path */
+    unsigned sf, lm; /* the fields as scalars (constants in the sf/lm variants) */
 } vctx;
+
+/* v is a compile-time constant equal to k (then a cheaper equivalent form
+ * applies; otherwise the general one, which is right for every value). */
+#if defined(__GNUC__)
+#  define VKNOWN(v, k) (__builtin_constant_p(v) && (v) == (k))
+#else
+#  define VKNOWN(v, k) 0
+#endif
 
 PSXGTE_INLINE void vctx_init(vctx *c, uint32_t cmd)
 {
@@ -45,6 +54,8 @@ PSXGTE_INLINE void vctx_init(vctx *c, uint32_t cmd)
     c->dir = _mm_setzero_si128();
     c->dcol = _mm_setzero_si128();
     c->ov = _mm_setzero_si128();
+    c->sf = PSXGTE_CMD_SF(cmd);
+    c->lm = PSXGTE_CMD_LM(cmd);
 }
 
 /* A matrix as row pairs a = (m_r1, m_r2) and third column c = (m_r3, 0). */
@@ -52,7 +63,7 @@ typedef struct vmat {
     __m128i a, c;
 } vmat;
 
-PSXGTE_INLINE vmat vload_matrix(const psxgte_state *s, unsigned base)
+PSXGTE_INLINE vmat vload_matrix_z(const psxgte_state *s, unsigned base, int z_high_zero)
 {
     vmat m;
     /* words: (m11,m12) (m13,m21) (m22,m23) (m31,m32) (m33,-) */
@@ -61,8 +72,15 @@ PSXGTE_INLINE vmat vload_matrix(const psxgte_state *s, unsigned base)
     m.a = _mm_unpacklo_epi32(_mm_shuffle_epi32(w, 0xCC), _mm_shuffle_epi32(t, 0x55));
     __m128i x = _mm_unpacklo_epi32(_mm_shuffle_epi32(w, 1), _mm_shuffle_epi32(t, 2));
     x = _mm_unpacklo_epi64(x, _mm_cvtsi32_si128((int)s->reg[base + 4]));
-    m.c = _mm_and_si128(x, _mm_set1_epi32(0xFFFF));
+    /* The upper halves of c meet the upper halves of the z pairs; they
+     * need clearing only where those are not zero. */
+    m.c = z_high_zero ? x : _mm_and_si128(x, _mm_set1_epi32(0xFFFF));
     return m;
+}
+
+PSXGTE_INLINE vmat vload_matrix(const psxgte_state *s, unsigned base)
+{
+    return vload_matrix_z(s, base, 0);
 }
 
 /* Translation (TR, BK or FC) as lanes; in the exact tiers a word too large
@@ -96,13 +114,19 @@ PSXGTE_INLINE __m128i vshift_tr(__m128i t, __m128i sum, const vctx *c)
     return _mm_add_epi32(_mm_sll_epi32(t, c->tsh), _mm_sra_epi32(sum, c->sh));
 }
 
-/* IR limiter with lower bound lo16 (s16 lanes); also returns the packed
- * s16 form in *packed. */
-PSXGTE_INLINE __m128i vlimit(__m128i x, __m128i lo16, __m128i *dirt, __m128i *packed)
+/* IR limiter of the command's lm; also returns the packed s16 form in
+ * *packed. With lm = 0 the bound -0x8000 is the pack's own; with lm = 1
+ * the result is not negative, so zero extension is sign extension. */
+PSXGTE_INLINE __m128i vlimit_c(__m128i x, vctx *c, __m128i *packed)
 {
-    __m128i p = _mm_max_epi16(_mm_packs_epi32(x, x), lo16);
-    __m128i v = _mm_srai_epi32(_mm_unpacklo_epi16(p, p), 16);
-    *dirt = _mm_or_si128(*dirt, _mm_xor_si128(v, x));
+    __m128i p = _mm_packs_epi32(x, x), v;
+    if (!VKNOWN(c->lm, 0u))
+        p = _mm_max_epi16(p, c->lo);
+    if (VKNOWN(c->lm, 1u))
+        v = _mm_unpacklo_epi16(p, _mm_setzero_si128());
+    else
+        v = _mm_srai_epi32(_mm_unpacklo_epi16(p, p), 16);
+    c->dir = _mm_or_si128(c->dir, _mm_xor_si128(v, x));
     *packed = p;
     return v;
 }
@@ -136,6 +160,16 @@ PSXGTE_INLINE __m128i vload_ir(const psxgte_state *s, __m128i *packed)
     return ir;
 }
 
+/* IR1..3 packed as s16 words 0..2, word 3 zero (so the pair (IR3, 0) of
+ * vpairs has a zero upper half): word inserts, each within one register's
+ * last store. */
+PSXGTE_INLINE __m128i vload_ir_packed(const psxgte_state *s)
+{
+    __m128i p = _mm_cvtsi32_si128((int)s->reg[PSXGTE_IR1]); /* word 1 is replaced */
+    p = _mm_insert_epi16(p, (int)(s->reg[PSXGTE_IR2] & 0xFFFFu), 1);
+    return _mm_insert_epi16(p, (int)(s->reg[PSXGTE_IR3] & 0xFFFFu), 2);
+}
+
 /* Colour bytes of a word as lanes (lane 3 = CODE). */
 PSXGTE_INLINE __m128i vbytes(uint32_t w)
 {
@@ -162,7 +196,7 @@ PSXGTE_INLINE __m128i vdepthcue(__m128i fc, __m128i base, __m128i ir0x2, vctx *c
     c->dir = _mm_or_si128(c->dir, _mm_srai_epi32(_mm_add_epi32(t, _mm_set1_epi32(0x8000)), 16));
     __m128i prod = _mm_madd_epi16(_mm_unpacklo_epi16(tp, _mm_setzero_si128()), ir0x2);
     __m128i mac = _mm_sra_epi32(_mm_add_epi32(prod, base), c->sh);
-    *ir = vlimit(mac, c->lo, &c->dir, packed);
+    *ir = vlimit_c(mac, c, packed);
     return mac;
 }
 
