@@ -526,9 +526,11 @@ PSXGTE_INLINE __m128i vcolmul(uint32_t rgbc, vctx *c, __m128i *ir, __m128i *pack
     return mac;
 }
 
+/* IR0 in lanes 0..2, lane 3 zero: the depth cue multiplies only the low
+ * word of each lane by it (the other word of the pair is zero). */
 PSXGTE_INLINE __m128i vir0(const psxgte_state *s)
 {
-    return _mm_set1_epi16((short)s32(s->reg[PSXGTE_IR0]));
+    return _mm_shuffle_epi32(_mm_cvtsi32_si128((int)s->reg[PSXGTE_IR0]), 0x40);
 }
 
 #define VEC_START                                                             \
@@ -681,10 +683,10 @@ PSXGTE_INLINE void dcpl_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 PSXGTE_INLINE void dpcs_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     VEC_START;
-    __m128i fc = vload_tr(s, PSXGTE_RFC, &c, mode);
+    __m128i fc = vload_fc_bytes(s, &c, mode);
     uint32_t rgbc = s->reg[PSXGTE_RGBC];
-    mac = vdepthcue(fc, _mm_slli_epi32(vbytes(rgbc), 16), vir0(s), &c, &ir, &p);
-    uint32_t col = vcolour(mac, rgbc, &c);
+    mac = vdepthcue_a(fc, _mm_slli_epi32(vbytes(rgbc), 16), 1, vir0(s), &c, &ir, &p);
+    uint32_t col = vcolour_code(mac, rgbc, &c);
     VEC_FINISH_SINGLE(dpcs, col);
 }
 
@@ -694,12 +696,12 @@ PSXGTE_INLINE void dpct_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
     VEC_START;
     __m128i macs[3];
     uint32_t cols[3];
-    __m128i fc = vload_tr(s, PSXGTE_RFC, &c, mode);
+    __m128i fc = vload_fc_bytes(s, &c, mode);
     __m128i ir0 = vir0(s);
     uint32_t rgbc = s->reg[PSXGTE_RGBC];
     for (unsigned k = 0; k < 3; k++) {
         __m128i base = _mm_slli_epi32(vbytes(s->reg[PSXGTE_RGB0 + k]), 16);
-        macs[k] = mac = vdepthcue(fc, base, ir0, &c, &ir, &p);
+        macs[k] = mac = vdepthcue_a(fc, base, 1, ir0, &c, &ir, &p);
         cols[k] = vcolour(mac, rgbc, &c);
     }
     VEC_FINISH_TRIPLE(dpct);

@@ -185,11 +185,13 @@ PSXGTE_INLINE __m128i vcolour_times(uint32_t rgbc, __m128i ir)
 
 /* Depth cue of base towards FC by IR0 (ir0x2 = IR0 in every s16 lane):
  * returns MAC, *ir the limited IR, *packed its s16 form. */
-PSXGTE_INLINE __m128i vdepthcue(__m128i fc, __m128i base, __m128i ir0x2, vctx *c, __m128i *ir,
-                                __m128i *packed)
+PSXGTE_INLINE __m128i vdepthcue_a(__m128i fc, __m128i base, int aligned, __m128i ir0x2, vctx *c,
+                                  __m128i *ir, __m128i *packed)
 {
-    __m128i neg = _mm_sub_epi32(_mm_setzero_si128(), base);
-    __m128i t = vshift_tr(fc, neg, c);
+    /* (FC << 12 - base) >> sh; when base has no bits below bit 12
+     * (`aligned`) that is (FC << (12 - sh)) - (base >> sh) exactly. */
+    __m128i t = aligned ? _mm_sub_epi32(_mm_sll_epi32(fc, c->tsh), _mm_sra_epi32(base, c->sh))
+                        : vshift_tr(fc, _mm_sub_epi32(_mm_setzero_si128(), base), c);
     /* lm = 0 limiter: the saturating pack itself; t is outside s16 exactly
      * when (t + 0x8000) >> 16 is not zero. */
     __m128i tp = _mm_packs_epi32(t, t);
@@ -200,6 +202,23 @@ PSXGTE_INLINE __m128i vdepthcue(__m128i fc, __m128i base, __m128i ir0x2, vctx *c
     return mac;
 }
 
+PSXGTE_INLINE __m128i vdepthcue(__m128i fc, __m128i base, __m128i ir0x2, vctx *c, __m128i *ir,
+                                __m128i *packed)
+{
+    return vdepthcue_a(fc, base, 0, ir0x2, c, ir, packed);
+}
+
+/* FC for a depth cue of colour bytes (base = byte << 16: 0 .. 255 << 16,
+ * DPCS and DPCT): FC << 12 - base leaves 44 bits only below, for FC under
+ * -2^31 + 4096; there the exact tiers take the full path. */
+PSXGTE_INLINE __m128i vload_fc_bytes(const psxgte_state *s, vctx *c, unsigned mode)
+{
+    __m128i t = _mm_loadu_si128((const __m128i *)(const void *)&s->reg[PSXGTE_RFC]);
+    if (mode & MODE_FLAGS)
+        c->ov = _mm_or_si128(c->ov, _mm_cmpgt_epi32(_mm_set1_epi32(INT32_MIN + 4096), t));
+    return t;
+}
+
 /* Colour word of MAC lanes, CODE from rgbc. */
 PSXGTE_INLINE uint32_t vcolour(__m128i mac, uint32_t rgbc, vctx *c)
 {
@@ -208,6 +227,19 @@ PSXGTE_INLINE uint32_t vcolour(__m128i mac, uint32_t rgbc, vctx *c)
     /* outside 0..255 exactly when col >> 8 is not zero */
     c->dcol = _mm_or_si128(c->dcol, _mm_srai_epi32(col, 8));
     return ((uint32_t)_mm_cvtsi128_si32(b) & 0xFFFFFFu) | (rgbc & 0xFF000000u);
+}
+
+/* Colour word of MAC lanes whose lane 3 is CODE << 4 when sf = 1 (DPCS:
+ * base lane 3 is CODE << 16 and the IR0 lane 3 is zero): then the packed
+ * bytes are the whole word. */
+PSXGTE_INLINE uint32_t vcolour_code(__m128i mac, uint32_t rgbc, vctx *c)
+{
+    if (!VKNOWN(c->sf, 1u))
+        return vcolour(mac, rgbc, c);
+    __m128i col = _mm_srai_epi32(mac, 4);
+    __m128i b = _mm_packus_epi16(_mm_packs_epi32(col, col), _mm_setzero_si128());
+    c->dcol = _mm_or_si128(c->dcol, _mm_srai_epi32(col, 8));
+    return (uint32_t)_mm_cvtsi128_si32(b);
 }
 
 PSXGTE_INLINE int32_t vlane(__m128i v, int k)
