@@ -1,5 +1,5 @@
 /*
- * Building blocks of the commands (GTE.md section 5): matrix-vector products,
+ * Building blocks of the commands (docs/gte-spec.md section 5): matrix-vector products,
  * the colour FIFO push, colour multiply and depth cue.
  * SPDX-License-Identifier: MIT
  */

@@ -1,5 +1,5 @@
 /*
- * Register liveness of every command word (GTE.md sections 6 and 7), for
+ * Register liveness of every command word (docs/gte-spec.md sections 6 and 7), for
  * recompilers: which registers can influence a result, which can change.
  * A FIFO push reads the entries it shifts down, so RTPS reads SZ1..3 and
  * SXY1..2 but RTPT (three pushes) only SZ3.

@@ -1,7 +1,7 @@
 /*
- * Behaviour the hardware vectors cannot decide (GTE.md "[unverified]" and
- * section 10), pinned down as documented in docs/accuracy.md, and the
- * independence of separate states.
+ * Behaviour the hardware vectors cannot decide (docs/gte-spec.md,
+ * "[unverified]" and section 10), pinned down as documented in
+ * docs/accuracy.md, and the independence of separate states.
  * SPDX-License-Identifier: MIT
  */
 #include <string.h>

@@ -1,5 +1,5 @@
 /*
- * Register-file quirks of GTE.md section 2, one check per documented rule.
+ * Register-file quirks of docs/gte-spec.md section 2, one check per rule.
  * SPDX-License-Identifier: MIT
  */
 #include <string.h>
