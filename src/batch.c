@@ -195,34 +195,28 @@ static size_t in_words(const psxgte_i_bconst *k)
     return k->light1 ? 2u * (size_t)k->passes : 3u;
 }
 
-/* Elements [0, m) of a lighting batch in lanes (or one by one on a scratch
- * state when lanes are unavailable or inexact). ir0 per element or NULL;
- * the short last block goes through padded copies. */
+/* Elements [0, m) of a lighting batch in lanes. ir0 per element or NULL.
+ * Whole blocks run in one kernel call; the short last block goes through
+ * padded copies (lanes beyond it compute zeros and are dropped). */
 static void lanes(const psxgte_i_bconst *k, block_table tab, size_t m, const uint32_t *in,
                   size_t stride, const uint32_t *ir0, uint32_t *rgb, uint32_t *flag)
 {
     psxgte_i_block_fn fn = tab[k->flags][k->shape];
     size_t passes = (size_t)k->passes;
-    for (size_t e = 0; e < m; e += BATCH_LANES) {
-        size_t cnt = m - e < BATCH_LANES ? m - e : BATCH_LANES;
-        uint32_t *rgb_e = rgb + e * passes;
-        uint32_t *flag_e = flag ? flag + e : NULL;
-        if (cnt == BATCH_LANES) {
-            fn(k, in + e * stride, stride, ir0 ? ir0 + e : NULL, rgb_e, flag_e);
-            continue;
-        }
-        uint32_t pin[BATCH_LANES * 12], pir0[BATCH_LANES];
-        uint32_t prgb[BATCH_LANES * 3], pflag[BATCH_LANES];
-        for (size_t l = 0; l < BATCH_LANES; l++) {
-            size_t src = l < cnt ? l : 0;
-            memcpy(pin + l * stride, in + (e + src) * stride, stride * sizeof pin[0]);
-            pir0[l] = ir0 ? ir0[e + src] : 0;
-        }
-        fn(k, pin, stride, ir0 ? pir0 : NULL, prgb, pflag);
-        memcpy(rgb_e, prgb, cnt * passes * sizeof prgb[0]);
-        if (flag_e)
-            memcpy(flag_e, pflag, cnt * sizeof pflag[0]);
-    }
+    size_t whole = m / BATCH_LANES, e = whole * BATCH_LANES, cnt = m - e;
+    if (whole)
+        fn(k, in, stride, ir0, rgb, flag, whole);
+    if (!cnt)
+        return;
+    uint32_t pin[BATCH_LANES * 12] = {0}, pir0[BATCH_LANES] = {0};
+    uint32_t prgb[BATCH_LANES * 3], pflag[BATCH_LANES];
+    memcpy(pin, in + e * stride, cnt * stride * sizeof pin[0]);
+    if (ir0)
+        memcpy(pir0, ir0 + e, cnt * sizeof pir0[0]);
+    fn(k, pin, stride, ir0 ? pir0 : NULL, prgb, pflag, 1);
+    memcpy(rgb + e * passes, prgb, cnt * passes * sizeof prgb[0]);
+    if (flag)
+        memcpy(flag + e, pflag, cnt * sizeof pflag[0]);
 }
 
 int psxgte_light_batch(psxgte_state *s, uint32_t command, size_t n, const uint32_t *in,

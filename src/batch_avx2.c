@@ -45,6 +45,7 @@ typedef __m256i VT;
             _mm256_blend_epi32(_mm256_blend_epi32(a_, b_, 0x49), c_, 0x92),   \
             _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7));                       \
     } while (0)
+#define VBLEND16(a, b) _mm256_blend_epi16((a), (b), 0xAA)
 #define VMADD _mm256_madd_epi16
 #define VMAX _mm256_max_epi32
 #define VMINU _mm256_min_epu32

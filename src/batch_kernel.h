@@ -19,16 +19,23 @@ KFN VT KNAME(lim)(VT x, VT lo, __m128i w, VT *dirt, int flags)
     return VMIN(VMAX(x, lo), VSET1(0x7FFF));
 }
 
-/* FLAG bit `pos` where dirt is non-zero: min(dirt, 1) as unsigned. */
-KFN VT KNAME(bit)(VT dirt, int pos)
+/* FLAG bits `bits` where dirt is non-zero. */
+KFN VT KNAME(bit)(VT dirt, VT bits)
 {
-    return VSLLI(VMINU(dirt, VSET1(1)), pos);
+    return VANDN(VCMPEQ(dirt, VZERO), bits);
 }
 
+/* Broadcast batch constants, made once per call so the loop body uses
+ * them as register or memory operands. */
+typedef struct KNAME(kc) {
+    VT llm12[3], llm3[3], lcm12[3], lcm3[3], bks[3], fcs[3], c16[3];
+    VT irbit[3], cbit[3];
+} KNAME(kc);
+
 /* One matrix row: (m1, m2) . (x, y) + (m3, 0) . (z, -). */
-KFN VT KNAME(row)(uint32_t m12, uint32_t m3, VT xy, VT z)
+KFN VT KNAME(row)(VT m12, VT m3, VT xy, VT z)
 {
-    return VADD(VMADD(xy, VSET1((int)m12)), VMADD(z, VSET1((int)m3)));
+    return VADD(VMADD(xy, m12), VMADD(z, m3));
 }
 
 /* VW words p[0], p[stride], ... */
@@ -38,9 +45,9 @@ KFN VT KNAME(gather)(const uint32_t *p, size_t stride)
 }
 
 /* One block of VW elements of one shape. */
-KFN void KNAME(block)(const psxgte_i_bconst *k, const uint32_t *in, size_t stride,
-                     const uint32_t *ir0p, uint32_t *rgb, uint32_t *flag, int colour, int light1,
-                     int passes, int flags)
+KFN void KNAME(block)(const psxgte_i_bconst *k, const KNAME(kc) *c, const uint32_t *in,
+                     size_t stride, const uint32_t *ir0p, uint32_t *rgb, uint32_t *flag,
+                     int colour, int light1, int passes, int flags)
 {
     const int sh = k->sh;
     VT fl = VZERO;
@@ -49,55 +56,59 @@ KFN void KNAME(block)(const psxgte_i_bconst *k, const uint32_t *in, size_t strid
     VT ir0 = ir0p ? VAND(VLOAD(ir0p), VSET1(0xFFFF)) : VSET1((int)k->ir0);
     VT words[3];
     for (int pass = 0; pass < passes; pass++) {
-        VT ir[3], dirt[3] = {VZERO, VZERO, VZERO};
+        VT p12, ir3, dirt[3] = {VZERO, VZERO, VZERO};
         if (light1) {
-            VT xy, z;
+            VT xy, z, ir[3];
             if (passes == 1 && stride == 2) {
                 VDEINT2(in, xy, z);
             } else {
                 xy = KNAME(gather)(in + 2 * pass, stride);
                 z = KNAME(gather)(in + 2 * pass + 1, stride);
             }
-            z = VSRAI(VSLLI(z, 16), 16);
+            /* the (m3, 0) product ignores the upper half of z */
             for (int r = 0; r < 3; r++)
-                ir[r] = KNAME(lim)(VSRAI(KNAME(row)(k->llm12[r], k->llm3[r], xy, z), sh), lo, w,
+                ir[r] = KNAME(lim)(VSRAI(KNAME(row)(c->llm12[r], c->llm3[r], xy, z), sh), lo, w,
                                    &dirt[r], flags);
+            p12 = VBLEND16(ir[0], VSLLI(ir[1], 16));
+            ir3 = ir[2];
         } else {
+            VT x, y;
             if (stride == 3) {
-                VDEINT3(in, ir[0], ir[1], ir[2]);
+                VDEINT3(in, x, y, ir3);
             } else {
-                for (int r = 0; r < 3; r++)
-                    ir[r] = KNAME(gather)(in + r, stride);
+                x = KNAME(gather)(in, stride);
+                y = KNAME(gather)(in + 1, stride);
+                ir3 = KNAME(gather)(in + 2, stride);
             }
-            for (int r = 0; r < 3; r++)
-                ir[r] = VSRAI(VSLLI(ir[r], 16), 16);
+            /* only the low halves enter the products: no sign extension */
+            p12 = VBLEND16(x, VSLLI(y, 16));
         }
         /* from here on each channel is on its own */
-        VT p12 = VOR(VAND(ir[0], VSET1(0xFFFF)), VSLLI(ir[1], 16)), ir3 = ir[2];
         VT word = VSET1((int)k->code);
         for (int r = 0; r < 3; r++) {
             /* BK + LCM * IR */
-            VT s = KNAME(row)(k->lcm12[r], k->lcm3[r], p12, ir3);
-            VT mac = VADD(VSET1((int)k->bks[r]), VSRAI(s, sh));
+            VT s = KNAME(row)(c->lcm12[r], c->lcm3[r], p12, ir3);
+            VT mac = VADD(c->bks[r], VSRAI(s, sh));
             VT i = KNAME(lim)(mac, lo, w, &dirt[r], flags);
             if (colour != BATCH_NC) {
                 /* (C * IR) << 4: C16 has a zero upper half: one product */
-                VT base = VMADD(i, VSET1((int)k->c16[r]));
+                VT base = VMADD(i, c->c16[r]);
                 if (colour == BATCH_NCC) {
                     mac = VSRAI(base, sh);
                 } else {
-                    VT t = VADD(VSET1((int)k->fcs[r]), VSRAI(VSUB(VZERO, base), sh));
+                    VT t = VADD(c->fcs[r], VSRAI(VSUB(VZERO, base), sh));
                     t = KNAME(lim)(t, lo0, w16, &dirt[r], flags);
                     mac = VSRAI(VADD(VMADD(t, ir0), base), sh);
                 }
                 if (flags)
                     (void)KNAME(lim)(mac, lo, w, &dirt[r], flags);
             }
-            /* colour push: outside 0..255 exactly when c >> 8 is not zero */
-            VT c = VSRAI(mac, 4);
-            word = VOR(word, VSLLI(VMIN(VMAX(c, VZERO), VSET1(0xFF)), 8 * r));
+            /* colour push: outside 0..255 exactly when cv >> 8 is not zero */
+            VT cv = VSRAI(mac, 4);
+            word = VOR(word, VSLLI(VMIN(VMAX(cv, VZERO), VSET1(0xFF)), 8 * r));
             if (flags)
-                fl = VOR(fl, VOR(KNAME(bit)(dirt[r], 24 - r), KNAME(bit)(VSRAI(c, 8), 21 - r)));
+                fl = VOR(fl, VOR(KNAME(bit)(dirt[r], c->irbit[r]),
+                                 KNAME(bit)(VSRAI(cv, 8), c->cbit[r])));
         }
         words[pass] = word;
     }
@@ -112,24 +123,32 @@ KFN void KNAME(block)(const psxgte_i_bconst *k, const uint32_t *in, size_t strid
                 rgb[3 * l + pass] = tmp[pass][l];
     }
     if (flag) {
-        if (flags) {
-            /* bit 31: any of bits 30..23, 18..13 */
-            VT err = VANDN(VCMPEQ(VAND(fl, VSET1((int)PSXGTE_FLAG_ERROR_MASK)), VZERO),
-                           VSET1((int)PSXGTE_FLAG_ERROR));
-            VSTORE(flag, VOR(fl, err));
-        } else {
-            VSTORE(flag, VSET1((int)k->flagval));
-        }
+        /* bit 31 is already in irbit[0..1]: of the bits set here only
+         * 24 and 23 are in PSXGTE_FLAG_ERROR_MASK */
+        VSTORE(flag, flags ? fl : VSET1((int)k->flagval));
     }
 }
 
-/* BATCH_LANES elements = BATCH_LANES / VW blocks. */
+/* blocks * BATCH_LANES elements; the constants are broadcast once. */
 #define KSHAPE(name, colour, light1, passes, flags)                           \
     KTARGET static void KNAME(name)(const psxgte_i_bconst *k, const uint32_t *in, size_t stride, \
-                                    const uint32_t *ir0, uint32_t *rgb, uint32_t *flag) \
+                                    const uint32_t *ir0, uint32_t *rgb, uint32_t *flag, \
+                                    size_t blocks)                            \
     {                                                                         \
-        for (int at = 0; at < BATCH_LANES; at += VW)                          \
-            KNAME(block)(k, in + (size_t)at * stride, stride, ir0 ? ir0 + at : NULL, \
+        KNAME(kc) c;                                                          \
+        for (int r = 0; r < 3; r++) {                                         \
+            c.llm12[r] = VSET1((int)k->llm12[r]);                             \
+            c.llm3[r] = VSET1((int)k->llm3[r]);                               \
+            c.lcm12[r] = VSET1((int)k->lcm12[r]);                             \
+            c.lcm3[r] = VSET1((int)k->lcm3[r]);                               \
+            c.bks[r] = VSET1((int)k->bks[r]);                                 \
+            c.fcs[r] = VSET1((int)k->fcs[r]);                                 \
+            c.c16[r] = VSET1((int)k->c16[r]);                                 \
+            c.irbit[r] = VSET1((int)((1u << (24 - r)) | (r < 2 ? PSXGTE_FLAG_ERROR : 0u))); \
+            c.cbit[r] = VSET1((int)(1u << (21 - r)));                         \
+        }                                                                     \
+        for (size_t at = 0; at < blocks * BATCH_LANES; at += VW)              \
+            KNAME(block)(k, &c, in + at * stride, stride, ir0 ? ir0 + at : NULL, \
                          rgb + at * (passes), flag ? flag + at : NULL, colour, light1, passes, \
                          flags);                                              \
     }

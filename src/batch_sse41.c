@@ -39,6 +39,7 @@ typedef __m128i VT;
         (y) = _mm_shuffle_epi32(_mm_blend_epi16(_mm_blend_epi16(a_, b_, 0xC3), c_, 0x30), 0xB1); \
         (z) = _mm_shuffle_epi32(_mm_blend_epi16(_mm_blend_epi16(a_, b_, 0x0C), c_, 0xC3), 0xC6); \
     } while (0)
+#define VBLEND16(a, b) _mm_blend_epi16((a), (b), 0xAA)
 #define VMADD _mm_madd_epi16
 #define VMAX _mm_max_epi32
 #define VMINU _mm_min_epu32
