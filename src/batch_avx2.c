@@ -46,6 +46,11 @@ typedef __m256i VT;
             _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7));                       \
     } while (0)
 #define VBLEND16(a, b) _mm256_blend_epi16((a), (b), 0xAA)
+#define VPACKS32 _mm256_packs_epi32
+#define VPACKUS16 _mm256_packus_epi16
+#define VSHUFB _mm256_shuffle_epi8
+/* the same 16 bytes in both halves */
+#define VSET1B(...) _mm256_setr_epi8(__VA_ARGS__, __VA_ARGS__)
 #define VMADD _mm256_madd_epi16
 #define VMAX _mm256_max_epi32
 #define VMINU _mm256_min_epu32

@@ -30,6 +30,8 @@ KFN VT KNAME(bit)(VT dirt, VT bits)
 typedef struct KNAME(kc) {
     VT llm12[3], llm3[3], lcm12[3], lcm3[3], bks[3], fcs[3], c16[3];
     VT irbit[3], cbit[3];
+    VT code;  /* CODE byte, packed with B */
+    VT order; /* byte shuffle: channel-major to element-major */
 } KNAME(kc);
 
 /* One matrix row: (m1, m2) . (x, y) + (m3, 0) . (z, -). */
@@ -84,7 +86,7 @@ KFN void KNAME(block)(const psxgte_i_bconst *k, const KNAME(kc) *c, const uint32
             p12 = VBLEND16(x, VSLLI(y, 16));
         }
         /* from here on each channel is on its own */
-        VT word = VSET1((int)k->code);
+        VT cvs[3];
         for (int r = 0; r < 3; r++) {
             /* BK + LCM * IR */
             VT s = KNAME(row)(c->lcm12[r], c->lcm3[r], p12, ir3);
@@ -105,12 +107,16 @@ KFN void KNAME(block)(const psxgte_i_bconst *k, const KNAME(kc) *c, const uint32
             }
             /* colour push: outside 0..255 exactly when cv >> 8 is not zero */
             VT cv = VSRAI(mac, 4);
-            word = VOR(word, VSLLI(VMIN(VMAX(cv, VZERO), VSET1(0xFF)), 8 * r));
+            cvs[r] = cv;
             if (flags)
                 fl = VOR(fl, VOR(KNAME(bit)(dirt[r], c->irbit[r]),
                                  KNAME(bit)(VSRAI(cv, 8), c->cbit[r])));
         }
-        words[pass] = word;
+        /* saturating packs clamp to 0..255 (s32 -> s16 -> u8), giving per
+         * 128-bit half the bytes R0..3 G0..3 B0..3 CODE; one byte shuffle
+         * makes them four RGBC words */
+        VT rg = VPACKS32(cvs[0], cvs[1]), bc = VPACKS32(cvs[2], c->code);
+        words[pass] = VSHUFB(VPACKUS16(rg, bc), c->order);
     }
     if (passes == 1) {
         VSTORE(rgb, words[0]);
@@ -147,6 +153,8 @@ KFN void KNAME(block)(const psxgte_i_bconst *k, const KNAME(kc) *c, const uint32
             c.irbit[r] = VSET1((int)((1u << (24 - r)) | (r < 2 ? PSXGTE_FLAG_ERROR : 0u))); \
             c.cbit[r] = VSET1((int)(1u << (21 - r)));                         \
         }                                                                     \
+        c.code = VSET1((int)(k->code >> 24));                                 \
+        c.order = VSET1B(0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15); \
         for (size_t at = 0; at < blocks * BATCH_LANES; at += VW)              \
             KNAME(block)(k, &c, in + at * stride, stride, ir0 ? ir0 + at : NULL, \
                          rgb + at * (passes), flag ? flag + at : NULL, colour, light1, passes, \

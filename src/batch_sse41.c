@@ -40,6 +40,10 @@ typedef __m128i VT;
         (z) = _mm_shuffle_epi32(_mm_blend_epi16(_mm_blend_epi16(a_, b_, 0x0C), c_, 0xC3), 0xC6); \
     } while (0)
 #define VBLEND16(a, b) _mm_blend_epi16((a), (b), 0xAA)
+#define VPACKS32 _mm_packs_epi32
+#define VPACKUS16 _mm_packus_epi16
+#define VSHUFB _mm_shuffle_epi8
+#define VSET1B(...) _mm_setr_epi8(__VA_ARGS__)
 #define VMADD _mm_madd_epi16
 #define VMAX _mm_max_epi32
 #define VMINU _mm_min_epu32
