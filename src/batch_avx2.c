@@ -51,6 +51,16 @@ typedef __m256i VT;
 #define VSHUFB _mm256_shuffle_epi8
 /* the same 16 bytes in both halves */
 #define VSET1B(...) _mm256_setr_epi8(__VA_ARGS__, __VA_ARGS__)
+/* The inverse of VDEINT3: element-major words 0..23 of p from x, y, z. */
+#define VINT3(p, x, y, z)                                                     \
+    do {                                                                      \
+        __m256i x_ = _mm256_permutevar8x32_epi32((x), _mm256_setr_epi32(0, 3, 6, 1, 4, 7, 2, 5)); \
+        __m256i y_ = _mm256_permutevar8x32_epi32((y), _mm256_setr_epi32(5, 0, 3, 6, 1, 4, 7, 2)); \
+        __m256i z_ = _mm256_permutevar8x32_epi32((z), _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7)); \
+        VSTORE(p, _mm256_blend_epi32(_mm256_blend_epi32(x_, y_, 0x92), z_, 0x24)); \
+        VSTORE((p) + 8, _mm256_blend_epi32(_mm256_blend_epi32(x_, y_, 0x24), z_, 0x49)); \
+        VSTORE((p) + 16, _mm256_blend_epi32(_mm256_blend_epi32(x_, y_, 0x49), z_, 0x92)); \
+    } while (0)
 #define VMADD _mm256_madd_epi16
 #define VMAX _mm256_max_epi32
 #define VMINU _mm256_min_epu32

@@ -121,12 +121,7 @@ KFN void KNAME(block)(const psxgte_i_bconst *k, const KNAME(kc) *c, const uint32
     if (passes == 1) {
         VSTORE(rgb, words[0]);
     } else {
-        uint32_t tmp[3][VW];
-        for (int pass = 0; pass < 3; pass++)
-            VSTORE(tmp[pass], words[pass]);
-        for (int l = 0; l < VW; l++)
-            for (int pass = 0; pass < 3; pass++)
-                rgb[3 * l + pass] = tmp[pass][l];
+        VINT3(rgb, words[0], words[1], words[2]);
     }
     if (flag) {
         /* bit 31 is already in irbit[0..1]: of the bits set here only

@@ -44,6 +44,16 @@ typedef __m128i VT;
 #define VPACKUS16 _mm_packus_epi16
 #define VSHUFB _mm_shuffle_epi8
 #define VSET1B(...) _mm_setr_epi8(__VA_ARGS__)
+/* The inverse of VDEINT3: element-major words 0..11 of p from x, y, z
+ * (each of its dword shuffles is its own inverse). */
+#define VINT3(p, x, y, z)                                                     \
+    do {                                                                      \
+        __m128i x_ = _mm_shuffle_epi32((x), 0x6C), y_ = _mm_shuffle_epi32((y), 0xB1); \
+        __m128i z_ = _mm_shuffle_epi32((z), 0xC6);                            \
+        VSTORE(p, _mm_blend_epi16(_mm_blend_epi16(x_, y_, 0x0C), z_, 0x30));  \
+        VSTORE((p) + 4, _mm_blend_epi16(_mm_blend_epi16(y_, z_, 0x0C), x_, 0x30)); \
+        VSTORE((p) + 8, _mm_blend_epi16(_mm_blend_epi16(z_, x_, 0x0C), y_, 0x30)); \
+    } while (0)
 #define VMADD _mm_madd_epi16
 #define VMAX _mm_max_epi32
 #define VMINU _mm_min_epu32
