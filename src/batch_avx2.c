@@ -61,6 +61,14 @@ typedef __m256i VT;
         VSTORE((p) + 8, _mm256_blend_epi32(_mm256_blend_epi32(x_, y_, 0x24), z_, 0x49)); \
         VSTORE((p) + 16, _mm256_blend_epi32(_mm256_blend_epi32(x_, y_, 0x49), z_, 0x92)); \
     } while (0)
+/* 128 bits at p (lanes 0..3) and at p + hi (lanes 4..7). */
+#define VLOADH(p, hi)                                                         \
+    _mm256_inserti128_si256(_mm256_castsi128_si256(_mm_loadu_si128((const __m128i *)(const void *)(p))), \
+                            _mm_loadu_si128((const __m128i *)(const void *)((p) + (hi))), 1)
+#define VUNPLO32 _mm256_unpacklo_epi32
+#define VUNPHI32 _mm256_unpackhi_epi32
+#define VUNPLO64 _mm256_unpacklo_epi64
+#define VUNPHI64 _mm256_unpackhi_epi64
 #define VMADD _mm256_madd_epi16
 #define VMAX _mm256_max_epi32
 #define VMINU _mm256_min_epu32

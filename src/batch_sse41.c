@@ -54,6 +54,11 @@ typedef __m128i VT;
         VSTORE((p) + 4, _mm_blend_epi16(_mm_blend_epi16(y_, z_, 0x0C), x_, 0x30)); \
         VSTORE((p) + 8, _mm_blend_epi16(_mm_blend_epi16(z_, x_, 0x0C), y_, 0x30)); \
     } while (0)
+#define VLOADH(p, hi) ((void)(hi), VLOAD(p))
+#define VUNPLO32 _mm_unpacklo_epi32
+#define VUNPHI32 _mm_unpackhi_epi32
+#define VUNPLO64 _mm_unpacklo_epi64
+#define VUNPHI64 _mm_unpackhi_epi64
 #define VMADD _mm_madd_epi16
 #define VMAX _mm_max_epi32
 #define VMINU _mm_min_epu32
