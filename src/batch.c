@@ -111,13 +111,16 @@ static int shape(uint32_t cmd, psxgte_i_bconst *k)
 /* Every entry of the matrix at base within +-0x5555. */
 static int small_matrix(const uint32_t *r, unsigned base)
 {
-    int32_t m[9];
-    for (unsigned i = 0; i < 9; i++)
-        m[i] = i & 1 ? hi16(r[base + i / 2]) : lo16(r[base + i / 2]);
-    for (unsigned i = 0; i < 9; i++)
-        if (m[i] < -0x5555 || m[i] > 0x5555)
-            return 0;
-    return 1;
+    /* entry + 0x5555 within 0..0xAAAA, for both halves of the four full
+     * words and the low half of the fifth */
+    uint32_t bad = 0;
+    for (unsigned i = 0; i < 5; i++) {
+        uint32_t w = r[base + i];
+        bad |= (uint32_t)(lo16(w) + 0x5555) > 0xAAAAu;
+        if (i < 4)
+            bad |= (uint32_t)(hi16(w) + 0x5555) > 0xAAAAu;
+    }
+    return !bad;
 }
 
 /* Shared constants from the state. Returns 1 when the lanes give exactly
@@ -195,6 +198,14 @@ static size_t in_words(const psxgte_i_bconst *k)
     return k->light1 ? 2u * (size_t)k->passes : 3u;
 }
 
+/* Whether two word ranges share memory (then a recomputed element could
+ * read an input that an output already replaced). */
+static int overlaps(const uint32_t *a, size_t na, const uint32_t *b, size_t nb)
+{
+    uintptr_t pa = (uintptr_t)a, pb = (uintptr_t)b;
+    return pa < pb + nb * sizeof *b && pb < pa + na * sizeof *a;
+}
+
 /* Elements [0, m) of a lighting batch in lanes. ir0 per element or NULL.
  * Whole blocks run in one kernel call; the short last block goes through
  * padded copies (lanes beyond it compute zeros and are dropped). */
@@ -208,6 +219,15 @@ static void lanes(const psxgte_i_bconst *k, block_table tab, size_t m, const uin
         fn(k, in, stride, ir0, rgb, flag, whole);
     if (!cnt)
         return;
+    if (whole && !overlaps(in, m * stride, rgb, m * passes) &&
+        (!flag || !overlaps(in, m * stride, flag, m))) {
+        /* the last BATCH_LANES elements again: an element's outputs
+         * depend only on its inputs, so the rewritten ones are unchanged */
+        size_t back = m - BATCH_LANES;
+        fn(k, in + back * stride, stride, ir0 ? ir0 + back : NULL, rgb + back * passes,
+           flag ? flag + back : NULL, 1);
+        return;
+    }
     uint32_t pin[BATCH_LANES * 12] = {0}, pir0[BATCH_LANES] = {0};
     uint32_t prgb[BATCH_LANES * 3], pflag[BATCH_LANES];
     memcpy(pin, in + e * stride, cnt * stride * sizeof pin[0]);

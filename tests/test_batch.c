@@ -88,6 +88,16 @@ static void check_light(const psxgte_state *base, uint32_t cmd, size_t n, const 
                 memcmp(rgb, want_rgb, n * outs * sizeof rgb[0]) != 0 ||
                 (!(n & 1) && memcmp(flag, want_flag, n * sizeof flag[0]) != 0))
                 fail("light", cmd, n, t, impl);
+            /* in place: the colours written over the inputs they came from */
+            uint32_t buf[MAXN * 6];
+            psxgte_state c = *base;
+            psxgte_set_tier(&c, (psxgte_tier)t);
+            memcpy(buf, in, n * words * sizeof buf[0]);
+            rc = psxgte_light_batch(&c, cmd, n, buf, buf, NULL, (psxgte_batch_impl)impl);
+            batches++;
+            if (rc != 0 || !same_state(&a, &c) ||
+                memcmp(buf, want_rgb, n * outs * sizeof buf[0]) != 0)
+                fail("light in place", cmd, n, t, impl);
         }
     }
 }
