@@ -36,9 +36,10 @@ enum {
     BATCH_SHAPE_NCD1, BATCH_SHAPE_NCD3, BATCH_SHAPE_CC, BATCH_SHAPE_CDP, BATCH_SHAPES
 };
 
-/* blocks * BATCH_LANES elements from in (stride words each; ir0 per
- * element or NULL for k->ir0) to rgb (1 or 3 words each) and flag (or
- * NULL). */
+/* blocks * BATCH_LANES elements from in (stride words each: 2 for the
+ * single-vector shapes, 3 for CC and CDP, any for the triples; ir0 per
+ * element for the triples or NULL for k->ir0) to rgb (1 or 3 words each)
+ * and flag (or NULL). */
 typedef void (*psxgte_i_block_fn)(const psxgte_i_bconst *k, const uint32_t *in, size_t stride,
                                  const uint32_t *ir0, uint32_t *rgb, uint32_t *flag,
                                  size_t blocks);

@@ -153,12 +153,20 @@ KFN void KNAME(block)(const psxgte_i_bconst *k, const KNAME(kc) *c, const uint32
 }
 
 /* blocks * BATCH_LANES elements; the constants are broadcast once. */
-#define KSHAPE(name, colour, light1, passes, flags)                           \
-    KTARGET static void KNAME(name)(const psxgte_i_bconst *k, const uint32_t *in, size_t stride, \
+/* cstride: the stride every caller uses for the shape (0: given at run
+ * time). The local copy of *k cannot alias the outputs, so its fields stay
+ * in registers across blocks. */
+#define KSHAPE(name, colour, light1, passes, flags, cstride)                  \
+    KTARGET static void KNAME(name)(const psxgte_i_bconst *kp, const uint32_t *in, size_t stride, \
                                     const uint32_t *ir0, uint32_t *rgb, uint32_t *flag, \
                                     size_t blocks)                            \
     {                                                                         \
+        const psxgte_i_bconst kl = *kp, *k = &kl;                             \
         KNAME(kc) c;                                                          \
+        if (cstride)                                                          \
+            stride = cstride;                                                 \
+        if (passes != 3)                                                      \
+            ir0 = NULL;                                                       \
         for (int r = 0; r < 3; r++) {                                         \
             c.llm12[r] = VSET1((int)k->llm12[r]);                             \
             c.llm3[r] = VSET1((int)k->llm3[r]);                               \
@@ -178,14 +186,14 @@ KFN void KNAME(block)(const psxgte_i_bconst *k, const KNAME(kc) *c, const uint32
                          flags);                                              \
     }
 #define KSHAPES(flags, sfx)                                                   \
-    KSHAPE(nc1##sfx, BATCH_NC, 1, 1, flags)                                   \
-    KSHAPE(nc3##sfx, BATCH_NC, 1, 3, flags)                                   \
-    KSHAPE(ncc1##sfx, BATCH_NCC, 1, 1, flags)                                 \
-    KSHAPE(ncc3##sfx, BATCH_NCC, 1, 3, flags)                                 \
-    KSHAPE(ncd1##sfx, BATCH_NCD, 1, 1, flags)                                 \
-    KSHAPE(ncd3##sfx, BATCH_NCD, 1, 3, flags)                                 \
-    KSHAPE(cc##sfx, BATCH_NCC, 0, 1, flags)                                   \
-    KSHAPE(cdp##sfx, BATCH_NCD, 0, 1, flags)
+    KSHAPE(nc1##sfx, BATCH_NC, 1, 1, flags, 2)                                \
+    KSHAPE(nc3##sfx, BATCH_NC, 1, 3, flags, 0)                                \
+    KSHAPE(ncc1##sfx, BATCH_NCC, 1, 1, flags, 2)                              \
+    KSHAPE(ncc3##sfx, BATCH_NCC, 1, 3, flags, 0)                              \
+    KSHAPE(ncd1##sfx, BATCH_NCD, 1, 1, flags, 2)                              \
+    KSHAPE(ncd3##sfx, BATCH_NCD, 1, 3, flags, 0)                              \
+    KSHAPE(cc##sfx, BATCH_NCC, 0, 1, flags, 3)                                \
+    KSHAPE(cdp##sfx, BATCH_NCD, 0, 1, flags, 3)
 KSHAPES(1, _f)
 KSHAPES(0, _n)
 
