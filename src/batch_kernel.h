@@ -124,7 +124,10 @@ KFN void KNAME(block)(const psxgte_i_bconst *k, const KNAME(kc) *c, const uint32
                     t = KNAME(lim)(t, lo0, w16, &dirt[r], flags);
                     mac = VSRAI(VADD(VMADD(t, ir0), base), sh);
                 }
-                if (flags)
+                /* with sf = 1 the colour product cannot saturate: |IR| <=
+                 * 0x8000 and C * 16 <= 4080 give |MAC| <= 32640, and
+                 * IR >= 0 when lm = 1 */
+                if (flags && (colour == BATCH_NCD || sh == 0))
                     (void)KNAME(lim)(mac, lo, w, &dirt[r], flags);
             }
             /* colour push: outside 0..255 exactly when cv >> 8 is not zero */
