@@ -45,6 +45,30 @@ typedef __m256i VT;
             _mm256_blend_epi32(_mm256_blend_epi32(a_, b_, 0x49), c_, 0x92),   \
             _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7));                       \
     } while (0)
+#define VBLEND16(a, b) _mm256_blend_epi16((a), (b), 0xAA)
+#define VPACKS32 _mm256_packs_epi32
+#define VPACKUS16 _mm256_packus_epi16
+#define VSHUFB _mm256_shuffle_epi8
+/* the same 16 bytes in both halves */
+#define VSET1B(...) _mm256_setr_epi8(__VA_ARGS__, __VA_ARGS__)
+/* The inverse of VDEINT3: element-major words 0..23 of p from x, y, z. */
+#define VINT3(p, x, y, z)                                                     \
+    do {                                                                      \
+        __m256i x_ = _mm256_permutevar8x32_epi32((x), _mm256_setr_epi32(0, 3, 6, 1, 4, 7, 2, 5)); \
+        __m256i y_ = _mm256_permutevar8x32_epi32((y), _mm256_setr_epi32(5, 0, 3, 6, 1, 4, 7, 2)); \
+        __m256i z_ = _mm256_permutevar8x32_epi32((z), _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7)); \
+        VSTORE(p, _mm256_blend_epi32(_mm256_blend_epi32(x_, y_, 0x92), z_, 0x24)); \
+        VSTORE((p) + 8, _mm256_blend_epi32(_mm256_blend_epi32(x_, y_, 0x24), z_, 0x49)); \
+        VSTORE((p) + 16, _mm256_blend_epi32(_mm256_blend_epi32(x_, y_, 0x49), z_, 0x92)); \
+    } while (0)
+/* 128 bits at p (lanes 0..3) and at p + hi (lanes 4..7). */
+#define VLOADH(p, hi)                                                         \
+    _mm256_inserti128_si256(_mm256_castsi128_si256(_mm_loadu_si128((const __m128i *)(const void *)(p))), \
+                            _mm_loadu_si128((const __m128i *)(const void *)((p) + (hi))), 1)
+#define VUNPLO32 _mm256_unpacklo_epi32
+#define VUNPHI32 _mm256_unpackhi_epi32
+#define VUNPLO64 _mm256_unpacklo_epi64
+#define VUNPHI64 _mm256_unpackhi_epi64
 #define VMADD _mm256_madd_epi16
 #define VMAX _mm256_max_epi32
 #define VMINU _mm256_min_epu32

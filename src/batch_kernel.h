@@ -19,16 +19,25 @@ KFN VT KNAME(lim)(VT x, VT lo, __m128i w, VT *dirt, int flags)
     return VMIN(VMAX(x, lo), VSET1(0x7FFF));
 }
 
-/* FLAG bit `pos` where dirt is non-zero: min(dirt, 1) as unsigned. */
-KFN VT KNAME(bit)(VT dirt, int pos)
+/* FLAG bits `bits` where dirt is non-zero. */
+KFN VT KNAME(bit)(VT dirt, VT bits)
 {
-    return VSLLI(VMINU(dirt, VSET1(1)), pos);
+    return VANDN(VCMPEQ(dirt, VZERO), bits);
 }
 
+/* Broadcast batch constants, made once per call so the loop body uses
+ * them as register or memory operands. */
+typedef struct KNAME(kc) {
+    VT llm12[3], llm3[3], lcm12[3], lcm3[3], bks[3], fcs[3], c16[3];
+    VT irbit[3], cbit[3];
+    VT code;  /* CODE byte, packed with B */
+    VT order; /* byte shuffle: channel-major to element-major */
+} KNAME(kc);
+
 /* One matrix row: (m1, m2) . (x, y) + (m3, 0) . (z, -). */
-KFN VT KNAME(row)(uint32_t m12, uint32_t m3, VT xy, VT z)
+KFN VT KNAME(row)(VT m12, VT m3, VT xy, VT z)
 {
-    return VADD(VMADD(xy, VSET1((int)m12)), VMADD(z, VSET1((int)m3)));
+    return VADD(VMADD(xy, m12), VMADD(z, m3));
 }
 
 /* VW words p[0], p[stride], ... */
@@ -38,110 +47,156 @@ KFN VT KNAME(gather)(const uint32_t *p, size_t stride)
 }
 
 /* One block of VW elements of one shape. */
-KFN void KNAME(block)(const psxgte_i_bconst *k, const uint32_t *in, size_t stride,
-                     const uint32_t *ir0p, uint32_t *rgb, uint32_t *flag, int colour, int light1,
-                     int passes, int flags)
+KFN void KNAME(block)(const psxgte_i_bconst *k, const KNAME(kc) *c, const uint32_t *in,
+                     size_t stride, const uint32_t *ir0p, uint32_t *rgb, uint32_t *flag,
+                     int colour, int light1, int passes, int flags)
 {
     const int sh = k->sh;
     VT fl = VZERO;
     VT lo = VSET1(k->lo), lo0 = VSET1(-0x8000);
     __m128i w = _mm_cvtsi32_si128(k->lo ? 16 : 15), w16 = _mm_cvtsi32_si128(16);
     VT ir0 = ir0p ? VAND(VLOAD(ir0p), VSET1(0xFFFF)) : VSET1((int)k->ir0);
-    VT words[3];
+    VT words[3], tv[6];
+    if (light1 && passes == 3) {
+        /* V0..V2 of 4 elements per 128-bit half, transposed: rows are
+         * (VXY0, VZ0, VXY1, VZ1) and (VXY1, VZ1, VXY2, VZ2), which stay
+         * inside the element */
+        VT r[4], q[4];
+        for (int j = 0; j < 4; j++) {
+            r[j] = VLOADH(in + (size_t)j * stride, 4 * stride);
+            q[j] = VLOADH(in + (size_t)j * stride + 2, 4 * stride);
+        }
+        VT t0 = VUNPLO32(r[0], r[1]), t1 = VUNPLO32(r[2], r[3]);
+        VT t2 = VUNPHI32(r[0], r[1]), t3 = VUNPHI32(r[2], r[3]);
+        VT u0 = VUNPHI32(q[0], q[1]), u1 = VUNPHI32(q[2], q[3]);
+        tv[0] = VUNPLO64(t0, t1);
+        tv[1] = VUNPHI64(t0, t1);
+        tv[2] = VUNPLO64(t2, t3);
+        tv[3] = VUNPHI64(t2, t3);
+        tv[4] = VUNPLO64(u0, u1);
+        tv[5] = VUNPHI64(u0, u1);
+    }
     for (int pass = 0; pass < passes; pass++) {
-        VT ir[3], dirt[3] = {VZERO, VZERO, VZERO};
+        VT p12, ir3, dirt[3] = {VZERO, VZERO, VZERO};
         if (light1) {
-            VT xy, z;
+            VT xy, z, ir[3];
             if (passes == 1 && stride == 2) {
                 VDEINT2(in, xy, z);
+            } else if (passes == 3) {
+                xy = tv[2 * pass];
+                z = tv[2 * pass + 1];
             } else {
                 xy = KNAME(gather)(in + 2 * pass, stride);
                 z = KNAME(gather)(in + 2 * pass + 1, stride);
             }
-            z = VSRAI(VSLLI(z, 16), 16);
+            /* the (m3, 0) product ignores the upper half of z */
             for (int r = 0; r < 3; r++)
-                ir[r] = KNAME(lim)(VSRAI(KNAME(row)(k->llm12[r], k->llm3[r], xy, z), sh), lo, w,
+                ir[r] = KNAME(lim)(VSRAI(KNAME(row)(c->llm12[r], c->llm3[r], xy, z), sh), lo, w,
                                    &dirt[r], flags);
+            p12 = VBLEND16(ir[0], VSLLI(ir[1], 16));
+            ir3 = ir[2];
         } else {
+            VT x, y;
             if (stride == 3) {
-                VDEINT3(in, ir[0], ir[1], ir[2]);
+                VDEINT3(in, x, y, ir3);
             } else {
-                for (int r = 0; r < 3; r++)
-                    ir[r] = KNAME(gather)(in + r, stride);
+                x = KNAME(gather)(in, stride);
+                y = KNAME(gather)(in + 1, stride);
+                ir3 = KNAME(gather)(in + 2, stride);
             }
-            for (int r = 0; r < 3; r++)
-                ir[r] = VSRAI(VSLLI(ir[r], 16), 16);
+            /* only the low halves enter the products: no sign extension */
+            p12 = VBLEND16(x, VSLLI(y, 16));
         }
         /* from here on each channel is on its own */
-        VT p12 = VOR(VAND(ir[0], VSET1(0xFFFF)), VSLLI(ir[1], 16)), ir3 = ir[2];
-        VT word = VSET1((int)k->code);
+        VT cvs[3];
         for (int r = 0; r < 3; r++) {
             /* BK + LCM * IR */
-            VT s = KNAME(row)(k->lcm12[r], k->lcm3[r], p12, ir3);
-            VT mac = VADD(VSET1((int)k->bks[r]), VSRAI(s, sh));
+            VT s = KNAME(row)(c->lcm12[r], c->lcm3[r], p12, ir3);
+            VT mac = VADD(c->bks[r], VSRAI(s, sh));
             VT i = KNAME(lim)(mac, lo, w, &dirt[r], flags);
             if (colour != BATCH_NC) {
                 /* (C * IR) << 4: C16 has a zero upper half: one product */
-                VT base = VMADD(i, VSET1((int)k->c16[r]));
+                VT base = VMADD(i, c->c16[r]);
                 if (colour == BATCH_NCC) {
                     mac = VSRAI(base, sh);
                 } else {
-                    VT t = VADD(VSET1((int)k->fcs[r]), VSRAI(VSUB(VZERO, base), sh));
+                    VT t = VADD(c->fcs[r], VSRAI(VSUB(VZERO, base), sh));
                     t = KNAME(lim)(t, lo0, w16, &dirt[r], flags);
                     mac = VSRAI(VADD(VMADD(t, ir0), base), sh);
                 }
-                if (flags)
+                /* with sf = 1 the colour product cannot saturate: |IR| <=
+                 * 0x8000 and C * 16 <= 4080 give |MAC| <= 32640, and
+                 * IR >= 0 when lm = 1 */
+                if (flags && (colour == BATCH_NCD || sh == 0))
                     (void)KNAME(lim)(mac, lo, w, &dirt[r], flags);
             }
-            /* colour push: outside 0..255 exactly when c >> 8 is not zero */
-            VT c = VSRAI(mac, 4);
-            word = VOR(word, VSLLI(VMIN(VMAX(c, VZERO), VSET1(0xFF)), 8 * r));
+            /* colour push: outside 0..255 exactly when cv >> 8 is not zero */
+            VT cv = VSRAI(mac, 4);
+            cvs[r] = cv;
             if (flags)
-                fl = VOR(fl, VOR(KNAME(bit)(dirt[r], 24 - r), KNAME(bit)(VSRAI(c, 8), 21 - r)));
+                fl = VOR(fl, VOR(KNAME(bit)(dirt[r], c->irbit[r]),
+                                 KNAME(bit)(VSRAI(cv, 8), c->cbit[r])));
         }
-        words[pass] = word;
+        /* saturating packs clamp to 0..255 (s32 -> s16 -> u8), giving per
+         * 128-bit half the bytes R0..3 G0..3 B0..3 CODE; one byte shuffle
+         * makes them four RGBC words */
+        VT rg = VPACKS32(cvs[0], cvs[1]), bc = VPACKS32(cvs[2], c->code);
+        words[pass] = VSHUFB(VPACKUS16(rg, bc), c->order);
     }
     if (passes == 1) {
         VSTORE(rgb, words[0]);
     } else {
-        uint32_t tmp[3][VW];
-        for (int pass = 0; pass < 3; pass++)
-            VSTORE(tmp[pass], words[pass]);
-        for (int l = 0; l < VW; l++)
-            for (int pass = 0; pass < 3; pass++)
-                rgb[3 * l + pass] = tmp[pass][l];
+        VINT3(rgb, words[0], words[1], words[2]);
     }
     if (flag) {
-        if (flags) {
-            /* bit 31: any of bits 30..23, 18..13 */
-            VT err = VANDN(VCMPEQ(VAND(fl, VSET1((int)PSXGTE_FLAG_ERROR_MASK)), VZERO),
-                           VSET1((int)PSXGTE_FLAG_ERROR));
-            VSTORE(flag, VOR(fl, err));
-        } else {
-            VSTORE(flag, VSET1((int)k->flagval));
-        }
+        /* bit 31 is already in irbit[0..1]: of the bits set here only
+         * 24 and 23 are in PSXGTE_FLAG_ERROR_MASK */
+        VSTORE(flag, flags ? fl : VSET1((int)k->flagval));
     }
 }
 
-/* BATCH_LANES elements = BATCH_LANES / VW blocks. */
-#define KSHAPE(name, colour, light1, passes, flags)                           \
-    KTARGET static void KNAME(name)(const psxgte_i_bconst *k, const uint32_t *in, size_t stride, \
-                                    const uint32_t *ir0, uint32_t *rgb, uint32_t *flag) \
+/* blocks * BATCH_LANES elements; the constants are broadcast once. */
+/* cstride: the stride every caller uses for the shape (0: given at run
+ * time). The local copy of *k cannot alias the outputs, so its fields stay
+ * in registers across blocks. */
+#define KSHAPE(name, colour, light1, passes, flags, cstride)                  \
+    KTARGET static void KNAME(name)(const psxgte_i_bconst *kp, const uint32_t *in, size_t stride, \
+                                    const uint32_t *ir0, uint32_t *rgb, uint32_t *flag, \
+                                    size_t blocks)                            \
     {                                                                         \
-        for (int at = 0; at < BATCH_LANES; at += VW)                          \
-            KNAME(block)(k, in + (size_t)at * stride, stride, ir0 ? ir0 + at : NULL, \
+        const psxgte_i_bconst kl = *kp, *k = &kl;                             \
+        KNAME(kc) c;                                                          \
+        if (cstride)                                                          \
+            stride = cstride;                                                 \
+        if (passes != 3)                                                      \
+            ir0 = NULL;                                                       \
+        for (int r = 0; r < 3; r++) {                                         \
+            c.llm12[r] = VSET1((int)k->llm12[r]);                             \
+            c.llm3[r] = VSET1((int)k->llm3[r]);                               \
+            c.lcm12[r] = VSET1((int)k->lcm12[r]);                             \
+            c.lcm3[r] = VSET1((int)k->lcm3[r]);                               \
+            c.bks[r] = VSET1((int)k->bks[r]);                                 \
+            c.fcs[r] = VSET1((int)k->fcs[r]);                                 \
+            c.c16[r] = VSET1((int)k->c16[r]);                                 \
+            c.irbit[r] = VSET1((int)((1u << (24 - r)) | (r < 2 ? PSXGTE_FLAG_ERROR : 0u))); \
+            c.cbit[r] = VSET1((int)(1u << (21 - r)));                         \
+        }                                                                     \
+        c.code = VSET1((int)(k->code >> 24));                                 \
+        c.order = VSET1B(0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15); \
+        for (size_t at = 0; at < blocks * BATCH_LANES; at += VW)              \
+            KNAME(block)(k, &c, in + at * stride, stride, ir0 ? ir0 + at : NULL, \
                          rgb + at * (passes), flag ? flag + at : NULL, colour, light1, passes, \
                          flags);                                              \
     }
 #define KSHAPES(flags, sfx)                                                   \
-    KSHAPE(nc1##sfx, BATCH_NC, 1, 1, flags)                                   \
-    KSHAPE(nc3##sfx, BATCH_NC, 1, 3, flags)                                   \
-    KSHAPE(ncc1##sfx, BATCH_NCC, 1, 1, flags)                                 \
-    KSHAPE(ncc3##sfx, BATCH_NCC, 1, 3, flags)                                 \
-    KSHAPE(ncd1##sfx, BATCH_NCD, 1, 1, flags)                                 \
-    KSHAPE(ncd3##sfx, BATCH_NCD, 1, 3, flags)                                 \
-    KSHAPE(cc##sfx, BATCH_NCC, 0, 1, flags)                                   \
-    KSHAPE(cdp##sfx, BATCH_NCD, 0, 1, flags)
+    KSHAPE(nc1##sfx, BATCH_NC, 1, 1, flags, 2)                                \
+    KSHAPE(nc3##sfx, BATCH_NC, 1, 3, flags, 0)                                \
+    KSHAPE(ncc1##sfx, BATCH_NCC, 1, 1, flags, 2)                              \
+    KSHAPE(ncc3##sfx, BATCH_NCC, 1, 3, flags, 0)                              \
+    KSHAPE(ncd1##sfx, BATCH_NCD, 1, 1, flags, 2)                              \
+    KSHAPE(ncd3##sfx, BATCH_NCD, 1, 3, flags, 0)                              \
+    KSHAPE(cc##sfx, BATCH_NCC, 0, 1, flags, 3)                                \
+    KSHAPE(cdp##sfx, BATCH_NCD, 0, 1, flags, 3)
 KSHAPES(1, _f)
 KSHAPES(0, _n)
 
