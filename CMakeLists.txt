@@ -95,8 +95,8 @@ endif()
 
 # Static variants of the library for other command lists; `psxgte report`
 # lists their sizes. NAME, then the commands.
-option(PSXGTE_SIZE_VARIANTS "Build library variants for the size table of psxgte report"
-       ${PSXGTE_TOP_LEVEL})
+# Off by default (six more library builds); the default preset turns it on.
+option(PSXGTE_SIZE_VARIANTS "Build library variants for the size table of psxgte report" OFF)
 set(PSXGTE_VARIANTS)
 function(psxgte_add_variant name)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/config-${name})
