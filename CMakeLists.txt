@@ -61,7 +61,6 @@ set(PSXGTE_SOURCES
   src/liveness.c
   src/hooks.c)
 list(TRANSFORM PSXGTE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
-set(PSXGTE_LIB_SOURCES ${PSXGTE_SOURCES})
 # Compile definitions every build of the library sources shares (the
 # library itself, and the test and fuzz builds made from PSXGTE_SOURCES).
 set(PSXGTE_SOURCE_DEFS)
@@ -101,7 +100,7 @@ set(PSXGTE_VARIANTS)
 function(psxgte_add_variant name)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/config-${name})
   psxgte_write_config(${dir} ${ARGN})
-  add_library(psxgte_size_${name} STATIC ${PSXGTE_LIB_SOURCES})
+  add_library(psxgte_size_${name} STATIC ${PSXGTE_SOURCES})
   target_include_directories(psxgte_size_${name} PRIVATE
     ${CMAKE_CURRENT_SOURCE_DIR}/include ${dir})
   set_target_properties(psxgte_size_${name} PROPERTIES
