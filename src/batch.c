@@ -14,6 +14,7 @@
  *    products leaves 32 bits); otherwise the batch is single calls.
  * SPDX-License-Identifier: MIT
  */
+#include <stdlib.h>
 #include <string.h>
 
 #include "batch_impl.h"
@@ -296,11 +297,91 @@ static void write_vertices(psxgte_state *s, const uint32_t *w)
     }
 }
 
+typedef const psxgte_i_tri_fn (*tri_table)[3];
+
+static tri_table pick_tri(psxgte_batch_impl impl)
+{
+    block_table b = pick(impl);
+    if (b == psxgte_i_batch_blocks_avx2)
+        return psxgte_i_tri_blocks_avx2;
+    if (b == psxgte_i_batch_blocks_sse41)
+        return psxgte_i_tri_blocks_sse41;
+    return NULL;
+}
+
+/* RTPT constants. Returns 1 when the lanes of batch_kernel_rtpt.h are
+ * exact: TR fits (no 44-bit overflow) and every RT row has |R1| + |R2| +
+ * |R3| <= 0xFFFF (its three products fit in 32 bits). */
+static int prepare_rtpt(const psxgte_state *s, uint32_t cmd, psxgte_i_rconst *k)
+{
+    const uint32_t *r = s->reg;
+    k->sh = (int)PSXGTE_CMD_SF(cmd) * 12;
+    k->lo = PSXGTE_CMD_LM(cmd) ? 0 : -0x8000;
+    k->rt12[0] = r[PSXGTE_RT11RT12];
+    k->rt12[1] = pair(r[PSXGTE_RT13RT21] >> 16, r[PSXGTE_RT22RT23]);
+    k->rt12[2] = r[PSXGTE_RT31RT32];
+    k->rt3[0] = r[PSXGTE_RT13RT21] & 0xFFFFu;
+    k->rt3[1] = r[PSXGTE_RT22RT23] >> 16;
+    k->rt3[2] = r[PSXGTE_RT33] & 0xFFFFu;
+    int fits = tr_fits(s, PSXGTE_TRX);
+    for (unsigned i = 0; i < 3; i++) {
+        int32_t sum = abs(lo16(k->rt12[i])) + abs(hi16(k->rt12[i])) + abs(lo16(k->rt3[i]));
+        fits &= sum <= 0xFFFF;
+        k->tr[i] = r[PSXGTE_TRX + i];
+        k->trs[i] = r[PSXGTE_TRX + i] << 12;
+    }
+    k->h = (int32_t)(r[PSXGTE_H] & 0xFFFFu);
+    k->ofxh = hi16(r[PSXGTE_OFX]);
+    k->ofxl = (int32_t)(r[PSXGTE_OFX] & 0xFFFFu);
+    k->ofyh = hi16(r[PSXGTE_OFY]);
+    k->ofyl = (int32_t)(r[PSXGTE_OFY] & 0xFFFFu);
+    k->dqa = lo16(r[PSXGTE_DQA]);
+    k->dqbh = hi16(r[PSXGTE_DQB]);
+    k->dqbl = (int32_t)(r[PSXGTE_DQB] & 0xFFFFu);
+    k->flagval = r[PSXGTE_FLAG];
+    return fits;
+}
+
+/* One triangle as single calls. */
+static void triangle_single(psxgte_state *s, const psxgte_decoded *dr, const psxgte_decoded *dc,
+                            const psxgte_i_bconst *k, const uint32_t *w, uint32_t *geometry,
+                            uint32_t *rgb, uint32_t *flag)
+{
+    write_vertices(s, w);
+    psxgte_run_decoded(s, dr);
+    read_geometry(s, geometry);
+    write_vertices(s, w + 6);
+    psxgte_run_decoded(s, dc);
+    read_outputs(s, k, rgb, flag);
+}
+
+/* Triangles [0, m) wholly in lanes, m >= 1; the last block goes through
+ * padded copies. Returns SZ3 after triangle m - 1 (the next one's SZ0). */
+static uint32_t triangle_lanes(const psxgte_i_bconst *k, const psxgte_i_rconst *r,
+                               psxgte_i_tri_fn fn, size_t m, const uint32_t *in,
+                               uint32_t *geometry, uint32_t *rgb, uint32_t *flag)
+{
+    size_t whole = (m - 1) / BATCH_LANES, e = whole * BATCH_LANES, cnt = m - e;
+    if (whole)
+        fn(k, r, in, geometry, rgb, flag, whole);
+    uint32_t pin[BATCH_LANES * 12] = {0}, pg[BATCH_LANES * 7], prgb[BATCH_LANES * 3];
+    uint32_t pflag[BATCH_LANES];
+    memcpy(pin, in + 12 * e, cnt * 12 * sizeof pin[0]);
+    fn(k, r, pin, pg, prgb, pflag, 1);
+    if (geometry)
+        memcpy(geometry + 7 * e, pg, cnt * 7 * sizeof pg[0]);
+    memcpy(rgb + 3 * e, prgb, cnt * 3 * sizeof prgb[0]);
+    if (flag)
+        memcpy(flag + e, pflag, cnt * sizeof pflag[0]);
+    return pg[7 * (cnt - 1) + 5];
+}
+
 int psxgte_triangle_batch(psxgte_state *s, uint32_t rtpt, uint32_t colour, size_t n,
                           const uint32_t *in, uint32_t *geometry, uint32_t *rgb, uint32_t *flag,
                           psxgte_batch_impl impl)
 {
     psxgte_i_bconst k;
+    psxgte_i_rconst kr;
     if (!shape(colour, &k) || k.passes != 3 || !k.light1 || (rtpt & 0x3Fu) != PSXGTE_OP_RTPT ||
         !rgb || !psxgte_opcode_built(PSXGTE_OP_RTPT) || !psxgte_opcode_built(colour & 0x3Fu))
         return PSXGTE_BATCH_UNSUPPORTED;
@@ -308,7 +389,22 @@ int psxgte_triangle_batch(psxgte_state *s, uint32_t rtpt, uint32_t colour, size_
         return PSXGTE_BATCH_UNAVAILABLE;
     psxgte_tier tier = psxgte_get_tier(s);
     psxgte_decoded dr = psxgte_decode(rtpt, tier), dc = psxgte_decode(colour, tier);
-    block_table fn = prepare(s, colour, &k) ? pick(impl) : NULL;
+    /* outputs over the inputs: the plain sequence, which defines the result */
+    int apart = !overlaps(in, 12 * n, rgb, 3 * n) &&
+                (!geometry || !overlaps(in, 12 * n, geometry, 7 * n)) &&
+                (!flag || !overlaps(in, 12 * n, flag, n));
+    block_table fn = apart && prepare(s, colour, &k) ? pick(impl) : NULL;
+    if (fn && n >= 2 && prepare_rtpt(s, rtpt, &kr)) {
+        /* all but the last triangle in lanes; RTPT leaves the next
+         * triangle only SZ3 (its SZ0), the colour command nothing */
+        tri_table tt = pick_tri(impl);
+        size_t m = n - 1;
+        s->reg[PSXGTE_SZ3] = triangle_lanes(&k, &kr, tt[k.flags][k.colour], m, in, geometry, rgb,
+                                            flag);
+        triangle_single(s, &dr, &dc, &k, in + 12 * m, geometry ? geometry + 7 * m : NULL,
+                        rgb + 3 * m, flag ? flag + m : NULL);
+        return 0;
+    }
     uint32_t ir0[BATCH_LANES];
     size_t first = 0; /* first triangle whose colour is still to do */
     for (size_t e = 0; e < n; e++) {

@@ -13,6 +13,7 @@
 #define KFN static inline __attribute__((always_inline, target("avx2")))
 #define KNAME(x) x##_avx2_k
 #define psxgte_i_batch_blocks_avx2_k psxgte_i_batch_blocks_avx2
+#define psxgte_i_tri_blocks_avx2_k psxgte_i_tri_blocks_avx2
 typedef __m256i VT;
 #define VW 8
 #define VLOAD(p) _mm256_loadu_si256((const __m256i *)(const void *)(p))
@@ -83,9 +84,21 @@ typedef __m256i VT;
     _mm256_setr_epi32((int)(p)[0], (int)(p)[s], (int)(p)[2 * (s)], (int)(p)[3 * (s)],      \
                       (int)(p)[4 * (s)], (int)(p)[5 * (s)], (int)(p)[6 * (s)], (int)(p)[7 * (s)])
 
+#define VCMPGT _mm256_cmpgt_epi32
+#define VSRLI _mm256_srli_epi32
+#define VMULLO _mm256_mullo_epi32
+#define VSHLV _mm256_sllv_epi32
+#define VCVTPS _mm256_cvtepi32_ps
+#define VCVTTPS _mm256_cvttps_epi32
+#define VCASTSI _mm256_castps_si256
+#define VDIVPS _mm256_div_ps
+#define VSETPS _mm256_set1_ps
+
 #include "batch_kernel.h"
+#include "batch_kernel_rtpt.h"
 
 #else
 /* Never selected without the CPU check; present so the tables link. */
 PSXGTE_INTERNAL const psxgte_i_block_fn psxgte_i_batch_blocks_avx2[2][BATCH_SHAPES];
+PSXGTE_INTERNAL const psxgte_i_tri_fn psxgte_i_tri_blocks_avx2[2][3];
 #endif

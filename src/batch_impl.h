@@ -44,6 +44,28 @@ typedef void (*psxgte_i_block_fn)(const psxgte_i_bconst *k, const uint32_t *in, 
                                  const uint32_t *ir0, uint32_t *rgb, uint32_t *flag,
                                  size_t blocks);
 
+/* RTPT constants of a triangle batch (batch_kernel_rtpt.h). */
+typedef struct psxgte_i_rconst {
+    int sh;                  /* 0 or 12 */
+    int32_t lo;              /* IR lower bound: 0 or -0x8000 */
+    uint32_t rt12[3], rt3[3]; /* RT row pairs, as llm12 / llm3 */
+    uint32_t tr[3], trs[3];  /* TR, and TR << 12 modulo 2^32 */
+    int32_t h;               /* H & 0xFFFF */
+    int32_t ofxh, ofxl, ofyh, ofyl; /* OFX, OFY as (signed high, low) halves */
+    int32_t dqa, dqbh, dqbl; /* DQA (s16), DQB halves */
+    uint32_t flagval;        /* FLAG as it stays (no-flags tier) */
+} psxgte_i_rconst;
+
+/* blocks * BATCH_LANES triangles of 12 input words: geometry 7 words each
+ * (SXY0..2, SZ1..3, FLAG after RTPT; or NULL), rgb 3, flag 1 (or NULL). */
+typedef void (*psxgte_i_tri_fn)(const psxgte_i_bconst *k, const psxgte_i_rconst *r,
+                               const uint32_t *in, uint32_t *geometry, uint32_t *rgb,
+                               uint32_t *flag, size_t blocks);
+
+/* batch_sse41.c, batch_avx2.c: [flags][BATCH_NC, BATCH_NCC, BATCH_NCD] */
+PSXGTE_INTERNAL extern const psxgte_i_tri_fn psxgte_i_tri_blocks_sse41[2][3];
+PSXGTE_INTERNAL extern const psxgte_i_tri_fn psxgte_i_tri_blocks_avx2[2][3];
+
 /* batch_sse41.c, batch_avx2.c: [flags][shape] */
 PSXGTE_INTERNAL extern const psxgte_i_block_fn psxgte_i_batch_blocks_sse41[2][BATCH_SHAPES];
 PSXGTE_INTERNAL extern const psxgte_i_block_fn psxgte_i_batch_blocks_avx2[2][BATCH_SHAPES];

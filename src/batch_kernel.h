@@ -155,6 +155,24 @@ KFN void KNAME(block)(const psxgte_i_bconst *k, const KNAME(kc) *c, const uint32
     }
 }
 
+/* The broadcast constants of k. */
+KFN void KNAME(consts)(const psxgte_i_bconst *k, KNAME(kc) *c)
+{
+    for (int r = 0; r < 3; r++) {
+        c->llm12[r] = VSET1((int)k->llm12[r]);
+        c->llm3[r] = VSET1((int)k->llm3[r]);
+        c->lcm12[r] = VSET1((int)k->lcm12[r]);
+        c->lcm3[r] = VSET1((int)k->lcm3[r]);
+        c->bks[r] = VSET1((int)k->bks[r]);
+        c->fcs[r] = VSET1((int)k->fcs[r]);
+        c->c16[r] = VSET1((int)k->c16[r]);
+        c->irbit[r] = VSET1((int)((1u << (24 - r)) | (r < 2 ? PSXGTE_FLAG_ERROR : 0u)));
+        c->cbit[r] = VSET1((int)(1u << (21 - r)));
+    }
+    c->code = VSET1((int)(k->code >> 24));
+    c->order = VSET1B(0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15);
+}
+
 /* blocks * BATCH_LANES elements; the constants are broadcast once. */
 /* cstride: the stride every caller uses for the shape (0: given at run
  * time). The local copy of *k cannot alias the outputs, so its fields stay
@@ -170,19 +188,7 @@ KFN void KNAME(block)(const psxgte_i_bconst *k, const KNAME(kc) *c, const uint32
             stride = cstride;                                                 \
         if (passes != 3)                                                      \
             ir0 = NULL;                                                       \
-        for (int r = 0; r < 3; r++) {                                         \
-            c.llm12[r] = VSET1((int)k->llm12[r]);                             \
-            c.llm3[r] = VSET1((int)k->llm3[r]);                               \
-            c.lcm12[r] = VSET1((int)k->lcm12[r]);                             \
-            c.lcm3[r] = VSET1((int)k->lcm3[r]);                               \
-            c.bks[r] = VSET1((int)k->bks[r]);                                 \
-            c.fcs[r] = VSET1((int)k->fcs[r]);                                 \
-            c.c16[r] = VSET1((int)k->c16[r]);                                 \
-            c.irbit[r] = VSET1((int)((1u << (24 - r)) | (r < 2 ? PSXGTE_FLAG_ERROR : 0u))); \
-            c.cbit[r] = VSET1((int)(1u << (21 - r)));                         \
-        }                                                                     \
-        c.code = VSET1((int)(k->code >> 24));                                 \
-        c.order = VSET1B(0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15); \
+        KNAME(consts)(k, &c);                                                 \
         for (size_t at = 0; at < blocks * BATCH_LANES; at += VW)              \
             KNAME(block)(k, &c, in + at * stride, stride, ir0 ? ir0 + at : NULL, \
                          rgb + at * (passes), flag ? flag + at : NULL, colour, light1, passes, \

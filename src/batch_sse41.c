@@ -13,6 +13,7 @@
 #define KFN static inline __attribute__((always_inline, target("sse4.1")))
 #define KNAME(x) x##_sse41_k
 #define psxgte_i_batch_blocks_sse41_k psxgte_i_batch_blocks_sse41
+#define psxgte_i_tri_blocks_sse41_k psxgte_i_tri_blocks_sse41
 typedef __m128i VT;
 #define VW 4
 #define VLOAD(p) _mm_loadu_si128((const __m128i *)(const void *)(p))
@@ -70,9 +71,24 @@ typedef __m128i VT;
 #define VCMPEQ _mm_cmpeq_epi32
 #define VGATHER(p, s) _mm_set_epi32((int)(p)[3 * (s)], (int)(p)[2 * (s)], (int)(p)[s], (int)(p)[0])
 
+#define VCMPGT _mm_cmpgt_epi32
+#define VSRLI _mm_srli_epi32
+#define VMULLO _mm_mullo_epi32
+/* x << n per lane (0 <= n < 31) as x * 2^n, 2^n built as a float */
+#define VSHLV(x, n)                                                           \
+    _mm_mullo_epi32((x), _mm_cvttps_epi32(_mm_castsi128_ps(                    \
+                             _mm_slli_epi32(_mm_add_epi32((n), _mm_set1_epi32(127)), 23))))
+#define VCVTPS _mm_cvtepi32_ps
+#define VCVTTPS _mm_cvttps_epi32
+#define VCASTSI _mm_castps_si128
+#define VDIVPS _mm_div_ps
+#define VSETPS _mm_set1_ps
+
 #include "batch_kernel.h"
+#include "batch_kernel_rtpt.h"
 
 #else
 /* Never selected without the CPU check; present so the tables link. */
 PSXGTE_INTERNAL const psxgte_i_block_fn psxgte_i_batch_blocks_sse41[2][BATCH_SHAPES];
+PSXGTE_INTERNAL const psxgte_i_tri_fn psxgte_i_tri_blocks_sse41[2][3];
 #endif

@@ -105,8 +105,9 @@ static void check_light(const psxgte_state *base, uint32_t cmd, size_t n, const 
 static void check_triangles(const psxgte_state *base, uint32_t rtpt, uint32_t colour, size_t n,
                             const uint32_t *in)
 {
-    uint32_t want_g[MAXN * 7], want_rgb[MAXN * 3], want_flag[MAXN];
-    uint32_t g[MAXN * 7], rgb[MAXN * 3], flag[MAXN];
+    enum { TN = 0x10000 / 3 + 1 };
+    static uint32_t want_g[TN * 7], want_rgb[TN * 3], want_flag[TN];
+    static uint32_t g[TN * 7], rgb[TN * 3], flag[TN];
     for (unsigned t = 0; t < 3; t++) {
         psxgte_state a = *base;
         psxgte_set_tier(&a, (psxgte_tier)t);
@@ -165,6 +166,88 @@ static void check_state(rng *r, const psxgte_state *base, int small)
                     PSXGTE_CMD(triples[rng_below(r, 3)], (f >> 2) & 1, 0, 0, 0, f >> 3), n, in);
 }
 
+/* A scene-like state: realistic geometry and lighting together, so both
+ * halves of a triangle batch run in lanes; then edges of the RTPT
+ * registers the lanes must still get right (or hand to single calls). */
+static void scene_state(rng *r, psxgte_state *s, unsigned variant)
+{
+    uint32_t w[64];
+    for (int i = 0; i < 64; i++)
+        w[i] = rng_word(r);
+    gen_lighting(r, w);
+    gen_geometry(r, w);
+    switch (variant % 6) {
+    case 0: break;
+    case 1: /* MAC0 overflow: offsets at the edge */
+        w[PSXGTE_OFX] = 0x7FFF0000u + rng_below(r, 0x10000);
+        w[PSXGTE_OFY] = 0x80000000u + rng_below(r, 0x10000);
+        break;
+    case 2: /* depth cue out of range both ways */
+        w[PSXGTE_DQA] = rng_u32(r);
+        w[PSXGTE_DQB] = rng_u32(r);
+        break;
+    case 3: /* TR at and over the lane limit (2^31 - 2^20) */
+        w[PSXGTE_TRX + rng_below(r, 3)] = 0x7FF00000u - 1u + rng_below(r, 3);
+        break;
+    case 4: { /* one RT row at and over |R1|+|R2|+|R3| = 0xFFFF */
+        int32_t a = 0x5555 + (int32_t)rng_below(r, 2);
+        w[PSXGTE_RT11RT12] = pack16(-a, a);
+        w[PSXGTE_RT13RT21] = pack16(-0x5555, (int32_t)rng_below(r, 0x2001) - 0x1000);
+        break;
+    }
+    default: /* big H, any sizes */
+        w[PSXGTE_H] = rng_u32(r);
+        w[PSXGTE_TRZ] = rng_below(r, 0x20000) - 0x8000;
+        break;
+    }
+    psxgte_reset(s);
+    for (unsigned i = 0; i < 64; i++)
+        psxgte_set_raw(s, i, w[i]);
+}
+
+/* Vertices spread over depths and the screen edges, normals unit length. */
+static void scene_inputs(rng *r, size_t n, uint32_t *in)
+{
+    for (size_t e = 0; e < n; e++) {
+        for (unsigned v = 0; v < 3; v++) {
+            int32_t big = rng_below(r, 8) == 0 ? 0x8000 : 0x800, u[3];
+            in[12 * e + 2 * v] = pack16((int32_t)rng_below(r, 2 * (uint32_t)big) - big,
+                                        (int32_t)rng_below(r, 2 * (uint32_t)big) - big);
+            in[12 * e + 2 * v + 1] = rng_below(r, 2 * (uint32_t)big) - (uint32_t)big;
+            rng_unit(r, u);
+            in[12 * e + 6 + 2 * v] = pack16(u[0], u[1]);
+            in[12 * e + 7 + 2 * v] = (uint32_t)u[2] & 0xFFFFu;
+        }
+    }
+}
+
+/* Every SZ3 0..0xFFFF through the divide, for a set of H: RT = identity,
+ * TRZ = 0x8000 (SZ = VZ + 0x8000), sf = 1. */
+static void divide_sweep(void)
+{
+    static const uint32_t hs[] = {0, 1, 2, 0x7F, 0x100, 0x155, 0x3FF, 0x1000,
+                                  0x7FFF, 0x8000, 0xABCD, 0xFFFF};
+    enum { NT = (0x10000 + 2) / 3 };
+    static uint32_t in[NT * 12];
+    rng r = {0x4449564944453231ull};
+    for (size_t i = 0; i < sizeof hs / sizeof hs[0]; i++) {
+        psxgte_state s;
+        scene_state(&r, &s, 0);
+        psxgte_set_raw(&s, PSXGTE_RT11RT12, 0x1000);
+        psxgte_set_raw(&s, PSXGTE_RT13RT21, 0);
+        psxgte_set_raw(&s, PSXGTE_RT22RT23, 0x1000);
+        psxgte_set_raw(&s, PSXGTE_RT31RT32, 0);
+        psxgte_set_raw(&s, PSXGTE_RT33, 0x1000);
+        psxgte_set_raw(&s, PSXGTE_TRZ, 0x8000);
+        psxgte_set_raw(&s, PSXGTE_H, hs[i]);
+        scene_inputs(&r, NT, in);
+        for (uint32_t z = 0; z < 3 * NT; z++)
+            in[12 * (z / 3) + 2 * (z % 3) + 1] = (z - 0x8000u) & 0xFFFFu;
+        check_triangles(&s, PSXGTE_CMD(PSXGTE_OP_RTPT, 1, 0, 0, 0, i & 1),
+                        PSXGTE_CMD(PSXGTE_OP_NCDT, 1, 0, 0, 0, 1), NT, in);
+    }
+}
+
 int main(int argc, char **argv)
 {
     unsigned long rounds = 300;
@@ -203,6 +286,19 @@ int main(int argc, char **argv)
         gen_state(&r, &s);
         check_state(&r, &s, 0);
     }
+    for (unsigned long k = 0; k < rounds; k++) {
+        psxgte_state s;
+        uint32_t in[MAXN * 12];
+        static const unsigned triples[] = {PSXGTE_OP_NCT, PSXGTE_OP_NCCT, PSXGTE_OP_NCDT};
+        scene_state(&r, &s, (unsigned)k);
+        unsigned f = rng_below(&r, 16);
+        size_t n = rng_below(&r, MAXN + 1);
+        scene_inputs(&r, n, in);
+        check_triangles(&s, PSXGTE_CMD(PSXGTE_OP_RTPT, (f & 3) != 0, 0, 0, 0, (f >> 2) & 1),
+                        PSXGTE_CMD(triples[k % 3], (f >> 3) & 1, 0, 0, 0, rng_below(&r, 2)), n,
+                        in);
+    }
+    divide_sweep();
     printf("%lu batches (", batches);
     for (unsigned impl = 1; impl < 4; impl++)
         printf("%s%s: %s", impl > 1 ? ", " : "", impl_names[impl],
