@@ -10,13 +10,22 @@
  * SPDX-License-Identifier: MIT
  */
 
-/* Clamp to [lo, 0x7FFF]; dirt non-zero where it saturated: (x - lo) >> w
- * is zero exactly inside the range (w = 15 for lo = 0, 16 for -0x8000). */
+/* Clamp to [lo, 0x7FFF]; dirt non-zero where it saturated (the clamped
+ * value differs from x). */
 KFN VT KNAME(lim)(VT x, VT lo, __m128i w, VT *dirt, int flags)
 {
+    (void)w;
+    VT c = VMIN(VMAX(x, lo), VSET1(0x7FFF));
     if (flags)
-        *dirt = VOR(*dirt, VSRA(VSUB(x, lo), w));
-    return VMIN(VMAX(x, lo), VSET1(0x7FFF));
+        *dirt = VOR(*dirt, VXOR(x, c));
+    return c;
+}
+
+/* Only the dirt of lim: (x - lo) >> w is zero exactly inside the range
+ * (w = 15 for lo = 0, 16 for -0x8000). */
+KFN void KNAME(limflag)(VT x, VT lo, __m128i w, VT *dirt)
+{
+    *dirt = VOR(*dirt, VSRA(VSUB(x, lo), w));
 }
 
 /* FLAG bits `bits` where dirt is non-zero. */
@@ -76,8 +85,10 @@ KFN void KNAME(block)(const psxgte_i_bconst *k, const KNAME(kc) *c, const uint32
         tv[4] = VUNPLO64(u0, u1);
         tv[5] = VUNPHI64(u0, u1);
     }
+    /* saturation per channel, over all passes: IR (dirt) and colour */
+    VT dirt[3] = {VZERO, VZERO, VZERO}, cdirt[3] = {VZERO, VZERO, VZERO};
     for (int pass = 0; pass < passes; pass++) {
-        VT p12, ir3, dirt[3] = {VZERO, VZERO, VZERO};
+        VT p12, ir3;
         if (light1) {
             VT xy, z, ir[3];
             if (passes == 1 && stride == 2) {
@@ -128,14 +139,13 @@ KFN void KNAME(block)(const psxgte_i_bconst *k, const KNAME(kc) *c, const uint32
                  * 0x8000 and C * 16 <= 4080 give |MAC| <= 32640, and
                  * IR >= 0 when lm = 1 */
                 if (flags && (colour == BATCH_NCD || sh == 0))
-                    (void)KNAME(lim)(mac, lo, w, &dirt[r], flags);
+                    KNAME(limflag)(mac, lo, w, &dirt[r]);
             }
             /* colour push: outside 0..255 exactly when cv >> 8 is not zero */
             VT cv = VSRAI(mac, 4);
             cvs[r] = cv;
             if (flags)
-                fl = VOR(fl, VOR(KNAME(bit)(dirt[r], c->irbit[r]),
-                                 KNAME(bit)(VSRAI(cv, 8), c->cbit[r])));
+                cdirt[r] = VOR(cdirt[r], VSRAI(cv, 8));
         }
         /* saturating packs clamp to 0..255 (s32 -> s16 -> u8), giving per
          * 128-bit half the bytes R0..3 G0..3 B0..3 CODE; one byte shuffle
@@ -143,6 +153,9 @@ KFN void KNAME(block)(const psxgte_i_bconst *k, const KNAME(kc) *c, const uint32
         VT rg = VPACKS32(cvs[0], cvs[1]), bc = VPACKS32(cvs[2], c->code);
         words[pass] = VSHUFB(VPACKUS16(rg, bc), c->order);
     }
+    if (flags)
+        for (int r = 0; r < 3; r++)
+            fl = VOR(fl, VOR(KNAME(bit)(dirt[r], c->irbit[r]), KNAME(bit)(cdirt[r], c->cbit[r])));
     if (passes == 1) {
         VSTORE(rgb, words[0]);
     } else {
