@@ -55,6 +55,7 @@ set(PSXGTE_SOURCES
   src/batch.c
   src/batch_sse41.c
   src/batch_avx2.c
+  src/batch_avx512.c
   src/version.c
   src/savestate.c
   src/timing.c

@@ -399,7 +399,7 @@ PSXGTE_API void psxgte_run_batch(psxgte_state *s, const psxgte_batch *b, size_t 
 
 /* Lighting batch: a lighting command over n elements that share the
  * state's matrices, colours and IR0, in SIMD lanes where the CPU has them
- * (AVX2 or SSE4.1, chosen at run time; never needed at build time).
+ * (AVX-512, AVX2 or SSE4.1, chosen at run time; never needed at build time).
  * Per element, in holds
  *   NCS, NCCS, NCDS: 2 words  VXY0, VZ0
  *   NCT, NCCT, NCDT: 6 words  VXY0, VZ0, VXY1, VZ1, VXY2, VZ2
@@ -413,7 +413,8 @@ typedef enum psxgte_batch_impl {
     PSXGTE_BATCH_AUTO = 0,   /* the best the CPU has */
     PSXGTE_BATCH_SCALAR = 1, /* portable: single commands one by one */
     PSXGTE_BATCH_SSE41 = 2,
-    PSXGTE_BATCH_AVX2 = 3
+    PSXGTE_BATCH_AVX2 = 3,
+    PSXGTE_BATCH_AVX512 = 4  /* AVX-512 F, BW and DQ */
 } psxgte_batch_impl;
 #define PSXGTE_BATCH_UNSUPPORTED (-1) /* command or arguments not handled; nothing done */
 #define PSXGTE_BATCH_UNAVAILABLE (-2) /* impl not available on this CPU; nothing done */

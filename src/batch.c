@@ -61,6 +61,9 @@ int psxgte_batch_impl_available(psxgte_batch_impl impl)
         return __builtin_cpu_supports("sse4.1") != 0;
     case PSXGTE_BATCH_AVX2:
         return __builtin_cpu_supports("avx2") != 0;
+    case PSXGTE_BATCH_AVX512:
+        return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+               __builtin_cpu_supports("avx512dq");
 #endif
     default:
         return 0;
@@ -71,12 +74,16 @@ int psxgte_batch_impl_available(psxgte_batch_impl impl)
 static block_table pick(psxgte_batch_impl impl)
 {
     if (impl == PSXGTE_BATCH_AUTO) {
+        if (psxgte_batch_impl_available(PSXGTE_BATCH_AVX512))
+            return psxgte_i_batch_blocks_avx512;
         if (psxgte_batch_impl_available(PSXGTE_BATCH_AVX2))
             return psxgte_i_batch_blocks_avx2;
         if (psxgte_batch_impl_available(PSXGTE_BATCH_SSE41))
             return psxgte_i_batch_blocks_sse41;
         return NULL;
     }
+    if (impl == PSXGTE_BATCH_AVX512)
+        return psxgte_i_batch_blocks_avx512;
     if (impl == PSXGTE_BATCH_AVX2)
         return psxgte_i_batch_blocks_avx2;
     if (impl == PSXGTE_BATCH_SSE41)
@@ -302,6 +309,8 @@ typedef const psxgte_i_tri_fn (*tri_table)[3];
 static tri_table pick_tri(psxgte_batch_impl impl)
 {
     block_table b = pick(impl);
+    if (b == psxgte_i_batch_blocks_avx512)
+        return psxgte_i_tri_blocks_avx512;
     if (b == psxgte_i_batch_blocks_avx2)
         return psxgte_i_tri_blocks_avx2;
     if (b == psxgte_i_batch_blocks_sse41)

@@ -10,7 +10,7 @@
 
 #include "internal.h"
 
-#define BATCH_LANES 8
+#define BATCH_LANES 16 /* elements per block: a multiple of every kernel's width */
 
 enum { BATCH_NC = 0, BATCH_NCC = 1, BATCH_NCD = 2 };
 
@@ -62,12 +62,14 @@ typedef void (*psxgte_i_tri_fn)(const psxgte_i_bconst *k, const psxgte_i_rconst 
                                const uint32_t *in, uint32_t *geometry, uint32_t *rgb,
                                uint32_t *flag, size_t blocks);
 
-/* batch_sse41.c, batch_avx2.c: [flags][BATCH_NC, BATCH_NCC, BATCH_NCD] */
+/* batch_sse41.c, batch_avx2.c, batch_avx512.c: [flags][BATCH_NC, BATCH_NCC, BATCH_NCD] */
 PSXGTE_INTERNAL extern const psxgte_i_tri_fn psxgte_i_tri_blocks_sse41[2][3];
 PSXGTE_INTERNAL extern const psxgte_i_tri_fn psxgte_i_tri_blocks_avx2[2][3];
+PSXGTE_INTERNAL extern const psxgte_i_tri_fn psxgte_i_tri_blocks_avx512[2][3];
 
-/* batch_sse41.c, batch_avx2.c: [flags][shape] */
+/* batch_sse41.c, batch_avx2.c, batch_avx512.c: [flags][shape] */
 PSXGTE_INTERNAL extern const psxgte_i_block_fn psxgte_i_batch_blocks_sse41[2][BATCH_SHAPES];
 PSXGTE_INTERNAL extern const psxgte_i_block_fn psxgte_i_batch_blocks_avx2[2][BATCH_SHAPES];
+PSXGTE_INTERNAL extern const psxgte_i_block_fn psxgte_i_batch_blocks_avx512[2][BATCH_SHAPES];
 
 #endif

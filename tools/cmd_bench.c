@@ -265,7 +265,7 @@ static void bench_usage(FILE *f)
             "               colours and FLAG out), psxgte_run_batch for the others; it\n"
             "               does its own input writes instead of the refresh; for RTPT,\n"
             "               psxgte_triangle_batch of RTPT then NCDT (one triangle each)\n"
-            "  --impl auto|scalar|sse4.1|avx2   batch implementation (default auto)\n");
+            "  --impl auto|scalar|sse4.1|avx2|avx512   batch implementation (default auto)\n");
 }
 
 static int parse_ulong(const char *s, unsigned long *out)
@@ -347,13 +347,13 @@ int cmd_bench(int argc, char **argv)
                 return EXIT_BAD_INPUT;
             }
         } else if (!strcmp(a, "--impl")) {
-            static const char *const impls[] = {"auto", "scalar", "sse4.1", "avx2"};
+            static const char *const impls[] = {"auto", "scalar", "sse4.1", "avx2", "avx512"};
             unsigned m = 0;
-            while (m < 4 && strcmp(v, impls[m]))
+            while (m < 5 && strcmp(v, impls[m]))
                 m++;
-            if (m == 4 || !psxgte_batch_impl_available((psxgte_batch_impl)m)) {
-                fprintf(stderr, "psxgte bench: --impl must be auto, scalar, sse4.1 or avx2 "
-                                "(and available on this CPU)\n");
+            if (m == 5 || !psxgte_batch_impl_available((psxgte_batch_impl)m)) {
+                fprintf(stderr, "psxgte bench: --impl must be auto, scalar, sse4.1, avx2 or "
+                                "avx512 (and available on this CPU)\n");
                 return EXIT_BAD_INPUT;
             }
             bench_impl = (psxgte_batch_impl)m;
