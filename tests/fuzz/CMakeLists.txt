@@ -1,5 +1,5 @@
-# libFuzzer targets, one per parser (configure with -DPSXGTE_BUILD_FUZZERS=ON
-# and clang; tests/fuzz/run.sh does both and runs them).
+# libFuzzer targets: the parsers, savestate restores and the batch paths
+# (configure with -DPSXGTE_BUILD_FUZZERS=ON and clang; tests/fuzz/run.sh does both and runs them).
 if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "PSXGTE_BUILD_FUZZERS needs clang (CMAKE_C_COMPILER=clang)")
 endif()
@@ -27,3 +27,4 @@ target_compile_definitions(fuzz_import_pcsx PRIVATE FUZZ_IMPORT_FORMAT=IMPORT_PC
 target_compile_definitions(fuzz_import_avocado PRIVATE FUZZ_IMPORT_FORMAT=IMPORT_AVOCADO)
 include(${CMAKE_CURRENT_SOURCE_DIR}/scene.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/savestate.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/batch.cmake)

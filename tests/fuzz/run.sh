@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Build the parser fuzzers with clang (ASan + UBSan + libFuzzer) in
-# build-fuzz/ and run each for FUZZ_SECONDS (default 60). Any crash,
-# sanitizer report or leak fails the script.
+# Build the fuzzers (parsers, savestate, batch against single calls) with
+# clang (ASan + UBSan + libFuzzer) in build-fuzz/ and run each for
+# FUZZ_SECONDS (default 60). Any crash, sanitizer report or leak fails the
+# script.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 seconds=${FUZZ_SECONDS:-60}
@@ -31,7 +32,7 @@ cmake -S . -B "$build" "${generator[@]}" -DCMAKE_C_COMPILER=clang -DCMAKE_BUILD_
   -DPSXGTE_BUILD_FUZZERS=ON -DPSXGTE_BUILD_TOOLS=OFF -DPSXGTE_BUILD_TESTS=OFF \
   "-DCMAKE_C_FLAGS=-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 cmake --build "$build" -j2 --target fuzz_trace fuzz_vec fuzz_import_pcsx fuzz_import_avocado \
-  fuzz_scene fuzz_savestate
+  fuzz_scene fuzz_savestate fuzz_batch
 
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
@@ -58,4 +59,5 @@ run fuzz_import_pcsx tests/data tests/data/bad
 run fuzz_import_avocado tests/data tests/data/bad
 run fuzz_scene tests/fuzz/corpus/scene
 run fuzz_savestate
+run fuzz_batch tests/fuzz/corpus/batch
 echo "fuzzers: no findings"
