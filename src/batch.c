@@ -12,6 +12,9 @@
  *    Lanes are used only where they are exact for every input: sf = 0, or
  *    every LLM / LCM entry within +-0x5555 (then no sum of three s16
  *    products leaves 32 bits); otherwise the batch is single calls.
+ *  - psxgte_triangle_batch also runs RTPT in lanes (batch_kernel_rtpt.h)
+ *    when TR fits and the RT rows are small enough; RTPT passes the next
+ *    triangle only SZ3 (its SZ0), which the lanes hand over.
  * SPDX-License-Identifier: MIT
  */
 #include <stdlib.h>

@@ -1,8 +1,8 @@
 /*
- * Internal interface of the lighting batch: constants prepared once per
- * batch, blocks of 8 elements in lanes (structure of arrays), and the SIMD
- * block kernels (batch_sse41.c, batch_avx2.c; only called after a run-time
- * CPU check).
+ * Internal interface of the lighting and triangle batches: constants
+ * prepared once per batch, blocks of BATCH_LANES elements in lanes
+ * (structure of arrays), and the SIMD block kernels (batch_sse41.c,
+ * batch_avx2.c, batch_avx512.c; only called after a run-time CPU check).
  * SPDX-License-Identifier: MIT
  */
 #ifndef PSXGTE_BATCH_IMPL_H

@@ -1,7 +1,7 @@
 /*
  * Lighting block kernel, written once over a vector width: included by
- * batch_sse41.c (4 lanes) and batch_avx2.c (8 lanes) after they define VT,
- * VW, the V* operations, KFN / KTARGET (target attributes) and KNAME.
+ * batch_sse41.c (4 lanes), batch_avx2.c (8) and batch_avx512.c (16) after
+ * they define VT, VW, the V* operations, KFN / KTARGET (target attributes) and KNAME.
  * Lanes are elements; each channel has its own vector. The arithmetic is
  * the exact 32-bit lane form of simd_sse2.h (see there), with the limiters
  * as max/min and FLAG bits ORed per lane. batch.c only uses lanes when no
@@ -10,22 +10,28 @@
  * SPDX-License-Identifier: MIT
  */
 
-/* Clamp to [lo, 0x7FFF]; dirt non-zero where it saturated (the clamped
- * value differs from x). */
-KFN VT KNAME(lim)(VT x, VT lo, __m128i w, VT *dirt, int flags)
-{
-    (void)w;
-    VT c = VMIN(VMAX(x, lo), VSET1(0x7FFF));
-    if (flags)
-        *dirt = VOR(*dirt, VXOR(x, c));
-    return c;
-}
-
 /* Only the dirt of lim: (x - lo) >> w is zero exactly inside the range
  * (w = 15 for lo = 0, 16 for -0x8000). */
 KFN void KNAME(limflag)(VT x, VT lo, __m128i w, VT *dirt)
 {
     *dirt = VOR(*dirt, VSRA(VSUB(x, lo), w));
+}
+
+/* Clamp to [lo, 0x7FFF]; dirt non-zero where it saturated. With
+ * three-operand instructions (VEX) x ^ clamp(x) is one operation less; the
+ * two-operand SSE form would need copies, so it keeps the shift. */
+KFN VT KNAME(lim)(VT x, VT lo, __m128i w, VT *dirt, int flags)
+{
+    VT c = VMIN(VMAX(x, lo), VSET1(0x7FFF));
+#if defined(KDIRT_SHIFT)
+    if (flags)
+        KNAME(limflag)(x, lo, w, dirt);
+#else
+    (void)w;
+    if (flags)
+        *dirt = VOR(*dirt, VXOR(x, c));
+#endif
+    return c;
 }
 
 /* FLAG bits `bits` where dirt is non-zero. */

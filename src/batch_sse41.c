@@ -16,6 +16,7 @@
 #define psxgte_i_tri_blocks_sse41_k psxgte_i_tri_blocks_sse41
 typedef __m128i VT;
 #define VW 4
+#define KDIRT_SHIFT 1
 #define VLOAD(p) _mm_loadu_si128((const __m128i *)(const void *)(p))
 #define VSTORE(p, v) _mm_storeu_si128((__m128i *)(void *)(p), (v))
 #define VSET1(x) _mm_set1_epi32(x)
