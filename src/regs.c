@@ -56,58 +56,71 @@ uint32_t psxgte_read(const psxgte_state *s, unsigned reg)
     return psxgte_get_raw(s, reg);
 }
 
-/* Store form of a register: what a later read returns. */
-static uint32_t store_form(unsigned reg, uint32_t v)
+/* Store form of each register (what a later read returns) as one formula,
+ * ((v & mask) ^ sign) - sign: whole words, 16-bit sign- or zero-extended.
+ * mask 0 marks the registers that are not plain storage (SXYP, IRGB, ORGB,
+ * LZCR) and FLAG, which take the switch. Indexed by register number. */
+typedef struct reg_form {
+    uint32_t mask, sign;
+} reg_form;
+#define FORM_W {0xFFFFFFFFu, 0}
+#define FORM_S {0xFFFFu, 0x8000u}
+#define FORM_Z {0xFFFFu, 0}
+#define FORM_X {0, 0}
+static const reg_form reg_forms[64] = {
+    FORM_W, FORM_S, FORM_W, FORM_S, FORM_W, FORM_S, FORM_W, FORM_Z,
+    FORM_S, FORM_S, FORM_S, FORM_S, FORM_W, FORM_W, FORM_W, FORM_X,
+    FORM_Z, FORM_Z, FORM_Z, FORM_Z, FORM_W, FORM_W, FORM_W, FORM_W,
+    FORM_W, FORM_W, FORM_W, FORM_W, FORM_X, FORM_X, FORM_W, FORM_X,
+    FORM_W, FORM_W, FORM_W, FORM_W, FORM_S, FORM_W, FORM_W, FORM_W,
+    FORM_W, FORM_W, FORM_W, FORM_W, FORM_S, FORM_W, FORM_W, FORM_W,
+    FORM_W, FORM_W, FORM_W, FORM_W, FORM_S, FORM_W, FORM_W, FORM_W,
+    FORM_W, FORM_W, FORM_S, FORM_S, FORM_W, FORM_S, FORM_S, FORM_X,
+};
+
+/* The registers with mask 0, as a raw store. */
+static void set_special(psxgte_state *s, unsigned reg, uint32_t value)
 {
     switch (reg) {
-    case PSXGTE_VZ0: case PSXGTE_VZ1: case PSXGTE_VZ2:
-    case PSXGTE_IR0: case PSXGTE_IR1: case PSXGTE_IR2: case PSXGTE_IR3:
-    case PSXGTE_RT33: case PSXGTE_L33: case PSXGTE_LB3:
-    case PSXGTE_H: case PSXGTE_DQA: case PSXGTE_ZSF3: case PSXGTE_ZSF4:
-        return sext16(v);
-    case PSXGTE_OTZ:
-    case PSXGTE_SZ0: case PSXGTE_SZ1: case PSXGTE_SZ2: case PSXGTE_SZ3:
-        return v & 0xFFFFu;
+    case PSXGTE_SXYP:
+        s->reg[PSXGTE_SXY2] = value;
+        break;
     case PSXGTE_FLAG:
-        return flag_final(v & PSXGTE_FLAG_WRITE_MASK);
-    default:
-        return v;
+        s->reg[PSXGTE_FLAG] = flag_final(value & PSXGTE_FLAG_WRITE_MASK);
+        break;
+    default: /* IRGB, ORGB, LZCR: no storage of their own */
+        break;
     }
 }
 
 void psxgte_set_raw(psxgte_state *s, unsigned reg, uint32_t value)
 {
-    switch (reg) {
-    case PSXGTE_SXYP:
-        s->reg[PSXGTE_SXY2] = value;
-        break;
-    case PSXGTE_IRGB:
-    case PSXGTE_ORGB:
-    case PSXGTE_LZCR:
-        break;
-    default:
-        if (reg < 64)
-            s->reg[reg] = store_form(reg, value);
-        break;
-    }
+    if (reg >= 64)
+        return;
+    reg_form f = reg_forms[reg];
+    if (f.mask)
+        s->reg[reg] = ((value & f.mask) ^ f.sign) - f.sign;
+    else
+        set_special(s, reg, value);
 }
 
 void psxgte_write(psxgte_state *s, unsigned reg, uint32_t value)
 {
-    switch (reg) {
-    case PSXGTE_SXYP:
+    if (reg >= 64)
+        return;
+    reg_form f = reg_forms[reg];
+    if (f.mask) {
+        s->reg[reg] = ((value & f.mask) ^ f.sign) - f.sign;
+    } else if (reg == PSXGTE_SXYP) {
         s->reg[PSXGTE_SXY0] = s->reg[PSXGTE_SXY1];
         s->reg[PSXGTE_SXY1] = s->reg[PSXGTE_SXY2];
         s->reg[PSXGTE_SXY2] = value;
-        break;
-    case PSXGTE_IRGB:
+    } else if (reg == PSXGTE_IRGB) {
         s->reg[PSXGTE_IR1] = (value & 0x1Fu) << 7;
         s->reg[PSXGTE_IR2] = ((value >> 5) & 0x1Fu) << 7;
         s->reg[PSXGTE_IR3] = ((value >> 10) & 0x1Fu) << 7;
-        break;
-    default:
-        psxgte_set_raw(s, reg, value);
-        break;
+    } else {
+        set_special(s, reg, value);
     }
 }
 
