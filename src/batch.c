@@ -42,7 +42,7 @@ void psxgte_run_batch(psxgte_state *s, const psxgte_batch *b, size_t n, const ui
     psxgte_decoded d2 = psxgte_decode(b->command2, tier);
     for (size_t e = 0; e < n; e++) {
         for (unsigned i = 0; i < b->n_in; i++)
-            psxgte_write(s, b->in_regs[i], *in++);
+            psxgte_i_write(s, b->in_regs[i], *in++);
         psxgte_run_decoded(s, &d1);
         if (b->has_command2)
             psxgte_run_decoded(s, &d2);
@@ -181,12 +181,12 @@ static void write_inputs(psxgte_state *s, const psxgte_i_bconst *k, const uint32
 {
     if (k->light1) {
         for (int p = 0; p < k->passes; p++) {
-            psxgte_write(s, PSXGTE_VXY0 + 2u * (unsigned)p, in[2 * p]);
-            psxgte_write(s, PSXGTE_VZ0 + 2u * (unsigned)p, in[2 * p + 1]);
+            psxgte_i_write(s, PSXGTE_VXY0 + 2u * (unsigned)p, in[2 * p]);
+            psxgte_i_write(s, PSXGTE_VZ0 + 2u * (unsigned)p, in[2 * p + 1]);
         }
     } else {
         for (unsigned c = 0; c < 3; c++)
-            psxgte_write(s, PSXGTE_IR1 + c, in[c]);
+            psxgte_i_write(s, PSXGTE_IR1 + c, in[c]);
     }
 }
 
@@ -302,8 +302,8 @@ static void read_geometry(const psxgte_state *s, uint32_t *g)
 static void write_vertices(psxgte_state *s, const uint32_t *w)
 {
     for (unsigned v = 0; v < 3; v++) {
-        psxgte_write(s, PSXGTE_VXY0 + 2 * v, w[2 * v]);
-        psxgte_write(s, PSXGTE_VZ0 + 2 * v, w[2 * v + 1]);
+        psxgte_i_write(s, PSXGTE_VXY0 + 2 * v, w[2 * v]);
+        psxgte_i_write(s, PSXGTE_VZ0 + 2 * v, w[2 * v + 1]);
     }
 }
 

@@ -252,6 +252,23 @@ PSXGTE_DECLARE_SPEC(intpl) PSXGTE_DECLARE_SPEC(gpf) PSXGTE_DECLARE_SPEC(gpl)
 #define PSXGTE_I_SPEC_gpl PSXGTE_I_SPECIALISED
 #define PSXGTE_I_SPEC_unknown 0
 
+/* Store form of each register (regs.c): ((v & mask) ^ sign) - sign, or
+ * mask 0 for the registers a write treats specially. */
+typedef struct psxgte_i_reg_form {
+    uint32_t mask, sign;
+} psxgte_i_reg_form;
+PSXGTE_INTERNAL extern const psxgte_i_reg_form psxgte_i_reg_forms[64];
+
+/* psxgte_write with the plain registers inline (the batch loops). */
+PSXGTE_INLINE void psxgte_i_write(psxgte_state *s, unsigned reg, uint32_t value)
+{
+    psxgte_i_reg_form f = psxgte_i_reg_forms[reg & 63u];
+    if (reg < 64 && f.mask)
+        s->reg[reg] = ((value & f.mask) ^ f.sign) - f.sign;
+    else
+        psxgte_write(s, reg, value);
+}
+
 /* Shift amount selected by sf. */
 PSXGTE_INLINE unsigned cmd_sh(uint32_t cmd)
 {

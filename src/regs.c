@@ -60,14 +60,11 @@ uint32_t psxgte_read(const psxgte_state *s, unsigned reg)
  * ((v & mask) ^ sign) - sign: whole words, 16-bit sign- or zero-extended.
  * mask 0 marks the registers that are not plain storage (SXYP, IRGB, ORGB,
  * LZCR) and FLAG, which take the switch. Indexed by register number. */
-typedef struct reg_form {
-    uint32_t mask, sign;
-} reg_form;
 #define FORM_W {0xFFFFFFFFu, 0}
 #define FORM_S {0xFFFFu, 0x8000u}
 #define FORM_Z {0xFFFFu, 0}
 #define FORM_X {0, 0}
-static const reg_form reg_forms[64] = {
+PSXGTE_INTERNAL const psxgte_i_reg_form psxgte_i_reg_forms[64] = {
     FORM_W, FORM_S, FORM_W, FORM_S, FORM_W, FORM_S, FORM_W, FORM_Z,
     FORM_S, FORM_S, FORM_S, FORM_S, FORM_W, FORM_W, FORM_W, FORM_X,
     FORM_Z, FORM_Z, FORM_Z, FORM_Z, FORM_W, FORM_W, FORM_W, FORM_W,
@@ -97,7 +94,7 @@ void psxgte_set_raw(psxgte_state *s, unsigned reg, uint32_t value)
 {
     if (reg >= 64)
         return;
-    reg_form f = reg_forms[reg];
+    psxgte_i_reg_form f = psxgte_i_reg_forms[reg];
     if (f.mask)
         s->reg[reg] = ((value & f.mask) ^ f.sign) - f.sign;
     else
@@ -108,7 +105,7 @@ void psxgte_write(psxgte_state *s, unsigned reg, uint32_t value)
 {
     if (reg >= 64)
         return;
-    reg_form f = reg_forms[reg];
+    psxgte_i_reg_form f = psxgte_i_reg_forms[reg];
     if (f.mask) {
         s->reg[reg] = ((value & f.mask) ^ f.sign) - f.sign;
     } else if (reg == PSXGTE_SXYP) {
