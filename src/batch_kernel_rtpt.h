@@ -35,7 +35,7 @@ KFN VT KNAME(mac0_hi)(VT q, VT x, VT ah, VT al, VT *lo)
     return VADD(VADD(ah, VSRAI(p, 16)), VADD(KNAME(hi_part)(q, x), VSRLI(low, 16)));
 }
 
-/* The UNR divide of batch.c's unr_divide for lanes with h < 2 * sz (ok);
+/* The UNR divide of geometry.c (unr_divide) for lanes with h < 2 * sz (ok);
  * 0x1FFFF for the others. */
 KFN VT KNAME(unr)(VT h, VT sz, VT ok)
 {

@@ -10,9 +10,9 @@ so the figure is the cost of one psxgte_execute call (call included).
 With --batch IMPL (avx2 or sse4.1), instead the batch table: instructions
 per element of `--path batch --impl IMPL` against the single calls, for
 the lighting commands (per element against psxgte_execute, baseline
-subtracted) and for whole triangles (RTPT then NCDT, against the same
-batch run as single calls, --impl scalar), exact and no-flags; exit 1 if
-a ratio is below 4. valgrind runs no AVX-512, so that kernel is measured
+subtracted) and for whole triangles (RTPT then NCDT, against the two
+psxgte_execute calls; the batch also does the twelve input writes), exact
+and no-flags; exit 1 if a ratio is below 4. valgrind runs no AVX-512, so that kernel is measured
 in wall time only (psxgte bench).
 
 usage: tools/callgrind_table.py [--bench build/psxgte] [--path execute|decoded]
@@ -98,7 +98,10 @@ def batch_table(a):
         cells = []
         for tier in ("exact", "noflags"):
             if word == TRIANGLE[1]:
-                single = per_element(a.bench, word, tier, "scalar", n1, n2)
+                # RTPT then NCDT through psxgte_execute, input writes not counted
+                single = (per_command(a.bench, word, tier, "execute", a.n1, a.n2, base[tier]) +
+                          per_command(a.bench, "0x0F80416", tier, "execute", a.n1, a.n2,
+                                      base[tier]))
             else:
                 single = per_command(a.bench, word, tier, "execute", a.n1, a.n2, base[tier])
             batch = per_element(a.bench, word, tier, a.batch, n1, n2)
