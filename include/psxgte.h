@@ -433,7 +433,8 @@ PSXGTE_API int psxgte_light_batch(psxgte_state *s, uint32_t command, size_t n,
  * VZ2 of the vertices then of the normals. geometry (or NULL): 7 words per
  * triangle, SXY0..2, SZ1..3 and FLAG after RTPT; rgb: RGB0..2; flag (or
  * NULL): FLAG after the colour command. Exactly the single-call sequence
- * write vertices, RTPT, write normals, colour. */
+ * write vertices, RTPT, write normals, colour; both commands run in lanes
+ * when the shared registers allow it (docs/api.md). */
 PSXGTE_API int psxgte_triangle_batch(psxgte_state *s, uint32_t rtpt, uint32_t colour, size_t n,
                                      const uint32_t *in, uint32_t *geometry, uint32_t *rgb,
                                      uint32_t *flag, psxgte_batch_impl impl);
