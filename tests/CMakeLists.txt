@@ -280,6 +280,30 @@ if(PSXGTE_SIZE_VARIANTS)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/check_subset_lib.cmake)
 endif()
 
+# ---------------------------------------------------------------- portable
+# A build with -DPSXGTE_NO_SIMD=ON: the portable command bodies that CPUs
+# without SSE2 get (and no batch kernels) must pass every vector too.
+set(PORTABLE_DIR ${CMAKE_CURRENT_BINARY_DIR}/portable)
+set(PORTABLE_CLI ${PORTABLE_DIR}/psxgte${CMAKE_EXECUTABLE_SUFFIX})
+add_test(NAME portable.build
+  COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${PROJECT_SOURCE_DIR} ${PORTABLE_DIR}
+    --build-generator ${CMAKE_GENERATOR}
+    --build-options
+      -DPSXGTE_NO_SIMD=ON
+      -DPSXGTE_BUILD_TESTS=OFF -DPSXGTE_BUILD_TOOLS=ON -DPSXGTE_SIZE_VARIANTS=OFF
+      -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
+      -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER}
+      "-DCMAKE_C_FLAGS=${CMAKE_C_FLAGS}"
+      "-DCMAKE_EXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+      -DPSXGTE_WERROR=${PSXGTE_WERROR})
+set_tests_properties(portable.build PROPERTIES FIXTURES_SETUP portable TIMEOUT 300)
+foreach(tier exact noflags)
+  add_test(NAME portable.vectors.${tier}
+    COMMAND ${PORTABLE_CLI} check --quiet --tier ${tier} ${VEC_FILES} ${SPEC_VEC})
+  set_tests_properties(portable.vectors.${tier} PROPERTIES FIXTURES_REQUIRED portable
+    PASS_REGULAR_EXPRESSION "^[1-9][0-9]* passed, 0 failed\n$")
+endforeach()
+
 # Differential test against the frozen reference GTE (tests/ref).
 add_library(psxgte_ref STATIC ref/ref_gte.c)
 target_include_directories(psxgte_ref PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)

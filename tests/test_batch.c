@@ -302,7 +302,7 @@ int main(int argc, char **argv)
     printf("%lu batches (", batches);
     for (unsigned impl = 1; impl < 5; impl++)
         printf("%s%s: %s", impl > 1 ? ", " : "", impl_names[impl],
-               psxgte_batch_impl_available((psxgte_batch_impl)impl) ? "yes" : "not on this CPU");
+               psxgte_batch_impl_available((psxgte_batch_impl)impl) ? "yes" : "not available here");
     printf("): %lu failures\n", failures);
     return failures ? 1 : 0;
 }
