@@ -3,6 +3,10 @@
 # PSXGTE_BUILD_FUZZERS is on; needs clang. The library sources are compiled
 # into the fuzzer with the same instrumentation, so coverage reaches the
 # SIMD kernels.
+# Seeds (tests/fuzz/corpus/batch/): eight scene-like states (small rotation,
+# light and colour matrices, screen setup) in the layout of fuzz_batch.c,
+# each with 40 triangles' worth of element words, over the path, command
+# and sf/lm selector bytes.
 #   run: fuzz_batch -max_total_time=60 [corpus-dir]
 if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
   message(WARNING "fuzz_batch needs clang (libFuzzer); not built")
