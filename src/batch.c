@@ -40,14 +40,18 @@ void psxgte_run_batch(psxgte_state *s, const psxgte_batch *b, size_t n, const ui
     psxgte_tier tier = psxgte_get_tier(s);
     psxgte_decoded d1 = psxgte_decode(b->command, tier);
     psxgte_decoded d2 = psxgte_decode(b->command2, tier);
+    /* locals: stores into the state could alias *b, which would reload it */
+    const uint8_t *in_regs = b->in_regs, *out_regs = b->out_regs;
+    unsigned n_in = b->n_in, n_out = b->n_out;
+    int two = b->has_command2;
     for (size_t e = 0; e < n; e++) {
-        for (unsigned i = 0; i < b->n_in; i++)
-            psxgte_i_write(s, b->in_regs[i], *in++);
+        for (unsigned i = 0; i < n_in; i++)
+            psxgte_i_write(s, in_regs[i], *in++);
         psxgte_run_decoded(s, &d1);
-        if (b->has_command2)
+        if (two)
             psxgte_run_decoded(s, &d2);
-        for (unsigned i = 0; i < b->n_out; i++)
-            *out++ = psxgte_read(s, b->out_regs[i]);
+        for (unsigned i = 0; i < n_out; i++)
+            *out++ = psxgte_read(s, out_regs[i]);
     }
 }
 

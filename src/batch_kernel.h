@@ -10,6 +10,14 @@
  * SPDX-License-Identifier: MIT
  */
 
+#if defined(__clang__)
+#define KUNROLL3 _Pragma("clang loop unroll(full)")
+#elif defined(__GNUC__)
+#define KUNROLL3 _Pragma("GCC unroll 3")
+#else
+#define KUNROLL3
+#endif
+
 /* Only the dirt of lim: (x - lo) >> w is zero exactly inside the range
  * (w = 15 for lo = 0, 16 for -0x8000). */
 KFN void KNAME(limflag)(VT x, VT lo, __m128i w, VT *dirt)
@@ -93,6 +101,9 @@ KFN void KNAME(block)(const psxgte_i_bconst *k, const KNAME(kc) *c, const uint32
     }
     /* saturation per channel, over all passes: IR (dirt) and colour */
     VT dirt[3] = {VZERO, VZERO, VZERO}, cdirt[3] = {VZERO, VZERO, VZERO};
+    /* unrolled: the passes are independent, and as one loop their values
+     * go through memory (measured: NCDT a fifth faster unrolled) */
+    KUNROLL3
     for (int pass = 0; pass < passes; pass++) {
         VT p12, ir3;
         if (light1) {

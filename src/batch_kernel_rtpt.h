@@ -91,6 +91,7 @@ KFN void KNAME(rtpt_block)(const psxgte_i_rconst *k, const KNAME(rc) *c, const u
         tv[5] = VUNPHI64(u0, u1);
     }
     VT q = VZERO;
+    KUNROLL3
     for (int p = 0; p < 3; p++) {
         VT xy = tv[2 * p], z = tv[2 * p + 1], mac[3], zz[3];
         for (int i = 0; i < 3; i++) {
