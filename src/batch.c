@@ -77,30 +77,55 @@ int psxgte_batch_impl_available(psxgte_batch_impl impl)
     }
 }
 
-/* The kernel table of an implementation; NULL for the scalar path. */
-static block_table pick(psxgte_batch_impl impl)
+typedef const psxgte_i_tri_fn (*tri_table)[3];
+
+/* The kernels of one instruction set: lighting blocks and triangles. */
+typedef struct kernels {
+    block_table blocks;
+    tri_table triangles;
+} kernels;
+
+static const kernels kernels_sse41 = {psxgte_i_batch_blocks_sse41, psxgte_i_tri_blocks_sse41};
+static const kernels kernels_avx2 = {psxgte_i_batch_blocks_avx2, psxgte_i_tri_blocks_avx2};
+static const kernels kernels_avx512 = {psxgte_i_batch_blocks_avx512, psxgte_i_tri_blocks_avx512};
+
+/* The kernels of an implementation (AUTO: the widest the CPU has); NULL
+ * for the scalar path. */
+static const kernels *pick(psxgte_batch_impl impl)
 {
     if (impl == PSXGTE_BATCH_AUTO) {
         if (psxgte_batch_impl_available(PSXGTE_BATCH_AVX512))
-            return psxgte_i_batch_blocks_avx512;
+            return &kernels_avx512;
         if (psxgte_batch_impl_available(PSXGTE_BATCH_AVX2))
-            return psxgte_i_batch_blocks_avx2;
+            return &kernels_avx2;
         if (psxgte_batch_impl_available(PSXGTE_BATCH_SSE41))
-            return psxgte_i_batch_blocks_sse41;
+            return &kernels_sse41;
         return NULL;
     }
     if (impl == PSXGTE_BATCH_AVX512)
-        return psxgte_i_batch_blocks_avx512;
+        return &kernels_avx512;
     if (impl == PSXGTE_BATCH_AVX2)
-        return psxgte_i_batch_blocks_avx2;
+        return &kernels_avx2;
     if (impl == PSXGTE_BATCH_SSE41)
-        return psxgte_i_batch_blocks_sse41;
+        return &kernels_sse41;
     return NULL;
 }
 
 static uint32_t pair(uint32_t lo, uint32_t hi)
 {
     return (lo & 0xFFFFu) | (hi << 16);
+}
+
+/* The rows of the matrix at base (RT, LLM or LCM: five words) as the
+ * kernels take them: (m1, m2) word pairs and (m3, 0). */
+static void matrix_rows(const uint32_t *r, unsigned base, uint32_t m12[3], uint32_t m3[3])
+{
+    m12[0] = r[base];
+    m12[1] = pair(r[base + 1] >> 16, r[base + 2]);
+    m12[2] = r[base + 3];
+    m3[0] = r[base + 1] & 0xFFFFu;
+    m3[1] = r[base + 2] >> 16;
+    m3[2] = r[base + 4] & 0xFFFFu;
 }
 
 /* Shape of a supported command; 0 for the others. */
@@ -150,18 +175,8 @@ static int prepare(const psxgte_state *s, uint32_t cmd, psxgte_i_bconst *k)
     k->sh = (int)PSXGTE_CMD_SF(cmd) * 12;
     k->lo = PSXGTE_CMD_LM(cmd) ? 0 : -0x8000;
     unsigned tsh = 12u - (unsigned)k->sh;
-    k->llm12[0] = r[PSXGTE_L11L12];
-    k->llm12[1] = pair(r[PSXGTE_L13L21] >> 16, r[PSXGTE_L22L23]);
-    k->llm12[2] = r[PSXGTE_L31L32];
-    k->llm3[0] = r[PSXGTE_L13L21] & 0xFFFFu;
-    k->llm3[1] = r[PSXGTE_L22L23] >> 16;
-    k->llm3[2] = r[PSXGTE_L33] & 0xFFFFu;
-    k->lcm12[0] = r[PSXGTE_LR1LR2];
-    k->lcm12[1] = pair(r[PSXGTE_LR3LG1] >> 16, r[PSXGTE_LG2LG3]);
-    k->lcm12[2] = r[PSXGTE_LB1LB2];
-    k->lcm3[0] = r[PSXGTE_LR3LG1] & 0xFFFFu;
-    k->lcm3[1] = r[PSXGTE_LG2LG3] >> 16;
-    k->lcm3[2] = r[PSXGTE_LB3] & 0xFFFFu;
+    matrix_rows(r, PSXGTE_L11L12, k->llm12, k->llm3);
+    matrix_rows(r, PSXGTE_LR1LR2, k->lcm12, k->lcm3);
     for (unsigned c = 0; c < 3; c++) {
         k->bks[c] = r[PSXGTE_RBK + c] << tsh;
         k->fcs[c] = r[PSXGTE_RFC + c] << tsh;
@@ -264,7 +279,8 @@ int psxgte_light_batch(psxgte_state *s, uint32_t command, size_t n, const uint32
         return PSXGTE_BATCH_UNAVAILABLE;
     psxgte_decoded d = psxgte_decode(command, psxgte_get_tier(s));
     size_t stride = in_words(&k);
-    block_table fn = prepare(s, command, &k) ? pick(impl) : NULL;
+    const kernels *kern = prepare(s, command, &k) ? pick(impl) : NULL;
+    block_table fn = kern ? kern->blocks : NULL;
     if (!fn || n < 2) {
         /* the plain sequence of single calls */
         for (size_t e = 0; e < n; e++) {
@@ -311,20 +327,6 @@ static void write_vertices(psxgte_state *s, const uint32_t *w)
     }
 }
 
-typedef const psxgte_i_tri_fn (*tri_table)[3];
-
-static tri_table pick_tri(psxgte_batch_impl impl)
-{
-    block_table b = pick(impl);
-    if (b == psxgte_i_batch_blocks_avx512)
-        return psxgte_i_tri_blocks_avx512;
-    if (b == psxgte_i_batch_blocks_avx2)
-        return psxgte_i_tri_blocks_avx2;
-    if (b == psxgte_i_batch_blocks_sse41)
-        return psxgte_i_tri_blocks_sse41;
-    return NULL;
-}
-
 /* RTPT constants. Returns 1 when the lanes of batch_kernel_rtpt.h are
  * exact: TR fits (no 44-bit overflow) and every RT row has |R1| + |R2| +
  * |R3| <= 0xFFFF (its three products fit in 32 bits). */
@@ -333,12 +335,7 @@ static int prepare_rtpt(const psxgte_state *s, uint32_t cmd, psxgte_i_rconst *k)
     const uint32_t *r = s->reg;
     k->sh = (int)PSXGTE_CMD_SF(cmd) * 12;
     k->lo = PSXGTE_CMD_LM(cmd) ? 0 : -0x8000;
-    k->rt12[0] = r[PSXGTE_RT11RT12];
-    k->rt12[1] = pair(r[PSXGTE_RT13RT21] >> 16, r[PSXGTE_RT22RT23]);
-    k->rt12[2] = r[PSXGTE_RT31RT32];
-    k->rt3[0] = r[PSXGTE_RT13RT21] & 0xFFFFu;
-    k->rt3[1] = r[PSXGTE_RT22RT23] >> 16;
-    k->rt3[2] = r[PSXGTE_RT33] & 0xFFFFu;
+    matrix_rows(r, PSXGTE_RT11RT12, k->rt12, k->rt3);
     int fits = tr_fits(s, PSXGTE_TRX);
     for (unsigned i = 0; i < 3; i++) {
         int32_t sum = abs(lo16(k->rt12[i])) + abs(hi16(k->rt12[i])) + abs(lo16(k->rt3[i]));
@@ -409,14 +406,14 @@ int psxgte_triangle_batch(psxgte_state *s, uint32_t rtpt, uint32_t colour, size_
     int apart = !overlaps(in, 12 * n, rgb, 3 * n) &&
                 (!geometry || !overlaps(in, 12 * n, geometry, 7 * n)) &&
                 (!flag || !overlaps(in, 12 * n, flag, n));
-    block_table fn = apart && prepare(s, colour, &k) ? pick(impl) : NULL;
+    const kernels *kern = apart && prepare(s, colour, &k) ? pick(impl) : NULL;
+    block_table fn = kern ? kern->blocks : NULL;
     if (fn && n >= 2 && prepare_rtpt(s, rtpt, &kr)) {
         /* all but the last triangle in lanes; RTPT leaves the next
          * triangle only SZ3 (its SZ0), the colour command nothing */
-        tri_table tt = pick_tri(impl);
         size_t m = n - 1;
-        s->reg[PSXGTE_SZ3] = triangle_lanes(&k, &kr, tt[k.flags][k.colour], m, in, geometry, rgb,
-                                            flag);
+        s->reg[PSXGTE_SZ3] = triangle_lanes(&k, &kr, kern->triangles[k.flags][k.colour], m, in,
+                                            geometry, rgb, flag);
         triangle_single(s, &dr, &dc, &k, in + 12 * m, geometry ? geometry + 7 * m : NULL,
                         rgb + 3 * m, flag ? flag + m : NULL);
         return 0;
