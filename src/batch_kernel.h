@@ -69,6 +69,28 @@ KFN VT KNAME(gather)(const uint32_t *p, size_t stride)
     return VGATHER(p, stride);
 }
 
+/* V0..V2 (VXY, VZ words) of VW elements `stride` words apart, as tv[0..5]
+ * = VXY0, VZ0, VXY1, VZ1, VXY2, VZ2 per lane. Four elements per 128-bit
+ * part, transposed: rows are (VXY0, VZ0, VXY1, VZ1) and (VXY1, VZ1, VXY2,
+ * VZ2), which stay inside the element. */
+KFN void KNAME(load3)(const uint32_t *in, size_t stride, VT tv[6])
+{
+    VT r[4], q[4];
+    for (int j = 0; j < 4; j++) {
+        r[j] = VLOADH(in + (size_t)j * stride, 4 * stride);
+        q[j] = VLOADH(in + (size_t)j * stride + 2, 4 * stride);
+    }
+    VT t0 = VUNPLO32(r[0], r[1]), t1 = VUNPLO32(r[2], r[3]);
+    VT t2 = VUNPHI32(r[0], r[1]), t3 = VUNPHI32(r[2], r[3]);
+    VT u0 = VUNPHI32(q[0], q[1]), u1 = VUNPHI32(q[2], q[3]);
+    tv[0] = VUNPLO64(t0, t1);
+    tv[1] = VUNPHI64(t0, t1);
+    tv[2] = VUNPLO64(t2, t3);
+    tv[3] = VUNPHI64(t2, t3);
+    tv[4] = VUNPLO64(u0, u1);
+    tv[5] = VUNPHI64(u0, u1);
+}
+
 /* One block of VW elements of one shape. */
 KFN void KNAME(block)(const psxgte_i_bconst *k, const KNAME(kc) *c, const uint32_t *in,
                      size_t stride, const uint32_t *ir0p, uint32_t *rgb, uint32_t *flag,
@@ -80,25 +102,8 @@ KFN void KNAME(block)(const psxgte_i_bconst *k, const KNAME(kc) *c, const uint32
     __m128i w = _mm_cvtsi32_si128(k->lo ? 16 : 15), w16 = _mm_cvtsi32_si128(16);
     VT ir0 = ir0p ? VAND(VLOAD(ir0p), VSET1(0xFFFF)) : VSET1((int)k->ir0);
     VT words[3], tv[6];
-    if (light1 && passes == 3) {
-        /* V0..V2 of 4 elements per 128-bit half, transposed: rows are
-         * (VXY0, VZ0, VXY1, VZ1) and (VXY1, VZ1, VXY2, VZ2), which stay
-         * inside the element */
-        VT r[4], q[4];
-        for (int j = 0; j < 4; j++) {
-            r[j] = VLOADH(in + (size_t)j * stride, 4 * stride);
-            q[j] = VLOADH(in + (size_t)j * stride + 2, 4 * stride);
-        }
-        VT t0 = VUNPLO32(r[0], r[1]), t1 = VUNPLO32(r[2], r[3]);
-        VT t2 = VUNPHI32(r[0], r[1]), t3 = VUNPHI32(r[2], r[3]);
-        VT u0 = VUNPHI32(q[0], q[1]), u1 = VUNPHI32(q[2], q[3]);
-        tv[0] = VUNPLO64(t0, t1);
-        tv[1] = VUNPHI64(t0, t1);
-        tv[2] = VUNPLO64(t2, t3);
-        tv[3] = VUNPHI64(t2, t3);
-        tv[4] = VUNPLO64(u0, u1);
-        tv[5] = VUNPHI64(u0, u1);
-    }
+    if (light1 && passes == 3)
+        KNAME(load3)(in, stride, tv);
     /* saturation per channel, over all passes: IR (dirt) and colour */
     VT dirt[3] = {VZERO, VZERO, VZERO}, cdirt[3] = {VZERO, VZERO, VZERO};
     /* unrolled: the passes are independent, and as one loop their values

@@ -19,6 +19,25 @@ typedef struct KNAME(rc) {
     VT h, ofxh, ofxl, ofyh, ofyl, dqa, dqbh, dqbl;
 } KNAME(rc);
 
+/* The broadcast constants of k. */
+KFN void KNAME(rconsts)(const psxgte_i_rconst *k, KNAME(rc) *c)
+{
+    for (int r = 0; r < 3; r++) {
+        c->rt12[r] = VSET1((int)k->rt12[r]);
+        c->rt3[r] = VSET1((int)k->rt3[r]);
+        c->tr[r] = VSET1((int)k->tr[r]);
+        c->trs[r] = VSET1((int)k->trs[r]);
+    }
+    c->h = VSET1(k->h);
+    c->ofxh = VSET1(k->ofxh);
+    c->ofxl = VSET1(k->ofxl);
+    c->ofyh = VSET1(k->ofyh);
+    c->ofyl = VSET1(k->ofyl);
+    c->dqa = VSET1(k->dqa);
+    c->dqbh = VSET1(k->dqbh);
+    c->dqbl = VSET1(k->dqbl);
+}
+
 /* Bit 16 of q as a mask, and with x: the q >= 0x10000 part of q * x / 2^16. */
 KFN VT KNAME(hi_part)(VT q, VT x)
 {
@@ -74,22 +93,8 @@ KFN void KNAME(rtpt_block)(const psxgte_i_rconst *k, const KNAME(rc) *c, const u
     const uint32_t E = PSXGTE_FLAG_ERROR;
     VT lo = VSET1(k->lo);
     __m128i w = _mm_cvtsi32_si128(k->lo ? 16 : 15);
-    VT r[4], s[4], tv[6], fl = VZERO;
-    for (int j = 0; j < 4; j++) {
-        r[j] = VLOADH(in + (size_t)j * 12, 4 * 12);
-        s[j] = VLOADH(in + (size_t)j * 12 + 2, 4 * 12);
-    }
-    {
-        VT t0 = VUNPLO32(r[0], r[1]), t1 = VUNPLO32(r[2], r[3]);
-        VT t2 = VUNPHI32(r[0], r[1]), t3 = VUNPHI32(r[2], r[3]);
-        VT u0 = VUNPHI32(s[0], s[1]), u1 = VUNPHI32(s[2], s[3]);
-        tv[0] = VUNPLO64(t0, t1);
-        tv[1] = VUNPHI64(t0, t1);
-        tv[2] = VUNPLO64(t2, t3);
-        tv[3] = VUNPHI64(t2, t3);
-        tv[4] = VUNPLO64(u0, u1);
-        tv[5] = VUNPHI64(u0, u1);
-    }
+    VT tv[6], fl = VZERO;
+    KNAME(load3)(in, 12, tv);
     VT q = VZERO;
     KUNROLL3
     for (int p = 0; p < 3; p++) {
@@ -166,20 +171,7 @@ KFN void KNAME(store7)(uint32_t *p, const VT g[7])
         KNAME(kc) c;                                                          \
         KNAME(rc) rc;                                                         \
         KNAME(consts)(k, &c);                                                 \
-        for (int r = 0; r < 3; r++) {                                         \
-            rc.rt12[r] = VSET1((int)rl.rt12[r]);                              \
-            rc.rt3[r] = VSET1((int)rl.rt3[r]);                                \
-            rc.tr[r] = VSET1((int)rl.tr[r]);                                  \
-            rc.trs[r] = VSET1((int)rl.trs[r]);                                \
-        }                                                                     \
-        rc.h = VSET1(rl.h);                                                   \
-        rc.ofxh = VSET1(rl.ofxh);                                             \
-        rc.ofxl = VSET1(rl.ofxl);                                             \
-        rc.ofyh = VSET1(rl.ofyh);                                             \
-        rc.ofyl = VSET1(rl.ofyl);                                             \
-        rc.dqa = VSET1(rl.dqa);                                               \
-        rc.dqbh = VSET1(rl.dqbh);                                             \
-        rc.dqbl = VSET1(rl.dqbl);                                             \
+        KNAME(rconsts)(&rl, &rc);                                             \
         for (size_t at = 0; at < blocks * BATCH_LANES; at += VW) {            \
             VT g[7], ir0;                                                     \
             uint32_t ir0w[VW];                                                \
