@@ -259,13 +259,21 @@ typedef struct psxgte_i_reg_form {
 } psxgte_i_reg_form;
 PSXGTE_INTERNAL extern const psxgte_i_reg_form psxgte_i_reg_forms[64];
 
+/* Store value in its store form if reg is plain storage; 0 otherwise
+ * (the special registers, and numbers past 63). */
+PSXGTE_INLINE int psxgte_i_store_plain(psxgte_state *s, unsigned reg, uint32_t value)
+{
+    psxgte_i_reg_form f = psxgte_i_reg_forms[reg & 63u];
+    if (reg >= 64 || !f.mask)
+        return 0;
+    s->reg[reg] = ((value & f.mask) ^ f.sign) - f.sign;
+    return 1;
+}
+
 /* psxgte_write with the plain registers inline (the batch loops). */
 PSXGTE_INLINE void psxgte_i_write(psxgte_state *s, unsigned reg, uint32_t value)
 {
-    psxgte_i_reg_form f = psxgte_i_reg_forms[reg & 63u];
-    if (reg < 64 && f.mask)
-        s->reg[reg] = ((value & f.mask) ^ f.sign) - f.sign;
-    else
+    if (!psxgte_i_store_plain(s, reg, value))
         psxgte_write(s, reg, value);
 }
 

@@ -75,7 +75,7 @@ PSXGTE_INTERNAL const psxgte_i_reg_form psxgte_i_reg_forms[64] = {
     FORM_W, FORM_W, FORM_S, FORM_S, FORM_W, FORM_S, FORM_S, FORM_X,
 };
 
-/* The registers with mask 0, as a raw store. */
+/* The registers with mask 0 (and numbers past 63: nothing), as a raw store. */
 static void set_special(psxgte_state *s, unsigned reg, uint32_t value)
 {
     switch (reg) {
@@ -92,23 +92,15 @@ static void set_special(psxgte_state *s, unsigned reg, uint32_t value)
 
 void psxgte_set_raw(psxgte_state *s, unsigned reg, uint32_t value)
 {
-    if (reg >= 64)
-        return;
-    psxgte_i_reg_form f = psxgte_i_reg_forms[reg];
-    if (f.mask)
-        s->reg[reg] = ((value & f.mask) ^ f.sign) - f.sign;
-    else
+    if (!psxgte_i_store_plain(s, reg, value))
         set_special(s, reg, value);
 }
 
 void psxgte_write(psxgte_state *s, unsigned reg, uint32_t value)
 {
-    if (reg >= 64)
+    if (psxgte_i_store_plain(s, reg, value))
         return;
-    psxgte_i_reg_form f = psxgte_i_reg_forms[reg];
-    if (f.mask) {
-        s->reg[reg] = ((value & f.mask) ^ f.sign) - f.sign;
-    } else if (reg == PSXGTE_SXYP) {
+    if (reg == PSXGTE_SXYP) {
         s->reg[PSXGTE_SXY0] = s->reg[PSXGTE_SXY1];
         s->reg[PSXGTE_SXY1] = s->reg[PSXGTE_SXY2];
         s->reg[PSXGTE_SXY2] = value;
