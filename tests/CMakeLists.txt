@@ -243,30 +243,38 @@ foreach(tier noflags precise)
   set_tests_properties(tiers.${tier}.replay PROPERTIES PASS_REGULAR_EXPRESSION "^1376 passed, 0 failed")
 endforeach()
 
+# A second configuration of this source tree, built as the test NAME.build
+# (fixture NAME) into tests/NAME with the CLI and the extra cache options;
+# its psxgte CLI is NAME_CLI.
+function(psxgte_variant_build name)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  set(${name}_CLI ${dir}/psxgte${CMAKE_EXECUTABLE_SUFFIX} PARENT_SCOPE)
+  add_test(NAME ${name}.build
+    COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${PROJECT_SOURCE_DIR} ${dir}
+      --build-generator ${CMAKE_GENERATOR}
+      --build-options
+        ${ARGN}
+        -DPSXGTE_BUILD_TESTS=OFF -DPSXGTE_BUILD_TOOLS=ON -DPSXGTE_SIZE_VARIANTS=OFF
+        -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
+        -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER}
+        "-DCMAKE_C_FLAGS=${CMAKE_C_FLAGS}"
+        "-DCMAKE_EXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+        -DPSXGTE_WERROR=${PSXGTE_WERROR})
+  set_tests_properties(${name}.build PROPERTIES FIXTURES_SETUP ${name} TIMEOUT 300)
+endfunction()
+
+
 # ---------------------------------------------------------------- subset
 # A second build with only RTPT, NCDT, AVSZ3 and NCLIP compiled in: it must
 # pass every vector of those commands and report every other command's
 # vectors as not built.
-set(SUBSET_DIR ${CMAKE_CURRENT_BINARY_DIR}/subset)
-set(SUBSET_CLI ${SUBSET_DIR}/psxgte${CMAKE_EXECUTABLE_SUFFIX})
-add_test(NAME subset.build
-  COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${PROJECT_SOURCE_DIR} ${SUBSET_DIR}
-    --build-generator ${CMAKE_GENERATOR}
-    --build-options
-      -DPSXGTE_COMMANDS=RTPT,NCDT,AVSZ3,NCLIP
-      -DPSXGTE_BUILD_TESTS=OFF -DPSXGTE_BUILD_TOOLS=ON -DPSXGTE_SIZE_VARIANTS=OFF
-      -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
-      -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER}
-      "-DCMAKE_C_FLAGS=${CMAKE_C_FLAGS}"
-      "-DCMAKE_EXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
-      -DPSXGTE_WERROR=${PSXGTE_WERROR})
-set_tests_properties(subset.build PROPERTIES FIXTURES_SETUP subset TIMEOUT 300)
+psxgte_variant_build(subset -DPSXGTE_COMMANDS=RTPT,NCDT,AVSZ3,NCLIP)
 add_test(NAME subset.passes_its_commands
-  COMMAND ${SUBSET_CLI} check --quiet --opcode RTPT,NCDT,AVSZ3,NCLIP,none ${VEC_FILES} ${SPEC_VEC})
+  COMMAND ${subset_CLI} check --quiet --opcode RTPT,NCDT,AVSZ3,NCLIP,none ${VEC_FILES} ${SPEC_VEC})
 set_tests_properties(subset.passes_its_commands PROPERTIES FIXTURES_REQUIRED subset
   PASS_REGULAR_EXPRESSION "^[1-9][0-9]* passed, 0 failed\n$")
 add_test(NAME subset.refuses_the_rest
-  COMMAND ${SUBSET_CLI} check --quiet
+  COMMAND ${subset_CLI} check --quiet
     --opcode 0x00,RTPS,OP,DPCS,INTPL,MVMVA,NCDS,CDP,0x1A,NCCS,CC,NCS,NCT,SQR,DCPL,DPCT,AVSZ4,GPF,GPL,NCCT
     ${VEC_FILES} ${SPEC_VEC})
 set_tests_properties(subset.refuses_the_rest PROPERTIES FIXTURES_REQUIRED subset
@@ -283,23 +291,10 @@ endif()
 # ---------------------------------------------------------------- portable
 # A build with -DPSXGTE_NO_SIMD=ON: the portable command bodies that CPUs
 # without SSE2 get (and no batch kernels) must pass every vector too.
-set(PORTABLE_DIR ${CMAKE_CURRENT_BINARY_DIR}/portable)
-set(PORTABLE_CLI ${PORTABLE_DIR}/psxgte${CMAKE_EXECUTABLE_SUFFIX})
-add_test(NAME portable.build
-  COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${PROJECT_SOURCE_DIR} ${PORTABLE_DIR}
-    --build-generator ${CMAKE_GENERATOR}
-    --build-options
-      -DPSXGTE_NO_SIMD=ON
-      -DPSXGTE_BUILD_TESTS=OFF -DPSXGTE_BUILD_TOOLS=ON -DPSXGTE_SIZE_VARIANTS=OFF
-      -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
-      -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER}
-      "-DCMAKE_C_FLAGS=${CMAKE_C_FLAGS}"
-      "-DCMAKE_EXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
-      -DPSXGTE_WERROR=${PSXGTE_WERROR})
-set_tests_properties(portable.build PROPERTIES FIXTURES_SETUP portable TIMEOUT 300)
+psxgte_variant_build(portable -DPSXGTE_NO_SIMD=ON)
 foreach(tier exact noflags)
   add_test(NAME portable.vectors.${tier}
-    COMMAND ${PORTABLE_CLI} check --quiet --tier ${tier} ${VEC_FILES} ${SPEC_VEC})
+    COMMAND ${portable_CLI} check --quiet --tier ${tier} ${VEC_FILES} ${SPEC_VEC})
   set_tests_properties(portable.vectors.${tier} PROPERTIES FIXTURES_REQUIRED portable
     PASS_REGULAR_EXPRESSION "^[1-9][0-9]* passed, 0 failed\n$")
 endforeach()
