@@ -263,7 +263,6 @@ function(psxgte_variant_build name)
   set_tests_properties(${name}.build PROPERTIES FIXTURES_SETUP ${name} TIMEOUT 300)
 endfunction()
 
-
 # ---------------------------------------------------------------- subset
 # A second build with only RTPT, NCDT, AVSZ3 and NCLIP compiled in: it must
 # pass every vector of those commands and report every other command's

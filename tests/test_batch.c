@@ -275,8 +275,7 @@ int main(int argc, char **argv)
         for (size_t i = 0; i < f.ncases; i++) {
             psxgte_state s;
             psxgte_reset(&s);
-            for (size_t k = 0; k < f.cases[i].nwrites; k++)
-                psxgte_write(&s, f.cases[i].writes[k].reg, f.cases[i].writes[k].value);
+            vec_apply_writes(&f.cases[i], &s);
             check_state(&r, &s, 1);
         }
         vec_free(&f);

@@ -96,8 +96,7 @@ int main(int argc, char **argv)
             const vec_case *c = &f.cases[i];
             psxgte_state s;
             psxgte_reset(&s);
-            for (size_t k = 0; k < c->nwrites; k++)
-                psxgte_write(&s, c->writes[k].reg, c->writes[k].value);
+            vec_apply_writes(c, &s);
             if (c->has_command)
                 check_one(c->name, &s, c->command);
             for (unsigned op = 0; op < 64; op++)

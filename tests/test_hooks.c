@@ -150,8 +150,7 @@ int main(int argc, char **argv)
                 psxgte_state s;
                 psxgte_reset(&s);
                 psxgte_set_tier(&s, (psxgte_tier)tier);
-                for (size_t i = 0; i < c->nwrites; i++)
-                    psxgte_write(&s, c->writes[i].reg, c->writes[i].value);
+                vec_apply_writes(c, &s);
                 if (c->has_command)
                     run(&s, c->command);
                 int ok = 1;

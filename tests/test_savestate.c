@@ -95,8 +95,7 @@ static void test_round_trips(const test_vectors *tv)
              * beside RGB0..2. */
             psxgte_reset(&s);
             psxgte_set_tier(&s, PSXGTE_TIER_PRECISE);
-            for (size_t i = 0; i < c->nwrites; i++)
-                psxgte_write(&s, c->writes[i].reg, c->writes[i].value);
+            vec_apply_writes(c, &s);
             if (c->has_command)
                 psxgte_execute(&s, c->command);
             round_trip(&s, what);

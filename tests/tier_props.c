@@ -142,8 +142,7 @@ int main(int argc, char **argv)
                 continue;
             psxgte_state s;
             psxgte_reset(&s);
-            for (size_t w = 0; w < c->nwrites; w++)
-                psxgte_write(&s, c->writes[w].reg, c->writes[w].value);
+            vec_apply_writes(c, &s);
             check_state(&t, c->name, &s, c->command);
         }
         vec_free(&vf);

@@ -56,8 +56,7 @@ static int run_case(const char *file, const vec_case *c, psxgte_tier tier, int q
 {
     psxgte_state s;
     psxgte_reset(&s);
-    for (size_t i = 0; i < c->nwrites; i++)
-        psxgte_write(&s, c->writes[i].reg, c->writes[i].value);
+    vec_apply_writes(c, &s);
     if (c->has_command && psxgte_execute_tier(&s, c->command, tier) == PSXGTE_NOT_BUILT) {
         if (!quiet)
             case_header("NOT BUILT", file, c);

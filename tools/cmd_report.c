@@ -637,8 +637,7 @@ static long load_vectors(const char *dir)
                     continue;
                 psxgte_state s;
                 psxgte_reset(&s);
-                for (size_t w = 0; w < c->nwrites; w++)
-                    psxgte_write(&s, c->writes[w].reg, c->writes[w].value);
+                vec_apply_writes(c, &s);
                 add_case(&s, c->command, SET_HW);
                 cases++;
             }

@@ -191,3 +191,9 @@ int vec_load(const char *path, vec_file *out, char *err, size_t errlen)
     free(buf);
     return r;
 }
+
+void vec_apply_writes(const vec_case *c, psxgte_state *s)
+{
+    for (size_t i = 0; i < c->nwrites; i++)
+        psxgte_write(s, c->writes[i].reg, c->writes[i].value);
+}

@@ -9,6 +9,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "psxgte.h"
+
 typedef struct vec_pair {
     uint8_t reg;
     uint32_t value;
@@ -37,5 +39,8 @@ int vec_parse(const char *name, const char *buf, size_t len, vec_file *out, char
 /* Read and parse a file; the same contract, plus I/O errors. */
 int vec_load(const char *path, vec_file *out, char *err, size_t errlen);
 void vec_free(vec_file *f);
+/* The case's register writes into s, in order, as psxgte_write does them
+ * (the state a case's command runs on, from power-on). */
+void vec_apply_writes(const vec_case *c, psxgte_state *s);
 
 #endif
