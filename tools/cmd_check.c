@@ -103,7 +103,7 @@ int cmd_check(int argc, char **argv)
     psxgte_tier tier = PSXGTE_TIER_EXACT;
     unsigned char want[65] = {0}; /* 64 = register-only cases */
     int first_file = argc;
-    for (int i = 1; i < argc; i++) {
+    for (int i = 1, got; i < argc; i++) {
         const char *a = argv[i];
         if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
             check_usage(stdout);
@@ -130,14 +130,9 @@ int cmd_check(int argc, char **argv)
             }
             free(copy);
             filtered = 1;
-        } else if (!strcmp(a, "--tier") || !strncmp(a, "--tier=", 7)) {
-            const char *name = a[6] == '=' ? a + 7 : (i + 1 < argc ? argv[++i] : NULL);
-            int found = util_parse_tier(name);
-            if (found < 0) {
-                fprintf(stderr, "psxgte check: --tier needs exact, noflags, precise or float\n");
+        } else if ((got = util_tier_option("check", argc, argv, &i, &tier)) != 0) {
+            if (got < 0)
                 return EXIT_BAD_INPUT;
-            }
-            tier = (psxgte_tier)found;
         } else if (!strcmp(a, "--")) {
             first_file = i + 1;
             break;

@@ -211,7 +211,7 @@ int cmd_replay(int argc, char **argv)
 {
     int quiet = 0, stream = 0, do_bench = 0, first = argc;
     psxgte_tier tier = PSXGTE_TIER_EXACT;
-    for (int i = 1; i < argc; i++) {
+    for (int i = 1, got; i < argc; i++) {
         const char *a = argv[i];
         if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
             replay_usage(stdout);
@@ -222,14 +222,9 @@ int cmd_replay(int argc, char **argv)
             stream = 1;
         } else if (!strcmp(a, "--bench")) {
             do_bench = 1;
-        } else if (!strcmp(a, "--tier") || !strncmp(a, "--tier=", 7)) {
-            const char *name = a[6] == '=' ? a + 7 : (i + 1 < argc ? argv[++i] : NULL);
-            int found = util_parse_tier(name);
-            if (found < 0) {
-                fprintf(stderr, "psxgte replay: --tier needs exact, noflags, precise or float\n");
+        } else if ((got = util_tier_option("replay", argc, argv, &i, &tier)) != 0) {
+            if (got < 0)
                 return EXIT_BAD_INPUT;
-            }
-            tier = (psxgte_tier)found;
         } else if (!strcmp(a, "--")) {
             first = i + 1;
             break;

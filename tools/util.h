@@ -10,6 +10,8 @@
 #include <stdint.h>
 #include <stdio.h>
 
+#include "psxgte.h"
+
 enum { UTIL_HEX_OK = 0, UTIL_HEX_BAD = 1, UTIL_HEX_OVERLONG = 2 };
 
 /* Space, tab or CR: the separators of the line formats. */
@@ -32,6 +34,10 @@ void util_print_mismatch(FILE *f, unsigned reg, uint32_t expected, uint32_t actu
  * none. util_tier_name is the reverse. */
 int util_parse_tier(const char *name);
 const char *util_tier_name(int tier);
+/* The --tier NAME / --tier=NAME option at argv[*i] of `psxgte CMD`: 0 if
+ * argv[*i] is another argument; 1 with *tier set (and *i past the name);
+ * -1 after printing what is wrong. */
+int util_tier_option(const char *cmd, int argc, char **argv, int *i, psxgte_tier *tier);
 /* Opcode from a mnemonic ("NCDS") or a number ("0x13", "19"); -1 if neither. */
 int util_parse_opcode(const char *s);
 
