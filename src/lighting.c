@@ -38,50 +38,40 @@ PSXGTE_INLINE void ncd_pass(psxgte_state *s, unsigned k, unsigned sh, int lm, ui
     push_colour(s, fl, mode);
 }
 
-PSXGTE_INLINE void ncs_full_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+/* What follows the light stage in the NC family. */
+enum { NC_PLAIN, NC_COLOUR, NC_DEPTH };
+
+/* NCS/NCT, NCCS/NCCT, NCDS/NCDT on V0 (passes 1) or V0..V2 (passes 3),
+ * step by step; kind and passes are constants of each caller. */
+PSXGTE_INLINE void nc_family_full(psxgte_state *s, uint32_t cmd, unsigned mode, int kind,
+                                  unsigned passes)
 {
     CMD_ARGS;
-    nc_pass(s, 0, sh, lm, &fl, mode);
+    for (unsigned k = 0; k < passes; k++) {
+        if (kind == NC_PLAIN)
+            nc_pass(s, k, sh, lm, &fl, mode);
+        else if (kind == NC_COLOUR)
+            ncc_pass(s, k, sh, lm, &fl, mode);
+        else
+            ncd_pass(s, k, sh, lm, &fl, mode);
+    }
     store_flag(s, fl, mode);
 }
 
-PSXGTE_INLINE void nct_full_body(psxgte_state *s, uint32_t cmd, unsigned mode)
-{
-    CMD_ARGS;
-    for (unsigned k = 0; k < 3; k++)
-        nc_pass(s, k, sh, lm, &fl, mode);
-    store_flag(s, fl, mode);
-}
-
-PSXGTE_INLINE void nccs_full_body(psxgte_state *s, uint32_t cmd, unsigned mode)
-{
-    CMD_ARGS;
-    ncc_pass(s, 0, sh, lm, &fl, mode);
-    store_flag(s, fl, mode);
-}
-
-PSXGTE_INLINE void ncct_full_body(psxgte_state *s, uint32_t cmd, unsigned mode)
-{
-    CMD_ARGS;
-    for (unsigned k = 0; k < 3; k++)
-        ncc_pass(s, k, sh, lm, &fl, mode);
-    store_flag(s, fl, mode);
-}
-
-PSXGTE_INLINE void ncds_full_body(psxgte_state *s, uint32_t cmd, unsigned mode)
-{
-    CMD_ARGS;
-    ncd_pass(s, 0, sh, lm, &fl, mode);
-    store_flag(s, fl, mode);
-}
-
-PSXGTE_INLINE void ncdt_full_body(psxgte_state *s, uint32_t cmd, unsigned mode)
-{
-    CMD_ARGS;
-    for (unsigned k = 0; k < 3; k++)
-        ncd_pass(s, k, sh, lm, &fl, mode);
-    store_flag(s, fl, mode);
-}
+/* Each NC-family command as (name, kind, passes), for M. */
+#define NC_FAMILY_ALL(M)                                                      \
+    M(ncs, NC_PLAIN, 1)                                                       \
+    M(nct, NC_PLAIN, 3)                                                       \
+    M(nccs, NC_COLOUR, 1)                                                     \
+    M(ncct, NC_COLOUR, 3)                                                     \
+    M(ncds, NC_DEPTH, 1)                                                      \
+    M(ncdt, NC_DEPTH, 3)
+#define NC_FULL_BODY(name, kind, passes)                                      \
+    PSXGTE_INLINE void name##_full_body(psxgte_state *s, uint32_t cmd, unsigned mode) \
+    {                                                                         \
+        nc_family_full(s, cmd, mode, kind, passes);                           \
+    }
+NC_FAMILY_ALL(NC_FULL_BODY)
 
 /* BK + LCM * IR: the light colour stage alone (CC, CDP). */
 PSXGTE_INLINE void light_colour(psxgte_state *s, unsigned sh, int lm, uint32_t *fl)
@@ -290,99 +280,42 @@ PSXGTE_INLINE void fcoldepth(const int64_t fc[3], uint32_t rgbc, int32_t ir0, un
     fdepthcue(fc, base, ir0, sh, lo, mac, ir, d);
 }
 
-PSXGTE_INLINE void ncs_scalar_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+/* The NC family without 44-bit checks (the fall-back covers them). */
+PSXGTE_INLINE void nc_family_scalar(psxgte_state *s, uint32_t cmd, unsigned mode, int kind,
+                                    unsigned passes,
+                                    void (*full)(psxgte_state *, uint32_t, unsigned))
 {
     FAST_ARGS;
-    NEED_FULL(ncs, tr_fits(s, PSXGTE_RBK));
-    lightset ls;
-    int32_t mac[3], ir[3];
-    load_lightset(s, &ls, 1, 0);
-    fnc(s, &ls, 0, sh, lo, mac, ir, &d);
-    fstore_mac_ir(s, mac, ir);
-    fpush(s, mac, &d, mode);
-    fstore_flag(s, &d, 0, mode);
-}
-
-PSXGTE_INLINE void nct_scalar_body(psxgte_state *s, uint32_t cmd, unsigned mode)
-{
-    FAST_ARGS;
-    NEED_FULL(nct, tr_fits(s, PSXGTE_RBK));
-    lightset ls;
-    int32_t mac[3], ir[3];
-    load_lightset(s, &ls, 1, 0);
-    for (unsigned k = 0; k < 3; k++) {
-        fnc(s, &ls, k, sh, lo, mac, ir, &d);
-        fpush_at(s, k, mac, &d, mode);
+    if ((mode & MODE_FLAGS) &&
+        !(tr_fits(s, PSXGTE_RBK) && (kind != NC_DEPTH || tr_fits(s, PSXGTE_RFC)))) {
+        full(s, cmd, mode);
+        return;
     }
-    fstore_mac_ir(s, mac, ir);
-    fstore_flag(s, &d, 0, mode);
-}
-
-PSXGTE_INLINE void nccs_scalar_body(psxgte_state *s, uint32_t cmd, unsigned mode)
-{
-    FAST_ARGS;
-    NEED_FULL(nccs, tr_fits(s, PSXGTE_RBK));
-    lightset ls;
-    int32_t mac[3], ir[3];
-    uint32_t rgbc = s->reg[PSXGTE_RGBC];
-    load_lightset(s, &ls, 1, 0);
-    fnc(s, &ls, 0, sh, lo, mac, ir, &d);
-    fcolmul(rgbc, sh, lo, mac, ir, &d);
-    fstore_mac_ir(s, mac, ir);
-    fpush(s, mac, &d, mode);
-    fstore_flag(s, &d, 0, mode);
-}
-
-PSXGTE_INLINE void ncct_scalar_body(psxgte_state *s, uint32_t cmd, unsigned mode)
-{
-    FAST_ARGS;
-    NEED_FULL(ncct, tr_fits(s, PSXGTE_RBK));
-    lightset ls;
-    int32_t mac[3], ir[3];
-    uint32_t rgbc = s->reg[PSXGTE_RGBC];
-    load_lightset(s, &ls, 1, 0);
-    for (unsigned k = 0; k < 3; k++) {
-        fnc(s, &ls, k, sh, lo, mac, ir, &d);
-        fcolmul(rgbc, sh, lo, mac, ir, &d);
-        fpush_at(s, k, mac, &d, mode);
-    }
-    fstore_mac_ir(s, mac, ir);
-    fstore_flag(s, &d, 0, mode);
-}
-
-PSXGTE_INLINE void ncds_scalar_body(psxgte_state *s, uint32_t cmd, unsigned mode)
-{
-    FAST_ARGS;
-    NEED_FULL(ncds, tr_fits(s, PSXGTE_RBK) & tr_fits(s, PSXGTE_RFC));
     lightset ls;
     int32_t mac[3], ir[3];
     uint32_t rgbc = s->reg[PSXGTE_RGBC];
     int32_t ir0 = s32(s->reg[PSXGTE_IR0]);
-    load_lightset(s, &ls, 1, 1);
-    fnc(s, &ls, 0, sh, lo, mac, ir, &d);
-    fcoldepth(ls.fc, rgbc, ir0, sh, lo, mac, ir, &d);
-    fstore_mac_ir(s, mac, ir);
-    fpush(s, mac, &d, mode);
-    fstore_flag(s, &d, 0, mode);
-}
-
-PSXGTE_INLINE void ncdt_scalar_body(psxgte_state *s, uint32_t cmd, unsigned mode)
-{
-    FAST_ARGS;
-    NEED_FULL(ncdt, tr_fits(s, PSXGTE_RBK) & tr_fits(s, PSXGTE_RFC));
-    lightset ls;
-    int32_t mac[3], ir[3];
-    uint32_t rgbc = s->reg[PSXGTE_RGBC];
-    int32_t ir0 = s32(s->reg[PSXGTE_IR0]);
-    load_lightset(s, &ls, 1, 1);
-    for (unsigned k = 0; k < 3; k++) {
+    load_lightset(s, &ls, 1, kind == NC_DEPTH);
+    for (unsigned k = 0; k < passes; k++) {
         fnc(s, &ls, k, sh, lo, mac, ir, &d);
-        fcoldepth(ls.fc, rgbc, ir0, sh, lo, mac, ir, &d);
-        fpush_at(s, k, mac, &d, mode);
+        if (kind == NC_COLOUR)
+            fcolmul(rgbc, sh, lo, mac, ir, &d);
+        else if (kind == NC_DEPTH)
+            fcoldepth(ls.fc, rgbc, ir0, sh, lo, mac, ir, &d);
+        if (passes == 3)
+            fpush_at(s, k, mac, &d, mode);
     }
     fstore_mac_ir(s, mac, ir);
+    if (passes == 1)
+        fpush(s, mac, &d, mode);
     fstore_flag(s, &d, 0, mode);
 }
+#define NC_SCALAR_BODY(name, kind, passes)                                    \
+    PSXGTE_INLINE void name##_scalar_body(psxgte_state *s, uint32_t cmd, unsigned mode) \
+    {                                                                         \
+        nc_family_scalar(s, cmd, mode, kind, passes, name##_full);            \
+    }
+NC_FAMILY_ALL(NC_SCALAR_BODY)
 
 PSXGTE_INLINE void cc_scalar_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
