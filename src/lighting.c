@@ -493,89 +493,47 @@ PSXGTE_INLINE __m128i vir0(const psxgte_state *s)
     vstore_mac_ir(s, mac, ir);                                                \
     vstore_flag(s, &c, mode)
 
-PSXGTE_INLINE void ncs_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
-{
-    VEC_START;
-    vmat llm = vload_matrix(s, MAT_LLM), lcm = vload_matrix(s, MAT_LCM);
-    __m128i bk = vload_tr(s, PSXGTE_RBK, &c, mode);
-    mac = vnc(s, &llm, &lcm, bk, 0, &c, &ir, &p);
-    uint32_t col = vcolour(mac, s->reg[PSXGTE_RGBC], &c);
-    VEC_FINISH_SINGLE(ncs, col);
-}
-
-PSXGTE_INLINE void nct_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
+/* The NC family in SSE2 (kind and passes constants of each caller); the
+ * three colours of a triple go straight into RGB0..2. */
+PSXGTE_INLINE void nc_family_vec(psxgte_state *s, uint32_t cmd, unsigned mode, int kind,
+                                 unsigned passes,
+                                 void (*full)(psxgte_state *, uint32_t, unsigned))
 {
     VEC_START;
     __m128i macs[3];
     uint32_t cols[3];
     vmat llm = vload_matrix(s, MAT_LLM), lcm = vload_matrix(s, MAT_LCM);
     __m128i bk = vload_tr(s, PSXGTE_RBK, &c, mode);
+    __m128i fc = kind == NC_DEPTH ? vload_tr(s, PSXGTE_RFC, &c, mode) : _mm_setzero_si128();
+    __m128i ir0 = kind == NC_DEPTH ? vir0(s) : _mm_setzero_si128();
     uint32_t rgbc = s->reg[PSXGTE_RGBC];
-    for (unsigned k = 0; k < 3; k++) {
-        macs[k] = mac = vnc(s, &llm, &lcm, bk, k, &c, &ir, &p);
+    for (unsigned k = 0; k < passes; k++) {
+        mac = vnc(s, &llm, &lcm, bk, k, &c, &ir, &p);
+        if (kind == NC_COLOUR)
+            mac = vcolmul(rgbc, &c, &ir, &p);
+        else if (kind == NC_DEPTH)
+            mac = vdepthcue(fc, vcolour_times(rgbc, ir), ir0, &c, &ir, &p);
+        macs[k] = mac;
         cols[k] = vcolour(mac, rgbc, &c);
     }
-    VEC_FINISH_TRIPLE(nct);
-}
-
-PSXGTE_INLINE void nccs_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
-{
-    VEC_START;
-    vmat llm = vload_matrix(s, MAT_LLM), lcm = vload_matrix(s, MAT_LCM);
-    __m128i bk = vload_tr(s, PSXGTE_RBK, &c, mode);
-    uint32_t rgbc = s->reg[PSXGTE_RGBC];
-    (void)vnc(s, &llm, &lcm, bk, 0, &c, &ir, &p);
-    mac = vcolmul(rgbc, &c, &ir, &p);
-    uint32_t col = vcolour(mac, rgbc, &c);
-    VEC_FINISH_SINGLE(nccs, col);
-}
-
-PSXGTE_INLINE void ncct_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
-{
-    VEC_START;
-    __m128i macs[3];
-    uint32_t cols[3];
-    vmat llm = vload_matrix(s, MAT_LLM), lcm = vload_matrix(s, MAT_LCM);
-    __m128i bk = vload_tr(s, PSXGTE_RBK, &c, mode);
-    uint32_t rgbc = s->reg[PSXGTE_RGBC];
-    for (unsigned k = 0; k < 3; k++) {
-        (void)vnc(s, &llm, &lcm, bk, k, &c, &ir, &p);
-        macs[k] = mac = vcolmul(rgbc, &c, &ir, &p);
-        cols[k] = vcolour(mac, rgbc, &c);
+    if (vneed_full(&c)) {
+        full(s, cmd, mode);
+        return;
     }
-    VEC_FINISH_TRIPLE(ncct);
+    if (passes == 3)
+        for (unsigned k = 0; k < 3; k++)
+            vpush_at(s, k, macs[k], cols[k], mode);
+    vstore_mac_ir(s, mac, ir);
+    if (passes == 1)
+        vpush(s, mac, cols[0], mode);
+    vstore_flag(s, &c, mode);
 }
-
-PSXGTE_INLINE void ncds_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
-{
-    VEC_START;
-    vmat llm = vload_matrix(s, MAT_LLM), lcm = vload_matrix(s, MAT_LCM);
-    __m128i bk = vload_tr(s, PSXGTE_RBK, &c, mode);
-    __m128i fc = vload_tr(s, PSXGTE_RFC, &c, mode);
-    uint32_t rgbc = s->reg[PSXGTE_RGBC];
-    (void)vnc(s, &llm, &lcm, bk, 0, &c, &ir, &p);
-    mac = vdepthcue(fc, vcolour_times(rgbc, ir), vir0(s), &c, &ir, &p);
-    uint32_t col = vcolour(mac, rgbc, &c);
-    VEC_FINISH_SINGLE(ncds, col);
-}
-
-PSXGTE_INLINE void ncdt_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
-{
-    VEC_START;
-    __m128i macs[3];
-    uint32_t cols[3];
-    vmat llm = vload_matrix(s, MAT_LLM), lcm = vload_matrix(s, MAT_LCM);
-    __m128i bk = vload_tr(s, PSXGTE_RBK, &c, mode);
-    __m128i fc = vload_tr(s, PSXGTE_RFC, &c, mode);
-    __m128i ir0 = vir0(s);
-    uint32_t rgbc = s->reg[PSXGTE_RGBC];
-    for (unsigned k = 0; k < 3; k++) {
-        (void)vnc(s, &llm, &lcm, bk, k, &c, &ir, &p);
-        macs[k] = mac = vdepthcue(fc, vcolour_times(rgbc, ir), ir0, &c, &ir, &p);
-        cols[k] = vcolour(mac, rgbc, &c);
+#define NC_VEC_BODY(name, kind, passes)                                       \
+    PSXGTE_INLINE void name##_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode) \
+    {                                                                         \
+        nc_family_vec(s, cmd, mode, kind, passes, name##_full);               \
     }
-    VEC_FINISH_TRIPLE(ncdt);
-}
+NC_FAMILY_ALL(NC_VEC_BODY)
 
 PSXGTE_INLINE void cc_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
