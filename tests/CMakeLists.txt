@@ -38,14 +38,32 @@ add_test(NAME check.failure_report
 add_test(NAME check.failure_summary
   COMMAND ${EXPECT_SH} 1 "^1 passed, 1 failed$" $<TARGET_FILE:psxgte_cli> check ${CMAKE_CURRENT_SOURCE_DIR}/data/wrong-flag.vec)
 
+# A C test program on the one harness (test_util.h): strict C99, the
+# project's warnings, the tests folder on the include path.
+function(psxgte_c_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;DEFS;ARGS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  set_target_properties(${name} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+  target_compile_options(${name} PRIVATE ${PSXGTE_WARNINGS})
+  target_compile_definitions(${name} PRIVATE _POSIX_C_SOURCE=200809L ${T_DEFS})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${T_LIBS})
+  if(PSXGTE_LIBM)
+    target_link_libraries(${name} PRIVATE ${PSXGTE_LIBM}) # the harness uses sqrt and lround
+  endif()
+endfunction()
+
 # Unit tests.
-foreach(t test_regs test_decisions readme_example)
-  add_executable(${t} ${t}.c)
-  target_link_libraries(${t} PRIVATE psxgte)
-  set_target_properties(${t} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-  target_compile_options(${t} PRIVATE ${PSXGTE_WARNINGS})
+foreach(t test_regs test_decisions)
+  psxgte_c_test(${t} SOURCES ${t}.c LIBS psxgte_tools)
   add_test(NAME unit.${t} COMMAND ${t})
 endforeach()
+# The README's example as printed there (it does not use the harness).
+add_executable(readme_example readme_example.c)
+target_link_libraries(readme_example PRIVATE psxgte)
+set_target_properties(readme_example PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+target_compile_options(readme_example PRIVATE ${PSXGTE_WARNINGS})
+add_test(NAME unit.readme_example COMMAND readme_example)
 
 # The public header alone, as strict C99 and (when a C++ compiler exists) C++.
 add_library(header_c99 OBJECT header_c99.c)
@@ -68,11 +86,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/integration.cmake)
 
 # ---------------------------------------------------------------- scenes
 # Unit tests of the scene tools, plus a re-execution of the golden traces.
-add_executable(test_scene test_scene.c)
-set_target_properties(test_scene PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-target_compile_options(test_scene PRIVATE ${PSXGTE_WARNINGS})
-target_compile_definitions(test_scene PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(test_scene PRIVATE psxgte_tools)
+psxgte_c_test(test_scene SOURCES test_scene.c LIBS psxgte_tools)
 file(GLOB SCENE_EXAMPLES ${PROJECT_SOURCE_DIR}/examples/scenes/*.scene)
 set(SCENE_GOLDEN_DIR ${CMAKE_CURRENT_SOURCE_DIR}/golden/scenes)
 set(SCENE_GOLDEN_TRACES)
@@ -101,7 +115,6 @@ foreach(scene ${SCENE_EXAMPLES})
   endif()
 endforeach()
 add_test(NAME scene.unit COMMAND test_scene ${SCENE_GOLDEN_TRACES})
-set_tests_properties(scene.unit PROPERTIES PASS_REGULAR_EXPRESSION "all passed")
 file(GLOB SCENE_BAD ${CMAKE_CURRENT_SOURCE_DIR}/scenes/bad/*.scene)
 foreach(scene ${SCENE_BAD})
   get_filename_component(stem ${scene} NAME_WE)
@@ -230,10 +243,7 @@ add_test(NAME trace.bench_runs
 # over every vector, those cases and the generated stiff/extreme suite.
 set(SPEC_VEC ${CMAKE_CURRENT_SOURCE_DIR}/spec-boundaries.vec)
 add_test(NAME spec.boundaries COMMAND psxgte_cli check ${SPEC_VEC})
-add_executable(tier_props tier_props.c)
-target_link_libraries(tier_props PRIVATE psxgte_tools)
-set_target_properties(tier_props PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-target_compile_options(tier_props PRIVATE ${PSXGTE_WARNINGS})
+psxgte_c_test(tier_props SOURCES tier_props.c LIBS psxgte_tools)
 add_test(NAME tiers.properties COMMAND tier_props ${VEC_FILES} ${SPEC_VEC})
 foreach(tier noflags precise)
   add_test(NAME tiers.${tier}.vectors
@@ -315,11 +325,7 @@ endif()
 add_test(NAME diff.reference COMMAND test_diff --states ${PSXGTE_DIFF_STATES} ${VEC_FILES})
 
 # Decode-once and batch paths against single psxgte_execute calls.
-add_executable(test_diff_decode test_diff_decode.c)
-set_target_properties(test_diff_decode PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-target_compile_options(test_diff_decode PRIVATE ${PSXGTE_WARNINGS})
-target_include_directories(test_diff_decode PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(test_diff_decode PRIVATE psxgte m)
+psxgte_c_test(test_diff_decode SOURCES test_diff_decode.c LIBS psxgte_tools)
 if(CMAKE_BUILD_TYPE STREQUAL "Debug")
   add_test(NAME diff.decode_batch COMMAND test_diff_decode 500)
 else()
@@ -327,11 +333,7 @@ else()
 endif()
 
 # Lighting / triangle batches against single calls, every implementation.
-add_executable(test_batch test_batch.c)
-set_target_properties(test_batch PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-target_compile_options(test_batch PRIVATE ${PSXGTE_WARNINGS})
-target_include_directories(test_batch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(test_batch PRIVATE psxgte_tools m)
+psxgte_c_test(test_batch SOURCES test_batch.c LIBS psxgte_tools)
 if(CMAKE_BUILD_TYPE STREQUAL "Debug")
   add_test(NAME batch.single_calls COMMAND test_batch --rounds 40 ${VEC_FILES})
 else()

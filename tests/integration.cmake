@@ -2,23 +2,13 @@
 # precision hooks, version), the packaging (symbols, install, consumers)
 # and the examples and API docs.
 
-function(psxgte_c_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;DEFS;ARGS" ${ARGN})
-  add_executable(${name} ${T_SOURCES})
-  set_target_properties(${name} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-  target_compile_options(${name} PRIVATE ${PSXGTE_WARNINGS})
-  target_compile_definitions(${name} PRIVATE _POSIX_C_SOURCE=200809L ${T_DEFS})
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE ${T_LIBS})
-endfunction()
-
 psxgte_c_test(test_savestate SOURCES test_savestate.c LIBS psxgte_tools)
 add_test(NAME api.savestate COMMAND test_savestate ${VEC_FILES})
 psxgte_c_test(test_timing SOURCES test_timing.c LIBS psxgte_tools)
 add_test(NAME api.timing COMMAND test_timing)
 psxgte_c_test(test_liveness SOURCES test_liveness.c LIBS psxgte_tools)
 add_test(NAME api.liveness COMMAND test_liveness ${VEC_FILES})
-psxgte_c_test(test_version SOURCES test_version.c LIBS psxgte
+psxgte_c_test(test_version SOURCES test_version.c LIBS psxgte_tools
   DEFS PSXGTE_EXPECTED_VERSION="${PROJECT_VERSION}")
 add_test(NAME api.version COMMAND test_version)
 

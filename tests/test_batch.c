@@ -7,16 +7,10 @@
  * usage: test_batch [--rounds N] [FILE.vec...]
  * SPDX-License-Identifier: MIT
  */
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
-
-#include "psxgte.h"
-#include "ref/ref_states.h"
-#include "vec.h"
+#include "test_util.h"
 
 enum { MAXN = 41 };
-static unsigned long failures, batches;
+static unsigned long batches;
 static const unsigned ops[] = {PSXGTE_OP_NCS, PSXGTE_OP_NCT, PSXGTE_OP_NCCS, PSXGTE_OP_NCCT,
                                PSXGTE_OP_NCDS, PSXGTE_OP_NCDT, PSXGTE_OP_CC, PSXGTE_OP_CDP};
 static const char *const impl_names[] = {"auto", "scalar", "sse4.1", "avx2", "avx512"};
@@ -26,27 +20,23 @@ static int is_triple(unsigned op)
     return op == PSXGTE_OP_NCT || op == PSXGTE_OP_NCCT || op == PSXGTE_OP_NCDT;
 }
 
-static int same_state(const psxgte_state *a, const psxgte_state *b)
-{
-    return memcmp(a->reg, b->reg, sizeof a->reg) == 0 &&
-           memcmp(a->precise_rgb, b->precise_rgb, sizeof a->precise_rgb) == 0;
-}
-
 /* Element input words: realistic unit normals, small IR, or edge words. */
-static void gen_inputs(rng *r, unsigned words, size_t n, uint32_t *in)
+static void gen_inputs(test_rng *r, unsigned words, size_t n, uint32_t *in)
 {
     for (size_t e = 0; e < n * words; e++) {
         uint32_t w[64];
-        gen_words(r, w);
-        in[e] = w[rng_below(r, 24)];
+        test_gen_words(r, w);
+        in[e] = w[test_rng_below(r, 24)];
     }
 }
 
-static void fail(const char *what, uint32_t cmd, size_t n, unsigned tier, unsigned impl)
+/* One batch compared with its single calls. */
+static void check_batch(int ok, const char *what, uint32_t cmd, size_t n, unsigned tier,
+                        unsigned impl)
 {
-    if (++failures <= 10)
-        printf("FAIL %s cmd=0x%07X n=%zu tier=%u impl=%s\n", what, (unsigned)cmd, n, tier,
-               impl_names[impl]);
+    batches++;
+    CHECK(ok, "%s cmd=0x%07X n=%zu tier=%u impl=%s", what, (unsigned)cmd, n, tier,
+          impl_names[impl]);
 }
 
 static void check_light(const psxgte_state *base, uint32_t cmd, size_t n, const uint32_t *in)
@@ -83,21 +73,19 @@ static void check_light(const psxgte_state *base, uint32_t cmd, size_t n, const 
             memset(flag, 0xAB, sizeof flag);
             int rc = psxgte_light_batch(&b, cmd, n, in, rgb, (n & 1) ? NULL : flag,
                                         (psxgte_batch_impl)impl);
-            batches++;
-            if (rc != 0 || !same_state(&a, &b) ||
-                memcmp(rgb, want_rgb, n * outs * sizeof rgb[0]) != 0 ||
-                (!(n & 1) && memcmp(flag, want_flag, n * sizeof flag[0]) != 0))
-                fail("light", cmd, n, t, impl);
+            check_batch(rc == 0 && test_same_state(&a, &b) &&
+                            memcmp(rgb, want_rgb, n * outs * sizeof rgb[0]) == 0 &&
+                            ((n & 1) || memcmp(flag, want_flag, n * sizeof flag[0]) == 0),
+                        "light", cmd, n, t, impl);
             /* in place: the colours written over the inputs they came from */
             uint32_t buf[MAXN * 6];
             psxgte_state c = *base;
             psxgte_set_tier(&c, (psxgte_tier)t);
             memcpy(buf, in, n * words * sizeof buf[0]);
             rc = psxgte_light_batch(&c, cmd, n, buf, buf, NULL, (psxgte_batch_impl)impl);
-            batches++;
-            if (rc != 0 || !same_state(&a, &c) ||
-                memcmp(buf, want_rgb, n * outs * sizeof buf[0]) != 0)
-                fail("light in place", cmd, n, t, impl);
+            check_batch(rc == 0 && test_same_state(&a, &c) &&
+                            memcmp(buf, want_rgb, n * outs * sizeof buf[0]) == 0,
+                        "light in place", cmd, n, t, impl);
         }
     }
 }
@@ -139,65 +127,65 @@ static void check_triangles(const psxgte_state *base, uint32_t rtpt, uint32_t co
             psxgte_set_tier(&b, (psxgte_tier)t);
             int rc = psxgte_triangle_batch(&b, rtpt, colour, n, in, g, rgb, flag,
                                            (psxgte_batch_impl)impl);
-            batches++;
-            if (rc != 0 || !same_state(&a, &b) || memcmp(g, want_g, n * 7 * sizeof g[0]) ||
-                memcmp(rgb, want_rgb, n * 3 * sizeof rgb[0]) ||
-                memcmp(flag, want_flag, n * sizeof flag[0]))
-                fail("triangle", colour, n, t, impl);
+            check_batch(rc == 0 && test_same_state(&a, &b) &&
+                            !memcmp(g, want_g, n * 7 * sizeof g[0]) &&
+                            !memcmp(rgb, want_rgb, n * 3 * sizeof rgb[0]) &&
+                            !memcmp(flag, want_flag, n * sizeof flag[0]),
+                        "triangle", colour, n, t, impl);
         }
     }
 }
 
-static void check_state(rng *r, const psxgte_state *base, int small)
+static void check_state(test_rng *r, const psxgte_state *base, int small)
 {
     uint32_t in[MAXN * 12];
     for (size_t i = 0; i < sizeof ops / sizeof ops[0]; i++) {
-        unsigned f = rng_below(r, 4);
+        unsigned f = test_rng_below(r, 4);
         uint32_t cmd = PSXGTE_CMD(ops[i], f & 1, 0, 0, 0, f >> 1);
-        size_t n = small ? 1 + rng_below(r, 10) : rng_below(r, MAXN + 1);
+        size_t n = small ? 1 + test_rng_below(r, 10) : test_rng_below(r, MAXN + 1);
         gen_inputs(r, 6, n, in);
         check_light(base, cmd, n, in);
     }
-    unsigned f = rng_below(r, 16);
-    size_t n = small ? 1 + rng_below(r, 10) : rng_below(r, MAXN + 1);
+    unsigned f = test_rng_below(r, 16);
+    size_t n = small ? 1 + test_rng_below(r, 10) : test_rng_below(r, MAXN + 1);
     gen_inputs(r, 12, n, in);
     static const unsigned triples[] = {PSXGTE_OP_NCT, PSXGTE_OP_NCCT, PSXGTE_OP_NCDT};
     check_triangles(base, PSXGTE_CMD(PSXGTE_OP_RTPT, f & 1, 0, 0, 0, (f >> 1) & 1),
-                    PSXGTE_CMD(triples[rng_below(r, 3)], (f >> 2) & 1, 0, 0, 0, f >> 3), n, in);
+                    PSXGTE_CMD(triples[test_rng_below(r, 3)], (f >> 2) & 1, 0, 0, 0, f >> 3), n, in);
 }
 
 /* A scene-like state: realistic geometry and lighting together, so both
  * halves of a triangle batch run in lanes; then edges of the RTPT
  * registers the lanes must still get right (or hand to single calls). */
-static void scene_state(rng *r, psxgte_state *s, unsigned variant)
+static void scene_state(test_rng *r, psxgte_state *s, unsigned variant)
 {
     uint32_t w[64];
     for (int i = 0; i < 64; i++)
-        w[i] = rng_word(r);
-    gen_lighting(r, w);
-    gen_geometry(r, w);
+        w[i] = test_rng_word(r);
+    test_gen_lighting(r, w);
+    test_gen_geometry(r, w);
     switch (variant % 6) {
     case 0: break;
     case 1: /* MAC0 overflow: offsets at the edge */
-        w[PSXGTE_OFX] = 0x7FFF0000u + rng_below(r, 0x10000);
-        w[PSXGTE_OFY] = 0x80000000u + rng_below(r, 0x10000);
+        w[PSXGTE_OFX] = 0x7FFF0000u + test_rng_below(r, 0x10000);
+        w[PSXGTE_OFY] = 0x80000000u + test_rng_below(r, 0x10000);
         break;
     case 2: /* depth cue out of range both ways */
-        w[PSXGTE_DQA] = rng_u32(r);
-        w[PSXGTE_DQB] = rng_u32(r);
+        w[PSXGTE_DQA] = test_rng_u32(r);
+        w[PSXGTE_DQB] = test_rng_u32(r);
         break;
     case 3: /* TR at and over the lane limit (2^31 - 2^20) */
-        w[PSXGTE_TRX + rng_below(r, 3)] = 0x7FF00000u - 1u + rng_below(r, 3);
+        w[PSXGTE_TRX + test_rng_below(r, 3)] = 0x7FF00000u - 1u + test_rng_below(r, 3);
         break;
     case 4: { /* one RT row at and over |R1|+|R2|+|R3| = 0xFFFF */
-        int32_t a = 0x5555 + (int32_t)rng_below(r, 2);
-        w[PSXGTE_RT11RT12] = pack16(-a, a);
-        w[PSXGTE_RT13RT21] = pack16(-0x5555, (int32_t)rng_below(r, 0x2001) - 0x1000);
+        int32_t a = 0x5555 + (int32_t)test_rng_below(r, 2);
+        w[PSXGTE_RT11RT12] = test_pack16(-a, a);
+        w[PSXGTE_RT13RT21] = test_pack16(-0x5555, (int32_t)test_rng_below(r, 0x2001) - 0x1000);
         break;
     }
     default: /* big H, any sizes */
-        w[PSXGTE_H] = rng_u32(r);
-        w[PSXGTE_TRZ] = rng_below(r, 0x20000) - 0x8000;
+        w[PSXGTE_H] = test_rng_u32(r);
+        w[PSXGTE_TRZ] = test_rng_below(r, 0x20000) - 0x8000;
         break;
     }
     psxgte_reset(s);
@@ -206,16 +194,16 @@ static void scene_state(rng *r, psxgte_state *s, unsigned variant)
 }
 
 /* Vertices spread over depths and the screen edges, normals unit length. */
-static void scene_inputs(rng *r, size_t n, uint32_t *in)
+static void scene_inputs(test_rng *r, size_t n, uint32_t *in)
 {
     for (size_t e = 0; e < n; e++) {
         for (unsigned v = 0; v < 3; v++) {
-            int32_t big = rng_below(r, 8) == 0 ? 0x8000 : 0x800, u[3];
-            in[12 * e + 2 * v] = pack16((int32_t)rng_below(r, 2 * (uint32_t)big) - big,
-                                        (int32_t)rng_below(r, 2 * (uint32_t)big) - big);
-            in[12 * e + 2 * v + 1] = rng_below(r, 2 * (uint32_t)big) - (uint32_t)big;
-            rng_unit(r, u);
-            in[12 * e + 6 + 2 * v] = pack16(u[0], u[1]);
+            int32_t big = test_rng_below(r, 8) == 0 ? 0x8000 : 0x800, u[3];
+            in[12 * e + 2 * v] = test_pack16((int32_t)test_rng_below(r, 2 * (uint32_t)big) - big,
+                                        (int32_t)test_rng_below(r, 2 * (uint32_t)big) - big);
+            in[12 * e + 2 * v + 1] = test_rng_below(r, 2 * (uint32_t)big) - (uint32_t)big;
+            test_rng_unit(r, u);
+            in[12 * e + 6 + 2 * v] = test_pack16(u[0], u[1]);
             in[12 * e + 7 + 2 * v] = (uint32_t)u[2] & 0xFFFFu;
         }
     }
@@ -229,7 +217,7 @@ static void divide_sweep(void)
                                   0x7FFF, 0x8000, 0xABCD, 0xFFFF};
     enum { NT = (0x10000 + 2) / 3 };
     static uint32_t in[NT * 12];
-    rng r = {0x4449564944453231ull};
+    test_rng r = {0x4449564944453231ull};
     for (size_t i = 0; i < sizeof hs / sizeof hs[0]; i++) {
         psxgte_state s;
         scene_state(&r, &s, 0);
@@ -256,33 +244,29 @@ int main(int argc, char **argv)
         rounds = strtoul(argv[2], NULL, 10);
         first = 3;
     }
-    rng r = {0x4241544348455331ull};
+    test_rng r = {0x4241544348455331ull};
     /* unsupported commands do nothing */
     psxgte_state z, z2;
     psxgte_reset(&z);
     z2 = z;
     uint32_t dummy[4] = {0};
-    if (psxgte_light_batch(&z, 0x0180001, 1, dummy, dummy, NULL, PSXGTE_BATCH_AUTO) !=
-            PSXGTE_BATCH_UNSUPPORTED || !same_state(&z, &z2))
-        fail("unsupported", 0x0180001, 1, 0, 0);
-    for (int a = first; a < argc; a++) {
-        vec_file f;
-        char err[256];
-        if (vec_load(argv[a], &f, err, sizeof err) != 0) {
-            fprintf(stderr, "%s\n", err);
-            return 2;
-        }
-        for (size_t i = 0; i < f.ncases; i++) {
+    CHECK(psxgte_light_batch(&z, 0x0180001, 1, dummy, dummy, NULL, PSXGTE_BATCH_AUTO) ==
+                  PSXGTE_BATCH_UNSUPPORTED && test_same_state(&z, &z2),
+          "an unsupported command does nothing");
+    test_vectors tv;
+    test_load_vectors(&tv, first, argc, argv);
+    for (size_t fi = 0; fi < tv.nfiles; fi++) {
+        for (size_t i = 0; i < tv.files[fi].ncases; i++) {
             psxgte_state s;
             psxgte_reset(&s);
-            vec_apply_writes(&f.cases[i], &s);
+            vec_apply_writes(&tv.files[fi].cases[i], &s);
             check_state(&r, &s, 1);
         }
-        vec_free(&f);
     }
+    test_free_vectors(&tv);
     for (unsigned long k = 0; k < rounds; k++) {
         psxgte_state s;
-        gen_state(&r, &s);
+        test_gen_state(&r, &s);
         check_state(&r, &s, 0);
     }
     for (unsigned long k = 0; k < rounds; k++) {
@@ -290,11 +274,11 @@ int main(int argc, char **argv)
         uint32_t in[MAXN * 12];
         static const unsigned triples[] = {PSXGTE_OP_NCT, PSXGTE_OP_NCCT, PSXGTE_OP_NCDT};
         scene_state(&r, &s, (unsigned)k);
-        unsigned f = rng_below(&r, 16);
-        size_t n = rng_below(&r, MAXN + 1);
+        unsigned f = test_rng_below(&r, 16);
+        size_t n = test_rng_below(&r, MAXN + 1);
         scene_inputs(&r, n, in);
         check_triangles(&s, PSXGTE_CMD(PSXGTE_OP_RTPT, (f & 3) != 0, 0, 0, 0, (f >> 2) & 1),
-                        PSXGTE_CMD(triples[k % 3], (f >> 3) & 1, 0, 0, 0, rng_below(&r, 2)), n,
+                        PSXGTE_CMD(triples[k % 3], (f >> 3) & 1, 0, 0, 0, test_rng_below(&r, 2)), n,
                         in);
     }
     divide_sweep();
@@ -302,6 +286,6 @@ int main(int argc, char **argv)
     for (unsigned impl = 1; impl < 5; impl++)
         printf("%s%s: %s", impl > 1 ? ", " : "", impl_names[impl],
                psxgte_batch_impl_available((psxgte_batch_impl)impl) ? "yes" : "not available here");
-    printf("): %lu failures\n", failures);
-    return failures ? 1 : 0;
+    printf(")\n");
+    return test_summary();
 }

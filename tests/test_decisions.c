@@ -4,17 +4,7 @@
  * docs/accuracy.md, and the independence of separate states.
  * SPDX-License-Identifier: MIT
  */
-#include <string.h>
-
-#include "psxgte.h"
-#include "testutil.h"
-
-static void random_state(psxgte_state *s)
-{
-    psxgte_reset(s);
-    for (unsigned r = 0; r < 64; r++)
-        psxgte_set_raw(s, r, test_rand_word());
-}
+#include "test_util.h"
 
 static int same_regs(const psxgte_state *a, const psxgte_state *b)
 {
@@ -27,7 +17,7 @@ static int same_regs(const psxgte_state *a, const psxgte_state *b)
 /* Fields sf, mx, v, cv, lm and the ignored bits, over the whole word. */
 static uint32_t random_fields(void)
 {
-    return test_rand32() & 0x1FFFFC0u;
+    return test_rand() & 0x1FFFFC0u;
 }
 
 /* Decision: opcode 0x00 is RTPS and 0x1A is DCPL, with their cycle counts. */
@@ -35,17 +25,17 @@ static void test_aliases(void)
 {
     for (int i = 0; i < 2000; i++) {
         psxgte_state a, b;
-        random_state(&a);
+        test_random_state(&a);
         b = a;
         uint32_t f = random_fields();
         CHECK_EQ(psxgte_execute(&a, f | 0x00), 15);
         CHECK_EQ(psxgte_execute(&b, f | PSXGTE_OP_RTPS), 15);
-        CHECK(same_regs(&a, &b));
-        random_state(&a);
+        CHECK(same_regs(&a, &b), "command %07x", (unsigned)f);
+        test_random_state(&a);
         b = a;
         CHECK_EQ(psxgte_execute(&a, f | 0x1A), 8);
         CHECK_EQ(psxgte_execute(&b, f | PSXGTE_OP_DCPL), 8);
-        CHECK(same_regs(&a, &b));
+        CHECK(same_regs(&a, &b), "command %07x", (unsigned)f);
     }
 }
 
@@ -59,13 +49,13 @@ static void test_unknown_opcodes(void)
         unknown++;
         for (int i = 0; i < 50; i++) {
             psxgte_state a, b;
-            random_state(&a);
+            test_random_state(&a);
             psxgte_write(&a, PSXGTE_FLAG, 0xFFFFFFFF);
             b = a;
             CHECK_EQ(psxgte_execute(&a, random_fields() | op), PSXGTE_UNKNOWN_CYCLES);
             CHECK_EQ(psxgte_read(&a, PSXGTE_FLAG), 0u);
             psxgte_write(&b, PSXGTE_FLAG, 0);
-            CHECK(same_regs(&a, &b));
+            CHECK(same_regs(&a, &b), "opcode %02x", op);
         }
     }
     CHECK_EQ(unknown, 64 - 22 - 2);
@@ -143,8 +133,8 @@ static void test_independent_instances(void)
     static const uint32_t cmds[] = {0x0280030, 0x1400006, 0x158002D, 0x0F80416, 0x04A6412,
                                     0x0E80413, 0x0F8002A, 0x0980011, 0x1A0003E};
     psxgte_state a0, b0;
-    random_state(&a0);
-    random_state(&b0);
+    test_random_state(&a0);
+    test_random_state(&b0);
     psxgte_state a = a0, b = b0, a_alone = a0, b_alone = b0;
     for (int round = 0; round < 20; round++) {
         for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++) {
@@ -158,9 +148,9 @@ static void test_independent_instances(void)
     for (int round = 0; round < 20; round++)
         for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++)
             psxgte_execute(&b_alone, cmds[(i + 3) % 9]);
-    CHECK(same_regs(&a, &a_alone));
-    CHECK(same_regs(&b, &b_alone));
-    CHECK(memcmp(&a, &a_alone, sizeof a) == 0);
+    CHECK(same_regs(&a, &a_alone), "state a alone");
+    CHECK(same_regs(&b, &b_alone), "state b alone");
+    CHECK(memcmp(&a, &a_alone, sizeof a) == 0, "whole state a");
 }
 
 /* Tiers: NOFLAGS matches EXACT except FLAG (left as it was); PRECISE
@@ -169,27 +159,27 @@ static void test_tiers(void)
 {
     for (int i = 0; i < 20000; i++) {
         psxgte_state e, n, p;
-        random_state(&e);
+        test_random_state(&e);
         n = e;
         p = e;
         psxgte_set_tier(&n, PSXGTE_TIER_NOFLAGS);
         psxgte_set_tier(&p, PSXGTE_TIER_PRECISE);
         uint32_t flag_before = psxgte_read(&n, PSXGTE_FLAG);
-        uint32_t cmd = test_rand32() & 0x1FFFFFFu;
+        uint32_t cmd = test_rand() & 0x1FFFFFFu;
         int ce = psxgte_execute(&e, cmd);
         CHECK_EQ(psxgte_execute(&n, cmd), ce);
         CHECK_EQ(psxgte_execute(&p, cmd), ce);
         CHECK_EQ(psxgte_read(&n, PSXGTE_FLAG), flag_before);
         psxgte_set_raw(&n, PSXGTE_FLAG, psxgte_read(&e, PSXGTE_FLAG));
-        CHECK(same_regs(&e, &n));
-        CHECK(same_regs(&e, &p));
+        CHECK(same_regs(&e, &n), "noflags, command %07x", (unsigned)cmd);
+        CHECK(same_regs(&e, &p), "precise, command %07x", (unsigned)cmd);
     }
     /* A precise push rounds back to the byte it accompanies. */
     for (int i = 0; i < 20000; i++) {
         psxgte_state p;
-        random_state(&p);
+        test_random_state(&p);
         psxgte_set_tier(&p, PSXGTE_TIER_PRECISE);
-        psxgte_execute(&p, PSXGTE_OP_NCDT | (test_rand32() & 0x80400u));
+        psxgte_execute(&p, PSXGTE_OP_NCDT | (test_rand() & 0x80400u));
         for (unsigned f = 0; f < 3; f++) {
             float c[3];
             psxgte_precise_colour(&p, f, c);
@@ -215,5 +205,5 @@ int main(void)
     test_h_unsigned();
     test_independent_instances();
     test_tiers();
-    TEST_DONE();
+    return test_summary();
 }

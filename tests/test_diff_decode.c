@@ -5,40 +5,25 @@
  * writes, commands and reads done one by one, outputs and final state.
  * SPDX-License-Identifier: MIT
  */
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
+#include "test_util.h"
 
-#include "psxgte.h"
-#include "ref/ref_states.h"
-
-static unsigned long failures;
-
-static int same_state(const psxgte_state *a, const psxgte_state *b)
-{
-    return memcmp(a->reg, b->reg, sizeof a->reg) == 0 &&
-           memcmp(a->precise_rgb, b->precise_rgb, sizeof a->precise_rgb) == 0;
-}
-
-static void check_decoded(rng *r, unsigned long states)
+static void check_decoded(test_rng *r, unsigned long states)
 {
     for (unsigned op = 0; op < 64; op++) {
         for (unsigned long k = 0; k < states; k++) {
             unsigned f = (unsigned)(k % 256);
             uint32_t cmd = PSXGTE_CMD(op, f & 1, f >> 1, f >> 3, f >> 5, f >> 7);
-            if (rng_below(r, 8) == 0)
-                cmd |= rng_u32(r) & ~0x000FE43Fu;
+            if (test_rng_below(r, 8) == 0)
+                cmd |= test_rng_u32(r) & ~0x000FE43Fu;
             psxgte_state base;
-            gen_state(r, &base);
+            test_gen_state(r, &base);
             for (unsigned t = 0; t < 3; t++) {
                 psxgte_state a = base, b = base;
                 int ca = psxgte_execute_tier(&a, cmd, (psxgte_tier)t);
                 psxgte_decoded d = psxgte_decode(cmd, (psxgte_tier)t);
                 int cb = psxgte_run_decoded(&b, &d);
-                if (ca != cb || !same_state(&a, &b)) {
-                    if (++failures <= 10)
-                        printf("FAIL decoded cmd=0x%07X tier=%u\n", (unsigned)cmd, t);
-                }
+                CHECK(ca == cb && test_same_state(&a, &b), "decoded cmd=0x%07X tier=%u",
+                      (unsigned)cmd, t);
             }
         }
     }
@@ -72,7 +57,7 @@ static const batch_case cases[] = {
       PSXGTE_FLAG}},
 };
 
-static void check_batches(rng *r, unsigned rounds)
+static void check_batches(test_rng *r, unsigned rounds)
 {
     enum { MAXN = 64 };
     static uint32_t in[MAXN * 12], out[MAXN * 8], want[MAXN * 8];
@@ -80,11 +65,11 @@ static void check_batches(rng *r, unsigned rounds)
         for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
             const batch_case *bc = &cases[c];
             psxgte_state base;
-            gen_state(r, &base);
-            size_t n = rng_below(r, MAXN + 1);
+            test_gen_state(r, &base);
+            size_t n = test_rng_below(r, MAXN + 1);
             uint32_t w[64];
             for (size_t e = 0; e < n; e++) {
-                gen_words(r, w);
+                test_gen_words(r, w);
                 for (unsigned i = 0; i < bc->n_in; i++)
                     in[e * bc->n_in + i] = w[bc->in[i]];
             }
@@ -104,11 +89,9 @@ static void check_batches(rng *r, unsigned rounds)
                 psxgte_batch batch = {bc->c1, bc->c2, bc->two, bc->n_in, bc->in,
                                       bc->n_out, bc->out};
                 psxgte_run_batch(&b, &batch, n, in, out);
-                if (!same_state(&a, &b) ||
-                    memcmp(out, want, n * bc->n_out * sizeof out[0]) != 0) {
-                    if (++failures <= 10)
-                        printf("FAIL batch %s n=%zu tier=%u\n", bc->name, n, t);
-                }
+                CHECK(test_same_state(&a, &b) &&
+                          memcmp(out, want, n * bc->n_out * sizeof out[0]) == 0,
+                      "batch %s n=%zu tier=%u", bc->name, n, t);
             }
         }
     }
@@ -117,9 +100,8 @@ static void check_batches(rng *r, unsigned rounds)
 int main(int argc, char **argv)
 {
     unsigned long states = argc > 1 ? strtoul(argv[1], NULL, 10) : 4000;
-    rng r = {0x4445434F44452D31ull};
+    test_rng r = {0x4445434F44452D31ull};
     check_decoded(&r, states);
     check_batches(&r, (unsigned)(states / 10 + 1));
-    printf("decoded and batch paths: %lu failures\n", failures);
-    return failures ? 1 : 0;
+    return test_summary();
 }

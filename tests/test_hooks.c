@@ -140,7 +140,7 @@ static void run(psxgte_state *s, uint32_t cmd)
 int main(int argc, char **argv)
 {
     test_vectors tv;
-    test_load_vectors(&tv, argc, argv);
+    test_load_vectors(&tv, 1, argc, argv);
     unsigned long cases = 0, failed = 0;
     /* The bit-exact tiers; the float tier computes no hook values. */
     for (unsigned tier = 0; tier < BIT_EXACT_TIERS; tier++) {
@@ -177,5 +177,5 @@ int main(int argc, char **argv)
     }
     test_free_vectors(&tv);
     printf("%lu vector cases, digest %08x\n", cases, (unsigned)digest);
-    return test_failures ? (test_finish("hooks"), 1) : 0;
+    return test_summary();
 }

@@ -86,7 +86,7 @@ static void check_reads(const psxgte_state *start, size_t ci)
         uint32_t old = psxgte_get_raw(&p, r);
         /* Replace the value, or change it by a middling amount in one
          * half (saturation and rounding hide small changes). */
-        uint32_t v = (test_rand() & 1) ? test_rand_value()
+        uint32_t v = (test_rand() & 1) ? test_rng_word(&test_default_rng)
                                        : old ^ (1u << (8 + test_rand() % 8 + 16 * (test_rand() % 2)));
         psxgte_set_raw(&p, r, v);
         if (psxgte_get_raw(&p, r) == old)
@@ -105,7 +105,7 @@ static void check_reads(const psxgte_state *start, size_t ci)
 int main(int argc, char **argv)
 {
     test_vectors tv;
-    test_load_vectors(&tv, argc, argv);
+    test_load_vectors(&tv, 1, argc, argv);
     build_commands();
 
     /* Mask shape: FLAG always written, derived registers never read, LZCR
@@ -179,5 +179,5 @@ int main(int argc, char **argv)
               (unsigned long long)pooled_reads[key]);
     }
     test_free_vectors(&tv);
-    return test_finish("liveness");
+    return test_summary();
 }

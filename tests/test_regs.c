@@ -2,10 +2,7 @@
  * Register-file quirks of docs/gte-spec.md section 2, one check per rule.
  * SPDX-License-Identifier: MIT
  */
-#include <string.h>
-
-#include "psxgte.h"
-#include "testutil.h"
+#include "test_util.h"
 
 static void test_reset(void)
 {
@@ -193,12 +190,12 @@ static void test_cop2_words(void)
 
 static void test_names(void)
 {
-    CHECK(strcmp(psxgte_reg_name(PSXGTE_L11L12), "L11L12") == 0);
-    CHECK(strcmp(psxgte_reg_name(PSXGTE_FLAG), "FLAG") == 0);
-    CHECK(psxgte_reg_name(64) == NULL);
-    CHECK(strcmp(psxgte_opcode_name(PSXGTE_OP_NCDS), "NCDS") == 0);
-    CHECK(psxgte_opcode_name(0x02) == NULL);
-    CHECK(psxgte_opcode_name(64) == NULL);
+    CHECK(strcmp(psxgte_reg_name(PSXGTE_L11L12), "L11L12") == 0, "name lookup");
+    CHECK(strcmp(psxgte_reg_name(PSXGTE_FLAG), "FLAG") == 0, "name lookup");
+    CHECK(psxgte_reg_name(64) == NULL, "name lookup");
+    CHECK(strcmp(psxgte_opcode_name(PSXGTE_OP_NCDS), "NCDS") == 0, "name lookup");
+    CHECK(psxgte_opcode_name(0x02) == NULL, "name lookup");
+    CHECK(psxgte_opcode_name(64) == NULL, "name lookup");
 }
 
 int main(void)
@@ -213,5 +210,5 @@ int main(void)
     test_moves();
     test_cop2_words();
     test_names();
-    TEST_DONE();
+    return test_summary();
 }

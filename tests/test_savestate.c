@@ -254,7 +254,7 @@ static void test_invariants(void)
     unsigned long accepted = 0;
     for (int i = 0; i < 20000; i++) {
         unsigned word = test_rand() % (64 + 1 + 9);
-        forge(blob, bad, word, test_rand_value());
+        forge(blob, bad, word, test_rng_word(&test_default_rng));
         psxgte_state t, before;
         test_random_state(&t);
         before = t;
@@ -289,12 +289,12 @@ static void test_keeps_hooks(void)
 int main(int argc, char **argv)
 {
     test_vectors tv;
-    test_load_vectors(&tv, argc, argv);
+    test_load_vectors(&tv, 1, argc, argv);
     test_layout();
     test_round_trips(&tv);
     test_corruption();
     test_invariants();
     test_keeps_hooks();
     test_free_vectors(&tv);
-    return test_finish("savestate");
+    return test_summary();
 }

@@ -16,19 +16,8 @@
 #include "psxgte.h"
 #include "raster.h"
 #include "scene.h"
+#include "test_util.h"
 #include "util.h"
-
-static int failures;
-
-#define CHECK(cond, ...)                                                                  \
-    do {                                                                                  \
-        if (!(cond)) {                                                                    \
-            failures++;                                                                   \
-            printf("FAIL %s:%d: ", __FILE__, __LINE__);                                   \
-            printf(__VA_ARGS__);                                                          \
-            printf("\n");                                                                 \
-        }                                                                                 \
-    } while (0)
 
 static uint32_t be32(const uint8_t *p)
 {
@@ -306,7 +295,10 @@ static int parse_value(const char *s, uint32_t *v)
 }
 
 /* Execute a scene trace's statements again and compare every read. Only
- * the statements scene traces use are understood. */
+ * the statements scene traces use are understood. The reads were written
+ * by psxgte itself when the golden trace was made, so this detects a
+ * change of behaviour, not an error: the hardware vectors and the
+ * independent checks of the tiers do that. */
 static void check_trace(const char *path)
 {
     char *text, err[256];
@@ -342,9 +334,8 @@ static void check_trace(const char *path)
                 psxgte_write(&s, (unsigned)reg, v);
             } else {
                 reads++;
-                if (psxgte_read(&s, (unsigned)reg) != v && bad++ < 5)
-                    CHECK(0, "%s:%ld: %s reads %08x", path, line, tok[1],
-                          psxgte_read(&s, (unsigned)reg));
+                bad += !CHECK(psxgte_read(&s, (unsigned)reg) == v, "%s:%ld: %s reads %08x",
+                              path, line, tok[1], psxgte_read(&s, (unsigned)reg));
             }
         } else {
             int op = util_parse_opcode(tok[0]);
@@ -385,6 +376,5 @@ int main(int argc, char **argv)
     test_light_matrix();
     for (int i = 1; i < argc; i++)
         check_trace(argv[i]);
-    printf("%s\n", failures ? "FAILED" : "all passed");
-    return failures ? 1 : 0;
+    return test_summary();
 }

@@ -50,5 +50,5 @@ int main(void)
     /* A stall never wraps, however far apart the cycles are. */
     t.busy_until = UINT64_MAX;
     CHECK(psxgte_timing_stall(&t, 0) == UINT32_MAX, "huge stall saturates");
-    return test_finish("timing");
+    return test_summary();
 }

@@ -12,23 +12,19 @@
  * Exit 0 if all hold, 1 otherwise (the first failures are printed).
  * SPDX-License-Identifier: MIT
  */
-#include <stdio.h>
-#include <stdlib.h>
-
-#include "psxgte.h"
 #include "stiff.h"
-#include "vec.h"
+#include "test_util.h"
 
 typedef struct totals {
-    unsigned long cases, failures;
+    unsigned long cases;
 } totals;
 
-static void fail(totals *t, const char *name, uint32_t cmd, const char *what, unsigned reg,
-                 uint32_t a, uint32_t b)
+/* One property of one case: the case, the command and the register named. */
+static void check(int ok, const char *name, uint32_t cmd, const char *what, unsigned reg,
+                  uint32_t a, uint32_t b)
 {
-    if (t->failures++ < 20)
-        printf("FAIL %s (cmd %07x): %s %s: %08x vs %08x\n", name, cmd, what,
-               psxgte_reg_name(reg) ? psxgte_reg_name(reg) : "?", a, b);
+    CHECK(ok, "%s (cmd %07x): %s %s: %08x vs %08x", name, (unsigned)cmd, what,
+          psxgte_reg_name(reg) ? psxgte_reg_name(reg) : "?", (unsigned)a, (unsigned)b);
 }
 
 static int in_s16(uint32_t v)
@@ -60,17 +56,16 @@ static void check_state(totals *t, const char *name, const psxgte_state *s0, uin
     psxgte_execute_tier(&f, cmd, PSXGTE_TIER_FLOAT);
 
     for (unsigned r = 0; r < 64; r++) {
-        uint32_t ve = psxgte_read(&e, r);
-        if (r == PSXGTE_FLAG) {
-            if (psxgte_read(&n, r) != psxgte_read(s0, r))
-                fail(t, name, cmd, "noflags changed", r, psxgte_read(&n, r), psxgte_read(s0, r));
-        } else if (psxgte_read(&n, r) != ve) {
-            fail(t, name, cmd, "noflags differs from exact", r, psxgte_read(&n, r), ve);
-        }
-        if (psxgte_read(&p, r) != ve)
-            fail(t, name, cmd, "precise differs from exact", r, psxgte_read(&p, r), ve);
+        uint32_t ve = psxgte_read(&e, r), vn = psxgte_read(&n, r), vp = psxgte_read(&p, r);
+        if (r == PSXGTE_FLAG)
+            check(vn == psxgte_read(s0, r), name, cmd, "noflags changed", r, vn,
+                  psxgte_read(s0, r));
+        else
+            check(vn == ve, name, cmd, "noflags differs from exact", r, vn, ve);
+        check(vp == ve, name, cmd, "precise differs from exact", r, vp, ve);
     }
     unsigned pushes = gen_colour_pushes(op);
+    uint32_t rgbc_code = psxgte_read(s0, PSXGTE_RGBC) >> 24;
     for (unsigned k = 3 - pushes; k < 3; k++) {
         float v[3];
         uint32_t rgb = psxgte_read(&p, PSXGTE_RGB0 + k);
@@ -78,43 +73,40 @@ static void check_state(totals *t, const char *name, const psxgte_state *s0, uin
         for (unsigned c = 0; c < 3; c++) {
             uint32_t byte = (rgb >> (8 * c)) & 0xFFu;
             uint32_t back = !(v[c] >= 0.0f) ? 0 : v[c] >= 256.0f ? 255 : (uint32_t)v[c];
-            if (!is_finite(v[c]) || back != byte)
-                fail(t, name, cmd, "precise colour does not round back", PSXGTE_RGB0 + k, back,
-                     byte);
+            check(is_finite(v[c]) && back == byte, name, cmd,
+                  "precise colour does not round back", PSXGTE_RGB0 + k, back, byte);
         }
         /* FLOAT keeps CODE of every push. */
         uint32_t code = psxgte_read(&f, PSXGTE_RGB0 + k) >> 24;
-        if (code != psxgte_read(s0, PSXGTE_RGBC) >> 24)
-            fail(t, name, cmd, "float lost CODE", PSXGTE_RGB0 + k, code,
-                 psxgte_read(s0, PSXGTE_RGBC) >> 24);
+        check(code == rgbc_code, name, cmd, "float lost CODE", PSXGTE_RGB0 + k, code, rgbc_code);
     }
 
     /* FLOAT bounds. */
+    int projects = op == PSXGTE_OP_RTPS || op == PSXGTE_OP_RTPT || op == 0;
     for (unsigned r = PSXGTE_IR1; r <= PSXGTE_IR3; r++) {
         uint32_t v = psxgte_read(&f, r);
-        if (!in_s16(v))
-            fail(t, name, cmd, "float IR outside s16", r, v, 0);
-        if (writes_ir(op) && PSXGTE_CMD_LM(cmd) && v >= 0x80000000u)
-            fail(t, name, cmd, "float IR negative with lm=1", r, v, 0);
+        check(in_s16(v), name, cmd, "float IR outside s16", r, v, 0);
+        check(!(writes_ir(op) && PSXGTE_CMD_LM(cmd) && v >= 0x80000000u), name, cmd,
+              "float IR negative with lm=1", r, v, 0);
     }
-    if (psxgte_read(&f, PSXGTE_IR0) > 0x1000 &&
-        (op == PSXGTE_OP_RTPS || op == PSXGTE_OP_RTPT || op == 0))
-        fail(t, name, cmd, "float IR0 outside 0..0x1000", PSXGTE_IR0, psxgte_read(&f, PSXGTE_IR0), 0);
+    uint32_t ir0 = psxgte_read(&f, PSXGTE_IR0);
+    check(!projects || ir0 <= 0x1000, name, cmd, "float IR0 outside 0..0x1000", PSXGTE_IR0, ir0,
+          0);
     for (unsigned r = PSXGTE_SZ0; r <= PSXGTE_SZ3; r++)
-        if (psxgte_read(&f, r) > 0xFFFF)
-            fail(t, name, cmd, "float SZ outside 0..0xFFFF", r, psxgte_read(&f, r), 0);
-    if (psxgte_read(&f, PSXGTE_OTZ) > 0xFFFF)
-        fail(t, name, cmd, "float OTZ outside 0..0xFFFF", PSXGTE_OTZ, psxgte_read(&f, PSXGTE_OTZ), 0);
-    if (op == PSXGTE_OP_RTPS || op == PSXGTE_OP_RTPT || op == 0) {
+        check(psxgte_read(&f, r) <= 0xFFFF, name, cmd, "float SZ outside 0..0xFFFF", r,
+              psxgte_read(&f, r), 0);
+    uint32_t otz = psxgte_read(&f, PSXGTE_OTZ);
+    check(otz <= 0xFFFF, name, cmd, "float OTZ outside 0..0xFFFF", PSXGTE_OTZ, otz, 0);
+    if (projects) {
         uint32_t sxy = psxgte_read(&f, PSXGTE_SXY2);
         int32_t x = (int16_t)(sxy & 0xFFFFu), y = (int16_t)(sxy >> 16);
-        if (x < -0x400 || x > 0x3FF || y < -0x400 || y > 0x3FF)
-            fail(t, name, cmd, "float SXY2 outside -0x400..0x3FF", PSXGTE_SXY2, sxy, 0);
+        check(x >= -0x400 && x <= 0x3FF && y >= -0x400 && y <= 0x3FF, name, cmd,
+              "float SXY2 outside -0x400..0x3FF", PSXGTE_SXY2, sxy, 0);
     }
     uint32_t fl = psxgte_read(&f, PSXGTE_FLAG);
     int summary = (fl & PSXGTE_FLAG_ERROR_MASK) != 0;
-    if ((fl & 0xFFFu) || summary != ((fl >> 31) != 0))
-        fail(t, name, cmd, "float FLAG malformed", PSXGTE_FLAG, fl, 0);
+    check(!(fl & 0xFFFu) && summary == ((fl >> 31) != 0), name, cmd, "float FLAG malformed",
+          PSXGTE_FLAG, fl, 0);
 }
 
 static void on_generated(const gen_case *c, void *ctx)
@@ -128,16 +120,12 @@ static void on_generated(const gen_case *c, void *ctx)
 
 int main(int argc, char **argv)
 {
-    totals t = {0, 0};
-    char err[512];
-    for (int i = 1; i < argc; i++) {
-        vec_file vf;
-        if (vec_load(argv[i], &vf, err, sizeof err)) {
-            fprintf(stderr, "%s\n", err);
-            return 2;
-        }
-        for (size_t k = 0; k < vf.ncases; k++) {
-            const vec_case *c = &vf.cases[k];
+    totals t = {0};
+    test_vectors tv;
+    test_load_vectors(&tv, 1, argc, argv);
+    for (size_t fi = 0; fi < tv.nfiles; fi++) {
+        for (size_t k = 0; k < tv.files[fi].ncases; k++) {
+            const vec_case *c = &tv.files[fi].cases[k];
             if (!c->has_command)
                 continue;
             psxgte_state s;
@@ -145,11 +133,10 @@ int main(int argc, char **argv)
             vec_apply_writes(c, &s);
             check_state(&t, c->name, &s, c->command);
         }
-        vec_free(&vf);
     }
+    test_free_vectors(&tv);
     unsigned long from_files = t.cases;
     unsigned long generated = stiff_generate(on_generated, &t);
-    printf("%lu cases (%lu from files, %lu generated), %lu failures\n", t.cases, from_files,
-           generated, t.failures);
-    return t.failures ? 1 : 0;
+    printf("%lu cases (%lu from files, %lu generated)\n", t.cases, from_files, generated);
+    return test_summary();
 }
