@@ -128,8 +128,10 @@ add_test(NAME scene.unwritable
           -DSCENE=${PROJECT_SOURCE_DIR}/examples/scenes/cube-saturate.scene
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/unwritable
           -P ${CMAKE_CURRENT_SOURCE_DIR}/scene_unwritable.cmake)
-add_test(NAME scene.usage COMMAND psxgte_cli scene)
-set_tests_properties(scene.usage PROPERTIES WILL_FAIL ON)
+# No scene file: exit 2 with the usage text, nothing written.
+add_test(NAME scene.usage
+  COMMAND ${EXPECT_SH} 2 "^usage: psxgte scene FILE \\[--trace OUT\\] \\[--image OUT\\.png\\]$"
+          $<TARGET_FILE:psxgte_cli> scene)
 
 # ---------------------------------------------------------------- traces
 set(TRACE_DATA ${PROJECT_SOURCE_DIR}/tests/data)
@@ -195,6 +197,7 @@ foreach(bad
     "field_range.trace:1:9: field sf='2' out of range"
     "cmd_wide.trace:1:5: command word wider than 25 bits"
     "truncated.trace:2:11: truncated"
+    "extra.trace:2:9: unexpected text '4'"
     "truncated.vec:3:1: file ends inside case 'a'"
     "garbage.bin:1:[0-9]+: binary data")
   string(REGEX MATCH "^[^:]+" file "${bad}")
@@ -233,10 +236,18 @@ add_test(NAME trace.held_report
 add_test(NAME trace.stream_report
   COMMAND ${EXPECT} "-DARGS=replay|--stream|${TRACE_DATA}/fail.trace|${TRACE_DATA}/bad/unknown_reg.trace"
           -DRC=2 "-DOUT1=fail\\.trace:24: wrong:  RGB0 " "-DNOT1=passed" ${EXPECT_SCRIPT})
-# The benchmark runs (its figures are not checked: it is not a timed test).
+# The benchmark: its counts are those of the file (size from CMake, 79
+# statements and 8 commands in fifo.trace), each phase reports a time, a
+# rate and its ratio to tokenising. The times themselves are not checked:
+# this is not a timed test.
+file(SIZE ${TRACE_DATA}/fifo.trace fifo_bytes)
+set(bench_row "[0-9]+\\.[0-9]+ ms +[0-9]+\\.[0-9]+ MB/s +[0-9]+ commands/s +[0-9]+\\.[0-9]+x tokenise\n")
 add_test(NAME trace.bench_runs
   COMMAND ${EXPECT} "-DARGS=replay|--bench|${TRACE_DATA}/fifo.trace"
-          "-DOUT1=^bench: 1 file\\(s\\)" "-DOUT2=replay \\(parse \\+ execute\\)" ${EXPECT_SCRIPT})
+          "-DOUT1=^bench: 1 file\\(s\\), ${fifo_bytes} bytes, [1-9][0-9]* tokens, 79 statements, 8 commands\n"
+          "-DOUT2=\n  read \\+ tokenise +${bench_row}"
+          "-DOUT3=\n  parse only +${bench_row}"
+          "-DOUT4=\n  replay \\(parse \\+ execute\\) +${bench_row}$" ${EXPECT_SCRIPT})
 
 # ---------------------------------------------------------------- tiers
 # Hand-derived specification cases, then the tier properties (docs/tiers.md)

@@ -131,18 +131,84 @@ static void test_flag_write(void)
     CHECK_EQ(psxgte_read(&s, PSXGTE_FLAG), 0x81000000u);
 }
 
+/* The test's own model of the register file (docs/gte-spec.md section 2):
+ * what a store keeps of a value, and what a read returns of the stored
+ * words. psxgte_get_raw and psxgte_set_raw are checked against it. */
+static int is_sext(unsigned r)
+{
+    return r == PSXGTE_VZ0 || r == PSXGTE_VZ1 || r == PSXGTE_VZ2 ||
+           (r >= PSXGTE_IR0 && r <= PSXGTE_IR3) || r == PSXGTE_RT33 || r == PSXGTE_L33 ||
+           r == PSXGTE_LB3 || r == PSXGTE_H || r == PSXGTE_DQA || r == PSXGTE_ZSF3 ||
+           r == PSXGTE_ZSF4;
+}
+
+static void model_store(uint32_t m[64], unsigned r, uint32_t v)
+{
+    if (r >= 64 || r == PSXGTE_IRGB || r == PSXGTE_ORGB || r == PSXGTE_LZCR)
+        return;
+    if (r == PSXGTE_SXYP)
+        m[PSXGTE_SXY2] = v;
+    else if (is_sext(r))
+        m[r] = (v & 0x8000u) ? v | 0xFFFF0000u : v & 0xFFFFu;
+    else if (r == PSXGTE_OTZ || (r >= PSXGTE_SZ0 && r <= PSXGTE_SZ3))
+        m[r] = v & 0xFFFFu;
+    else if (r == PSXGTE_FLAG)
+        m[r] = v & 0x7FFFF000u;
+    else
+        m[r] = v;
+}
+
+static uint32_t model_read(const uint32_t m[64], unsigned r)
+{
+    if (r >= 64)
+        return 0;
+    if (r == PSXGTE_SXYP)
+        return m[PSXGTE_SXY2];
+    if (r == PSXGTE_IRGB || r == PSXGTE_ORGB) {
+        uint32_t out = 0;
+        for (unsigned c = 0; c < 3; c++) {
+            int32_t ir = (int32_t)(int16_t)(m[PSXGTE_IR1 + c] & 0xFFFFu);
+            int32_t five = ir < 0 ? 0 : ir / 128 > 0x1F ? 0x1F : ir / 128;
+            out |= (uint32_t)five << (5 * c);
+        }
+        return out;
+    }
+    if (r == PSXGTE_LZCR) {
+        uint32_t v = m[PSXGTE_LZCS], top = v >> 31, n = 0;
+        while (n < 32 && ((v >> (31 - n)) & 1u) == top)
+            n++;
+        return n;
+    }
+    if (r == PSXGTE_FLAG)
+        return m[r] | ((m[r] & 0x7F87E000u) ? 0x80000000u : 0);
+    return m[r];
+}
+
 static void test_raw(void)
 {
     psxgte_state s;
+    uint32_t m[64] = {0};
     psxgte_reset(&s);
     psxgte_set_raw(&s, PSXGTE_IRGB, 0x7FFF); /* derived: ignored */
     CHECK_EQ(psxgte_read(&s, PSXGTE_IR1), 0u);
     psxgte_set_raw(&s, PSXGTE_VZ0, 0x00018000);
+    model_store(m, PSXGTE_VZ0, 0x00018000);
     CHECK_EQ(psxgte_get_raw(&s, PSXGTE_VZ0), 0xFFFF8000u);
     psxgte_set_raw(&s, 64, 1); /* out of range: ignored */
     CHECK_EQ(psxgte_get_raw(&s, 64), 0u);
-    for (unsigned r = 0; r < 64; r++)
-        CHECK_EQ(psxgte_get_raw(&s, r), psxgte_read(&s, r));
+    /* Random stores of every register, each followed by a read of all. */
+    for (int i = 0; i < 4000; i++) {
+        unsigned r = test_rand() % 65;
+        uint32_t v = test_rng_word(&test_default_rng);
+        psxgte_set_raw(&s, r, v);
+        model_store(m, r, v);
+        for (unsigned q = 0; q < 65; q++)
+            CHECK(psxgte_get_raw(&s, q) == model_read(m, q),
+                  "after set_raw(%s, %08x): get_raw(%s) = %08x, model %08x",
+                  r < 64 ? psxgte_reg_name(r) : "64", (unsigned)v,
+                  q < 64 ? psxgte_reg_name(q) : "64", (unsigned)psxgte_get_raw(&s, q),
+                  (unsigned)model_read(m, q));
+    }
 }
 
 static void test_moves(void)
