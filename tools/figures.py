@@ -1,0 +1,442 @@
+#!/usr/bin/env python3
+"""Regenerate (or check) the figures in README.md and docs/.
+
+Every figure that is not a wall time sits between region markers in the
+markdown,
+
+    <!-- figures:NAME -->...<!-- /figures -->
+
+(on one line for a single number, or around a block for a table), and is
+produced here from a command of the repository:
+
+    vectors       psxgte check --quiet vectors/*.vec          (exact)
+    errors        psxgte report: float / precise error table   (exact)
+    sizes         psxgte report: library and program sizes     (exact, one compiler)
+    peers         tools/peers.csv: the peer comparison         (exact)
+    ir.execute    tools/callgrind_table.py                     (within 2 %)
+    ir.decoded    tools/callgrind_table.py --path decoded      (within 2 %)
+    ir.batch      tools/callgrind_table.py --batch avx2        (within 2 %)
+    ir.batch.sse41 tools/callgrind_table.py --batch sse4.1     (within 2 %)
+
+docs/report.md, report.csv and report.svg are written by `psxgte report`
+as a whole; --check compares them too, leaving out what the report marks
+as timing. Sizes depend on the compiler: the committed ones name theirs,
+and under another compiler or flags they are skipped with a message.
+
+usage: tools/figures.py [--psxgte build/psxgte] [--check] [--only GROUP,...]
+  GROUP: cheap (vectors errors sizes peers report), callgrind (the ir.*
+  regions, slow), or region names. Without --check the files are
+  rewritten in place. Exit 0 all match (or written), 1 a figure differs,
+  2 bad usage or a command failed, 77 (--check) nothing was compared
+  because every selected region was skipped.
+Standard library only.
+"""
+import argparse
+import csv
+import glob
+import io
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+REGION = re.compile(r"(<!-- figures:([\w.-]+) -->)(.*?)(<!-- /figures -->)", re.S)
+CHEAP = ["vectors", "errors", "sizes", "peers", "report"]
+CALLGRIND = ["ir.execute", "ir.decoded", "ir.batch", "ir.batch.sse41"]
+TOLERANCE = {name: 0.02 for name in CALLGRIND}
+
+
+class Skip(Exception):
+    """A region that cannot be compared on this build (said why)."""
+
+
+class Failed(Exception):
+    """A command that produces figures failed."""
+
+
+def run(cmd, **kw):
+    p = subprocess.run(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                       universal_newlines=True, **kw)
+    return p
+
+
+def fmt_err(v):
+    """The error format of psxgte report (3 significant digits)."""
+    if v == 0:
+        return "0"
+    return ("%.2g" if v < 0.01 else "%.3g") % v
+
+
+class Sources:
+    """The commands behind the figures, each run at most once."""
+
+    def __init__(self, psxgte):
+        self.psxgte = psxgte
+        self.cache = {}
+        self.tmp = tempfile.TemporaryDirectory()
+
+    def get(self, key, make):
+        if key not in self.cache:
+            self.cache[key] = make()
+        return self.cache[key]
+
+    def check(self):
+        def make():
+            vecs = sorted(glob.glob(os.path.join(ROOT, "vectors", "*.vec")))
+            p = run([self.psxgte, "check", "--quiet"] + vecs)
+            m = re.search(r"^(\d+) passed, (\d+) failed", p.stdout, re.M)
+            if not m or p.returncode != 0:
+                raise Failed("psxgte check failed (exit %d): %s" % (p.returncode,
+                                                                   p.stdout + p.stderr))
+            return int(m.group(1))
+        return self.get("check", make)
+
+    def report(self):
+        """psxgte report into a scratch directory: (dir, csv rows, md text)."""
+        def make():
+            out = os.path.join(self.tmp.name, "report")
+            p = run([self.psxgte, "report", "--out", out,
+                     "--vectors", os.path.join(ROOT, "vectors")])
+            if p.returncode != 0:
+                raise Failed("psxgte report failed (exit %d): %s" % (p.returncode, p.stderr))
+            with open(os.path.join(out, "report.csv")) as f:
+                rows = list(csv.DictReader(f))
+            with open(os.path.join(out, "report.md")) as f:
+                md = f.read()
+            return out, rows, md
+        return self.get("report", make)
+
+    def callgrind(self, *args):
+        def make():
+            cmd = [sys.executable, os.path.join(ROOT, "tools", "callgrind_table.py"),
+                   "--bench", self.psxgte, "--format", "csv"] + list(args)
+            p = run(cmd)
+            # callgrind_table.py exits 1 when a goal is missed: the figures stand
+            if p.returncode not in (0, 1) or not p.stdout.strip():
+                raise Failed("%s failed (exit %d): %s" % (" ".join(cmd), p.returncode, p.stderr))
+            return list(csv.DictReader(io.StringIO(p.stdout)))
+        return self.get(("callgrind",) + args, make)
+
+
+def table(header, rows, align):
+    out = ["| " + " | ".join(header) + " |",
+           "|" + "|".join("--:" if a == "r" else "---" for a in align) + "|"]
+    out += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
+    return "\n".join(out)
+
+
+def report_section(md, name):
+    m = re.search(r"<!-- report:%s -->\n(.*?)<!-- /report -->" % re.escape(name), md, re.S)
+    if not m:
+        raise Failed("psxgte report wrote no '%s' section" % name)
+    return m.group(1).rstrip("\n")
+
+
+# ------------------------------------------------------------ generators
+
+def gen_vectors(src):
+    return str(src.check())
+
+
+def gen_errors(src):
+    _, rows, _ = src.report()
+    by = {(r["command"], r["tier"]): r for r in rows}
+    commands = []
+    for r in rows:
+        if r["command"] not in commands:
+            commands.append(r["command"])
+    out = []
+    for c in commands:
+        fl, pr = by[(c, "float")], by[(c, "precise")]
+        if fl["scene_cases"] == "0":
+            out.append([c, "not built", "", ""])
+            continue
+        if c == "MVMVA":  # no colour: IR units
+            out.append([c, "%s / %s (IR)" % (fmt_err(float(fl["scene_ir_mean"])),
+                                             fmt_err(float(fl["scene_ir_max"]))),
+                        "exact", "- (no colour)"])
+        else:
+            out.append([c, "%s / %s" % (fmt_err(float(fl["scene_colour_mean"])),
+                                        fmt_err(float(fl["scene_colour_max"]))),
+                        "exact", "%s / %s" % (fmt_err(float(pr["scene_colour_mean"])),
+                                              fmt_err(float(pr["scene_colour_max"])))])
+    return table(["command", "float: error (mean / max)", "precise: bytes",
+                  "precise: extra fraction (mean / max)"], out, "lrrr")
+
+
+def gen_sizes(src):
+    _, _, md = src.report()
+    return report_section(md, "sizes")
+
+
+def read_peers():
+    with open(os.path.join(ROOT, "tools", "peers.csv")) as f:
+        return list(csv.DictReader(line for line in f if not line.startswith("#")))
+
+
+def gen_peers(src):
+    out = []
+    for p in read_peers():
+        flagged = [(int(p[k]), n) for k, n in (("duckstation", "DuckStation"),
+                                               ("pcsx_rearmed", "pcsx_rearmed")) if p[k]]
+        best, who = min(flagged)
+        own = int(p["psxgte_harness"])
+        ratio = own / best
+        verdict = "faster" if ratio < 1 else "slower" if ratio > 1 else "level"
+        cell = lambda k: p[k] if p[k] else "-"
+        out.append(["%s %s" % (p["command"], p["word"]), cell("duckstation"),
+                    cell("pcsx_rearmed"), cell("pcsx_rearmed_nf"), str(own),
+                    "%.2f (%s than %s)" % (ratio, verdict, who) if verdict != "level"
+                    else "1.00 (level with %s)" % who])
+    return table(["command word", "DuckStation", "pcsx_rearmed", "rearmed flag-less",
+                  "psxgte exact", "psxgte / best flagged peer"], out, "lrrrrl")
+
+
+def words_table(rows):
+    return [["%s %s" % (mnemonic(r["command"]), r["command"]),
+             "%.0f" % float(r["exact"]), "%.0f" % float(r["noflags"])] for r in rows]
+
+
+MNEMONICS = {}
+
+
+def mnemonic(word):
+    if not MNEMONICS:
+        for p in read_peers():
+            MNEMONICS[int(p["word"], 16)] = p["command"]
+    return MNEMONICS.get(int(word, 16), "")
+
+
+def gen_ir_execute(src):
+    return table(["command word", "psxgte exact (Ir)", "psxgte no-flags (Ir)"],
+                 words_table(src.callgrind()), "lrr")
+
+
+def gen_ir_decoded(src):
+    return table(["command word", "psxgte exact (Ir)", "psxgte no-flags (Ir)"],
+                 words_table(src.callgrind("--path", "decoded")), "lrr")
+
+
+def batch_rows(rows):
+    out = []
+    for r in rows:
+        name = "RTPT + NCDT triangle" if int(r["command"], 16) == 0x0280030 \
+            else mnemonic(r["command"])
+        out.append([name, "%.0f" % float(r["single_exact"]), "%.1f" % float(r["batch_exact"]),
+                    "%.1fx" % float(r["ratio_exact"]), "%.0f" % float(r["single_noflags"]),
+                    "%.1f" % float(r["batch_noflags"]), "%.1fx" % float(r["ratio_noflags"])])
+    return out
+
+
+def gen_ir_batch(src):
+    return table(["command", "single exact", "AVX2 exact", "ratio", "single noflags",
+                  "AVX2 noflags", "ratio"], batch_rows(src.callgrind("--batch", "avx2")),
+                 "lrrrrrr")
+
+
+def gen_ir_batch_sse41(src):
+    return table(["command", "single exact", "SSE4.1 exact", "ratio", "single noflags",
+                  "SSE4.1 noflags", "ratio"], batch_rows(src.callgrind("--batch", "sse4.1")),
+                 "lrrrrrr")
+
+
+GENERATORS = {
+    "vectors": gen_vectors,
+    "errors": gen_errors,
+    "sizes": gen_sizes,
+    "peers": gen_peers,
+    "ir.execute": gen_ir_execute,
+    "ir.decoded": gen_ir_decoded,
+    "ir.batch": gen_ir_batch,
+    "ir.batch.sse41": gen_ir_batch_sse41,
+}
+
+
+# ------------------------------------------------------------ comparing
+
+NUMBER = re.compile(r"(\d+(?:\.\d+)?)")
+
+
+def differences(old, new, tol):
+    """Lines of old that differ from new; numbers may differ by tol (relative)."""
+    out = []
+    a, b = old.strip("\n").split("\n"), new.strip("\n").split("\n")
+    if len(a) != len(b):
+        out.append("%d lines committed, %d measured" % (len(a), len(b)))
+    for i, (x, y) in enumerate(zip(a, b)):
+        if x == y:
+            continue
+        tx, ty = NUMBER.split(x), NUMBER.split(y)
+        same = len(tx) == len(ty) and tol > 0
+        if same:
+            for k, (p, q) in enumerate(zip(tx, ty)):
+                if k % 2 == 0:
+                    same = same and p == q
+                else:
+                    u, v = float(p), float(q)
+                    same = same and abs(u - v) <= tol * max(abs(u), abs(v))
+        if not same:
+            out.append("line %d\n    committed: %s\n    measured:  %s" % (i + 1, x, y))
+    return out
+
+
+def sizes_pin(text):
+    m = re.search(r"^Built with (.*?)[.:]?$", text, re.M)
+    return m.group(1) if m else None
+
+
+def check_sizes(old, new):
+    """Sizes compare only under the compiler and flags they were measured with."""
+    pin, have = sizes_pin(old), sizes_pin(new)
+    if "not available" in new:
+        raise Skip("this build has no size variants (configure with -DPSXGTE_SIZE_VARIANTS=ON)")
+    if pin != have:
+        raise Skip("the committed sizes are for %s; this build is %s" % (pin, have))
+
+
+def strip_timing(md):
+    md = re.sub(r"<!-- report:timing -->\n.*?<!-- /report -->\n?", "", md, flags=re.S)
+    return md
+
+
+def check_report(src, only_sizes_ok):
+    """docs/report.md and report.csv against a fresh psxgte report, timing left out."""
+    out, rows, md = src.report()
+    msgs = []
+    with open(os.path.join(ROOT, "docs", "report.md")) as f:
+        old = f.read()
+    try:
+        check_sizes(report_section(old, "sizes"), report_section(md, "sizes"))
+        sizes_note = None
+    except Skip as e:
+        sizes_note = "docs/report.md sizes skipped: %s" % e
+        old = re.sub(r"<!-- report:sizes -->\n.*?<!-- /report -->", "", old, flags=re.S)
+        md = re.sub(r"<!-- report:sizes -->\n.*?<!-- /report -->", "", md, flags=re.S)
+    for d in differences(strip_timing(old), strip_timing(md), 0):
+        msgs.append("docs/report.md: " + d)
+    keep = lambda r: {k: v for k, v in r.items() if not k.startswith("ns_")}
+    with open(os.path.join(ROOT, "docs", "report.csv")) as f:
+        committed = [keep(r) for r in csv.DictReader(f)]
+    fresh = [keep(r) for r in rows]
+    if committed != fresh:
+        for i, (x, y) in enumerate(zip(committed, fresh)):
+            if x != y:
+                diff = [k for k in x if x.get(k) != y.get(k)]
+                msgs.append("docs/report.csv: row %d (%s %s): %s committed %s, measured %s"
+                            % (i + 2, y.get("command"), y.get("tier"), diff[0], x.get(diff[0]),
+                               y.get(diff[0])))
+        if len(committed) != len(fresh):
+            msgs.append("docs/report.csv: %d rows committed, %d measured"
+                        % (len(committed), len(fresh)))
+    return msgs, sizes_note
+
+
+def markdown_files():
+    files = [os.path.join(ROOT, "README.md")]
+    files += sorted(glob.glob(os.path.join(ROOT, "docs", "*.md")))
+    return [f for f in files if os.path.basename(f) != "report.md" or
+            os.path.dirname(f) != os.path.join(ROOT, "docs")]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--psxgte", default=os.path.join(ROOT, "build", "psxgte"))
+    ap.add_argument("--check", action="store_true")
+    ap.add_argument("--only", default="cheap,callgrind")
+    a = ap.parse_args()
+    a.psxgte = os.path.abspath(a.psxgte)
+    selected = []
+    for g in a.only.split(","):
+        names = CHEAP if g == "cheap" else CALLGRIND if g == "callgrind" else [g]
+        for n in names:
+            if n not in GENERATORS and n != "report":
+                print("figures: unknown region or group '%s'" % g, file=sys.stderr)
+                return 2
+            if n not in selected:
+                selected.append(n)
+    if not os.access(a.psxgte, os.X_OK):
+        print("figures: %s: cannot run (build it first, or give --psxgte)" % a.psxgte,
+              file=sys.stderr)
+        return 2
+    src = Sources(a.psxgte)
+    differ, compared, skipped, found = [], 0, [], set()
+    try:
+        for path in markdown_files():
+            with open(path) as f:
+                text = f.read()
+            rel = os.path.relpath(path, ROOT)
+
+            def replace(m):
+                nonlocal compared
+                name, body = m.group(2), m.group(3)
+                found.add(name)
+                if name not in GENERATORS:
+                    differ.append("%s: unknown region '%s'" % (rel, name))
+                    return m.group(0)
+                if name not in selected:
+                    return m.group(0)
+                new = GENERATORS[name](src)
+                block = body.startswith("\n")
+                if block:
+                    new = "\n" + new + "\n"
+                if a.check:
+                    try:
+                        if name == "sizes":
+                            check_sizes(body, new)
+                        line = text.count("\n", 0, m.start()) + 1
+                        for d in differences(body, new, TOLERANCE.get(name, 0)):
+                            differ.append("%s:%d: region %s: %s" % (rel, line, name, d))
+                        compared += 1
+                    except Skip as e:
+                        skipped.append("%s: region %s skipped: %s" % (rel, name, e))
+                    return m.group(0)
+                return m.group(1) + new + m.group(4)
+
+            new_text = REGION.sub(replace, text)
+            if not a.check and new_text != text:
+                with open(path + ".tmp", "w") as f:
+                    f.write(new_text)
+                os.replace(path + ".tmp", path)
+                print("figures: wrote %s" % rel)
+        if "report" in selected:
+            if a.check:
+                msgs, note = check_report(src, True)
+                differ += msgs
+                compared += 1
+                if note:
+                    skipped.append(note)
+            else:
+                out, _, _ = src.report()
+                for name in ("report.md", "report.csv", "report.svg"):
+                    with open(os.path.join(out, name), "rb") as f:
+                        data = f.read()
+                    dst = os.path.join(ROOT, "docs", name)
+                    with open(dst + ".tmp", "wb") as f:
+                        f.write(data)
+                    os.replace(dst + ".tmp", dst)
+                print("figures: wrote docs/report.md, report.csv, report.svg")
+    except Failed as e:
+        print("figures: %s" % e, file=sys.stderr)
+        return 2
+    for n in selected:
+        if n != "report" and n not in found:
+            differ.append("no region '%s' in README.md or docs/" % n)
+    for s in skipped:
+        print("figures: " + s)
+    for d in differ:
+        print("figures: " + d)
+    if a.check:
+        print("figures: %d regions compared, %d differ, %d skipped"
+              % (compared, len(differ), len(skipped)))
+        if differ:
+            print("figures: regenerate with python3 tools/figures.py --only %s" % a.only)
+            return 1
+        if compared == 0:
+            return 77
+    return 1 if differ else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
