@@ -24,6 +24,7 @@ as timing. Sizes depend on the compiler: the committed ones name theirs,
 and under another compiler or flags they are skipped with a message.
 
 usage: tools/figures.py [--psxgte build/psxgte] [--check] [--only GROUP,...]
+                        [--callgrind-cache DIR]
   GROUP: cheap (vectors errors sizes peers report), callgrind (the ir.*
   regions, slow), or region names. Without --check the files are
   rewritten in place. Exit 0 all match (or written), 1 a figure differs,
@@ -43,7 +44,8 @@ import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 REGION = re.compile(r"(<!-- figures:([\w.-]+) -->)(.*?)(<!-- /figures -->)", re.S)
-CHEAP = ["vectors", "errors", "sizes", "peers", "report"]
+CMAKE_REGION = re.compile(r"(# figures:([\w.-]+)\n)(.*?)(# /figures)", re.S)
+CHEAP = ["vectors", "scenes", "errors", "sizes", "peers", "report"]
 CALLGRIND = ["ir.execute", "ir.decoded", "ir.batch", "ir.batch.sse41"]
 TOLERANCE = {name: 0.02 for name in CALLGRIND}
 
@@ -72,8 +74,9 @@ def fmt_err(v):
 class Sources:
     """The commands behind the figures, each run at most once."""
 
-    def __init__(self, psxgte):
+    def __init__(self, psxgte, cache=None):
         self.psxgte = psxgte
+        self.cache_dir = cache
         self.cache = {}
         self.tmp = tempfile.TemporaryDirectory()
 
@@ -110,12 +113,21 @@ class Sources:
 
     def callgrind(self, *args):
         def make():
+            saved = None
+            if self.cache_dir:
+                saved = os.path.join(self.cache_dir, "callgrind%s.csv" % "".join(args))
+                if os.path.exists(saved):
+                    with open(saved) as f:
+                        return list(csv.DictReader(f))
             cmd = [sys.executable, os.path.join(ROOT, "tools", "callgrind_table.py"),
                    "--bench", self.psxgte, "--format", "csv"] + list(args)
             p = run(cmd)
             # callgrind_table.py exits 1 when a goal is missed: the figures stand
             if p.returncode not in (0, 1) or not p.stdout.strip():
                 raise Failed("%s failed (exit %d): %s" % (" ".join(cmd), p.returncode, p.stderr))
+            if saved:
+                with open(saved, "w") as f:
+                    f.write(p.stdout)
             return list(csv.DictReader(io.StringIO(p.stdout)))
         return self.get(("callgrind",) + args, make)
 
@@ -138,6 +150,24 @@ def report_section(md, name):
 
 def gen_vectors(src):
     return str(src.check())
+
+
+def gen_scenes(src):
+    """The commands of each bundled scene, as psxgte needs reports them."""
+    names, lines = [], []
+    for scene in sorted(glob.glob(os.path.join(ROOT, "examples", "scenes", "*.scene"))):
+        name = os.path.basename(scene)[:-len(".scene")]
+        trace = os.path.join(src.tmp.name, name + ".trace")
+        p = run([src.psxgte, "scene", scene, "--trace", trace])
+        if p.returncode != 0:
+            raise Failed("psxgte scene %s failed (exit %d): %s" % (scene, p.returncode, p.stderr))
+        p = run([src.psxgte, "needs", trace])
+        m = re.search(r"PSXGTE_COMMANDS=[\"']?([A-Z0-9_,;]+)", p.stdout)
+        if p.returncode != 0 or not m:
+            raise Failed("psxgte needs %s failed (exit %d): %s" % (trace, p.returncode, p.stderr))
+        names.append(name)
+        lines.append("set(PSXGTE_SCENE_SUBSET_%s %s)" % (name, " ".join(re.split("[,;]", m.group(1)))))
+    return "\n".join(["set(PSXGTE_SCENE_SUBSETS %s)" % " ".join(names)] + lines) + "\n"
 
 
 def gen_errors(src):
@@ -191,7 +221,7 @@ def gen_peers(src):
                     "%.2f (%s than %s)" % (ratio, verdict, who) if verdict != "level"
                     else "1.00 (level with %s)" % who])
     return table(["command word", "DuckStation", "pcsx_rearmed", "rearmed flag-less",
-                  "psxgte exact", "psxgte / best flagged peer"], out, "lrrrrl")
+                  "psxgte exact (same harness)", "psxgte / best flagged peer"], out, "lrrrrl")
 
 
 def words_table(rows):
@@ -244,6 +274,7 @@ def gen_ir_batch_sse41(src):
 
 GENERATORS = {
     "vectors": gen_vectors,
+    "scenes": gen_scenes,
     "errors": gen_errors,
     "sizes": gen_sizes,
     "peers": gen_peers,
@@ -336,8 +367,8 @@ def check_report(src, only_sizes_ok):
 def markdown_files():
     files = [os.path.join(ROOT, "README.md")]
     files += sorted(glob.glob(os.path.join(ROOT, "docs", "*.md")))
-    return [f for f in files if os.path.basename(f) != "report.md" or
-            os.path.dirname(f) != os.path.join(ROOT, "docs")]
+    files = [f for f in files if f != os.path.join(ROOT, "docs", "report.md")]
+    return files + [os.path.join(ROOT, "cmake", "PsxgteSceneSubsets.cmake")]
 
 
 def main():
@@ -345,6 +376,8 @@ def main():
     ap.add_argument("--psxgte", default=os.path.join(ROOT, "build", "psxgte"))
     ap.add_argument("--check", action="store_true")
     ap.add_argument("--only", default="cheap,callgrind")
+    ap.add_argument("--callgrind-cache", metavar="DIR",
+                    help="keep (and reuse) callgrind_table.py's output in DIR")
     a = ap.parse_args()
     a.psxgte = os.path.abspath(a.psxgte)
     selected = []
@@ -360,7 +393,7 @@ def main():
         print("figures: %s: cannot run (build it first, or give --psxgte)" % a.psxgte,
               file=sys.stderr)
         return 2
-    src = Sources(a.psxgte)
+    src = Sources(a.psxgte, a.callgrind_cache)
     differ, compared, skipped, found = [], 0, [], set()
     try:
         for path in markdown_files():
@@ -378,8 +411,9 @@ def main():
                 if name not in selected:
                     return m.group(0)
                 new = GENERATORS[name](src)
-                block = body.startswith("\n")
-                if block:
+                if path.endswith(".cmake"):
+                    pass
+                elif body.startswith("\n"):
                     new = "\n" + new + "\n"
                 if a.check:
                     try:
@@ -394,7 +428,7 @@ def main():
                     return m.group(0)
                 return m.group(1) + new + m.group(4)
 
-            new_text = REGION.sub(replace, text)
+            new_text = (CMAKE_REGION if path.endswith(".cmake") else REGION).sub(replace, text)
             if not a.check and new_text != text:
                 with open(path + ".tmp", "w") as f:
                     f.write(new_text)
