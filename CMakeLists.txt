@@ -116,13 +116,16 @@ endfunction()
 
 # ---------------------------------------------------------------- tools
 if(PSXGTE_BUILD_TOOLS OR PSXGTE_BUILD_TESTS)
+  # tools/common <- tools/formats <- tools/render <- tools/cli (and tools/suites
+  # beside formats): each layer includes only the ones before it.
   add_library(psxgte_tools STATIC
-    tools/util.c
-    tools/vec.c
-    tools/lines.c
-    tools/trace.c
-    tools/import.c
-    tools/stiff.c)
+    tools/common/util.c
+    tools/common/textbuf.c
+    tools/formats/vec.c
+    tools/formats/lines.c
+    tools/formats/trace.c
+    tools/formats/import.c
+    tools/suites/stiff.c)
   target_include_directories(psxgte_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
   target_link_libraries(psxgte_tools PUBLIC psxgte)
   set_target_properties(psxgte_tools PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
@@ -130,14 +133,14 @@ if(PSXGTE_BUILD_TOOLS OR PSXGTE_BUILD_TESTS)
   target_compile_definitions(psxgte_tools PRIVATE _POSIX_C_SOURCE=200809L)
 
   add_executable(psxgte_cli
-    tools/psxgte.c
-    tools/cmd_check.c
-    tools/cmd_replay.c
-    tools/cmd_run.c
-    tools/cmd_needs.c
-    tools/cmd_import.c
-    tools/cmd_report.c
-    tools/cmd_bench.c)
+    tools/cli/psxgte.c
+    tools/cli/cmd_check.c
+    tools/cli/cmd_replay.c
+    tools/cli/cmd_run.c
+    tools/cli/cmd_needs.c
+    tools/cli/cmd_import.c
+    tools/cli/cmd_report.c
+    tools/cli/cmd_bench.c)
   set_target_properties(psxgte_cli PROPERTIES OUTPUT_NAME psxgte C_STANDARD 99 C_EXTENSIONS OFF)
   target_compile_options(psxgte_cli PRIVATE ${PSXGTE_WARNINGS})
   target_compile_definitions(psxgte_cli PRIVATE _POSIX_C_SOURCE=200809L)
@@ -145,11 +148,13 @@ if(PSXGTE_BUILD_TOOLS OR PSXGTE_BUILD_TESTS)
 
   # Lit scenes: 'psxgte scene' (docs/scene-format.md)
   target_sources(psxgte_tools PRIVATE
-    tools/png.c tools/raster.c tools/scene.c tools/scene_mesh.c tools/scene_gte.c)
-  target_sources(psxgte_cli PRIVATE tools/cmd_scene.c)
+    tools/formats/png.c tools/formats/tokens.c tools/formats/mesh.c tools/formats/scene.c
+    tools/render/raster.c tools/render/scene_gte.c)
+  target_sources(psxgte_cli PRIVATE tools/cli/cmd_scene.c)
   if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
     # no fused multiply-add: the float conversions round the same everywhere
-    set_source_files_properties(tools/scene.c tools/scene_mesh.c tools/scene_gte.c
+    set_source_files_properties(tools/formats/scene.c tools/formats/mesh.c
+      tools/render/scene_gte.c
       PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
   endif()
   find_library(PSXGTE_LIBM m)

@@ -86,12 +86,12 @@ foreach(scene ${SCENE_EXAMPLES})
   # 'psxgte replay' checks every read of the golden trace, and 'psxgte
   # needs' must list exactly the commands the scene's "# needs:" line names
   # (when those commands are built in)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/tools/cmd_replay.c)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/tools/cli/cmd_replay.c)
     add_test(NAME scene.replay.${stem}
       COMMAND psxgte_cli replay ${SCENE_GOLDEN_DIR}/${stem}.trace)
   endif()
   file(STRINGS ${scene} needs REGEX "^# needs: ")
-  if(EXISTS ${PROJECT_SOURCE_DIR}/tools/cmd_needs.c AND needs)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/tools/cli/cmd_needs.c AND needs)
     string(REGEX REPLACE "^# needs: " "" needs "${needs}")
     string(REPLACE " " "." needs "${needs}")
     add_test(NAME scene.needs.${stem}

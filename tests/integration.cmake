@@ -32,8 +32,8 @@ target_compile_options(psxgte_hooks PRIVATE ${PSXGTE_WARNINGS})
 target_compile_definitions(psxgte_hooks PRIVATE PSXGTE_BUILDING ${PSXGTE_SOURCE_DEFS}
   PUBLIC PSXGTE_ENABLE_HOOKS=1)
 # The vector reader again, against this library instead of psxgte.
-add_library(psxgte_hooks_tools STATIC ${PROJECT_SOURCE_DIR}/tools/util.c
-  ${PROJECT_SOURCE_DIR}/tools/vec.c)
+add_library(psxgte_hooks_tools STATIC ${PROJECT_SOURCE_DIR}/tools/common/util.c
+  ${PROJECT_SOURCE_DIR}/tools/formats/vec.c)
 target_include_directories(psxgte_hooks_tools PUBLIC ${PROJECT_SOURCE_DIR}/tools)
 target_link_libraries(psxgte_hooks_tools PUBLIC psxgte_hooks)
 set_target_properties(psxgte_hooks_tools PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)

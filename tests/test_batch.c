@@ -11,9 +11,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "formats/vec.h"
 #include "psxgte.h"
 #include "ref/ref_states.h"
-#include "vec.h"
 
 enum { MAXN = 41 };
 static unsigned long failures, batches;

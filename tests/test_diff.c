@@ -12,10 +12,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "formats/vec.h"
 #include "psxgte.h"
 #include "ref/ref_gte.h"
 #include "ref/ref_states.h"
-#include "vec.h"
 
 static unsigned long failures;
 

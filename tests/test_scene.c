@@ -12,11 +12,12 @@
 #include <string.h>
 #include <strings.h>
 
-#include "png.h"
+#include "common/util.h"
+#include "formats/png.h"
+#include "formats/tokens.h"
 #include "psxgte.h"
-#include "raster.h"
-#include "scene.h"
-#include "util.h"
+#include "render/raster.h"
+#include "render/scene_gte.h"
 
 static int failures;
 

@@ -10,8 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "formats/vec.h"
 #include "psxgte.h"
-#include "vec.h"
 
 static unsigned long test_failures;
 

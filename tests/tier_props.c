@@ -15,9 +15,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "formats/vec.h"
 #include "psxgte.h"
-#include "stiff.h"
-#include "vec.h"
+#include "suites/stiff.h"
 
 typedef struct totals {
     unsigned long cases, failures;

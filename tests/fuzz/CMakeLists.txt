@@ -5,11 +5,11 @@ if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
 endif()
 set(FUZZ_SAN -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
 set(FUZZ_TOOLS
-  ${PROJECT_SOURCE_DIR}/tools/util.c
-  ${PROJECT_SOURCE_DIR}/tools/vec.c
-  ${PROJECT_SOURCE_DIR}/tools/lines.c
-  ${PROJECT_SOURCE_DIR}/tools/trace.c
-  ${PROJECT_SOURCE_DIR}/tools/import.c)
+  ${PROJECT_SOURCE_DIR}/tools/common/util.c
+  ${PROJECT_SOURCE_DIR}/tools/formats/vec.c
+  ${PROJECT_SOURCE_DIR}/tools/formats/lines.c
+  ${PROJECT_SOURCE_DIR}/tools/formats/trace.c
+  ${PROJECT_SOURCE_DIR}/tools/formats/import.c)
 set(fuzz_trace_SRC fuzz_trace.c)
 set(fuzz_vec_SRC fuzz_vec.c)
 set(fuzz_import_pcsx_SRC fuzz_import.c)

@@ -9,9 +9,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "import.h"
-#include "lines.h"
-#include "trace.h"
+#include "formats/import.h"
+#include "formats/lines.h"
+#include "formats/trace.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {

@@ -8,8 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "raster.h"
-#include "scene.h"
+#include "render/raster.h"
+#include "render/scene_gte.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 

@@ -7,8 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "formats/trace.h"
 #include "psxgte.h"
-#include "trace.h"
 
 /* "fuzz:LINE:COL: text" */
 static void check_error(const char *e)

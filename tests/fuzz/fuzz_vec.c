@@ -1,5 +1,5 @@
 /*
- * Fuzz the .vec reader (tools/vec.c) against the trace reader's .vec
+ * Fuzz the .vec reader (tools/formats/vec.c) against the trace reader's .vec
  * mode: both must accept exactly the same files and give the same cases.
  * SPDX-License-Identifier: MIT
  */
@@ -7,8 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "trace.h"
-#include "vec.h"
+#include "formats/trace.h"
+#include "formats/vec.h"
 
 static int next(trace_reader *r, trace_stmt *st)
 {

@@ -5,11 +5,13 @@
 set(PSXGTE_FUZZ_SCENE_SRC ${CMAKE_CURRENT_LIST_DIR}/../../tools)
 add_executable(fuzz_scene
   ${CMAKE_CURRENT_LIST_DIR}/fuzz_scene.c
-  ${PSXGTE_FUZZ_SCENE_SRC}/scene.c
-  ${PSXGTE_FUZZ_SCENE_SRC}/scene_mesh.c
-  ${PSXGTE_FUZZ_SCENE_SRC}/scene_gte.c
-  ${PSXGTE_FUZZ_SCENE_SRC}/raster.c
-  ${PSXGTE_FUZZ_SCENE_SRC}/util.c)
+  ${PSXGTE_FUZZ_SCENE_SRC}/formats/tokens.c
+  ${PSXGTE_FUZZ_SCENE_SRC}/formats/mesh.c
+  ${PSXGTE_FUZZ_SCENE_SRC}/formats/scene.c
+  ${PSXGTE_FUZZ_SCENE_SRC}/render/scene_gte.c
+  ${PSXGTE_FUZZ_SCENE_SRC}/render/raster.c
+  ${PSXGTE_FUZZ_SCENE_SRC}/common/textbuf.c
+  ${PSXGTE_FUZZ_SCENE_SRC}/common/util.c)
 target_include_directories(fuzz_scene PRIVATE ${PSXGTE_FUZZ_SCENE_SRC})
 target_compile_definitions(fuzz_scene PRIVATE _POSIX_C_SOURCE=200809L)
 target_compile_options(fuzz_scene PRIVATE -g -O1 -ffp-contract=off -fsanitize=fuzzer,address,undefined

@@ -1,0 +1,457 @@
+/*
+ * psxgte bench: wall time per command for every command and tier, or
+ * exactly N runs of one command for instruction counting under callgrind.
+ *
+ * Both modes start from one fixed, realistic register state and, before
+ * every command, copy data registers 0..27 from one of eight fixed input
+ * sets (normals, IR0..3, colours, screen points, depths, MAC1..3). The
+ * refresh keeps every command in its ordinary, unsaturated regime however
+ * many times it runs, and costs the same for every command; `--command
+ * none` runs the refresh alone so it can be subtracted.
+ * SPDX-License-Identifier: MIT
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <time.h>
+
+#include "cli/commands.h"
+#include "common/util.h"
+#include "psxgte.h"
+
+/* Command words as the PS1 SDK issues them. */
+typedef struct bench_cmd {
+    const char *name;
+    uint32_t word;
+} bench_cmd;
+
+static const bench_cmd bench_cmds[] = {
+    {"NCDS", 0x0E80413},  {"NCDT", 0x0F80416},  {"NCCS", 0x108041B},
+    {"NCCT", 0x118043F},  {"CDP", 0x1280414},   {"CC", 0x138041C},
+    {"MVMVA", 0x04A6412}, {"MVMVA", 0x04DA412}, {"DCPL", 0x0680029},
+    {"DPCS", 0x0780010},  {"DPCT", 0x0F8002A},  {"INTPL", 0x0980011},
+    {"NCS", 0x0C8041E},   {"NCT", 0x0D80420},   {"RTPS", 0x0180001},
+    {"RTPT", 0x0280030},  {"NCLIP", 0x1400006}, {"AVSZ3", 0x158002D},
+    {"AVSZ4", 0x168002E}, {"SQR", 0x0A00428},   {"OP", 0x170000C},
+    {"GPF", 0x190003D},   {"GPL", 0x1A0003E},
+};
+#define NUM_BENCH_CMDS (sizeof bench_cmds / sizeof bench_cmds[0])
+#define NUM_INPUTS 8
+#define NUM_REFRESH 28 /* data registers 0..27 */
+
+enum { PATH_EXECUTE, PATH_DECODED, PATH_BATCH };
+static const char *const tier_names[] = {"exact", "noflags", "precise"};
+static const char *const path_names[] = {"execute", "decoded", "batch"};
+
+typedef struct bench_setup {
+    psxgte_state state;
+    uint32_t inputs[NUM_INPUTS][NUM_REFRESH];
+} bench_setup;
+
+static uint32_t pack(int32_t lo, int32_t hi)
+{
+    return ((uint32_t)lo & 0xFFFFu) | ((uint32_t)hi & 0xFFFFu) << 16;
+}
+
+/* Unit normals (1.3.12), used as vertices too: x^2+y^2+z^2 ~ 4096^2. */
+static const int16_t normals[NUM_INPUTS][3] = {
+    {2365, 2365, 2365}, {-2365, 2365, 2365}, {0, 4096, 0},    {2896, 0, -2896},
+    {-1254, -3547, 1448}, {3277, -2458, 0},  {0, 2458, -3277}, {-2896, -2896, 0},
+};
+
+static void bench_init(bench_setup *b, psxgte_tier tier)
+{
+    psxgte_state *s = &b->state;
+    psxgte_reset(s);
+    psxgte_set_tier(s, tier);
+    /* Light directions (rows, normalised), colour matrix up to 0x1000. */
+    psxgte_write(s, PSXGTE_L11L12, pack(2365, 2365));
+    psxgte_write(s, PSXGTE_L13L21, pack(2365, -3277));
+    psxgte_write(s, PSXGTE_L22L23, pack(2458, 0));
+    psxgte_write(s, PSXGTE_L31L32, pack(0, -2458));
+    psxgte_write(s, PSXGTE_L33, 3277);
+    psxgte_write(s, PSXGTE_LR1LR2, pack(0x1000, 0x0800));
+    psxgte_write(s, PSXGTE_LR3LG1, pack(0x0400, 0x0C00));
+    psxgte_write(s, PSXGTE_LG2LG3, pack(0x0A00, 0x0200));
+    psxgte_write(s, PSXGTE_LB1LB2, pack(0x0800, 0x0400));
+    psxgte_write(s, PSXGTE_LB3, 0x1000);
+    psxgte_write(s, PSXGTE_RBK, 0x800);
+    psxgte_write(s, PSXGTE_GBK, 0x780);
+    psxgte_write(s, PSXGTE_BBK, 0x880);
+    psxgte_write(s, PSXGTE_RFC, 0x400);
+    psxgte_write(s, PSXGTE_GFC, 0x600);
+    psxgte_write(s, PSXGTE_BFC, 0x900);
+    /* Rotation by 30 degrees about Y, a scene in front of the camera. */
+    psxgte_write(s, PSXGTE_RT11RT12, pack(3547, 0));
+    psxgte_write(s, PSXGTE_RT13RT21, pack(2048, 0));
+    psxgte_write(s, PSXGTE_RT22RT23, pack(4096, 0));
+    psxgte_write(s, PSXGTE_RT31RT32, pack(-2048, 0));
+    psxgte_write(s, PSXGTE_RT33, 3547);
+    psxgte_write(s, PSXGTE_TRX, 100);
+    psxgte_write(s, PSXGTE_TRY, (uint32_t)-50);
+    psxgte_write(s, PSXGTE_TRZ, 8000);
+    psxgte_write(s, PSXGTE_OFX, 160u << 16);
+    psxgte_write(s, PSXGTE_OFY, 120u << 16);
+    psxgte_write(s, PSXGTE_H, 0x200);
+    psxgte_write(s, PSXGTE_DQA, (uint32_t)-0x80 & 0xFFFFu);
+    psxgte_write(s, PSXGTE_DQB, 0x1400000);
+    psxgte_write(s, PSXGTE_ZSF3, 0x155);
+    psxgte_write(s, PSXGTE_ZSF4, 0x100);
+
+    for (unsigned k = 0; k < NUM_INPUTS; k++) {
+        uint32_t *w = b->inputs[k];
+        memset(w, 0, NUM_REFRESH * sizeof w[0]);
+        for (unsigned v = 0; v < 3; v++) {
+            const int16_t *n = normals[(k + v) % NUM_INPUTS];
+            w[PSXGTE_VXY0 + 2 * v] = pack(n[0], n[1]);
+            w[PSXGTE_VZ0 + 2 * v] = (uint32_t)(int32_t)n[2];
+            w[PSXGTE_SXY0 + v] = pack(40 + 37 * (int32_t)((k + v) % 5), 30 + 23 * (int32_t)v);
+            w[PSXGTE_RGB0 + v] = 0x30000000u | (0x40u + 0x10u * k) << 16 |
+                                 (0x80u + 0x08u * v) << 8 | (0xC0u - 0x10u * k);
+        }
+        w[PSXGTE_RGBC] = 0x30000000u | (0x60u + 0x08u * k) << 16 | 0xA0u << 8 | 0xC0u;
+        w[PSXGTE_IR0] = 0x200u * k;          /* 0 .. 0xE00 */
+        w[PSXGTE_IR1] = 0x400u + 0x100u * k; /* 0x400 .. 0xB00 */
+        w[PSXGTE_IR2] = 0xC00u - 0x80u * k;
+        w[PSXGTE_IR3] = 0x600u + 0x40u * k;
+        for (unsigned z = 0; z < 4; z++)
+            w[PSXGTE_SZ0 + z] = 0x400u + 0x123u * ((k + z) % 7);
+        for (unsigned m = 0; m < 3; m++)
+            w[PSXGTE_MAC1 + m] = 0x300u + 0x40u * (k + m);
+    }
+}
+
+/* One command, N times; the caller's loop variable picks the input set. */
+static void run_execute(bench_setup *b, uint32_t word, unsigned long n)
+{
+    psxgte_state *s = &b->state;
+    for (unsigned long i = 0; i < n; i++) {
+        memcpy(s->reg, b->inputs[i % NUM_INPUTS], sizeof b->inputs[0]);
+        psxgte_execute(s, word);
+    }
+}
+
+static void run_decoded(bench_setup *b, const psxgte_decoded *d, unsigned long n)
+{
+    psxgte_state *s = &b->state;
+    for (unsigned long i = 0; i < n; i++) {
+        memcpy(s->reg, b->inputs[i % NUM_INPUTS], sizeof b->inputs[0]);
+        psxgte_run_decoded(s, d);
+    }
+}
+
+/* Batch path: psxgte_light_batch for the commands it takes (inputs from the
+ * same eight input sets: V0 or V0..V2, or IR1..3), otherwise
+ * psxgte_run_batch writing V0..V2 and IR1..3; RGB and FLAG out. */
+static const uint8_t batch_in[9] = {PSXGTE_VXY0, PSXGTE_VZ0, PSXGTE_VXY1, PSXGTE_VZ1, PSXGTE_VXY2,
+                                    PSXGTE_VZ2, PSXGTE_IR1, PSXGTE_IR2, PSXGTE_IR3};
+static const uint8_t batch_out[2] = {PSXGTE_RGB2, PSXGTE_FLAG};
+static psxgte_batch_impl bench_impl = PSXGTE_BATCH_AUTO;
+
+static void run_batch(bench_setup *b, uint32_t word, unsigned long n)
+{
+    enum { CHUNK = 256 };
+    static uint32_t in[CHUNK * 9], out[CHUNK * 3], flag[CHUNK];
+    unsigned op = word & 0x3Fu;
+    int ir_in = op == PSXGTE_OP_CC || op == PSXGTE_OP_CDP;
+    int triple = op == PSXGTE_OP_NCT || op == PSXGTE_OP_NCCT || op == PSXGTE_OP_NCDT;
+    unsigned words = ir_in ? 3 : triple ? 6 : 2;
+    const uint8_t *regs = ir_in ? batch_in + 6 : batch_in;
+    uint32_t probe = 0;
+    int light = psxgte_light_batch(&b->state, word, 0, in, &probe, NULL, bench_impl) == 0;
+    if (!light)
+        words = 9, regs = batch_in;
+    for (unsigned e = 0; e < CHUNK; e++)
+        for (unsigned i = 0; i < words; i++)
+            in[e * words + i] = b->inputs[e % NUM_INPUTS][regs[i]];
+    psxgte_batch batch = {word, 0, 0, 9, batch_in, 2, batch_out};
+    if (op == PSXGTE_OP_RTPT) {
+        /* whole triangles: RTPT then NCDT, vertices and normals from the sets */
+        static uint32_t tri[CHUNK * 12], geom[CHUNK * 7];
+        for (unsigned e = 0; e < CHUNK; e++)
+            for (unsigned i = 0; i < 12; i++)
+                tri[e * 12 + i] = b->inputs[e % NUM_INPUTS][batch_in[i % 6]];
+        while (n) {
+            unsigned long m = n < CHUNK ? n : CHUNK;
+            psxgte_triangle_batch(&b->state, word, 0x0F80416, m, tri, geom, out, flag, bench_impl);
+            n -= m;
+        }
+        return;
+    }
+    while (n) {
+        unsigned long m = n < CHUNK ? n : CHUNK;
+        if (light)
+            psxgte_light_batch(&b->state, word, m, in, out, flag, bench_impl);
+        else
+            psxgte_run_batch(&b->state, &batch, m, in, out);
+        n -= m;
+    }
+}
+
+static void run_none(bench_setup *b, unsigned long n)
+{
+    psxgte_state *s = &b->state;
+    for (unsigned long i = 0; i < n; i++) {
+        memcpy(s->reg, b->inputs[i % NUM_INPUTS], sizeof b->inputs[0]);
+#if defined(__GNUC__)
+        /* keep the copy: the compiler must assume the state is read */
+        __asm__ volatile("" : : "r"(s) : "memory");
+#endif
+    }
+}
+
+/* Anything not to optimise away, folded into the exit-visible checksum. */
+static uint32_t state_sum(const psxgte_state *s)
+{
+    uint32_t h = 0;
+    for (unsigned i = 0; i < 64; i++)
+        h = h * 31u + s->reg[i];
+    return h;
+}
+
+static double now_ns(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
+}
+
+/* ns per run of `word` (negative: the refresh alone) on one path. */
+static double time_once(psxgte_tier tier, int path, long word, unsigned long n, uint32_t *sum)
+{
+    bench_setup b;
+    bench_init(&b, tier);
+    psxgte_decoded d = psxgte_decode(word < 0 ? 0 : (uint32_t)word, tier);
+    double t0 = now_ns();
+    if (word < 0)
+        run_none(&b, n);
+    else if (path == PATH_DECODED)
+        run_decoded(&b, &d, n);
+    else if (path == PATH_BATCH)
+        run_batch(&b, (uint32_t)word, n);
+    else
+        run_execute(&b, (uint32_t)word, n);
+    double t1 = now_ns();
+    *sum ^= state_sum(&b.state);
+    return (t1 - t0) / (double)n;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+static void bench_usage(FILE *f)
+{
+    fprintf(f,
+            "usage: psxgte bench [--format table|csv|json] [--repeats R] [--iterations N]\n"
+            "       psxgte bench --command C [--tier T] [--path P] --iterations N\n"
+            "  Without --command: for every command (as the PS1 SDK issues it), tier\n"
+            "  and path, ns per command (median of R repeats of N commands, default\n"
+            "  7 x 200000, with min and max) and millions of commands per second, on\n"
+            "  a fixed realistic state cycling through 8 input sets. The input refresh\n"
+            "  is timed alone first and subtracted.\n"
+            "  With --command: run exactly N of that command after the fixed setup\n"
+            "  and print nothing but a checksum, for instruction counts:\n"
+            "    valgrind --tool=callgrind psxgte bench --command NCDS --iterations N\n"
+            "  differs between two N only by the commands run. C is a mnemonic (NCDS,\n"
+            "  MVMVA, ...), a hex command word (0x0E80413), or 'none' (refresh only).\n"
+            "  --tier exact|noflags|precise (default exact)\n"
+            "  --path execute|decoded|batch   psxgte_execute (default), psxgte_run_decoded,\n"
+            "               or the batch path: psxgte_light_batch for NCS/NCT/NCCS/NCCT/\n"
+            "               NCDS/NCDT/CC/CDP (inputs V0, V0..V2 or IR1..3 per element,\n"
+            "               colours and FLAG out), psxgte_run_batch for the others; it\n"
+            "               does its own input writes instead of the refresh; for RTPT,\n"
+            "               psxgte_triangle_batch of RTPT then NCDT (one triangle each)\n"
+            "  --impl auto|scalar|sse4.1|avx2|avx512   batch implementation (default auto)\n");
+}
+
+static int parse_ulong(const char *s, unsigned long *out)
+{
+    char *end;
+    unsigned long v = strtoul(s, &end, 10);
+    if (!*s || *end || s[0] == '-')
+        return 0;
+    *out = v;
+    return 1;
+}
+
+/* Mnemonic, hex word or 'none' (-1); -2 if none of these. */
+static long parse_command(const char *s)
+{
+    if (!strcmp(s, "none"))
+        return -1;
+    for (size_t i = 0; i < NUM_BENCH_CMDS; i++)
+        if (!strcasecmp(bench_cmds[i].name, s))
+            return (long)bench_cmds[i].word;
+    if (s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) {
+        uint32_t w;
+        if (util_parse_hex32(s + 2, strlen(s + 2), &w) == UTIL_HEX_OK && w <= 0x1FFFFFFu)
+            return (long)w;
+    }
+    return -2;
+}
+
+int cmd_bench(int argc, char **argv)
+{
+    const char *format = "table";
+    long word = -2;
+    int have_command = 0, path = PATH_EXECUTE;
+    psxgte_tier tier = PSXGTE_TIER_EXACT;
+    unsigned long iterations = 0, repeats = 7;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        const char *v = i + 1 < argc ? argv[i + 1] : NULL;
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            bench_usage(stdout);
+            return EXIT_PASS;
+        }
+        if (!v) {
+            fprintf(stderr, "psxgte bench: %s needs a value\n", a);
+            return EXIT_BAD_INPUT;
+        }
+        i++;
+        if (!strcmp(a, "--format")) {
+            if (strcmp(v, "table") && strcmp(v, "csv") && strcmp(v, "json")) {
+                fprintf(stderr, "psxgte bench: --format must be table, csv or json\n");
+                return EXIT_BAD_INPUT;
+            }
+            format = v;
+        } else if (!strcmp(a, "--command")) {
+            word = parse_command(v);
+            if (word == -2) {
+                fprintf(stderr, "psxgte bench: unknown command '%s'\n", v);
+                return EXIT_BAD_INPUT;
+            }
+            have_command = 1;
+        } else if (!strcmp(a, "--tier")) {
+            unsigned t = 0;
+            while (t < 3 && strcmp(v, tier_names[t]))
+                t++;
+            if (t == 3) {
+                fprintf(stderr, "psxgte bench: --tier must be exact, noflags or precise\n");
+                return EXIT_BAD_INPUT;
+            }
+            tier = (psxgte_tier)t;
+        } else if (!strcmp(a, "--path")) {
+            if (!strcmp(v, "execute"))
+                path = PATH_EXECUTE;
+            else if (!strcmp(v, "decoded"))
+                path = PATH_DECODED;
+            else if (!strcmp(v, "batch"))
+                path = PATH_BATCH;
+            else {
+                fprintf(stderr, "psxgte bench: --path must be execute, decoded or batch\n");
+                return EXIT_BAD_INPUT;
+            }
+        } else if (!strcmp(a, "--impl")) {
+            static const char *const impls[] = {"auto", "scalar", "sse4.1", "avx2", "avx512"};
+            unsigned m = 0;
+            while (m < 5 && strcmp(v, impls[m]))
+                m++;
+            if (m == 5 || !psxgte_batch_impl_available((psxgte_batch_impl)m)) {
+                fprintf(stderr, "psxgte bench: --impl must be auto, scalar, sse4.1, avx2 or "
+                                "avx512 (and available on this CPU)\n");
+                return EXIT_BAD_INPUT;
+            }
+            bench_impl = (psxgte_batch_impl)m;
+        } else if (!strcmp(a, "--iterations")) {
+            if (!parse_ulong(v, &iterations) || iterations == 0) {
+                fprintf(stderr, "psxgte bench: --iterations must be a positive number\n");
+                return EXIT_BAD_INPUT;
+            }
+        } else if (!strcmp(a, "--repeats")) {
+            if (!parse_ulong(v, &repeats) || repeats == 0 || repeats > 1000) {
+                fprintf(stderr, "psxgte bench: --repeats must be 1..1000\n");
+                return EXIT_BAD_INPUT;
+            }
+        } else {
+            fprintf(stderr, "psxgte bench: unknown option '%s'\n", a);
+            bench_usage(stderr);
+            return EXIT_BAD_INPUT;
+        }
+    }
+
+    if (have_command) {
+        if (!iterations) {
+            fprintf(stderr, "psxgte bench: --command needs --iterations N\n");
+            return EXIT_BAD_INPUT;
+        }
+        bench_setup b;
+        bench_init(&b, tier);
+        if (word < 0) {
+            run_none(&b, iterations);
+        } else if (path == PATH_DECODED) {
+            psxgte_decoded d = psxgte_decode((uint32_t)word, tier);
+            run_decoded(&b, &d, iterations);
+        } else if (path == PATH_BATCH) {
+            run_batch(&b, (uint32_t)word, iterations);
+        } else {
+            run_execute(&b, (uint32_t)word, iterations);
+        }
+        printf("checksum %08x\n", (unsigned)state_sum(&b.state));
+        return EXIT_PASS;
+    }
+
+    if (!iterations)
+        iterations = 200000;
+    double *t = malloc(repeats * sizeof *t);
+    if (!t)
+        return EXIT_BAD_INPUT;
+    uint32_t sum = 0;
+    for (unsigned long r = 0; r < repeats; r++)
+        t[r] = time_once(PSXGTE_TIER_EXACT, PATH_EXECUTE, -1, iterations, &sum);
+    qsort(t, repeats, sizeof *t, cmp_double);
+    double base = t[repeats / 2];
+
+    int csv = !strcmp(format, "csv"), json = !strcmp(format, "json");
+    if (csv)
+        printf("command,word,tier,path,ns_median,ns_min,ns_max,mcommands_per_s\n");
+    else if (json)
+        printf("{\"refresh_ns\": %.3f, \"repeats\": %lu, \"iterations\": %lu, \"rows\": [\n",
+               base, repeats, iterations);
+    else
+        printf("%-6s %-9s %-8s %-8s %9s %9s %9s %10s\n", "cmd", "word", "tier", "path",
+               "ns_med", "ns_min", "ns_max", "Mcmd/s");
+    int first = 1;
+    for (size_t c = 0; c < NUM_BENCH_CMDS; c++) {
+        for (unsigned ti = 0; ti < 3; ti++) {
+            for (int p = PATH_EXECUTE; p <= PATH_BATCH; p++) {
+                for (unsigned long r = 0; r < repeats; r++) {
+                    /* the batch path does its own input writes instead of the refresh */
+                    t[r] = time_once((psxgte_tier)ti, p, (long)bench_cmds[c].word, iterations,
+                                     &sum) - (p == PATH_BATCH ? 0 : base);
+                    if (t[r] < 0)
+                        t[r] = 0;
+                }
+                qsort(t, repeats, sizeof *t, cmp_double);
+                double med = t[repeats / 2], lo = t[0], hi = t[repeats - 1];
+                double rate = med > 0 ? 1e3 / med : 0;
+                const char *nm = bench_cmds[c].name;
+                unsigned w = (unsigned)bench_cmds[c].word;
+                if (csv)
+                    printf("%s,0x%07X,%s,%s,%.2f,%.2f,%.2f,%.1f\n", nm, w, tier_names[ti],
+                           path_names[p], med, lo, hi, rate);
+                else if (json)
+                    printf("%s  {\"command\": \"%s\", \"word\": \"0x%07X\", \"tier\": \"%s\", "
+                           "\"path\": \"%s\", \"ns_median\": %.2f, \"ns_min\": %.2f, "
+                           "\"ns_max\": %.2f, \"mcommands_per_s\": %.1f}",
+                           first ? "" : ",\n", nm, w, tier_names[ti], path_names[p], med, lo,
+                           hi, rate);
+                else
+                    printf("%-6s 0x%07X %-8s %-8s %9.2f %9.2f %9.2f %10.1f\n", nm, w,
+                           tier_names[ti], path_names[p], med, lo, hi, rate);
+                first = 0;
+            }
+        }
+    }
+    if (json)
+        printf("\n]}\n");
+    else if (!csv)
+        printf("(input refresh %.2f ns per command subtracted; checksum %08x)\n", base,
+               (unsigned)sum);
+    free(t);
+    return EXIT_PASS;
+}

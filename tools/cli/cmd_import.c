@@ -1,0 +1,133 @@
+/*
+ * psxgte import [pcsx|avocado] LOG -o OUT.trace: convert an emulator's GTE
+ * log to a trace. The output appears whole or not at all.
+ * SPDX-License-Identifier: MIT
+ */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "cli/commands.h"
+#include "formats/import.h"
+#include "formats/lines.h"
+
+static void import_usage(FILE *f)
+{
+    fprintf(f,
+            "usage: psxgte import [pcsx|avocado|auto] LOG -o OUT.trace\n"
+            "  Converts a PCSX-family GTE dump ('* : CODE : DELAY : NAME', '+Dnn :\n"
+            "  VALUE' inputs, '-Dnn : VALUE' outputs; state carries over) or an\n"
+            "  Avocado / ps1-tests GTE log ('> r[NN] = 0x...', 'GTE 0xCC NAME (sf=..)',\n"
+            "  '< r[NN] = 0x...'; every case from reset) to a trace whose expected\n"
+            "  reads are the logged outputs. Without a format (or with 'auto') the\n"
+            "  first non-blank line decides. '-' as LOG reads standard input; '-o -'\n"
+            "  writes to standard output (not atomically). Exit 0, or 2 for a\n"
+            "  malformed log or an output error (then no OUT is created).\n");
+}
+
+int cmd_import(int argc, char **argv)
+{
+    const char *pos[2] = {NULL, NULL}, *out = NULL;
+    int npos = 0;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            import_usage(stdout);
+            return EXIT_PASS;
+        } else if (!strcmp(a, "-o") || !strcmp(a, "--output")) {
+            if (i + 1 >= argc) {
+                fprintf(stderr, "psxgte import: -o needs a file name\n");
+                return EXIT_BAD_INPUT;
+            }
+            out = argv[++i];
+        } else if (a[0] == '-' && a[1]) {
+            fprintf(stderr, "psxgte import: unknown option '%s'\n", a);
+            import_usage(stderr);
+            return EXIT_BAD_INPUT;
+        } else if (npos < 2) {
+            pos[npos++] = a;
+        } else {
+            fprintf(stderr, "psxgte import: too many arguments\n");
+            return EXIT_BAD_INPUT;
+        }
+    }
+    int fmt = IMPORT_AUTO;
+    const char *log = pos[0];
+    if (npos == 2) {
+        fmt = import_parse_format(pos[0]);
+        if (fmt < 0) {
+            fprintf(stderr, "psxgte import: unknown format '%s' (pcsx, avocado, auto)\n",
+                    pos[0]);
+            return EXIT_BAD_INPUT;
+        }
+        log = pos[1];
+    }
+    if (!log || !out) {
+        import_usage(stderr);
+        return EXIT_BAD_INPUT;
+    }
+    line_reader in;
+    if (lines_open_file(&in, log)) {
+        fprintf(stderr, "%s\n", in.err);
+        return EXIT_BAD_INPUT;
+    }
+    FILE *f = stdout;
+    char *tmp = NULL;
+    if (strcmp(out, "-")) {
+        /* a temporary file beside OUT, renamed over it when complete */
+        size_t n = strlen(out) + 16;
+        tmp = malloc(n);
+        if (!tmp) {
+            lines_close(&in);
+            fprintf(stderr, "psxgte import: out of memory\n");
+            return EXIT_BAD_INPUT;
+        }
+        snprintf(tmp, n, "%s.tmpXXXXXX", out);
+        int fd = mkstemp(tmp);
+        if (fd >= 0) {
+            /* mkstemp creates 0600; give OUT the mode a plain create would */
+            mode_t mask = umask(0);
+            umask(mask);
+            fchmod(fd, 0666 & ~mask);
+        }
+        f = fd < 0 ? NULL : fdopen(fd, "w");
+        if (!f) {
+            fprintf(stderr, "%s: cannot create: %s\n", out, strerror(errno));
+            if (fd >= 0) {
+                close(fd);
+                unlink(tmp);
+            }
+            free(tmp);
+            lines_close(&in);
+            return EXIT_BAD_INPUT;
+        }
+    }
+    import_format format = (import_format)fmt;
+    char err[400];
+    int bad = import_convert(&in, &format, f, err, sizeof err);
+    lines_close(&in);
+    if (bad)
+        fprintf(stderr, "%s\n", err);
+    if (fflush(f) != 0 || ferror(f)) {
+        if (!bad)
+            fprintf(stderr, "%s: write error: %s\n", out, strerror(errno));
+        bad = 1;
+    }
+    if (tmp) {
+        if (fclose(f) != 0 && !bad) {
+            fprintf(stderr, "%s: write error: %s\n", out, strerror(errno));
+            bad = 1;
+        }
+        if (!bad && rename(tmp, out) != 0) {
+            fprintf(stderr, "%s: cannot rename %s: %s\n", out, tmp, strerror(errno));
+            bad = 1;
+        }
+        if (bad)
+            unlink(tmp);
+        free(tmp);
+    }
+    return bad ? EXIT_BAD_INPUT : EXIT_PASS;
+}

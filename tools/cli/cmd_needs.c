@@ -1,0 +1,277 @@
+/*
+ * psxgte needs TRACE...: what a trace uses — commands and their field
+ * variants, registers, FLAG reads, limiters that fired — and the command
+ * list for the PSXGTE_COMMANDS build option.
+ * SPDX-License-Identifier: MIT
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli/commands.h"
+#include "common/util.h"
+#include "formats/trace.h"
+#include "psxgte.h"
+
+static void needs_usage(FILE *f)
+{
+    fprintf(f,
+            "usage: psxgte needs TRACE...\n"
+            "  Executes the traces (exact tier, expected reads not checked) and\n"
+            "  reports the commands with their field variants, the registers the\n"
+            "  trace and the commands read and write, whether FLAG is read after a\n"
+            "  command set it, and which limiters fired. The last line,\n"
+            "  'PSXGTE_COMMANDS=A;B;...', is the value of the build option that\n"
+            "  selects commands. Exit 0, or 2 for unreadable or malformed input.\n");
+}
+
+/* 1 if the command's result depends on sf and lm (not NCLIP/AVSZ3/AVSZ4
+ * nor the opcodes without a command). */
+static int uses_sf_lm(uint32_t c)
+{
+    unsigned op = PSXGTE_CMD_OPCODE(c);
+    if (op == PSXGTE_OP_NCLIP || op == PSXGTE_OP_AVSZ3 || op == PSXGTE_OP_AVSZ4)
+        return 0;
+    return op == 0x00 || op == 0x1A || psxgte_opcode_name(op) != NULL;
+}
+
+/* Variant index of the fields that matter for this command. */
+static unsigned variant(uint32_t c)
+{
+    unsigned v = 0;
+    if (uses_sf_lm(c))
+        v = PSXGTE_CMD_SF(c) | PSXGTE_CMD_LM(c) << 1;
+    if (PSXGTE_CMD_OPCODE(c) == PSXGTE_OP_MVMVA)
+        v |= PSXGTE_CMD_MX(c) << 2 | PSXGTE_CMD_V(c) << 4 | PSXGTE_CMD_CV(c) << 6;
+    return v;
+}
+
+typedef struct needs {
+    unsigned long count[64][256];
+    uint64_t trace_writes, trace_reads, cmd_reads, cmd_writes, reset_reads;
+    uint64_t written; /* since the last reset, by the trace or a command */
+    unsigned long fired[32];
+    uint64_t fired_by[32];
+    int flag_pending;
+    unsigned long flag_reads, flag_reads_nonzero;
+    char first_flag_read[300];
+    unsigned long statements, sections, commands;
+} needs;
+
+static const char *command_name(unsigned op)
+{
+    if (op == 0x00)
+        return "RTPS";
+    if (op == 0x1A)
+        return "DCPL";
+    return psxgte_opcode_name(op);
+}
+
+static void print_regs(const char *label, uint64_t mask)
+{
+    printf("%-44s", label);
+    if (!mask)
+        printf(" -");
+    for (unsigned r = 0; r < 64; r++)
+        if (mask & (1ull << r))
+            printf(" %s", psxgte_reg_name(r));
+    printf("\n");
+}
+
+static int by_name(const void *a, const void *b)
+{
+    return strcmp(command_name(*(const unsigned *)a), command_name(*(const unsigned *)b));
+}
+
+static int scan(needs *n, const char *file)
+{
+    trace_reader r;
+    if (trace_open_file(&r, file)) {
+        fprintf(stderr, "%s\n", trace_error(&r));
+        return -1;
+    }
+    psxgte_state s;
+    psxgte_reset(&s);
+    n->written = 0;
+    n->flag_pending = 0;
+    trace_stmt st;
+    int got;
+    while ((got = trace_next(&r, &st)) > 0) {
+        n->statements++;
+        switch (st.op) {
+        case TRACE_SECTION:
+            n->sections++;
+            break;
+        case TRACE_RESET:
+            psxgte_reset(&s);
+            n->written = 0;
+            n->flag_pending = 0;
+            break;
+        case TRACE_WRITE:
+            psxgte_write(&s, st.reg, st.value);
+            n->trace_writes |= 1ull << st.reg;
+            n->written |= 1ull << st.reg;
+            if (st.reg == PSXGTE_FLAG)
+                n->flag_pending = 0;
+            break;
+        case TRACE_READ:
+            n->trace_reads |= 1ull << st.reg;
+            if (st.reg == PSXGTE_FLAG && n->flag_pending) {
+                if (!n->flag_reads)
+                    snprintf(n->first_flag_read, sizeof n->first_flag_read, "%s:%ld",
+                             r.name, st.line);
+                n->flag_reads++;
+                n->flag_reads_nonzero += psxgte_read(&s, PSXGTE_FLAG) != 0;
+            }
+            break;
+        case TRACE_COMMAND: {
+            unsigned op = PSXGTE_CMD_OPCODE(st.command);
+            n->commands++;
+            n->count[op][variant(st.command)]++;
+            uint64_t in, out;
+            psxgte_command_regs(st.command, &in, &out);
+            n->cmd_reads |= in;
+            n->cmd_writes |= out;
+            n->reset_reads |= in & ~n->written;
+            n->written |= out;
+            psxgte_execute_tier(&s, st.command, PSXGTE_TIER_EXACT);
+            uint32_t fl = psxgte_read(&s, PSXGTE_FLAG);
+            for (unsigned b = 12; b < 31; b++)
+                if (fl & (1u << b)) {
+                    n->fired[b]++;
+                    n->fired_by[b] |= 1ull << op;
+                }
+            n->flag_pending = 1;
+            break;
+        }
+        }
+    }
+    if (got < 0)
+        fprintf(stderr, "%s\n", trace_error(&r));
+    trace_close(&r);
+    return got < 0 ? -1 : 0;
+}
+
+int cmd_needs(int argc, char **argv)
+{
+    int first = argc;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            needs_usage(stdout);
+            return EXIT_PASS;
+        } else if (!strcmp(a, "--")) {
+            first = i + 1;
+            break;
+        } else if (a[0] == '-' && a[1]) {
+            fprintf(stderr, "psxgte needs: unknown option '%s'\n", a);
+            needs_usage(stderr);
+            return EXIT_BAD_INPUT;
+        } else {
+            first = i;
+            break;
+        }
+    }
+    if (first >= argc) {
+        needs_usage(stderr);
+        return EXIT_BAD_INPUT;
+    }
+    needs *n = calloc(1, sizeof *n);
+    if (!n) {
+        fprintf(stderr, "psxgte needs: out of memory\n");
+        return EXIT_BAD_INPUT;
+    }
+    for (int f = first; f < argc; f++)
+        if (scan(n, argv[f])) {
+            free(n);
+            return EXIT_BAD_INPUT;
+        }
+
+    printf("%lu statements, %lu sections, %lu commands\n", n->statements, n->sections,
+           n->commands);
+    unsigned used[64], nused = 0, unknown = 0;
+    for (unsigned op = 0; op < 64; op++) {
+        unsigned long total = 0;
+        for (unsigned v = 0; v < 256; v++)
+            total += n->count[op][v];
+        if (!total)
+            continue;
+        if (command_name(op))
+            used[nused++] = op;
+        else
+            unknown++;
+    }
+    qsort(used, nused, sizeof used[0], by_name);
+    printf("command variants:\n");
+    for (unsigned i = 0; i < nused; i++) {
+        unsigned op = used[i];
+        for (unsigned v = 0; v < 256; v++) {
+            if (!n->count[op][v])
+                continue;
+            char text[80];
+            int len = snprintf(text, sizeof text, "%s", command_name(op));
+            if (op == 0x00 || op == 0x1A)
+                len += snprintf(text + len, sizeof text - (size_t)len, " (opcode 0x%02x)", op);
+            if (uses_sf_lm(op))
+                len += snprintf(text + len, sizeof text - (size_t)len, " sf=%u lm=%u", v & 1u,
+                                (v >> 1) & 1u);
+            if (op == PSXGTE_OP_MVMVA)
+                snprintf(text + len, sizeof text - (size_t)len, " mx=%u v=%u cv=%u",
+                         (v >> 2) & 3u, (v >> 4) & 3u, (v >> 6) & 3u);
+            printf("  %-40s %lu\n", text, n->count[op][v]);
+        }
+    }
+    if (unknown) {
+        printf("opcodes without a command (they only clear FLAG):");
+        for (unsigned op = 0; op < 64; op++) {
+            unsigned long total = 0;
+            for (unsigned v = 0; v < 256; v++)
+                total += n->count[op][v];
+            if (total && !command_name(op))
+                printf(" 0x%02x", op);
+        }
+        printf("\n");
+    }
+    print_regs("registers the trace writes:", n->trace_writes);
+    print_regs("registers the trace reads:", n->trace_reads);
+    print_regs("registers the commands read:", n->cmd_reads);
+    print_regs("registers the commands write:", n->cmd_writes);
+    print_regs("read by a command before any write (reset):", n->reset_reads);
+    if (n->flag_reads)
+        printf("FLAG read after a command set it: yes, %lu time(s) (%lu non-zero), first at "
+               "%s\n",
+               n->flag_reads, n->flag_reads_nonzero, n->first_flag_read);
+    else
+        printf("FLAG read after a command set it: no (the no-flags tier gives the same "
+               "results)\n");
+    printf("limiters that fired (FLAG bits after each command):");
+    int anyfired = 0;
+    for (int b = 30; b >= 12; b--) {
+        if (!n->fired[b])
+            continue;
+        char name[32];
+        util_flag_names(1u << b, name, sizeof name);
+        printf("\n  %-8s %lu command(s):", name, n->fired[b]);
+        for (unsigned op = 0; op < 64; op++)
+            if (n->fired_by[b] & (1ull << op))
+                printf(" %s", command_name(op) ? command_name(op) : "(no command)");
+        anyfired = 1;
+    }
+    printf("%s\n", anyfired ? "" : " none");
+    printf("commands:");
+    for (unsigned i = 0; i < nused; i++) {
+        if (i && !strcmp(command_name(used[i]), command_name(used[i - 1])))
+            continue;
+        printf("%s%s", i ? "," : " ", command_name(used[i]));
+    }
+    printf("%s\n", nused ? "" : " none");
+    printf("PSXGTE_COMMANDS=");
+    for (unsigned i = 0; i < nused; i++) {
+        if (i && !strcmp(command_name(used[i]), command_name(used[i - 1])))
+            continue;
+        printf("%s%s", i ? ";" : "", command_name(used[i]));
+    }
+    printf("\n");
+    free(n);
+    return EXIT_PASS;
+}

@@ -1,0 +1,283 @@
+/*
+ * psxgte replay TRACE...: execute traces, check every expected read, report
+ * per section.
+ * SPDX-License-Identifier: MIT
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "cli/commands.h"
+#include "common/util.h"
+#include "formats/trace.h"
+#include "psxgte.h"
+
+static void replay_usage(FILE *f)
+{
+    fprintf(f,
+            "usage: psxgte replay [--quiet] [--stream] [--tier T] [--bench] TRACE...\n"
+            "  Executes each trace (or .vec file) from the power-on state and checks\n"
+            "  every read that gives an expected value. A section passes when all its\n"
+            "  checked reads match. '-' reads standard input.\n"
+            "  --quiet        print only the summary line\n"
+            "  --stream       print each mismatch at once; by default the report is\n"
+            "                 held back until every file has been read without error\n"
+            "  --tier T       exact (default), noflags (FLAG reads are not compared),\n"
+            "                 precise or float\n"
+            "  --bench        measure throughput instead (nothing is checked)\n"
+            "  Last line: 'N passed, N failed' (sections). Exit 0 all passed, 1 a\n"
+            "  section failed, 2 unreadable or malformed input (no summary line).\n");
+}
+
+/* Read a whole trace for errors only. Returns 0, or -1 (message printed). */
+static int validate(trace_reader *r)
+{
+    trace_stmt st;
+    int got;
+    while ((got = trace_next(r, &st)) > 0)
+        ;
+    if (got < 0) {
+        fprintf(stderr, "%s\n", trace_error(r));
+        return -1;
+    }
+    return 0;
+}
+
+typedef struct tally {
+    unsigned long passed, failed, commands, statements;
+} tally;
+
+/* Execute one open trace, mismatches to out (NULL: none); -1 on malformed
+ * input (message printed). */
+static int execute(trace_reader *r, FILE *out, tally *t, psxgte_tier tier)
+{
+    psxgte_state s;
+    psxgte_reset(&s);
+    psxgte_set_tier(&s, tier);
+    trace_stmt st;
+    int got, open_section = 0, section_failed = 0;
+    char section[TRACE_NAME_MAX + 1] = "";
+    while ((got = trace_next(r, &st)) > 0) {
+        t->statements++;
+        switch (st.op) {
+        case TRACE_SECTION:
+            if (open_section) {
+                if (section_failed)
+                    t->failed++;
+                else
+                    t->passed++;
+            }
+            open_section = 1;
+            section_failed = 0;
+            snprintf(section, sizeof section, "%s", st.name);
+            break;
+        case TRACE_RESET:
+            psxgte_reset(&s);
+            psxgte_set_tier(&s, tier);
+            break;
+        case TRACE_WRITE:
+            psxgte_write(&s, st.reg, st.value);
+            break;
+        case TRACE_READ: {
+            uint32_t actual = psxgte_read(&s, st.reg);
+            if (st.checked && actual != st.value &&
+                !(tier == PSXGTE_TIER_NOFLAGS && st.reg == PSXGTE_FLAG)) {
+                section_failed = 1;
+                if (out) {
+                    fprintf(out, "%s:%ld: %s:", r->name, st.line, section);
+                    util_print_mismatch(out, st.reg, st.value, actual);
+                }
+            }
+            break;
+        }
+        case TRACE_COMMAND:
+            t->commands++;
+            psxgte_execute(&s, st.command);
+            break;
+        }
+    }
+    if (got < 0) {
+        fflush(stdout);
+        fprintf(stderr, "%s\n", trace_error(r));
+        return -1;
+    }
+    if (open_section) {
+        if (section_failed)
+            t->failed++;
+        else
+            t->passed++;
+    }
+    return 0;
+}
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+/* The baseline the issue measures against: read lines, split tokens. */
+static int tokenise(const char *path, unsigned long *tokens, unsigned long *bytes)
+{
+    line_reader lr;
+    if (lines_open_file(&lr, path)) {
+        fprintf(stderr, "%s\n", lr.err);
+        return -1;
+    }
+    const char *line;
+    size_t len;
+    int got;
+    while ((got = lines_next(&lr, &line, &len)) > 0) {
+        *bytes += len + 1;
+        size_t i = 0;
+        while (i < len) {
+            while (i < len && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r'))
+                i++;
+            if (i < len)
+                (*tokens)++;
+            while (i < len && line[i] != ' ' && line[i] != '\t' && line[i] != '\r')
+                i++;
+        }
+    }
+    if (got < 0)
+        fprintf(stderr, "%s\n", lr.err);
+    lines_close(&lr);
+    return got < 0 ? -1 : 0;
+}
+
+enum { PASS_TOKENISE, PASS_PARSE, PASS_EXECUTE, NUM_PASSES };
+
+static int bench_pass(int pass, char **files, int nfiles, tally *t, unsigned long *tokens,
+                      unsigned long *bytes)
+{
+    for (int f = 0; f < nfiles; f++) {
+        if (pass == PASS_TOKENISE) {
+            if (tokenise(files[f], tokens, bytes))
+                return -1;
+            continue;
+        }
+        trace_reader r;
+        if (trace_open_file(&r, files[f])) {
+            fprintf(stderr, "%s\n", trace_error(&r));
+            return -1;
+        }
+        int bad = pass == PASS_PARSE ? validate(&r) : execute(&r, NULL, t, PSXGTE_TIER_EXACT);
+        trace_close(&r);
+        if (bad)
+            return -1;
+    }
+    return 0;
+}
+
+static int bench(char **files, int nfiles)
+{
+    static const char *const names[NUM_PASSES] = {"read + tokenise", "parse only",
+                                                  "replay (parse + execute)"};
+    double secs[NUM_PASSES];
+    unsigned long bytes = 0, tokens = 0, commands = 0, statements = 0;
+    for (int p = 0; p < NUM_PASSES; p++) {
+        /* Repeat until the pass has run for a quarter of a second. */
+        unsigned long reps = 0;
+        double t0 = now(), t1;
+        do {
+            tally t = {0, 0, 0, 0};
+            unsigned long tok = 0, by = 0;
+            if (bench_pass(p, files, nfiles, &t, &tok, &by))
+                return EXIT_BAD_INPUT;
+            if (p == PASS_TOKENISE) {
+                bytes = by;
+                tokens = tok;
+            } else if (p == PASS_EXECUTE) {
+                commands = t.commands;
+                statements = t.statements;
+            }
+            reps++;
+            t1 = now();
+        } while (t1 - t0 < 0.25);
+        secs[p] = (t1 - t0) / (double)reps;
+    }
+    printf("bench: %d file(s), %lu bytes, %lu tokens, %lu statements, %lu commands\n", nfiles,
+           bytes, tokens, statements, commands);
+    for (int p = 0; p < NUM_PASSES; p++)
+        printf("  %-28s %9.3f ms %9.1f MB/s %12.0f commands/s  %5.2fx tokenise\n", names[p],
+               secs[p] * 1e3, (double)bytes / secs[p] / 1e6, (double)commands / secs[p],
+               secs[p] / secs[PASS_TOKENISE]);
+    return EXIT_PASS;
+}
+
+int cmd_replay(int argc, char **argv)
+{
+    int quiet = 0, stream = 0, do_bench = 0, first = argc;
+    psxgte_tier tier = PSXGTE_TIER_EXACT;
+    for (int i = 1, got; i < argc; i++) {
+        const char *a = argv[i];
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            replay_usage(stdout);
+            return EXIT_PASS;
+        } else if (!strcmp(a, "--quiet") || !strcmp(a, "-q")) {
+            quiet = 1;
+        } else if (!strcmp(a, "--stream")) {
+            stream = 1;
+        } else if (!strcmp(a, "--bench")) {
+            do_bench = 1;
+        } else if ((got = util_tier_option("replay", argc, argv, &i, &tier)) != 0) {
+            if (got < 0)
+                return EXIT_BAD_INPUT;
+        } else if (!strcmp(a, "--")) {
+            first = i + 1;
+            break;
+        } else if (a[0] == '-' && a[1]) {
+            fprintf(stderr, "psxgte replay: unknown option '%s'\n", a);
+            replay_usage(stderr);
+            return EXIT_BAD_INPUT;
+        } else {
+            first = i;
+            break;
+        }
+    }
+    if (first >= argc) {
+        replay_usage(stderr);
+        return EXIT_BAD_INPUT;
+    }
+    char **files = argv + first;
+    int nfiles = argc - first;
+    if (do_bench)
+        return bench(files, nfiles);
+
+    /* One pass over the input. The report is held in a temporary file and
+     * shown only once every file has been read without error, so malformed
+     * input gives exit 2 and no partial report, in constant memory. */
+    FILE *out = NULL;
+    if (!quiet)
+        out = stream ? stdout : tmpfile();
+    if (!quiet && !out)
+        out = stdout; /* no temporary file: report as it comes */
+    tally t = {0, 0, 0, 0};
+    int bad = 0;
+    for (int f = 0; f < nfiles && !bad; f++) {
+        trace_reader r;
+        if (trace_open_file(&r, files[f])) {
+            fprintf(stderr, "%s\n", trace_error(&r));
+            bad = 1;
+            break;
+        }
+        bad = execute(&r, out, &t, tier) != 0;
+        trace_close(&r);
+    }
+    if (out && out != stdout) {
+        if (!bad) {
+            char buf[8192];
+            size_t n;
+            rewind(out);
+            while ((n = fread(buf, 1, sizeof buf, out)) > 0)
+                fwrite(buf, 1, n, stdout);
+        }
+        fclose(out);
+    }
+    if (bad)
+        return EXIT_BAD_INPUT;
+    printf("%lu passed, %lu failed\n", t.passed, t.failed);
+    return t.failed ? EXIT_MISMATCH : EXIT_PASS;
+}

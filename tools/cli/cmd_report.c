@@ -1,0 +1,717 @@
+/*
+ * psxgte report: error against run time for every tier and lighting
+ * command, and the library size per PSXGTE_COMMANDS configuration.
+ * Writes report.md, report.csv and report.svg into --out DIR.
+ * SPDX-License-Identifier: MIT
+ */
+#include <dirent.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+
+#include "cli/commands.h"
+#include "formats/vec.h"
+#include "psxgte.h"
+#include "report_config.h"
+#include "suites/stiff.h"
+
+/* The lighting commands, with the command word the PS1 SDK issues. */
+static const struct {
+    const char *name;
+    uint32_t word;
+} commands[] = {
+    {"NCDS", 0x0E80413}, {"NCDT", 0x0F80416}, {"NCCS", 0x108041B}, {"NCCT", 0x118043F},
+    {"CDP", 0x1280414},  {"CC", 0x138041C},   {"MVMVA", 0x04A6412}, {"DCPL", 0x0680029},
+    {"DPCS", 0x0780010}, {"DPCT", 0x0F8002A}, {"INTPL", 0x0980011},
+};
+#define NUM_CMDS (sizeof commands / sizeof commands[0])
+
+static const char *const tier_names[PSXGTE_NUM_TIERS] = {"exact", "noflags", "precise",
+                                                          "float"};
+static const char *const tier_colours[PSXGTE_NUM_TIERS] = {"#1f77b4", "#2ca02c", "#ff7f0e",
+                                                            "#d62728"};
+
+enum { SET_HW, SET_SCENE, SET_STIFF, NUM_SETS };
+static const char *const set_names[NUM_SETS] = {"hw", "scene", "stiff"};
+
+/* Errors of one tier against EXACT over one set of cases. */
+typedef struct stats {
+    unsigned long cases, regs, flags; /* registers (not FLAG) and FLAGs differing */
+    double col_max, col_sum;
+    unsigned long col_n;
+    double ir_max, ir_sum;
+    unsigned long ir_n;
+    int not_built;
+} stats;
+
+typedef struct row {
+    stats set[NUM_SETS];
+    double ns, ns_min, ns_max;
+} row;
+
+static row rows[NUM_CMDS][PSXGTE_NUM_TIERS];
+
+#define SCENE_CASES 2000u
+#define TIME_STATES 256u
+#define TIME_REPEATS 15
+#define TIME_ITERS 20000ul
+
+static double absd(double x)
+{
+    return x < 0 ? -x : x;
+}
+
+/* Run one case in every tier and add each tier's differences from EXACT. */
+static void measure(stats st[PSXGTE_NUM_TIERS], const psxgte_state *s0, uint32_t cmd)
+{
+    psxgte_state e = *s0;
+    if (psxgte_execute_tier(&e, cmd, PSXGTE_TIER_EXACT) == PSXGTE_NOT_BUILT) {
+        for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++)
+            st[t].not_built = 1;
+        return;
+    }
+    unsigned pushes = gen_colour_pushes(cmd & 0x3Fu);
+    for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++) {
+        psxgte_state s = *s0;
+        stats *x = &st[t];
+        psxgte_execute_tier(&s, cmd, (psxgte_tier)t);
+        x->cases++;
+        for (unsigned r = 0; r < 64; r++) {
+            if (psxgte_read(&s, r) == psxgte_read(&e, r))
+                continue;
+            if (r == PSXGTE_FLAG)
+                x->flags++;
+            else
+                x->regs++;
+        }
+        for (unsigned k = 3 - pushes; k < 3; k++) {
+            float pc[3];
+            uint32_t rgb = psxgte_read(&s, PSXGTE_RGB0 + k);
+            uint32_t ref = psxgte_read(&e, PSXGTE_RGB0 + k);
+            psxgte_precise_colour(&s, k, pc);
+            for (unsigned c = 0; c < 3; c++) {
+                double v = (double)((rgb >> (8 * c)) & 0xFFu);
+                if (t == PSXGTE_TIER_PRECISE) /* the unrounded colour, clamped */
+                    v = pc[c] < 0.0f ? 0.0 : pc[c] > 255.0f ? 255.0 : (double)pc[c];
+                double d = absd(v - (double)((ref >> (8 * c)) & 0xFFu));
+                x->col_sum += d;
+                x->col_n++;
+                if (d > x->col_max)
+                    x->col_max = d;
+            }
+        }
+        for (unsigned r = PSXGTE_IR1; r <= PSXGTE_IR3; r++) {
+            double d = absd((double)(int32_t)psxgte_read(&s, r) -
+                            (double)(int32_t)psxgte_read(&e, r));
+            x->ir_sum += d;
+            x->ir_n++;
+            if (d > x->ir_max)
+                x->ir_max = d;
+        }
+    }
+}
+
+static int command_index(uint32_t cmd)
+{
+    for (unsigned i = 0; i < NUM_CMDS; i++)
+        if ((commands[i].word & 0x3Fu) == (cmd & 0x3Fu))
+            return (int)i;
+    return -1;
+}
+
+static void add_case(const psxgte_state *s0, uint32_t cmd, unsigned set)
+{
+    int i = command_index(cmd);
+    if (i < 0)
+        return;
+    stats st[PSXGTE_NUM_TIERS];
+    for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++)
+        st[t] = rows[i][t].set[set];
+    measure(st, s0, cmd);
+    for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++)
+        rows[i][t].set[set] = st[t];
+}
+
+static void on_stiff(const gen_case *c, void *ctx)
+{
+    (void)ctx;
+    psxgte_state s;
+    gen_load(&s, c);
+    add_case(&s, c->command, SET_STIFF);
+}
+
+typedef struct scene_buf {
+    psxgte_state *states;
+    unsigned long n;
+} scene_buf;
+
+static void on_scene(const gen_case *c, void *ctx)
+{
+    scene_buf *b = ctx;
+    gen_load(&b->states[b->n], c);
+    add_case(&b->states[b->n], c->command, SET_SCENE);
+    b->n++;
+}
+
+static double now_ns(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+/* ns per command of one loop of iters commands over the states. */
+static double time_loop(psxgte_state *work, uint32_t cmd, unsigned long iters)
+{
+    double t0 = now_ns();
+    for (unsigned long i = 0; i < iters; i++)
+        psxgte_execute(&work[i % TIME_STATES], cmd);
+    return (now_ns() - t0) / (double)iters;
+}
+
+/* Median, min and max of TIME_REPEATS loops per tier. The tiers take turns
+ * in every repeat, so load from other processes spreads over all of them;
+ * each tier works on its own copy of the same states. */
+static void time_command(row *r, const psxgte_state *scene, uint32_t cmd, unsigned long iters)
+{
+    static psxgte_state work[PSXGTE_NUM_TIERS][TIME_STATES];
+    double t[PSXGTE_NUM_TIERS][TIME_REPEATS];
+    for (unsigned tier = 0; tier < PSXGTE_NUM_TIERS; tier++)
+        for (unsigned k = 0; k < TIME_STATES; k++) {
+            work[tier][k] = scene[k];
+            psxgte_set_tier(&work[tier][k], (psxgte_tier)tier);
+        }
+    for (unsigned tier = 0; tier < PSXGTE_NUM_TIERS; tier++) /* warm-up */
+        (void)time_loop(work[tier], cmd, iters / 4);
+    for (unsigned rep = 0; rep < TIME_REPEATS; rep++)
+        for (unsigned tier = 0; tier < PSXGTE_NUM_TIERS; tier++)
+            t[tier][rep] = time_loop(work[tier], cmd, iters);
+    for (unsigned tier = 0; tier < PSXGTE_NUM_TIERS; tier++) {
+        qsort(t[tier], TIME_REPEATS, sizeof t[tier][0], cmp_double);
+        r[tier].ns = t[tier][TIME_REPEATS / 2];
+        r[tier].ns_min = t[tier][0];
+        r[tier].ns_max = t[tier][TIME_REPEATS - 1];
+    }
+}
+
+/* ------------------------------------------------------------ library size */
+
+static uint64_t le(const unsigned char *p, unsigned n)
+{
+    uint64_t v = 0;
+    for (unsigned i = n; i-- > 0;)
+        v = v << 8 | p[i];
+    return v;
+}
+
+/* Sum the allocated sections of one ELF64 little-endian image. */
+static int elf_sizes(const unsigned char *p, size_t len, uint64_t *text, uint64_t *alloc)
+{
+    if (len < 64 || memcmp(p, "\177ELF", 4) || p[4] != 2 || p[5] != 1)
+        return -1;
+    uint64_t shoff = le(p + 0x28, 8);
+    unsigned shentsize = (unsigned)le(p + 0x3A, 2), shnum = (unsigned)le(p + 0x3C, 2);
+    if (shentsize < 64 || shoff > len || (uint64_t)shnum * shentsize > len - shoff)
+        return -1;
+    for (unsigned i = 0; i < shnum; i++) {
+        const unsigned char *sh = p + shoff + (uint64_t)i * shentsize;
+        uint64_t flags = le(sh + 8, 8), size = le(sh + 32, 8);
+        if (!(flags & 2)) /* SHF_ALLOC */
+            continue;
+        *alloc += size;
+        if (flags & 4) /* SHF_EXECINSTR */
+            *text += size;
+    }
+    return 0;
+}
+
+/* Code and data bytes of a static archive or ELF file; -1 if unreadable. */
+static int lib_sizes(const char *path, uint64_t *text, uint64_t *alloc)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return -1;
+    unsigned char *buf = NULL;
+    size_t len = 0, cap = 0;
+    for (;;) {
+        if (len == cap) {
+            cap = cap ? cap * 2 : 1 << 16;
+            unsigned char *nb = realloc(buf, cap);
+            if (!nb) {
+                free(buf);
+                fclose(f);
+                return -1;
+            }
+            buf = nb;
+        }
+        size_t got = fread(buf + len, 1, cap - len, f);
+        len += got;
+        if (got == 0)
+            break;
+    }
+    fclose(f);
+    *text = *alloc = 0;
+    int rc = -1;
+    if (len >= 8 && !memcmp(buf, "!<arch>\n", 8)) {
+        size_t off = 8;
+        rc = 0;
+        while (off + 60 <= len) {
+            char sz[11];
+            memcpy(sz, buf + off + 48, 10);
+            sz[10] = '\0';
+            size_t msize = (size_t)strtoul(sz, NULL, 10);
+            off += 60;
+            if (msize > len - off)
+                break;
+            (void)elf_sizes(buf + off, msize, text, alloc); /* skips the index */
+            off += msize + (msize & 1);
+        }
+    } else {
+        rc = elf_sizes(buf, len, text, alloc);
+    }
+    free(buf);
+    return rc;
+}
+
+/* ------------------------------------------------------------ output */
+
+typedef struct out_file {
+    FILE *f;
+    char path[1024], tmp[1040];
+} out_file;
+
+static int out_open(out_file *o, const char *dir, const char *name)
+{
+    snprintf(o->path, sizeof o->path, "%s/%s", dir, name);
+    snprintf(o->tmp, sizeof o->tmp, "%s.tmp", o->path);
+    o->f = fopen(o->tmp, "w");
+    if (!o->f)
+        fprintf(stderr, "psxgte report: cannot write %s: %s\n", o->tmp, strerror(errno));
+    return o->f ? 0 : -1;
+}
+
+static int out_close(out_file *o)
+{
+    int bad = ferror(o->f) != 0;
+    bad |= fclose(o->f) != 0;
+    if (!bad && rename(o->tmp, o->path) == 0)
+        return 0;
+    fprintf(stderr, "psxgte report: cannot write %s\n", o->path);
+    remove(o->tmp);
+    return -1;
+}
+
+static double mean(double sum, unsigned long n)
+{
+    return n ? sum / (double)n : 0.0;
+}
+
+static const char *fmt_err(char *buf, size_t n, double v)
+{
+    if (v == 0.0)
+        snprintf(buf, n, "0");
+    else if (v < 0.01)
+        snprintf(buf, n, "%.2g", v);
+    else
+        snprintf(buf, n, "%.3g", v);
+    return buf;
+}
+
+static int built(unsigned i)
+{
+    return !rows[i][0].set[SET_SCENE].not_built;
+}
+
+static int has_colour(unsigned i)
+{
+    return gen_colour_pushes(commands[i].word & 0x3Fu) > 0;
+}
+
+static void write_md_table(FILE *f, unsigned set)
+{
+    char a[32], b[32], c[32], d[32];
+    fprintf(f, "| command | tier | ns/cmd | cases | regs differing | FLAG differing | colour max "
+               "| colour mean | IR max | IR mean |\n");
+    fprintf(f, "|---|---|--:|--:|--:|--:|--:|--:|--:|--:|\n");
+    for (unsigned i = 0; i < NUM_CMDS; i++)
+        for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++) {
+            const row *r = &rows[i][t];
+            const stats *s = &r->set[set];
+            if (s->not_built) {
+                fprintf(f, "| %s | %s | not built | | | | | | | |\n", commands[i].name,
+                        tier_names[t]);
+                continue;
+            }
+            fprintf(f, "| %s | %s | %.1f | %lu | %lu | %lu | %s | %s | %s | %s |\n",
+                    commands[i].name, tier_names[t], r->ns, s->cases, s->regs, s->flags,
+                    has_colour(i) ? fmt_err(a, sizeof a, s->col_max) : "-",
+                    has_colour(i) ? fmt_err(b, sizeof b, mean(s->col_sum, s->col_n)) : "-",
+                    fmt_err(c, sizeof c, s->ir_max), fmt_err(d, sizeof d, mean(s->ir_sum, s->ir_n)));
+        }
+}
+
+/* One row per command: time per tier, scene error of the inexact outputs. */
+static void write_summary(FILE *f)
+{
+    char a[32], b[32], c[32], d[32];
+    fprintf(f, "## Summary (realistic scene corpus)\n\n");
+    fprintf(f, "ns per command, and the error against exact (mean / max; colour in 8-bit "
+               "units, MVMVA: IR units). EXACT and NOFLAGS have no error in any register but "
+               "FLAG; PRECISE's bytes are exact, its error is that of its unrounded colour.\n\n");
+    fprintf(f, "| command | exact ns | noflags ns | precise ns | float ns | precise error | "
+               "float error |\n|---|--:|--:|--:|--:|--:|--:|\n");
+    for (unsigned i = 0; i < NUM_CMDS; i++) {
+        const row *r = rows[i];
+        if (!built(i)) {
+            fprintf(f, "| %s | not built | | | | | |\n", commands[i].name);
+            continue;
+        }
+        const stats *p = &r[PSXGTE_TIER_PRECISE].set[SET_SCENE];
+        const stats *x = &r[PSXGTE_TIER_FLOAT].set[SET_SCENE];
+        if (has_colour(i))
+            fprintf(f, "| %s | %.1f | %.1f | %.1f | %.1f | %s / %s | %s / %s |\n",
+                    commands[i].name, r[0].ns, r[1].ns, r[2].ns, r[3].ns,
+                    fmt_err(a, sizeof a, mean(p->col_sum, p->col_n)),
+                    fmt_err(b, sizeof b, p->col_max),
+                    fmt_err(c, sizeof c, mean(x->col_sum, x->col_n)),
+                    fmt_err(d, sizeof d, x->col_max));
+        else
+            fprintf(f, "| %s | %.1f | %.1f | %.1f | %.1f | 0 / 0 | %s / %s (IR) |\n",
+                    commands[i].name, r[0].ns, r[1].ns, r[2].ns, r[3].ns,
+                    fmt_err(c, sizeof c, mean(x->ir_sum, x->ir_n)),
+                    fmt_err(d, sizeof d, x->ir_max));
+    }
+    fprintf(f, "\n");
+}
+
+typedef struct size_row {
+    const char *name, *commands, *path;
+} size_row;
+static const size_row variants[] = {REPORT_VARIANTS};
+
+static void write_md(FILE *f, unsigned long hw_cases, double seconds)
+{
+    fprintf(f, "# Error against run time\n\n");
+    fprintf(f, "Generated by `psxgte report` (%s) in %.1f s. Errors are against the exact tier, "
+               "which reproduces every hardware vector. *ns/cmd*: median of %d timing loops "
+               "over %u realistic states (the command word the PS1 SDK issues). *regs "
+               "differing*: registers other than FLAG that differ from the exact tier, summed "
+               "over the cases; *FLAG differing*: cases whose FLAG differs. *colour*: absolute "
+               "error of the pushed colours in 8-bit units (the precise tier: its unrounded "
+               "colour clamped to 0..255); *IR*: absolute error of IR1..3 in IR units.\n\n",
+            PSXGTE_VERSION_STRING, seconds, TIME_REPEATS, TIME_STATES);
+    write_summary(f);
+    fprintf(f, "## Realistic scene corpus (%u states per command, fixed seed)\n\n", SCENE_CASES);
+    write_md_table(f, SET_SCENE);
+    fprintf(f, "\n## Hardware vectors (%lu cases of these commands)\n\n", hw_cases);
+    write_md_table(f, SET_HW);
+    fprintf(f, "\n## Stiff and extreme suite (generated, fixed seed)\n\n");
+    write_md_table(f, SET_STIFF);
+    fprintf(f, "\n## Timing spread (ns per command: median, min..max)\n\n| command |");
+    for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++)
+        fprintf(f, " %s |", tier_names[t]);
+    fprintf(f, "\n|---|");
+    for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++)
+        fprintf(f, "--:|");
+    fprintf(f, "\n");
+    for (unsigned i = 0; i < NUM_CMDS; i++) {
+        fprintf(f, "| %s |", commands[i].name);
+        for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++)
+            fprintf(f, " %.1f (%.1f..%.1f) |", rows[i][t].ns, rows[i][t].ns_min,
+                    rows[i][t].ns_max);
+        fprintf(f, "\n");
+    }
+    fprintf(f, "\n## Library size per PSXGTE_COMMANDS configuration\n\n");
+    fprintf(f, "| configuration | commands | code bytes | code + data bytes |\n|---|---|--:|--:|\n");
+    for (const size_row *v = variants; v->name; v++) {
+        uint64_t text, alloc;
+        if (lib_sizes(v->path, &text, &alloc))
+            fprintf(f, "| %s | %s | not available | |\n", v->name, v->commands);
+        else
+            fprintf(f, "| %s | %s | %llu | %llu |\n", v->name, v->commands[0] ? v->commands : "(none)",
+                    (unsigned long long)text, (unsigned long long)alloc);
+    }
+    uint64_t text, alloc;
+    if (!lib_sizes(REPORT_MAIN_LIB, &text, &alloc))
+        fprintf(f, "| this build | %s | %llu | %llu |\n", psxgte_commands_built(),
+                (unsigned long long)text, (unsigned long long)alloc);
+    fprintf(f, "\nAll configurations carry the four tiers; sizes are the allocated sections "
+               "(code, read-only data, data) of the static library's objects.\n");
+}
+
+static void write_csv(FILE *f)
+{
+    fprintf(f, "command,tier,ns_median,ns_min,ns_max");
+    for (unsigned s = 0; s < NUM_SETS; s++)
+        fprintf(f, ",%s_cases,%s_regs,%s_flag,%s_colour_max,%s_colour_mean,%s_ir_max,%s_ir_mean",
+                set_names[s], set_names[s], set_names[s], set_names[s], set_names[s],
+                set_names[s], set_names[s]);
+    fprintf(f, "\n");
+    for (unsigned i = 0; i < NUM_CMDS; i++)
+        for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++) {
+            const row *r = &rows[i][t];
+            fprintf(f, "%s,%s,%.2f,%.2f,%.2f", commands[i].name, tier_names[t], r->ns, r->ns_min,
+                    r->ns_max);
+            for (unsigned s = 0; s < NUM_SETS; s++) {
+                const stats *x = &r->set[s];
+                fprintf(f, ",%lu,%lu,%lu,%.6g,%.6g,%.6g,%.6g", x->cases, x->regs, x->flags,
+                        x->col_max, mean(x->col_sum, x->col_n), x->ir_max,
+                        mean(x->ir_sum, x->ir_n));
+            }
+            fprintf(f, "\n");
+        }
+}
+
+/* Error of a row: mean colour error, or for MVMVA mean IR error. */
+static double plot_error(unsigned i, unsigned t, unsigned set)
+{
+    const stats *s = &rows[i][t].set[set];
+    return has_colour(i) ? mean(s->col_sum, s->col_n) : mean(s->ir_sum, s->ir_n);
+}
+
+static void write_svg(FILE *f)
+{
+    const double W = 820, H = 500, L = 80, R = 150, T = 40, B = 60;
+    const double pw = W - L - R, ph = H - T - B;
+    double xmax = 0, emin = 1e9, emax = 0;
+    for (unsigned i = 0; i < NUM_CMDS; i++)
+        for (unsigned t = 0; t < PSXGTE_NUM_TIERS && built(i); t++)
+            for (unsigned set = SET_SCENE; set <= SET_STIFF; set++) {
+                double e = plot_error(i, t, set);
+                if (rows[i][t].ns > xmax)
+                    xmax = rows[i][t].ns;
+                if (e > 0 && e < emin)
+                    emin = e;
+                if (e > emax)
+                    emax = e;
+            }
+    /* Decades d0..d1 of the log axis; an error of 0 gets its own row below. */
+    int d0 = emin < 1e9 ? (int)floor(log10(emin)) : -3, d1 = emax > 0 ? (int)ceil(log10(emax)) : 1;
+    if (d0 < -6)
+        d0 = -6;
+    if (d0 > -2)
+        d0 = -2;
+    if (d1 < 1)
+        d1 = 1;
+    xmax = xmax > 0 ? xmax * 1.1 : 1.0;
+    double zero_y = T + ph;                 /* row for error 0 */
+    double y_lo = T + ph - 30, y_hi = T;     /* decade d0 .. d1 */
+#define XPOS(ns) (L + (ns) / xmax * pw)
+#define YPOS(e) ((e) <= 0 ? zero_y : y_lo - ((log10(e) - d0) / (d1 - d0)) * (y_lo - y_hi))
+    fprintf(f, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
+               "viewBox=\"0 0 %.0f %.0f\" font-family=\"sans-serif\" font-size=\"12\">\n",
+            W, H, W, H);
+    fprintf(f, "<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n");
+    fprintf(f, "<text x=\"%.0f\" y=\"22\" font-size=\"15\">psxgte: error against run time "
+               "(filled: realistic scene corpus, hollow: stiff/extreme suite)</text>\n", L);
+    /* Axes and grid. */
+    fprintf(f, "<rect x=\"%.0f\" y=\"%.0f\" width=\"%.0f\" height=\"%.0f\" fill=\"none\" "
+               "stroke=\"#444\"/>\n", L, T, pw, ph);
+    for (int d = d0; d <= d1; d++) {
+        double y = y_lo - ((double)(d - d0) / (d1 - d0)) * (y_lo - y_hi);
+        fprintf(f, "<line x1=\"%.0f\" x2=\"%.0f\" y1=\"%.1f\" y2=\"%.1f\" stroke=\"#ddd\"/>\n",
+                L, L + pw, y, y);
+        fprintf(f, "<text x=\"%.0f\" y=\"%.1f\" text-anchor=\"end\">1e%d</text>\n", L - 6, y + 4, d);
+    }
+    fprintf(f, "<text x=\"%.0f\" y=\"%.1f\" text-anchor=\"end\">0</text>\n", L - 6, zero_y - 2);
+    for (int k = 0; k <= 5; k++) {
+        double ns = xmax * k / 5.0, x = XPOS(ns);
+        fprintf(f, "<line x1=\"%.1f\" x2=\"%.1f\" y1=\"%.0f\" y2=\"%.0f\" stroke=\"#eee\"/>\n", x,
+                x, T, T + ph);
+        fprintf(f, "<text x=\"%.1f\" y=\"%.0f\" text-anchor=\"middle\">%.0f</text>\n", x,
+                T + ph + 18, ns);
+    }
+    fprintf(f, "<text x=\"%.0f\" y=\"%.0f\" text-anchor=\"middle\">ns per command (median)</text>\n",
+            L + pw / 2, H - 18);
+    fprintf(f, "<text transform=\"translate(20 %.0f) rotate(-90)\" text-anchor=\"middle\">mean "
+               "abs. error vs exact (colour, 8-bit units; MVMVA: IR units)</text>\n", T + ph / 2);
+    /* One grey line per command through its tiers, then the points. */
+    for (unsigned i = 0; i < NUM_CMDS; i++) {
+        if (!built(i))
+            continue;
+        fprintf(f, "<polyline fill=\"none\" stroke=\"#bbb\" points=\"");
+        for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++)
+            fprintf(f, "%.1f,%.1f ", XPOS(rows[i][t].ns), YPOS(plot_error(i, t, SET_SCENE)));
+        fprintf(f, "\"/>\n");
+    }
+    for (unsigned i = 0; i < NUM_CMDS; i++)
+        for (unsigned t = 0; t < PSXGTE_NUM_TIERS && built(i); t++) {
+            double x = XPOS(rows[i][t].ns), y = YPOS(plot_error(i, t, SET_SCENE));
+            double ys = YPOS(plot_error(i, t, SET_STIFF));
+            if (has_colour(i)) {
+                fprintf(f, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"4\" fill=\"%s\"/>\n", x, y,
+                        tier_colours[t]);
+                fprintf(f, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"4\" fill=\"none\" "
+                           "stroke=\"%s\"/>\n", x, ys, tier_colours[t]);
+            } else {
+                fprintf(f, "<rect x=\"%.1f\" y=\"%.1f\" width=\"8\" height=\"8\" fill=\"%s\"/>\n",
+                        x - 4, y - 4, tier_colours[t]);
+                fprintf(f, "<rect x=\"%.1f\" y=\"%.1f\" width=\"8\" height=\"8\" fill=\"none\" "
+                           "stroke=\"%s\"/>\n", x - 4, ys - 4, tier_colours[t]);
+            }
+            if (t == PSXGTE_TIER_FLOAT)
+                fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"10\">%s</text>\n", x + 6,
+                        y + 3, commands[i].name);
+        }
+    for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++) {
+        double y = T + 20 + 20 * t;
+        fprintf(f, "<circle cx=\"%.0f\" cy=\"%.0f\" r=\"5\" fill=\"%s\"/>\n", L + pw + 20, y,
+                tier_colours[t]);
+        fprintf(f, "<text x=\"%.0f\" y=\"%.0f\">%s</text>\n", L + pw + 32, y + 4, tier_names[t]);
+    }
+    fprintf(f, "<rect x=\"%.0f\" y=\"%.0f\" width=\"8\" height=\"8\" fill=\"#777\"/>\n",
+            L + pw + 16, T + 116);
+    fprintf(f, "<text x=\"%.0f\" y=\"%.0f\">MVMVA (IR)</text>\n", L + pw + 32, T + 124);
+    fprintf(f, "</svg>\n");
+#undef XPOS
+#undef YPOS
+}
+
+/* ------------------------------------------------------------ main */
+
+static void report_usage(FILE *f)
+{
+    fprintf(f,
+            "usage: psxgte report [--out DIR] [--vectors DIR]\n"
+            "  Measures every tier on the lighting commands (NCDS NCDT NCCS NCCT CDP CC\n"
+            "  MVMVA DCPL DPCS DPCT INTPL): differences from the exact tier on the\n"
+            "  hardware vectors (DIR/*.vec, default %s/vectors), on a generated realistic\n"
+            "  scene corpus and on the generated stiff/extreme suite, and ns per command.\n"
+            "  Writes report.md, report.csv and report.svg into --out DIR (default '.',\n"
+            "  created if missing). Exit 0 written, 2 unusable input or output.\n",
+            REPORT_SOURCE_DIR);
+}
+
+static int by_name(const void *a, const void *b)
+{
+    return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+/* Load every .vec file of dir (sorted by name) and add its cases; returns
+ * the number of cases or -1. */
+static long load_vectors(const char *dir)
+{
+    DIR *d = opendir(dir);
+    if (!d) {
+        fprintf(stderr, "psxgte report: cannot open vector directory %s: %s\n", dir,
+                strerror(errno));
+        return -1;
+    }
+    char *names[256];
+    size_t n = 0;
+    struct dirent *e;
+    while ((e = readdir(d)) && n < 256) {
+        size_t len = strlen(e->d_name);
+        if (len > 4 && !strcmp(e->d_name + len - 4, ".vec")) {
+            names[n] = malloc(strlen(dir) + len + 2);
+            if (!names[n])
+                break;
+            sprintf(names[n], "%s/%s", dir, e->d_name);
+            n++;
+        }
+    }
+    closedir(d);
+    qsort(names, n, sizeof names[0], by_name);
+    long cases = 0;
+    int bad = 0;
+    char err[512];
+    for (size_t i = 0; i < n; i++) {
+        vec_file vf;
+        if (!bad && vec_load(names[i], &vf, err, sizeof err)) {
+            fprintf(stderr, "%s\n", err);
+            bad = 1;
+        } else if (!bad) {
+            for (size_t k = 0; k < vf.ncases; k++) {
+                const vec_case *c = &vf.cases[k];
+                if (!c->has_command || command_index(c->command) < 0)
+                    continue;
+                psxgte_state s;
+                psxgte_reset(&s);
+                vec_apply_writes(c, &s);
+                add_case(&s, c->command, SET_HW);
+                cases++;
+            }
+            vec_free(&vf);
+        }
+        free(names[i]);
+    }
+    if (!bad && n == 0) {
+        fprintf(stderr, "psxgte report: no .vec files in %s\n", dir);
+        return -1;
+    }
+    return bad ? -1 : cases;
+}
+
+int cmd_report(int argc, char **argv)
+{
+    const char *out = ".", *vdir = REPORT_SOURCE_DIR "/vectors";
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            report_usage(stdout);
+            return EXIT_PASS;
+        } else if ((!strcmp(a, "--out") || !strcmp(a, "--vectors")) && i + 1 < argc) {
+            if (!strcmp(a, "--out"))
+                out = argv[++i];
+            else
+                vdir = argv[++i];
+        } else {
+            fprintf(stderr, "psxgte report: unexpected argument '%s'\n", a);
+            report_usage(stderr);
+            return EXIT_BAD_INPUT;
+        }
+    }
+    double t0 = now_ns();
+    long hw = load_vectors(vdir);
+    if (hw < 0)
+        return EXIT_BAD_INPUT;
+    stiff_generate(on_stiff, NULL);
+
+    static psxgte_state scene[SCENE_CASES];
+    for (unsigned i = 0; i < NUM_CMDS; i++) {
+        scene_buf b = {scene, 0};
+        scene_generate(commands[i].word, SCENE_CASES, on_scene, &b);
+        time_command(rows[i], scene, commands[i].word, TIME_ITERS);
+    }
+    double seconds = (now_ns() - t0) / 1e9;
+
+    out_file md, csv, svg;
+    if (mkdir(out, 0777) != 0 && errno != EEXIST) {
+        fprintf(stderr, "psxgte report: cannot create %s: %s\n", out, strerror(errno));
+        return EXIT_BAD_INPUT;
+    }
+    if (out_open(&md, out, "report.md"))
+        return EXIT_BAD_INPUT;
+    if (out_open(&csv, out, "report.csv")) {
+        fclose(md.f);
+        remove(md.tmp);
+        return EXIT_BAD_INPUT;
+    }
+    if (out_open(&svg, out, "report.svg")) {
+        fclose(md.f);
+        remove(md.tmp);
+        fclose(csv.f);
+        remove(csv.tmp);
+        return EXIT_BAD_INPUT;
+    }
+    write_md(md.f, (unsigned long)hw, seconds);
+    write_csv(csv.f);
+    write_svg(svg.f);
+    int bad = out_close(&md);
+    bad |= out_close(&csv);
+    bad |= out_close(&svg);
+    if (bad)
+        return EXIT_BAD_INPUT;
+    printf("wrote %s/report.md, report.csv, report.svg (%.1f s)\n", out, seconds);
+    return EXIT_PASS;
+}

@@ -1,0 +1,153 @@
+/*
+ * psxgte run TRACE [--reg NAME]...: execute a trace and print the final
+ * register file, decoded.
+ * SPDX-License-Identifier: MIT
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli/commands.h"
+#include "common/util.h"
+#include "formats/trace.h"
+#include "psxgte.h"
+
+static void run_usage(FILE *f)
+{
+    fprintf(f,
+            "usage: psxgte run TRACE [--reg NAME[,NAME...]]...\n"
+            "  Executes TRACE (or a .vec file; '-' reads standard input) from the\n"
+            "  power-on state without checking expected reads, then prints the final\n"
+            "  value of every register (or only those asked for), decoded: FLAG bits\n"
+            "  by name, SXY as x,y, colours as r,g,b,code, halves as signed numbers.\n"
+            "  Exit 0, or 2 for unreadable or malformed input.\n");
+}
+
+static int16_t lo16s(uint32_t v)
+{
+    return (int16_t)(uint16_t)(v & 0xFFFFu);
+}
+
+static int16_t hi16s(uint32_t v)
+{
+    return (int16_t)(uint16_t)(v >> 16);
+}
+
+/* How a register's read value is best shown. */
+static void decode(unsigned reg, uint32_t v, char *out, size_t n)
+{
+    const char *name = psxgte_reg_name(reg);
+    switch (reg) {
+    case PSXGTE_VXY0: case PSXGTE_VXY1: case PSXGTE_VXY2:
+    case PSXGTE_SXY0: case PSXGTE_SXY1: case PSXGTE_SXY2: case PSXGTE_SXYP:
+        snprintf(out, n, "x=%d y=%d", lo16s(v), hi16s(v));
+        return;
+    case PSXGTE_RGBC: case PSXGTE_RGB0: case PSXGTE_RGB1: case PSXGTE_RGB2:
+        snprintf(out, n, "r=%u g=%u b=%u code=%u", v & 0xFFu, (v >> 8) & 0xFFu,
+                 (v >> 16) & 0xFFu, v >> 24);
+        return;
+    case PSXGTE_IRGB: case PSXGTE_ORGB:
+        snprintf(out, n, "r=%u g=%u b=%u", v & 0x1Fu, (v >> 5) & 0x1Fu, (v >> 10) & 0x1Fu);
+        return;
+    case PSXGTE_OTZ: case PSXGTE_SZ0: case PSXGTE_SZ1: case PSXGTE_SZ2: case PSXGTE_SZ3:
+    case PSXGTE_LZCR:
+        snprintf(out, n, "%u", v);
+        return;
+    case PSXGTE_H:
+        snprintf(out, n, "%u (read as %d)", v & 0xFFFFu, (int32_t)v);
+        return;
+    case PSXGTE_FLAG:
+        util_flag_names(v, out, n);
+        if (!out[0])
+            snprintf(out, n, "-");
+        return;
+    case PSXGTE_RT11RT12: case PSXGTE_RT13RT21: case PSXGTE_RT22RT23: case PSXGTE_RT31RT32:
+    case PSXGTE_L11L12: case PSXGTE_L13L21: case PSXGTE_L22L23: case PSXGTE_L31L32:
+    case PSXGTE_LR1LR2: case PSXGTE_LR3LG1: case PSXGTE_LG2LG3: case PSXGTE_LB1LB2: {
+        /* a pair register is named after its two halves, low half first */
+        int half = (int)strlen(name) / 2;
+        snprintf(out, n, "%.*s=%d %s=%d", half, name, lo16s(v), name + half, hi16s(v));
+        return;
+    }
+    default:
+        snprintf(out, n, "%d", (int32_t)v);
+        return;
+    }
+}
+
+int cmd_run(int argc, char **argv)
+{
+    unsigned char want[64] = {0};
+    int any = 0;
+    const char *file = NULL;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            run_usage(stdout);
+            return EXIT_PASS;
+        } else if (!strcmp(a, "--reg") || !strncmp(a, "--reg=", 6)) {
+            const char *list = a[5] == '=' ? a + 6 : (i + 1 < argc ? argv[++i] : NULL);
+            if (!list) {
+                fprintf(stderr, "psxgte run: --reg needs a register name\n");
+                return EXIT_BAD_INPUT;
+            }
+            for (const char *p = list; *p;) {
+                const char *comma = strchr(p, ',');
+                size_t len = comma ? (size_t)(comma - p) : strlen(p);
+                int reg = util_parse_reg(p, len);
+                if (reg < 0) {
+                    fprintf(stderr, "psxgte run: unknown register '%.*s'\n", (int)len, p);
+                    return EXIT_BAD_INPUT;
+                }
+                want[reg] = 1;
+                any = 1;
+                p += len + (comma != NULL);
+            }
+        } else if (a[0] == '-' && a[1]) {
+            fprintf(stderr, "psxgte run: unknown option '%s'\n", a);
+            run_usage(stderr);
+            return EXIT_BAD_INPUT;
+        } else if (file) {
+            fprintf(stderr, "psxgte run: only one TRACE\n");
+            return EXIT_BAD_INPUT;
+        } else {
+            file = a;
+        }
+    }
+    if (!file) {
+        run_usage(stderr);
+        return EXIT_BAD_INPUT;
+    }
+    trace_reader r;
+    if (trace_open_file(&r, file)) {
+        fprintf(stderr, "%s\n", trace_error(&r));
+        return EXIT_BAD_INPUT;
+    }
+    psxgte_state s;
+    psxgte_reset(&s);
+    trace_stmt st;
+    int got;
+    while ((got = trace_next(&r, &st)) > 0) {
+        if (st.op == TRACE_RESET)
+            psxgte_reset(&s);
+        else if (st.op == TRACE_WRITE)
+            psxgte_write(&s, st.reg, st.value);
+        else if (st.op == TRACE_COMMAND)
+            psxgte_execute(&s, st.command);
+    }
+    if (got < 0) {
+        fprintf(stderr, "%s\n", trace_error(&r));
+        trace_close(&r);
+        return EXIT_BAD_INPUT;
+    }
+    trace_close(&r);
+    for (unsigned reg = 0; reg < 64; reg++) {
+        if (any && !want[reg])
+            continue;
+        uint32_t v = psxgte_read(&s, reg);
+        char text[256];
+        decode(reg, v, text, sizeof text);
+        printf("%-8s %08x  %s\n", psxgte_reg_name(reg), v, text);
+    }
+    return EXIT_PASS;
+}

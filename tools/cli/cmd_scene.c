@@ -1,0 +1,156 @@
+/*
+ * psxgte scene FILE --trace OUT --image OUT.png: run a lit scene's GTE
+ * program through the library, write the trace it issued and a picture.
+ * SPDX-License-Identifier: MIT
+ */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "cli/commands.h"
+#include "formats/png.h"
+#include "render/raster.h"
+#include "render/scene_gte.h"
+
+static void scene_usage(FILE *f)
+{
+    fprintf(f,
+            "usage: psxgte scene FILE [--trace OUT] [--image OUT.png]\n"
+            "  Reads a scene (docs/scene-format.md), runs the GTE program a PS1\n"
+            "  program would for it through the library, and writes the trace of\n"
+            "  every register move and command (docs/trace-format.md) and/or a PNG\n"
+            "  of the lit mesh. At least one output. Exit 0 written, 2 bad scene\n"
+            "  or output not writable (then no output file is changed).\n");
+}
+
+typedef struct pending {
+    const char *final;
+    char tmp[4096];
+    int made;
+} pending;
+
+/* Write data to a fresh temporary file next to the destination. */
+static int stage(pending *p, const void *data, size_t len)
+{
+    if (snprintf(p->tmp, sizeof p->tmp, "%s.tmpXXXXXX", p->final) >= (int)sizeof p->tmp) {
+        fprintf(stderr, "psxgte scene: %s: path too long\n", p->final);
+        return -1;
+    }
+    int fd = mkstemp(p->tmp);
+    if (fd < 0) {
+        fprintf(stderr, "psxgte scene: %s: cannot create: %s\n", p->final, strerror(errno));
+        return -1;
+    }
+    p->made = 1;
+    mode_t mask = umask(0);
+    umask(mask);
+    if (fchmod(fd, 0666 & ~mask)) { /* mkstemp makes 0600 */
+        close(fd);
+        fprintf(stderr, "psxgte scene: %s: %s\n", p->tmp, strerror(errno));
+        return -1;
+    }
+    FILE *f = fdopen(fd, "wb");
+    if (!f) {
+        close(fd);
+        fprintf(stderr, "psxgte scene: %s: %s\n", p->tmp, strerror(errno));
+        return -1;
+    }
+    int bad = fwrite(data, 1, len, f) != len;
+    bad |= fclose(f) != 0;
+    if (bad) {
+        fprintf(stderr, "psxgte scene: %s: write failed\n", p->final);
+        return -1;
+    }
+    return 0;
+}
+
+static void discard(pending *p)
+{
+    if (p->made)
+        remove(p->tmp);
+    p->made = 0;
+}
+
+int cmd_scene(int argc, char **argv)
+{
+    const char *file = NULL, *trace_path = NULL, *image_path = NULL;
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+            scene_usage(stdout);
+            return EXIT_PASS;
+        } else if (!strcmp(argv[i], "--trace") && i + 1 < argc && !trace_path) {
+            trace_path = argv[++i];
+        } else if (!strcmp(argv[i], "--image") && i + 1 < argc && !image_path) {
+            image_path = argv[++i];
+        } else if (argv[i][0] != '-' && !file) {
+            file = argv[i];
+        } else {
+            fprintf(stderr, "psxgte scene: unexpected argument '%s'\n", argv[i]);
+            scene_usage(stderr);
+            return EXIT_BAD_INPUT;
+        }
+    }
+    if (!file || (!trace_path && !image_path)) {
+        scene_usage(stderr);
+        return EXIT_BAD_INPUT;
+    }
+
+    scene sc;
+    char err[SCENE_ERR];
+    if (scene_load(file, &sc, err, sizeof err)) {
+        fprintf(stderr, "%s\n", err);
+        return EXIT_BAD_INPUT;
+    }
+    textbuf trace = {0};
+    raster_tri *tris = NULL;
+    size_t ntris = 0;
+    uint8_t *fb = NULL, *png = NULL;
+    size_t pnglen = 0;
+    int rc = EXIT_BAD_INPUT;
+    scene_stats st;
+    if (scene_run(&sc, &trace, &tris, &ntris, &st)) {
+        fprintf(stderr, "psxgte scene: out of memory\n");
+        goto done;
+    }
+    if (image_path) {
+        fb = malloc((size_t)sc.width * sc.height * 3);
+        if (!fb) {
+            fprintf(stderr, "psxgte scene: out of memory\n");
+            goto done;
+        }
+        raster_clear(fb, sc.width, sc.height, sc.background);
+        raster_draw(fb, sc.width, sc.height, tris, ntris);
+        if (png_encode_rgb(fb, sc.width, sc.height, &png, &pnglen)) {
+            fprintf(stderr, "psxgte scene: out of memory\n");
+            goto done;
+        }
+    }
+    pending pt = {trace_path, "", 0}, pi = {image_path, "", 0};
+    int bad = (trace_path && stage(&pt, trace.p, trace.len)) ||
+              (image_path && stage(&pi, png, pnglen));
+    if (!bad && ((trace_path && rename(pt.tmp, pt.final)) ||
+                 (image_path && rename(pi.tmp, pi.final)))) {
+        fprintf(stderr, "psxgte scene: cannot rename output into place: %s\n", strerror(errno));
+        bad = 1;
+    }
+    if (bad) {
+        discard(&pt);
+        discard(&pi);
+        goto done;
+    }
+    printf("%s: %zu triangles: %zu drawn, %zu back faces, %zu at or behind the eye; "
+           "%zu GTE commands, %zu register moves\n",
+           file, st.triangles, st.drawn, st.back_faces, st.behind_eye, st.commands,
+           st.statements - st.commands);
+    rc = EXIT_PASS;
+done:
+    free(png);
+    free(fb);
+    free(tris);
+    textbuf_free(&trace);
+    scene_free(&sc);
+    return rc;
+}

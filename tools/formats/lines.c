@@ -1,0 +1,124 @@
+/*
+ * Bounded line reader. A file is read in blocks into one fixed buffer; a
+ * line is handed out in place, so nothing is copied twice.
+ * SPDX-License-Identifier: MIT
+ */
+#include "formats/lines.h"
+
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define BUF_SIZE (2 * LINES_MAX + 2)
+
+static void init(line_reader *lr, const char *name)
+{
+    memset(lr, 0, sizeof *lr);
+    lr->name = name;
+}
+
+int lines_open_file(line_reader *lr, const char *path)
+{
+    init(lr, path);
+    if (!strcmp(path, "-")) {
+        lr->f = stdin;
+        lr->name = "<stdin>";
+    } else {
+        lr->f = fopen(path, "rb");
+        if (!lr->f) {
+            snprintf(lr->err, sizeof lr->err, "%s:0:0: cannot open: %s", path, strerror(errno));
+            return -1;
+        }
+        lr->own = 1;
+    }
+    lr->buf = malloc(BUF_SIZE);
+    if (!lr->buf) {
+        snprintf(lr->err, sizeof lr->err, "%s:0:0: out of memory", lr->name);
+        lines_close(lr);
+        return -1;
+    }
+    return 0;
+}
+
+void lines_open_mem(line_reader *lr, const char *name, const char *data, size_t len)
+{
+    init(lr, name);
+    lr->mem = data ? data : "";
+    lr->memlen = data ? len : 0;
+}
+
+static int too_long(line_reader *lr)
+{
+    snprintf(lr->err, sizeof lr->err, "%s:%ld:%d: line longer than %d bytes", lr->name,
+             lr->line, LINES_MAX + 1, LINES_MAX);
+    return -1;
+}
+
+static int next_mem(line_reader *lr, const char **line, size_t *len)
+{
+    if (lr->mempos >= lr->memlen)
+        return 0;
+    const char *s = lr->mem + lr->mempos;
+    size_t left = lr->memlen - lr->mempos;
+    const char *nl = memchr(s, '\n', left);
+    size_t n = nl ? (size_t)(nl - s) : left;
+    lr->line++;
+    if (n > LINES_MAX)
+        return too_long(lr);
+    lr->newline = nl != NULL;
+    lr->mempos += n + (nl != NULL);
+    *line = s;
+    *len = n;
+    return 1;
+}
+
+int lines_next(line_reader *lr, const char **line, size_t *len)
+{
+    if (!lr->f)
+        return next_mem(lr, line, len);
+    for (;;) {
+        char *s = lr->buf + lr->start;
+        size_t have = lr->end - lr->start;
+        char *nl = have ? memchr(s, '\n', have) : NULL;
+        if (nl || (lr->eof && have)) {
+            size_t n = nl ? (size_t)(nl - s) : have;
+            lr->line++;
+            if (n > LINES_MAX)
+                return too_long(lr);
+            lr->newline = nl != NULL;
+            lr->start += n + (nl != NULL);
+            *line = s;
+            *len = n;
+            return 1;
+        }
+        if (lr->eof)
+            return 0;
+        if (have > LINES_MAX) {
+            lr->line++;
+            return too_long(lr);
+        }
+        /* Keep the partial line, refill behind it. */
+        memmove(lr->buf, s, have);
+        lr->start = 0;
+        lr->end = have;
+        size_t got = fread(lr->buf + lr->end, 1, BUF_SIZE - lr->end, lr->f);
+        lr->end += got;
+        if (got == 0) {
+            if (ferror(lr->f)) {
+                snprintf(lr->err, sizeof lr->err, "%s:%ld:0: read error", lr->name,
+                         lr->line + 1);
+                return -1;
+            }
+            lr->eof = 1;
+        }
+    }
+}
+
+void lines_close(line_reader *lr)
+{
+    if (lr->f && lr->own)
+        fclose(lr->f);
+    lr->f = NULL;
+    free(lr->buf);
+    lr->buf = NULL;
+}

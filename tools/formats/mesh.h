@@ -1,0 +1,50 @@
+/*
+ * Scene meshes (docs/scene-format.md): the built-in shapes, the Wavefront
+ * OBJ subset reader, and the float helpers the scene conversions rely on.
+ * SPDX-License-Identifier: MIT
+ */
+#ifndef PSXGTE_TOOLS_MESH_H
+#define PSXGTE_TOOLS_MESH_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+enum { SCENE_MAX_VERTICES = 65536, SCENE_MAX_TRIANGLES = 65536 };
+
+/* A triangle corner: a position index and a normal index (-1: none). */
+typedef struct mesh_corner {
+    int32_t pos, nrm;
+} mesh_corner;
+
+typedef struct mesh {
+    double (*pos)[3];
+    size_t npos, cappos;
+    double (*nrm)[3];     /* unit vectors */
+    size_t nnrm, capnrm;
+    mesh_corner (*tri)[3]; /* front face: counter-clockwise about its normal */
+    double (*face)[3];     /* geometric unit normal of each triangle, or 0 */
+    size_t ntri, captri;
+} mesh;
+
+/* Mesh builders. Each returns 0, or -1 with err set
+ * (as "FILE:LINE: ..." using file and line for generator errors). */
+int mesh_cube(mesh *m, double half);
+int mesh_sphere(mesh *m, double radius, int segments, int rings);
+int mesh_torus(mesh *m, double major, double minor, int segments, int sides);
+int mesh_load_obj(mesh *m, const char *path, char *err, size_t errlen);
+/* The same for OBJ text in memory (text[len] must be NUL; text is modified). */
+int mesh_parse_obj(mesh *m, const char *path, char *text, size_t len, char *err, size_t errlen);
+/* Compute the geometric normal of every triangle (zero if degenerate). */
+void mesh_face_normals(mesh *m);
+void mesh_free(mesh *m);
+
+/* sin and cos of an angle in degrees, computed by this program (range
+ * reduction in degrees and a fixed series) so results do not depend on the
+ * C library. */
+void scene_sincos_deg(double deg, double *s, double *c);
+
+/* Round half away from zero to an integer (the conversion every float scene
+ * value goes through). */
+int64_t scene_round(double x);
+
+#endif

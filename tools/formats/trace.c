@@ -1,0 +1,439 @@
+/*
+ * Trace reader. Every line is checked completely before any of its
+ * statements is handed out, and every error names line and column, so a
+ * damaged trace can never be half-understood silently.
+ * SPDX-License-Identifier: MIT
+ */
+#include "formats/trace.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "common/util.h"
+#include "psxgte.h"
+
+static int fail(trace_reader *r, size_t col, const char *fmt, ...)
+{
+    va_list ap;
+    int n = snprintf(r->err, sizeof r->err, "%s:%ld:%zu: ", r->name, r->lines.line, col);
+    va_start(ap, fmt);
+    if (n >= 0 && (size_t)n < sizeof r->err)
+        vsnprintf(r->err + n, sizeof r->err - (size_t)n, fmt, ap);
+    va_end(ap);
+    return -1;
+}
+
+int trace_open_file(trace_reader *r, const char *path)
+{
+    memset(r, 0, sizeof *r);
+    if (lines_open_file(&r->lines, path)) {
+        snprintf(r->err, sizeof r->err, "%s", r->lines.err);
+        return -1;
+    }
+    r->name = r->lines.name;
+    return 0;
+}
+
+void trace_open_mem(trace_reader *r, const char *name, const char *data, size_t len)
+{
+    memset(r, 0, sizeof *r);
+    lines_open_mem(&r->lines, name, data, len);
+    r->name = name;
+}
+
+const char *trace_error(const trace_reader *r)
+{
+    return r->err;
+}
+
+int trace_is_vec(const trace_reader *r)
+{
+    return r->vec;
+}
+
+void trace_close(trace_reader *r)
+{
+    lines_close(&r->lines);
+    free(r->pairs);
+    r->pairs = NULL;
+}
+
+
+/* Report a token that did not parse: as binary data when it holds a
+ * control byte (that is what it most likely is), else with msg. */
+static int bad_token(trace_reader *r, const char *line, const char *tok, size_t len,
+                     const char *msg)
+{
+    for (size_t i = 0; i < len; i++) {
+        unsigned char c = (unsigned char)tok[i];
+        if (c < 0x20 || c == 0x7F)
+            return fail(r, (size_t)(tok - line) + i + 1, "binary data (byte 0x%02x)", c);
+    }
+    char ex[48];
+    util_excerpt(tok, len, ex, sizeof ex);
+    return fail(r, (size_t)(tok - line) + 1, "%s '%s'", msg, ex);
+}
+
+static void set_section(trace_reader *r, const char *name, size_t len)
+{
+    if (len > TRACE_NAME_MAX)
+        len = TRACE_NAME_MAX;
+    memcpy(r->section, name, len);
+    r->section[len] = '\0';
+}
+
+/* Case-insensitive keyword match; n is the keyword's length. */
+static int kw_n(const char *tok, size_t len, const char *word, size_t n)
+{
+    if (len != n)
+        return 0;
+    for (size_t i = 0; i < n; i++) {
+        char c = tok[i];
+        if (c >= 'A' && c <= 'Z')
+            c = (char)(c + 32);
+        if (c != word[i])
+            return 0;
+    }
+    return 1;
+}
+#define kw(tok, len, word) kw_n(tok, len, word, sizeof word - 1)
+
+static int parse_reg(trace_reader *r, const char *line, const char **pos, const char *end,
+                     const char *what, unsigned *reg)
+{
+    const char *tok;
+    size_t len = util_next_token(pos, end, &tok);
+    if (len == 0)
+        return fail(r, (size_t)(tok - line) + 1, "'%s' needs a register", what);
+    int n = util_parse_reg(tok, len);
+    if (n < 0)
+        return bad_token(r, line, tok, len, "unknown register");
+    *reg = (unsigned)n;
+    return 0;
+}
+
+static int value_error(trace_reader *r, const char *line, const char *tok, size_t len, int code)
+{
+    if (code == UTIL_VALUE_OVERLONG)
+        return bad_token(r, line, tok, len, "more than 8 hex digits in");
+    if (code == UTIL_VALUE_RANGE)
+        return bad_token(r, line, tok, len,
+                         "value out of range (-2147483648..4294967295):");
+    return bad_token(r, line, tok, len, "bad value (0xHEX or decimal):");
+}
+
+static int no_more(trace_reader *r, const char *line, const char **pos, const char *end)
+{
+    const char *tok;
+    size_t len = util_next_token(pos, end, &tok);
+    if (len)
+        return bad_token(r, line, tok, len, "unexpected text");
+    return 0;
+}
+
+/* Fields of a command given by mnemonic: sf, lm, mx, v, cv. */
+static int parse_fields(trace_reader *r, const char *line, const char **pos, const char *end,
+                        unsigned op, uint32_t *cmd)
+{
+    static const char *const names[5] = {"sf", "lm", "mx", "v", "cv"};
+    static const unsigned max[5] = {1, 1, 3, 3, 3};
+    unsigned val[5] = {0}, seen = 0;
+    for (;;) {
+        const char *tok;
+        size_t len = util_next_token(pos, end, &tok);
+        if (len == 0)
+            break;
+        const char *eq = memchr(tok, '=', len);
+        if (!eq)
+            return bad_token(r, line, tok, len, "expected FIELD=N (sf, lm, mx, v, cv), got");
+        size_t klen = (size_t)(eq - tok);
+        int k = -1;
+        for (int i = 0; i < 5; i++)
+            if (kw_n(tok, klen, names[i], i == 3 ? 1 : 2))
+                k = i;
+        if (k < 0)
+            return bad_token(r, line, tok, klen ? klen : len,
+                             "unknown field (sf, lm, mx, v, cv):");
+        if (seen & (1u << k))
+            return fail(r, (size_t)(tok - line) + 1, "field '%s' given twice", names[k]);
+        unsigned long v;
+        size_t vlen = len - klen - 1;
+        if (!util_parse_dec(eq + 1, vlen, max[k], &v)) {
+            char ex[48];
+            util_excerpt(eq + 1, vlen, ex, sizeof ex);
+            return fail(r, (size_t)(eq + 1 - line) + 1, "field %s='%s' out of range (0..%u)",
+                        names[k], ex, max[k]);
+        }
+        seen |= 1u << k;
+        val[k] = (unsigned)v;
+    }
+    *cmd = PSXGTE_CMD(op, val[0], val[2], val[3], val[4], val[1]);
+    return 0;
+}
+
+/* One statement line of the trace format; 1 if it gave a statement. */
+static int parse_trace_line(trace_reader *r, const char *line, size_t len, trace_stmt *st)
+{
+    /* One pass finds the comment and any NUL (lines are short: a loop
+     * beats two library scans). */
+    const char *end = NULL;
+    for (size_t i = 0; i < len; i++) {
+        if (line[i] == '#' && !end)
+            end = line + i;
+        else if (line[i] == '\0')
+            return fail(r, i + 1, "binary data (NUL byte)");
+    }
+    if (!end)
+        end = line + len;
+    const char *pos = line, *tok;
+    size_t tlen = util_next_token(&pos, end, &tok);
+    if (tlen == 0)
+        return 0;
+    st->line = r->lines.line;
+    st->checked = 0;
+    if (kw(tok, tlen, "w")) {
+        st->op = TRACE_WRITE;
+        if (parse_reg(r, line, &pos, end, "w", &st->reg))
+            return -1;
+        const char *v;
+        size_t vlen = util_next_token(&pos, end, &v);
+        if (vlen == 0)
+            return fail(r, (size_t)(v - line) + 1, "'w' needs a value");
+        int code = util_parse_value(v, vlen, &st->value);
+        if (code)
+            return value_error(r, line, v, vlen, code);
+    } else if (kw(tok, tlen, "r")) {
+        st->op = TRACE_READ;
+        if (parse_reg(r, line, &pos, end, "r", &st->reg))
+            return -1;
+        const char *v;
+        size_t vlen = util_next_token(&pos, end, &v);
+        if (vlen) {
+            int code = util_parse_value(v, vlen, &st->value);
+            if (code)
+                return value_error(r, line, v, vlen, code);
+            st->checked = 1;
+        }
+    } else if (kw(tok, tlen, "section")) {
+        const char *n;
+        size_t nlen = util_next_token(&pos, end, &n);
+        if (nlen == 0)
+            return fail(r, (size_t)(n - line) + 1, "'section' needs a name");
+        for (size_t i = 0; i < nlen; i++) {
+            unsigned char c = (unsigned char)n[i];
+            if (c < 0x20 || c == 0x7F)
+                return fail(r, (size_t)(n - line) + i + 1, "binary data (byte 0x%02x)", c);
+        }
+        if (no_more(r, line, &pos, end))
+            return -1;
+        set_section(r, n, nlen);
+        r->in_section = 1;
+        st->op = TRACE_SECTION;
+        st->name = r->section;
+        return 1;
+    } else if (kw(tok, tlen, "reset")) {
+        st->op = TRACE_RESET;
+    } else if (kw(tok, tlen, "cmd")) {
+        const char *v;
+        size_t vlen = util_next_token(&pos, end, &v);
+        if (vlen == 0)
+            return fail(r, (size_t)(v - line) + 1, "'cmd' needs a hex command word");
+        const char *h = v;
+        size_t hlen = vlen;
+        if (hlen >= 2 && h[0] == '0' && (h[1] == 'x' || h[1] == 'X')) {
+            h += 2;
+            hlen -= 2;
+        }
+        int code = util_parse_hex32(h, hlen, &st->command);
+        if (code == UTIL_HEX_OVERLONG)
+            return bad_token(r, line, v, vlen, "more than 8 hex digits in");
+        if (code != UTIL_HEX_OK)
+            return bad_token(r, line, v, vlen, "bad hex command word");
+        if (st->command > 0x1FFFFFFu)
+            return bad_token(r, line, v, vlen, "command word wider than 25 bits:");
+        st->op = TRACE_COMMAND;
+    } else {
+        int op = util_parse_mnemonic(tok, tlen);
+        if (op < 0)
+            return bad_token(r, line, tok, tlen, "unknown statement or mnemonic");
+        if (parse_fields(r, line, &pos, end, (unsigned)op, &st->command))
+            return -1;
+        st->op = TRACE_COMMAND;
+        return 1;
+    }
+    if (no_more(r, line, &pos, end))
+        return -1;
+    return 1;
+}
+
+/* One line of a .vec file, following tools/formats/vec.c rule for rule. */
+static int parse_vec_line(trace_reader *r, const char *line, size_t len, trace_stmt *st)
+{
+    const char *end = line + len, *pos = line, *tok;
+    size_t tlen = util_next_token(&pos, end, &tok);
+    if (tlen == 0 || tok[0] == '#')
+        return 0;
+    if (r->vec_want == 0) {
+        if (tlen != 4 || memcmp(tok, "case", 4) != 0)
+            return bad_token(r, line, tok, tlen, "expected 'case NAME OPCODE', got");
+        const char *nm, *op, *extra;
+        size_t nlen = util_next_token(&pos, end, &nm);
+        size_t olen = util_next_token(&pos, end, &op);
+        if (nlen == 0 || olen == 0)
+            return fail(r, (size_t)(op - line) + 1, "'case' needs a name and an opcode");
+        if (util_next_token(&pos, end, &extra) != 0)
+            return fail(r, (size_t)(extra - line) + 1, "unexpected text after the opcode");
+        if (olen == 4 && memcmp(op, "none", 4) == 0) {
+            r->vec_has_cmd = 0;
+        } else {
+            if (util_parse_hex32(op, olen, &r->vec_cmd) != UTIL_HEX_OK ||
+                r->vec_cmd > 0x1FFFFFFu)
+                return bad_token(r, line, op, olen,
+                                 "opcode is neither 'none' nor a 25-bit hex command word:");
+            r->vec_has_cmd = 1;
+        }
+        set_section(r, nm, nlen);
+        r->vec_want = 1;
+        r->vec_emit_reset = 1;
+        st->op = TRACE_SECTION;
+        st->line = r->lines.line;
+        st->name = r->section;
+        return 1;
+    }
+    char expect = r->vec_want == 1 ? 'w' : 'r';
+    if (tlen != 1 || tok[0] != expect) {
+        char ex[48];
+        util_excerpt(tok, tlen, ex, sizeof ex);
+        return fail(r, (size_t)(tok - line) + 1, "expected the '%c' line of case '%s', got '%s'",
+                    expect, r->section, ex);
+    }
+    /* Parse the whole line now, so no statement of a bad line is used. */
+    if (!r->pairs) {
+        r->pairs = malloc((LINES_MAX / 4 + 1) * sizeof *r->pairs);
+        if (!r->pairs)
+            return fail(r, 1, "out of memory");
+    }
+    size_t n = 0;
+    for (const char *p = pos;;) {
+        while (p < end && (*p == ' ' || *p == '\t' || *p == '\r'))
+            p++;
+        if (p == end)
+            break;
+        unsigned reg;
+        uint32_t value;
+        const char *e = util_scan_vec_pair(p, end, &reg, &value);
+        if (!e) {
+            /* unusual but maybe valid (leading zeros), or an error */
+            const char *t;
+            size_t tlen2 = util_next_token(&p, end, &t);
+            char why[160];
+            if (util_parse_vec_pair(t, tlen2, &reg, &value, why, sizeof why))
+                return fail(r, (size_t)(t - line) + 1, "%s", why);
+            e = p;
+        }
+        r->pairs[n].reg = reg;
+        r->pairs[n].value = value;
+        n++;
+        p = e;
+    }
+    r->npairs = n;
+    r->next_pair = 0;
+    r->vec_kind = expect;
+    r->vec_pending = 1;
+    r->vec_line = r->lines.line;
+    r->vec_want = r->vec_want == 1 ? 2 : 0;
+    r->vec_emit_cmd = expect == 'w' && r->vec_has_cmd;
+    return 0;
+}
+
+/* Hand out what a .vec line queued: RESET, the pairs, the COMMAND. */
+static int vec_queued(trace_reader *r, trace_stmt *st)
+{
+    st->line = r->vec_line;
+    st->checked = 0;
+    if (r->vec_emit_reset) {
+        r->vec_emit_reset = 0;
+        st->op = TRACE_RESET;
+        st->line = r->lines.line;
+        return 1;
+    }
+    if (r->vec_pending) {
+        if (r->next_pair < r->npairs) {
+            const struct trace_pair *pr = &r->pairs[r->next_pair++];
+            st->reg = pr->reg;
+            st->value = pr->value;
+            st->op = r->vec_kind == 'w' ? TRACE_WRITE : TRACE_READ;
+            st->checked = r->vec_kind == 'r';
+            return 1;
+        }
+        r->vec_pending = 0;
+    }
+    if (r->vec_emit_cmd) {
+        r->vec_emit_cmd = 0;
+        st->op = TRACE_COMMAND;
+        st->command = r->vec_cmd;
+        return 1;
+    }
+    return 0;
+}
+
+int trace_next(trace_reader *r, trace_stmt *st)
+{
+    if (r->replay_line) {
+        /* the statement that followed the implicit section */
+        r->replay_line = 0;
+        *st = r->held_stmt;
+        return 1;
+    }
+    for (;;) {
+        if (r->vec && vec_queued(r, st))
+            return 1;
+        const char *line;
+        size_t len;
+        int got = lines_next(&r->lines, &line, &len);
+        if (got < 0) {
+            snprintf(r->err, sizeof r->err, "%s", r->lines.err);
+            return -1;
+        }
+        if (got == 0) {
+            if (r->vec && r->vec_want != 0) {
+                r->lines.line++;
+                return fail(r, 1, "file ends inside case '%s' (missing its '%c' line)",
+                            r->section, r->vec_want == 1 ? 'w' : 'r');
+            }
+            return 0;
+        }
+        if (!r->started || r->vec) {
+            const char *nul = memchr(line, '\0', len);
+            if (nul)
+                return fail(r, (size_t)(nul - line) + 1, "binary data (NUL byte)");
+        }
+        if (!r->started) {
+            const char *pos = line, *tok;
+            size_t tlen = util_next_token(&pos, line + len, &tok);
+            if (tlen && tok[0] != '#') {
+                r->started = 1;
+                r->vec = tlen == 4 && memcmp(tok, "case", 4) == 0;
+            }
+        }
+        if (!r->vec && !r->lines.newline)
+            return fail(r, len + 1, "truncated: the last line does not end with a newline");
+        int n = r->vec ? parse_vec_line(r, line, len, st) : parse_trace_line(r, line, len, st);
+        if (n < 0)
+            return -1;
+        if (n == 0)
+            continue;
+        if (!r->vec && !r->in_section && st->op != TRACE_SECTION) {
+            /* Statements before any 'section' form one named after the file. */
+            r->in_section = 1;
+            r->held_stmt = *st;
+            r->replay_line = 1;
+            set_section(r, r->name, strlen(r->name));
+            st->op = TRACE_SECTION;
+            st->name = r->section;
+        }
+        return 1;
+    }
+}
