@@ -298,21 +298,9 @@ foreach(tier exact noflags)
     PASS_REGULAR_EXPRESSION "^[1-9][0-9]* passed, 0 failed\n$")
 endforeach()
 
-# Differential test against the frozen reference GTE (tests/ref).
-add_library(psxgte_ref STATIC ref/ref_gte.c)
-target_include_directories(psxgte_ref PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
-set_target_properties(psxgte_ref PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-target_compile_options(psxgte_ref PRIVATE ${PSXGTE_WARNINGS})
-add_executable(test_diff test_diff.c)
-set_target_properties(test_diff PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-target_compile_options(test_diff PRIVATE ${PSXGTE_WARNINGS})
-target_link_libraries(test_diff PRIVATE psxgte_ref psxgte_tools m)
-if(CMAKE_BUILD_TYPE STREQUAL "Debug")
-  set(PSXGTE_DIFF_STATES 4000)
-else()
-  set(PSXGTE_DIFF_STATES 80000)
-endif()
-add_test(NAME diff.reference COMMAND test_diff --states ${PSXGTE_DIFF_STATES} ${VEC_FILES})
+# The independent oracle: vectors through it alone, and the differential
+# run of random and boundary states against the library.
+add_subdirectory(oracle)
 
 # Decode-once and batch paths against single psxgte_execute calls.
 add_executable(test_diff_decode test_diff_decode.c)

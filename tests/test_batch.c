@@ -12,7 +12,7 @@
 #include <string.h>
 
 #include "psxgte.h"
-#include "ref/ref_states.h"
+#include "random_states.h"
 #include "vec.h"
 
 enum { MAXN = 41 };

@@ -10,7 +10,7 @@
 #include <string.h>
 
 #include "psxgte.h"
-#include "ref/ref_states.h"
+#include "random_states.h"
 
 static unsigned long failures;
 

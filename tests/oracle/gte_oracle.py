@@ -77,6 +77,7 @@ class Gte:
                          (0x11, 'intpl'), (0x3D, 'gpf'), (0x3E, 'gpl')):
             t[op] = getattr(self, 'c_' + name)
         self.table = t
+        self.writers = self.make_writers()
 
     def reset(self):
         self.v = [[0, 0, 0], [0, 0, 0], [0, 0, 0]]
@@ -106,6 +107,72 @@ class Gte:
         self.pushes = []                # MAC1..3 of every colour push
 
     # ---------------------------------------------------------- moves (§2)
+    def make_writers(self):
+        """One small function per register (the same rules as write(),
+        without its chain of comparisons), for loading many states."""
+        def vxy(k):
+            def f(v):
+                vec = self.v[k]
+                vec[0] = ((v & 0xFFFF) ^ 0x8000) - 0x8000
+                vec[1] = ((v >> 16 & 0xFFFF) ^ 0x8000) - 0x8000
+            return f
+
+        def vz(k):
+            def f(v):
+                self.v[k][2] = ((v & 0xFFFF) ^ 0x8000) - 0x8000
+            return f
+
+        def item(name, k, conv):
+            def f(v):
+                getattr(self, name)[k] = conv(v)
+            return f
+
+        def pair(name, k):
+            def f(v):
+                m = getattr(self, name)
+                m[2 * k] = ((v & 0xFFFF) ^ 0x8000) - 0x8000
+                m[2 * k + 1] = ((v >> 16 & 0xFFFF) ^ 0x8000) - 0x8000
+            return f
+
+        def attr(name, conv):
+            def f(v):
+                setattr(self, name, conv(v))
+            return f
+
+        def sxy(k):
+            def f(v):
+                self.sxy[k] = [((v & 0xFFFF) ^ 0x8000) - 0x8000,
+                               ((v >> 16 & 0xFFFF) ^ 0x8000) - 0x8000]
+            return f
+
+        def other(reg):
+            return lambda v: self.write(reg, v)
+
+        w = [other(reg) for reg in range(64)]
+        for k in range(3):
+            w[2 * k] = vxy(k)
+            w[2 * k + 1] = vz(k)
+        for k in range(4):
+            w[8 + k] = item('ir', k, s16)
+            w[24 + k] = item('mac', k, s32)
+            w[16 + k] = item('sz', k, u16)
+        for base, name in ((32, 'rt'), (40, 'llm'), (48, 'lcm')):
+            for k in range(4):
+                w[base + k] = pair(name, k)
+            w[base + 4] = item(name, 8, s16)
+        for base, name in ((37, 'tr'), (45, 'bk'), (53, 'fc')):
+            for k in range(3):
+                w[base + k] = item(name, k, s32)
+        for k in range(3):
+            w[12 + k] = sxy(k)
+            w[20 + k] = item('crgb', k, int)
+        for reg, name, conv in ((6, 'rgbc', int), (7, 'otz', u16), (23, 'res1', int),
+                                (30, 'lzcs', int), (56, 'ofx', s32), (57, 'ofy', s32),
+                                (58, 'h', u16), (59, 'dqa', s16), (60, 'dqb', s32),
+                                (61, 'zsf3', s16), (62, 'zsf4', s16)):
+            w[reg] = attr(name, conv)
+        return w
+
     def write(self, reg, v):
         v &= M32
         if reg < 32:
@@ -667,17 +734,12 @@ def cmd_vectors(paths):
 
 
 # ------------------------------------------------------ differential check
-def f32_bits(x):
-    return struct.unpack('<I', struct.pack('<f', x))[0]
-
-
-def expected_precise(pushes):
-    """Float bits of the PRECISE colours of the FIFO entries the case's
-    last pushes filled: entry 2 is the last push (§6, api: MAC / 16)."""
-    out = {}
-    for k, macs in enumerate(reversed(pushes[-3:])):
-        out[2 - k] = [f32_bits(m / 16.0) for m in macs]
-    return out
+REG_NAMES = (
+    'VXY0 VZ0 VXY1 VZ1 VXY2 VZ2 RGBC OTZ IR0 IR1 IR2 IR3 SXY0 SXY1 SXY2 SXYP '
+    'SZ0 SZ1 SZ2 SZ3 RGB0 RGB1 RGB2 RES1 MAC0 MAC1 MAC2 MAC3 IRGB ORGB LZCS LZCR '
+    'RT11RT12 RT13RT21 RT22RT23 RT31RT32 RT33 TRX TRY TRZ L11L12 L13L21 L22L23 '
+    'L31L32 L33 RBK GBK BBK LR1LR2 LR3LG1 LG2LG3 LB1LB2 LB3 RFC GFC BFC OFX OFY '
+    'H DQA DQB ZSF3 ZSF4 FLAG').split()
 
 
 class LineError(Exception):
@@ -685,28 +747,37 @@ class LineError(Exception):
 
 
 def check_line(g, line):
-    """One line of oracle_run output; returns None or a description of the
-    first disagreement. Fields (space separated, see README.md):
+    """One line of oracle_run output; returns (None or a description of
+    the disagreements, the oracle's final FLAG). Fields (space separated,
+    see README.md):
       ID w=RR:VVVVVVVV,... c=CCCCCCC,... E=<512 hex> N=<512 hex>
       P=<512 hex> pc=<9 x 8 hex>
-    c=- means no command (register moves only: E alone is given)."""
+    RR is the register number in hex. c=- means no command (register moves
+    only): E alone is given."""
     f = line.split()
-    if len(f) < 4 or not f[1].startswith('w=') or not f[2].startswith('c='):
+    if len(f) < 4 or f[1][:2] != 'w=' or f[2][:2] != 'c=':
         raise LineError('malformed line')
     g.reset()
     try:
-        writes = [(int(t[:2]), int(t[3:], 16)) for t in f[1][2:].split(',') if t]
+        raw = bytes.fromhex(f[1][2:].replace(':', '').replace(',', ''))
+        if len(raw) % 5:
+            raise ValueError
+        writes = struct.unpack('>' + 'BI' * (len(raw) // 5), raw)
         cmds = [] if f[2] == 'c=-' else [int(t, 16) for t in f[2][2:].split(',')]
-    except ValueError:
+    except (ValueError, struct.error):
         raise LineError('malformed w= or c= field')
-    for reg, val in writes:
-        g.write(reg, val)
+    wr = g.writers
+    for k in range(0, len(writes), 2):
+        reg = writes[k]
+        if reg > 63:
+            raise LineError(f'register {reg} out of range')
+        wr[reg](writes[k + 1])
     flag_in = g.flag
     for c in cmds:
         g.execute(c)
     want = g.reads()
     problems = []
-    outs = {t[0]: t[2:] for t in f[3:]}
+    outs = dict(t.partition('=')[::2] for t in f[3:])
     if 'E' not in outs:
         raise LineError('no E= field')
     want_hex = struct.pack('>64I', *want).hex()
@@ -716,62 +787,89 @@ def check_line(g, line):
             if cmds:
                 raise LineError(f'no {tier}= field')
             continue
-        w = want_hex
-        if tier == 'N':
-            if len(cmds) != 1:
-                # chained commands: NOFLAGS leaves the FLAG of the writes
-                pass
-            w = want_hex[:63 * 8] + f'{flag_in:08x}'
+        # NOFLAGS: FLAG stays what the writes left, whatever ran
+        w = want_hex if tier != 'N' else want_hex[:63 * 8] + f'{flag_in:08x}'
         if have_hex != w:
-            have = struct.unpack('>64I', bytes.fromhex(have_hex))
+            try:
+                have = struct.unpack('>64I', bytes.fromhex(have_hex))
+            except (ValueError, struct.error):
+                raise LineError(f'malformed {tier}= field')
             ww = struct.unpack('>64I', bytes.fromhex(w))
-            diffs = [f'r{k}: oracle {ww[k]:08x} library {have[k]:08x}'
+            diffs = [f'r{k} {REG_NAMES[k]}: oracle {ww[k]:08x} library {have[k]:08x}'
                      for k in range(64) if ww[k] != have[k]]
             problems.append(f'tier {tier}: ' + '; '.join(diffs))
-    if 'pc' in outs and cmds:
-        pc = outs['pc']
-        bits = [int(pc[k:k + 8], 16) for k in range(0, 72, 8)]
-        exp = expected_precise(g.pushes)
-        for fifo, fb in exp.items():
-            have = bits[3 * fifo:3 * fifo + 3]
-            if have != fb:
-                problems.append(f'precise colour RGB{fifo}: oracle '
-                                + ','.join(f'{b:08x}' for b in fb) + ' library '
-                                + ','.join(f'{b:08x}' for b in have))
-            # the precise colour rounds back to the exact byte
+    pc = outs.get('pc')
+    if pc is not None and cmds:
+        try:
+            got = struct.unpack('>9f', bytes.fromhex(pc))
+        except (ValueError, struct.error):
+            raise LineError('malformed pc= field')
+        pushes = g.pushes[-3:]
+        for k, macs in enumerate(reversed(pushes)):
+            fifo = 2 - k
+            # api: out[c] = MACc / 16 as a float
+            exp = struct.pack('>3f', macs[0] / 16.0, macs[1] / 16.0, macs[2] / 16.0).hex()
+            have = pc[24 * fifo:24 * fifo + 24]
+            if have != exp:
+                problems.append(f'precise colour RGB{fifo}: oracle {exp} library {have}')
+            # and it rounds back to the exact byte (floor, clamp 0..255)
             word = want[20 + fifo]
-            for c in range(3):
-                fv = struct.unpack('<f', struct.pack('<I', have[c]))[0]
+            for c in (0, 1, 2):
+                fv = got[3 * fifo + c]
                 byte = int(fv // 1) if fv == fv else -1
                 byte = 0 if byte < 0 else (255 if byte > 255 else byte)
                 if byte != (word >> (8 * c)) & 0xFF:
                     problems.append(f'precise colour RGB{fifo}[{c}] = {fv!r} does not '
                                     f'round to byte {(word >> (8 * c)) & 0xFF:02x}')
     if not problems:
-        return None
+        return None, want[63]
     return '\n  '.join([f'case {f[0]}: {len(cmds)} command(s) ' +
                         ','.join(f'{c:07x}' for c in cmds)] + problems +
-                       ['input writes: ' + f[1][2:]])
+                       ['input writes: ' + f[1][2:]]), want[63]
+
+
+# FLAG bits (§6 table) each family's cases must set at least once, so that
+# a generator that stopped reaching a limiter or an overflow is noticed.
+FAMILY_FLAGS = {
+    'rtp': 0xFFC7F000,       # 31, 30-22, 18-12
+    'depth': 0x80058000,     # 31, 18, 16, 15
+    'mvmva': 0xFFC00000,     # 31, 30-22
+    'sqr_op': 0x81C00000,    # 31, 24-22
+    'gp': 0xFFF80000,        # 31, 30-19
+    'nc': 0xFFF80000,
+    'ncc': 0xFFF80000,
+    'ncd': 0xFFF80000,
+    'dpc': 0xFFF80000,
+    'chain': 0xFFFFF000,
+}
+
+
+def flag_names(mask):
+    return ' '.join(str(b) for b in range(31, -1, -1) if mask >> b & 1)
 
 
 def verify_stream(stream, source, show=10):
+    """Returns (passed, failed, OR of the oracle's final FLAGs) or None
+    for malformed input."""
     g = Gte()
     passed = failed = 0
+    seen = 0
     for n, line in enumerate(stream, 1):
         if not line.strip() or line.startswith('#'):
             continue
         try:
-            bad = check_line(g, line)
+            bad, flag = check_line(g, line)
         except LineError as e:
             print(f'{source}:{n}:1: {e}', file=sys.stderr)
             return None
+        seen |= flag
         if bad is None:
             passed += 1
         else:
             failed += 1
             if failed <= show:
                 print(bad)
-    return passed, failed
+    return passed, failed, seen
 
 
 def cmd_verify(args):
@@ -829,7 +927,13 @@ def cmd_diff(args):
                 return 2
             passed += r[0]
             failed += r[1]
-            print(f'{fam} seed {seed}: {r[0]} passed, {r[1]} failed', file=sys.stderr)
+            print(f'{fam} seed {seed}: {r[0]} passed, {r[1]} failed; FLAG bits set: '
+                  f'{flag_names(r[2])}', file=sys.stderr)
+            missing = FAMILY_FLAGS.get(fam, 0) & ~r[2]
+            if missing:
+                print(f'{fam}: the cases never set FLAG bit(s) {flag_names(missing)}',
+                      file=sys.stderr)
+                failed += 1
         rounds += 1
         seed += 1
         if deadline is None or time.time() >= deadline or failed:
