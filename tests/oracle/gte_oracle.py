@@ -915,6 +915,9 @@ def cmd_diff(args):
     rounds = 0
     while True:
         for fam in families:
+            # with --seconds: every family runs once, then until time is up
+            if rounds and deadline is not None and time.time() >= deadline:
+                break
             cmdline = [a for a in driver if a] + ['--family', fam, '--seed', str(seed),
                                                   '--count', opts['--count']]
             p = subprocess.Popen(cmdline, stdout=subprocess.PIPE, text=True, bufsize=1 << 20)
@@ -938,6 +941,9 @@ def cmd_diff(args):
         seed += 1
         if deadline is None or time.time() >= deadline or failed:
             break
+    if deadline is not None:
+        print(f'{rounds} round(s) over seeds {int(opts["--seed"], 0)}..{seed - 1}',
+              file=sys.stderr)
     print(f'{passed} passed, {failed} failed')
     return 1 if failed else 0
 
