@@ -101,7 +101,7 @@ static uint32_t value_for(unsigned reg, unsigned extreme, unsigned scene)
     case PSXGTE_L31L32: case PSXGTE_LR1LR2: case PSXGTE_LR3LG1: case PSXGTE_LG2LG3:
     case PSXGTE_LB1LB2:
         if (scene && reg >= PSXGTE_RT11RT12)
-            return (below(0x2000) - 0x1000) & 0xFFFFu;
+            return ((below(0x2000) - 0x1000) & 0xFFFFu) | (below(0x2000) - 0x1000) << 16;
         return pair(extreme);
     default:
         return pick(32, extreme);
