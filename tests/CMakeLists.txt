@@ -38,14 +38,32 @@ add_test(NAME check.failure_report
 add_test(NAME check.failure_summary
   COMMAND ${EXPECT_SH} 1 "^1 passed, 1 failed$" $<TARGET_FILE:psxgte_cli> check ${CMAKE_CURRENT_SOURCE_DIR}/data/wrong-flag.vec)
 
+# A C test program on the one harness (test_util.h): strict C99, the
+# project's warnings, the tests folder on the include path.
+function(psxgte_c_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;DEFS;ARGS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  set_target_properties(${name} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+  target_compile_options(${name} PRIVATE ${PSXGTE_WARNINGS})
+  target_compile_definitions(${name} PRIVATE _POSIX_C_SOURCE=200809L ${T_DEFS})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${T_LIBS})
+  if(PSXGTE_LIBM)
+    target_link_libraries(${name} PRIVATE ${PSXGTE_LIBM}) # the harness uses sqrt and lround
+  endif()
+endfunction()
+
 # Unit tests.
-foreach(t test_regs test_decisions readme_example)
-  add_executable(${t} ${t}.c)
-  target_link_libraries(${t} PRIVATE psxgte)
-  set_target_properties(${t} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-  target_compile_options(${t} PRIVATE ${PSXGTE_WARNINGS})
+foreach(t test_regs test_decisions)
+  psxgte_c_test(${t} SOURCES ${t}.c LIBS psxgte_tools)
   add_test(NAME unit.${t} COMMAND ${t})
 endforeach()
+# The README's example as printed there (it does not use the harness).
+add_executable(readme_example readme_example.c)
+target_link_libraries(readme_example PRIVATE psxgte)
+set_target_properties(readme_example PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+target_compile_options(readme_example PRIVATE ${PSXGTE_WARNINGS})
+add_test(NAME unit.readme_example COMMAND readme_example)
 
 # The public header alone, as strict C99 and (when a C++ compiler exists) C++.
 add_library(header_c99 OBJECT header_c99.c)
@@ -68,11 +86,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/integration.cmake)
 
 # ---------------------------------------------------------------- scenes
 # Unit tests of the scene tools, plus a re-execution of the golden traces.
-add_executable(test_scene test_scene.c)
-set_target_properties(test_scene PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-target_compile_options(test_scene PRIVATE ${PSXGTE_WARNINGS})
-target_compile_definitions(test_scene PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(test_scene PRIVATE psxgte_tools)
+psxgte_c_test(test_scene SOURCES test_scene.c LIBS psxgte_tools)
 file(GLOB SCENE_EXAMPLES ${PROJECT_SOURCE_DIR}/examples/scenes/*.scene)
 set(SCENE_GOLDEN_DIR ${CMAKE_CURRENT_SOURCE_DIR}/golden/scenes)
 set(SCENE_GOLDEN_TRACES)
@@ -101,7 +115,6 @@ foreach(scene ${SCENE_EXAMPLES})
   endif()
 endforeach()
 add_test(NAME scene.unit COMMAND test_scene ${SCENE_GOLDEN_TRACES})
-set_tests_properties(scene.unit PROPERTIES PASS_REGULAR_EXPRESSION "all passed")
 file(GLOB SCENE_BAD ${CMAKE_CURRENT_SOURCE_DIR}/scenes/bad/*.scene)
 foreach(scene ${SCENE_BAD})
   get_filename_component(stem ${scene} NAME_WE)
@@ -115,8 +128,10 @@ add_test(NAME scene.unwritable
           -DSCENE=${PROJECT_SOURCE_DIR}/examples/scenes/cube-saturate.scene
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/unwritable
           -P ${CMAKE_CURRENT_SOURCE_DIR}/scene_unwritable.cmake)
-add_test(NAME scene.usage COMMAND psxgte_cli scene)
-set_tests_properties(scene.usage PROPERTIES WILL_FAIL ON)
+# No scene file: exit 2 with the usage text, nothing written.
+add_test(NAME scene.usage
+  COMMAND ${EXPECT_SH} 2 "^usage: psxgte scene FILE \\[--trace OUT\\] \\[--image OUT\\.png\\]$"
+          $<TARGET_FILE:psxgte_cli> scene)
 
 # ---------------------------------------------------------------- traces
 set(TRACE_DATA ${PROJECT_SOURCE_DIR}/tests/data)
@@ -182,6 +197,7 @@ foreach(bad
     "field_range.trace:1:9: field sf='2' out of range"
     "cmd_wide.trace:1:5: command word wider than 25 bits"
     "truncated.trace:2:11: truncated"
+    "extra.trace:2:9: unexpected text '4'"
     "truncated.vec:3:1: file ends inside case 'a'"
     "garbage.bin:1:[0-9]+: binary data")
   string(REGEX MATCH "^[^:]+" file "${bad}")
@@ -220,20 +236,25 @@ add_test(NAME trace.held_report
 add_test(NAME trace.stream_report
   COMMAND ${EXPECT} "-DARGS=replay|--stream|${TRACE_DATA}/fail.trace|${TRACE_DATA}/bad/unknown_reg.trace"
           -DRC=2 "-DOUT1=fail\\.trace:24: wrong:  RGB0 " "-DNOT1=passed" ${EXPECT_SCRIPT})
-# The benchmark runs (its figures are not checked: it is not a timed test).
+# The benchmark: its counts are those of the file (size from CMake, 79
+# statements and 8 commands in fifo.trace), each phase reports a time, a
+# rate and its ratio to tokenising. The times themselves are not checked:
+# this is not a timed test.
+file(SIZE ${TRACE_DATA}/fifo.trace fifo_bytes)
+set(bench_row "[0-9]+\\.[0-9]+ ms +[0-9]+\\.[0-9]+ MB/s +[0-9]+ commands/s +[0-9]+\\.[0-9]+x tokenise\n")
 add_test(NAME trace.bench_runs
   COMMAND ${EXPECT} "-DARGS=replay|--bench|${TRACE_DATA}/fifo.trace"
-          "-DOUT1=^bench: 1 file\\(s\\)" "-DOUT2=replay \\(parse \\+ execute\\)" ${EXPECT_SCRIPT})
+          "-DOUT1=^bench: 1 file\\(s\\), ${fifo_bytes} bytes, [1-9][0-9]* tokens, 79 statements, 8 commands\n"
+          "-DOUT2=\n  read \\+ tokenise +${bench_row}"
+          "-DOUT3=\n  parse only +${bench_row}"
+          "-DOUT4=\n  replay \\(parse \\+ execute\\) +${bench_row}$" ${EXPECT_SCRIPT})
 
 # ---------------------------------------------------------------- tiers
 # Hand-derived specification cases, then the tier properties (docs/tiers.md)
 # over every vector, those cases and the generated stiff/extreme suite.
 set(SPEC_VEC ${CMAKE_CURRENT_SOURCE_DIR}/spec-boundaries.vec)
 add_test(NAME spec.boundaries COMMAND psxgte_cli check ${SPEC_VEC})
-add_executable(tier_props tier_props.c)
-target_link_libraries(tier_props PRIVATE psxgte_tools)
-set_target_properties(tier_props PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-target_compile_options(tier_props PRIVATE ${PSXGTE_WARNINGS})
+psxgte_c_test(tier_props SOURCES tier_props.c LIBS psxgte_tools)
 add_test(NAME tiers.properties COMMAND tier_props ${VEC_FILES} ${SPEC_VEC})
 foreach(tier noflags precise)
   add_test(NAME tiers.${tier}.vectors
@@ -303,11 +324,7 @@ endforeach()
 add_subdirectory(oracle)
 
 # Decode-once and batch paths against single psxgte_execute calls.
-add_executable(test_diff_decode test_diff_decode.c)
-set_target_properties(test_diff_decode PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-target_compile_options(test_diff_decode PRIVATE ${PSXGTE_WARNINGS})
-target_include_directories(test_diff_decode PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(test_diff_decode PRIVATE psxgte m)
+psxgte_c_test(test_diff_decode SOURCES test_diff_decode.c LIBS psxgte_tools)
 if(CMAKE_BUILD_TYPE STREQUAL "Debug")
   add_test(NAME diff.decode_batch COMMAND test_diff_decode 500)
 else()
@@ -315,11 +332,7 @@ else()
 endif()
 
 # Lighting / triangle batches against single calls, every implementation.
-add_executable(test_batch test_batch.c)
-set_target_properties(test_batch PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-target_compile_options(test_batch PRIVATE ${PSXGTE_WARNINGS})
-target_include_directories(test_batch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(test_batch PRIVATE psxgte_tools m)
+psxgte_c_test(test_batch SOURCES test_batch.c LIBS psxgte_tools)
 if(CMAKE_BUILD_TYPE STREQUAL "Debug")
   add_test(NAME batch.single_calls COMMAND test_batch --rounds 40 ${VEC_FILES})
 else()
