@@ -2,7 +2,7 @@
  * Lighting and triangle batches against the same sequence of single calls
  * (writes, psxgte_execute, reads): every output word and the whole final
  * state, for every implementation this CPU has (scalar, SSE4.1, AVX2, auto),
- * every tier, every supported command with all sf / lm combinations, on
+ * all four tiers, every supported command with all sf / lm combinations, on
  * random states and on every vector state.
  * usage: test_batch [--rounds N] [FILE.vec...]
  * SPDX-License-Identifier: MIT
@@ -45,7 +45,7 @@ static void check_light(const psxgte_state *base, uint32_t cmd, size_t n, const 
     unsigned words = op == PSXGTE_OP_CC || op == PSXGTE_OP_CDP ? 3 : is_triple(op) ? 6 : 2;
     unsigned outs = is_triple(op) ? 3 : 1;
     uint32_t want_rgb[MAXN * 3], want_flag[MAXN], rgb[MAXN * 3], flag[MAXN];
-    for (unsigned t = 0; t < 3; t++) {
+    for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++) {
         psxgte_state a = *base;
         psxgte_set_tier(&a, (psxgte_tier)t);
         for (size_t e = 0; e < n; e++) {
@@ -96,7 +96,7 @@ static void check_triangles(const psxgte_state *base, uint32_t rtpt, uint32_t co
     enum { TN = 0x10000 / 3 + 1 };
     static uint32_t want_g[TN * 7], want_rgb[TN * 3], want_flag[TN];
     static uint32_t g[TN * 7], rgb[TN * 3], flag[TN];
-    for (unsigned t = 0; t < 3; t++) {
+    for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++) {
         psxgte_state a = *base;
         psxgte_set_tier(&a, (psxgte_tier)t);
         for (size_t e = 0; e < n; e++) {

@@ -1,6 +1,7 @@
 /*
  * Decode-once and batch paths against psxgte_execute: every opcode and
- * field combination in every tier on random states (decoded), and batches
+ * field combination in all four tiers on random states (decoded), the
+ * MVMVA field resolution of the decoder, and batches
  * of lighting commands (and RTPT + NCDT triangles) against the same
  * writes, commands and reads done one by one, outputs and final state.
  * SPDX-License-Identifier: MIT
@@ -17,7 +18,7 @@ static void check_decoded(test_rng *r, unsigned long states)
                 cmd |= test_rng_u32(r) & ~0x000FE43Fu;
             psxgte_state base;
             test_gen_state(r, &base);
-            for (unsigned t = 0; t < 3; t++) {
+            for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++) {
                 psxgte_state a = base, b = base;
                 int ca = psxgte_execute_tier(&a, cmd, (psxgte_tier)t);
                 psxgte_decoded d = psxgte_decode(cmd, (psxgte_tier)t);
@@ -27,6 +28,34 @@ static void check_decoded(test_rng *r, unsigned long states)
             }
         }
     }
+}
+
+/* Decoding resolves MVMVA to the handler of its mx, v and cv in every
+ * bit-exact tier (docs/api.md): as many distinct handlers over the 64
+ * field combinations in each of them, more than one. Results alone cannot
+ * show this (the generic handler computes the same registers). */
+static unsigned mvmva_handlers(psxgte_tier t)
+{
+    psxgte_decoded d[64];
+    unsigned distinct = 0;
+    for (unsigned f = 0; f < 64; f++) {
+        d[f] = psxgte_decode(PSXGTE_OP_MVMVA | f << 13 | 1u << 19, t);
+        unsigned g = 0;
+        while (g < f && d[g].run != d[f].run)
+            g++;
+        distinct += g == f;
+    }
+    return distinct;
+}
+
+static void check_mvmva_resolved(void)
+{
+    if (!psxgte_opcode_built(PSXGTE_OP_MVMVA))
+        return;
+    unsigned exact = mvmva_handlers(PSXGTE_TIER_EXACT);
+    CHECK(exact > 1, "MVMVA decodes to %u handler(s) in the exact tier", exact);
+    CHECK_EQ(mvmva_handlers(PSXGTE_TIER_NOFLAGS), exact);
+    CHECK_EQ(mvmva_handlers(PSXGTE_TIER_PRECISE), exact);
 }
 
 typedef struct batch_case {
@@ -73,7 +102,7 @@ static void check_batches(test_rng *r, unsigned rounds)
                 for (unsigned i = 0; i < bc->n_in; i++)
                     in[e * bc->n_in + i] = w[bc->in[i]];
             }
-            for (unsigned t = 0; t < 3; t++) {
+            for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++) {
                 psxgte_state a = base, b = base;
                 psxgte_set_tier(&a, (psxgte_tier)t);
                 psxgte_set_tier(&b, (psxgte_tier)t);
@@ -101,6 +130,7 @@ int main(int argc, char **argv)
 {
     unsigned long states = argc > 1 ? strtoul(argv[1], NULL, 10) : 4000;
     test_rng r = {0x4445434F44452D31ull};
+    check_mvmva_resolved();
     check_decoded(&r, states);
     check_batches(&r, (unsigned)(states / 10 + 1));
     return test_summary();

@@ -1,0 +1,320 @@
+#!/usr/bin/env python3
+"""Mutation testing of src/: a seeded sample of single-operator and
+single-constant mutants, each built in a private copy of the tree and run
+against a fast subset of the test suite. See tests/mutation/README.md.
+
+Prints one line per mutant and ends with
+    mutants: K killed of N (P%)
+where N counts the mutants that compiled and are not listed as equivalent
+in tests/mutation/equivalent.txt; compile failures are reported apart.
+Standard library only.
+"""
+import argparse
+import bisect
+import os
+import random
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+
+# The tests a mutant must survive to count as surviving: vectors in every
+# tier, unit tests, tier properties and values, the decode/batch
+# equivalences, the differential tests and a few traces. Names are ctest
+# regexes; tests that do not exist in this tree are simply not run.
+TESTS = [
+    r"vectors\.all", r"spec\.boundaries", r"tiers\..*", r"unit\..*", r"api\..*",
+    r"diff\..*", r"oracle\..*", r"batch\..*", r"trace\.(vec\.all|fifo|ncdt_mesh|run)",
+    r"scene\.(unit|replay\..*)",
+]
+# Tests too slow for every mutant even when they match the list above.
+SKIP_TESTS = [r".*\.build", r"package\..*", r"portable\..*", r"subset\..*"]
+
+# ------------------------------------------------------------ tokens
+
+TOKEN = re.compile(r"""
+    (?P<ws>\s+)
+  | (?P<comment>//[^\n]*|/\*.*?\*/)
+  | (?P<string>"(?:\\.|[^"\\\n])*"|'(?:\\.|[^'\\\n])*')
+  | (?P<num>(?:0[xX][0-9A-Fa-f]+|\d+\.\d*(?:[eE][-+]?\d+)?|\d+(?:[eE][-+]?\d+)?)[uUlLfF]*)
+  | (?P<ident>[A-Za-z_]\w*)
+  | (?P<op><<=|>>=|->|\+\+|--|<<|>>|<=|>=|==|!=|&&|\|\||[-+*/%&|^!~<>=?:;,.(){}\[\]#\\])
+  | (?P<other>.)
+""", re.S | re.X)
+
+# Operator replacements. Unary minus, address-of and the like are left
+# alone: they are told apart from the binary operators by the token before.
+BINARY_SWAPS = {
+    "<": ["<="], "<=": ["<"], ">": [">="], ">=": [">"], "==": ["!="], "!=": ["=="],
+    "+": ["-"], "-": ["+"], "&&": ["||"], "||": ["&&"], ">>": ["<<"], "<<": [">>"],
+    "&": ["|"], "|": ["&"], "^": ["|"],
+}
+# Lines never mutated: preprocessor conditions and includes change the
+# configuration, not the code under test.
+SKIP_LINE = re.compile(r"^\s*#\s*(include|if|ifdef|ifndef|elif|else|endif|pragma|error|undef)\b")
+
+
+def tokens(text):
+    pos = 0
+    for m in TOKEN.finditer(text):
+        kind = m.lastgroup
+        yield kind, m.group(), m.start()
+        pos = m.end()
+    assert pos == len(text)
+
+
+def int_value(lit):
+    body = lit.rstrip("uUlL")
+    suffix = lit[len(body):]
+    if re.fullmatch(r"0[xX][0-9A-Fa-f]+", body):
+        return int(body, 16), suffix, True
+    if re.fullmatch(r"0[0-7]*", body) or re.fullmatch(r"[1-9]\d*", body):
+        return int(body, 8 if len(body) > 1 and body[0] == "0" else 10), suffix, False
+    return None
+
+
+def constant_mutants(lit):
+    """(new literal, description) pairs for a number token."""
+    out = []
+    iv = int_value(lit)
+    if iv is not None:
+        v, suffix, hexa = iv
+        for nv, what in ((v + 1, "+1"), (v - 1, "-1"), (0, "0")):
+            if nv < 0 or nv == v or (what == "0" and v == 1):
+                continue
+            out.append(((("0x%X" % nv) if hexa else str(nv)) + suffix, what))
+        if v == 0:
+            out = [("1" + suffix, "+1")]
+        return out
+    m = re.fullmatch(r"(\d+\.\d*(?:[eE][-+]?\d+)?)([fF]?)", lit)
+    if m:
+        v = float(m.group(1))
+        for nv, what in ((v + 1, "+1"), (v - 1, "-1"), (0.0, "0")):
+            if nv < 0 or nv == v:
+                continue
+            out.append((repr(nv) + m.group(2), what))
+    return out
+
+
+def enumerate_mutants(relpath, text):
+    """Every mutant of one file: dicts with id, offset, old, new."""
+    lines = text.split("\n")
+    line_start = [0]
+    for ln in lines:
+        line_start.append(line_start[-1] + len(ln) + 1)
+    mutants = []
+    prev = None  # previous significant token (kind, text)
+    count = {}   # (line, old, new) -> occurrences so far, for stable ids
+    sig = [t for t in tokens(text) if t[0] not in ("ws", "comment")]
+    for i, (kind, tok, off) in enumerate(sig):
+        # An array size in a declaration (type name[N], ..., name[N]):
+        # a larger one changes nothing, a smaller one is undefined.
+        if (kind == "num" and 3 <= i < len(sig) - 1 and sig[i - 1][1] == "[" and
+                sig[i + 1][1] == "]" and sig[i - 2][0] == "ident" and
+                (sig[i - 3][0] == "ident" or sig[i - 3][1] in ("*", ","))):
+            prev = (kind, tok)
+            continue
+        lineno = bisect.bisect_right(line_start, off) - 1
+        line = lines[lineno]
+        if SKIP_LINE.match(line) or kind == "string":
+            prev = (kind, tok)
+            continue
+        cands = []
+        if kind == "op" and tok in BINARY_SWAPS:
+            binary = prev is not None and (prev[0] in ("ident", "num") or prev[1] in (")", "]"))
+            if binary:
+                cands = [(n, "'%s' -> '%s'" % (tok, n)) for n in BINARY_SWAPS[tok]]
+        elif kind == "num":
+            cands = [(n, "%s -> %s (%s)" % (tok, n, w)) for n, w in constant_mutants(tok)]
+        for new, desc in cands:
+            key = (lineno, desc)
+            k = count.get(key, 0) + 1
+            count[key] = k
+            norm = " ".join(line.split())
+            mid = "%s: `%s`: %s%s" % (relpath, norm, desc, "" if k == 1 else " (#%d)" % k)
+            mutants.append({"id": mid, "offset": off, "old": tok, "new": new,
+                            "line": lineno + 1, "file": relpath})
+        prev = (kind, tok)
+    return mutants
+
+
+def source_files(root, only):
+    files = []
+    for d, _, names in os.walk(os.path.join(root, "src")):
+        for n in names:
+            if n.endswith((".c", ".h")):
+                rel = os.path.relpath(os.path.join(d, n), root)
+                if not only or any(rel == f or rel.endswith("/" + f) or n == f for f in only):
+                    files.append(rel)
+    return sorted(files)
+
+
+def read_equivalent(path):
+    """Mutant ids argued equivalent: lines starting 'src/' (a reason follows,
+    indented, on the next lines)."""
+    ids = set()
+    if os.path.exists(path):
+        with open(path, encoding="utf-8") as f:
+            for line in f:
+                if line.startswith("src/"):
+                    ids.add(line.rstrip("\n"))
+    return ids
+
+# ------------------------------------------------------------ build & run
+
+
+def run(cmd, cwd=None, timeout=None):
+    try:
+        p = subprocess.run(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                           timeout=timeout)
+        return p.returncode, p.stdout.decode("utf-8", "replace")
+    except subprocess.TimeoutExpired as e:
+        out = e.stdout.decode("utf-8", "replace") if e.stdout else ""
+        return "timeout", out
+
+
+def copy_tree(src, dst):
+    if os.path.exists(dst):
+        shutil.rmtree(dst)
+    ignore = shutil.ignore_patterns("build*", ".git", "__pycache__")
+    shutil.copytree(src, dst, ignore=ignore, symlinks=True)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--count", type=int, default=30, help="mutants to sample (0: all)")
+    ap.add_argument("--seconds", type=float, default=0, help="stop after this many seconds")
+    ap.add_argument("--file", action="append", default=[], help="only this src/ file")
+    ap.add_argument("--work", default=os.path.join(ROOT, "build-mutation"),
+                    help="work directory (a copy of the tree and its build)")
+    ap.add_argument("--list", action="store_true", help="print the sample and stop")
+    ap.add_argument("--min", type=float, default=None,
+                    help="exit 1 if the score is below this percentage")
+    ap.add_argument("--jobs", type=int, default=2)
+    args = ap.parse_args()
+
+    equivalent = read_equivalent(os.path.join(HERE, "equivalent.txt"))
+    allm = []
+    for rel in source_files(ROOT, args.file):
+        with open(os.path.join(ROOT, rel), encoding="utf-8") as f:
+            allm.extend(enumerate_mutants(rel, f.read()))
+    if not allm:
+        print("no mutants (no source files matched)", file=sys.stderr)
+        return 2
+    rng = random.Random(args.seed)
+    sample = allm if args.count <= 0 or args.count >= len(allm) else rng.sample(allm, args.count)
+    print("%d mutants in %d files; sample of %d, seed %d" %
+          (len(allm), len({m["file"] for m in allm}), len(sample), args.seed), flush=True)
+    if args.list:
+        for m in sample:
+            print("%s:%d: %s" % (m["file"], m["line"], m["id"]))
+        return 0
+
+    tree = os.path.join(args.work, "tree")
+    build = os.path.join(args.work, "build")
+    copy_tree(ROOT, tree)
+    t0 = time.time()
+    rc, out = run(["cmake", "-S", tree, "-B", build, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
+                   "-DPSXGTE_BUILD_TOOLS=ON", "-DPSXGTE_BUILD_TESTS=ON",
+                   "-DPSXGTE_SIZE_VARIANTS=OFF", "-DPSXGTE_WERROR=OFF"])
+    if rc != 0:
+        print(out)
+        print("configure failed", file=sys.stderr)
+        return 2
+    # The tests to run and the targets they need.
+    rc, out = run(["ctest", "--test-dir", build, "-N"])
+    names = re.findall(r"Test\s+#\d+: (\S+)", out)
+    keep = [n for n in names if any(re.fullmatch(p, n) for p in TESTS)
+            and not any(re.fullmatch(p, n) for p in SKIP_TESTS)]
+    if not keep:
+        print("no tests selected", file=sys.stderr)
+        return 2
+    test_regex = "^(" + "|".join(re.escape(n) for n in keep) + ")$"
+    rc, out = run(["ninja", "-C", build, "-t", "targets", "all"])
+    wanted = ("psxgte_cli", "psxgte", "psxgte_tools")
+    targets = []
+    for line in out.splitlines():
+        name = line.split(":")[0]
+        base = os.path.basename(name)
+        if "/" in name or name.endswith((".o", ".a", ".so")):
+            continue
+        if name in wanted or name.startswith(("test_", "tier_")):
+            if name not in ("test_hooks_on",):  # a second library build: slow, covered by hooks tests elsewhere
+                targets.append(base)
+    targets = sorted(set(targets))
+    build_cmd = ["cmake", "--build", build, "-j%d" % args.jobs, "--target"] + targets
+    rc, out = run(build_cmd)
+    if rc != 0:
+        print(out)
+        print("the unmutated tree does not build", file=sys.stderr)
+        return 2
+    ctest_cmd = ["ctest", "--test-dir", build, "-R", test_regex, "--stop-on-failure",
+                 "-j%d" % args.jobs]
+    t1 = time.time()
+    rc, out = run(ctest_cmd)
+    base_seconds = time.time() - t1
+    if rc != 0:
+        print(out)
+        print("the unmutated tree fails its tests", file=sys.stderr)
+        return 2
+    print("%d tests (%.1f s unmutated), build %.0f s" % (len(keep), base_seconds, t1 - t0),
+          flush=True)
+    timeout = max(60.0, 10 * base_seconds)
+
+    killed = survived = compile_fail = equiv = 0
+    survivors = []
+    for i, m in enumerate(sample):
+        if args.seconds and time.time() - t0 > args.seconds:
+            print("time limit: stopped after %d of %d mutants" % (i, len(sample)))
+            break
+        if m["id"] in equivalent:
+            equiv += 1
+            print("[%d] equivalent %s" % (i + 1, m["id"]), flush=True)
+            continue
+        path = os.path.join(tree, m["file"])
+        with open(path, encoding="utf-8") as f:
+            orig = f.read()
+        off = m["offset"]
+        assert orig[off:off + len(m["old"])] == m["old"], m["id"]
+        try:
+            with open(path, "w", encoding="utf-8") as f:
+                f.write(orig[:off] + m["new"] + orig[off + len(m["old"]):])
+            rc, out = run(build_cmd)
+            if rc != 0:
+                compile_fail += 1
+                verdict = "compile error"
+            else:
+                rc, out = run(ctest_cmd, timeout=timeout)
+                if rc == 0:
+                    survived += 1
+                    survivors.append(m)
+                    verdict = "SURVIVED"
+                else:
+                    killed += 1
+                    failed = re.findall(r"\d+ - (\S+) \(", out)
+                    verdict = "killed by " + (failed[0] if failed else str(rc))
+        finally:
+            with open(path, "w", encoding="utf-8") as f:
+                f.write(orig)
+        print("[%d] %s: %s:%d: %s" % (i + 1, verdict, m["file"], m["line"], m["id"]), flush=True)
+    # Leave the copy built from the original sources for the next run.
+    run(build_cmd)
+    n = killed + survived
+    print("compile failures (not counted): %d; equivalent (listed, not counted): %d"
+          % (compile_fail, equiv))
+    for m in survivors:
+        print("survivor: %s" % m["id"])
+    pct = 100.0 * killed / n if n else 100.0
+    print("mutants: %d killed of %d (%.1f%%)" % (killed, n, pct))
+    if args.min is not None and pct < args.min:
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
