@@ -256,6 +256,16 @@ set(SPEC_VEC ${CMAKE_CURRENT_SOURCE_DIR}/spec-boundaries.vec)
 add_test(NAME spec.boundaries COMMAND psxgte_cli check ${SPEC_VEC})
 psxgte_c_test(tier_props SOURCES tier_props.c LIBS psxgte_tools)
 add_test(NAME tiers.properties COMMAND tier_props ${VEC_FILES} ${SPEC_VEC})
+# FLOAT against the test's own double evaluation and its error bound on the
+# scene traces; PRECISE colours rounding both ways (test_tier_values.c).
+psxgte_c_test(test_tier_values SOURCES test_tier_values.c LIBS psxgte_tools)
+if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set(PSXGTE_TIER_STATES 300)
+else()
+  set(PSXGTE_TIER_STATES 3000)
+endif()
+add_test(NAME tiers.values
+  COMMAND test_tier_values --states ${PSXGTE_TIER_STATES} ${SCENE_GOLDEN_TRACES} ${VEC_FILES} ${SPEC_VEC})
 foreach(tier noflags precise)
   add_test(NAME tiers.${tier}.vectors
            COMMAND psxgte_cli check --quiet --tier ${tier} ${VEC_FILES} ${SPEC_VEC})
