@@ -534,11 +534,12 @@ static void check_command(const psxgte_state *s0, uint32_t cmd, const char *wher
                                        : x >= (double)byte && x < (double)byte + 1.0;
             CHECK(inside, "%s: %07x RGB%u[%u]: byte %u, precise %.4f outside its interval",
                   where, (unsigned)cmd, k, c, (unsigned)byte, x);
-            /* the last push is MAC / 16 of the exact command */
+            /* the last push is MAC / 16 of the exact command, as the float
+             * nearest to it (exact below 2^24) */
+            double mac = word_s32(psxgte_read(&e, PSXGTE_MAC1 + c));
             if (k == 2)
-                CHECK(x * 16.0 == word_s32(psxgte_read(&e, PSXGTE_MAC1 + c)),
-                      "%s: %07x precise %.4f, MAC%u %d", where, (unsigned)cmd, x, c + 1,
-                      (int)word_s32(psxgte_read(&e, PSXGTE_MAC1 + c)));
+                CHECK(x == (double)(float)(mac / 16.0), "%s: %07x precise %.4f, MAC%u %.0f",
+                      where, (unsigned)cmd, x, c + 1, mac);
         }
     }
 

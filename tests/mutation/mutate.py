@@ -11,6 +11,7 @@ Standard library only.
 """
 import argparse
 import bisect
+import json
 import os
 import random
 import re
@@ -235,19 +236,18 @@ def main():
         print("no tests selected", file=sys.stderr)
         return 2
     test_regex = "^(" + "|".join(re.escape(n) for n in keep) + ")$"
-    rc, out = run(["ninja", "-C", build, "-t", "targets", "all"])
-    wanted = ("psxgte_cli", "psxgte", "psxgte_tools")
-    targets = []
-    for line in out.splitlines():
-        name = line.split(":")[0]
-        base = os.path.basename(name)
-        if "/" in name or name.endswith((".o", ".a", ".so")):
-            continue
-        if name in wanted or name.startswith(("test_", "tier_")):
-            if name not in ("test_hooks_on",):  # a second library build: slow, covered by hooks tests elsewhere
-                targets.append(base)
-    targets = sorted(set(targets))
-    build_cmd = ["cmake", "--build", build, "-j%d" % args.jobs, "--target"] + targets
+    # The build outputs those tests name (their programs, and the PROG of
+    # the cmake -P drivers): only these are rebuilt for each mutant.
+    rc, out = run(["ctest", "--test-dir", build, "-R", test_regex, "--show-only=json-v1"])
+    paths = set()
+    for t in json.loads(out[out.index("{"):])["tests"]:
+        for a in t.get("command", []):
+            a = a.split("=", 1)[1] if a.startswith("-D") and "=" in a else a
+            if os.path.isabs(a) and a.startswith(build + os.sep):
+                paths.add(os.path.relpath(a, build))
+    targets = sorted(p for p in paths
+                     if run(["ninja", "-C", build, "-t", "query", p])[0] == 0)
+    build_cmd = ["ninja", "-C", build, "-j%d" % args.jobs] + targets
     rc, out = run(build_cmd)
     if rc != 0:
         print(out)
