@@ -23,15 +23,20 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 
-# The tests a mutant must survive to count as surviving: vectors in every
-# tier, unit tests, tier properties and values, the decode/batch
-# equivalences, the differential tests and a few traces. Names are ctest
-# regexes; tests that do not exist in this tree are simply not run.
-TESTS = [
-    r"vectors\.all", r"spec\.boundaries", r"tiers\..*", r"unit\..*", r"api\..*",
-    r"diff\..*", r"oracle\..*", r"batch\..*", r"trace\.(vec\.all|fifo|ncdt_mesh|run)",
-    r"scene\.(unit|replay\..*)",
+# The tests a mutant must survive to count as surviving, in groups run one
+# after the other (the first failing group ends the mutant's run, so cheap
+# tests come first): vectors in every tier, unit tests, tier properties and
+# values, traces and scene re-executions; then the decode and liveness
+# checks; then the batch and differential tests. Names are ctest regexes;
+# tests that do not exist in this tree are not run.
+GROUPS = [
+    [r"vectors\.all", r"spec\.boundaries", r"tiers\..*", r"unit\..*",
+     r"api\.(timing|version|savestate)", r"trace\.(vec\.all|fifo|ncdt_mesh|run)",
+     r"scene\.(unit|replay\..*)"],
+    [r"diff\.decode.*", r"api\..*"],
+    [r"batch\..*", r"diff\..*", r"oracle\..*"],
 ]
+TESTS = [p for g in GROUPS for p in g]
 # Tests too slow for every mutant even when they match the list above.
 SKIP_TESTS = [r".*\.build", r"package\..*", r"portable\..*", r"subset\..*"]
 
@@ -227,6 +232,12 @@ def main():
         print(out)
         print("configure failed", file=sys.stderr)
         return 2
+    # Everything once (ctest names a test's program only once it exists).
+    rc, out = run(["ninja", "-C", build, "-j%d" % args.jobs])
+    if rc != 0:
+        print(out)
+        print("the unmutated tree does not build", file=sys.stderr)
+        return 2
     # The tests to run and the targets they need.
     rc, out = run(["ctest", "--test-dir", build, "-N"])
     names = re.findall(r"Test\s+#\d+: (\S+)", out)
@@ -236,12 +247,21 @@ def main():
         print("no tests selected", file=sys.stderr)
         return 2
     test_regex = "^(" + "|".join(re.escape(n) for n in keep) + ")$"
+    groups = []
+    for g in GROUPS:
+        names_g = [n for n in keep if any(re.fullmatch(p, n) for p in g)
+                   and not any(n in h for h in groups)]
+        if names_g:
+            groups.append(names_g)
     # The build outputs those tests name (their programs, and the PROG of
     # the cmake -P drivers): only these are rebuilt for each mutant.
     rc, out = run(["ctest", "--test-dir", build, "-R", test_regex, "--show-only=json-v1"])
     paths = set()
     for t in json.loads(out[out.index("{"):])["tests"]:
-        for a in t.get("command", []):
+        if "command" not in t:
+            print("test %s has no program" % t["name"], file=sys.stderr)
+            return 2
+        for a in t["command"]:
             a = a.split("=", 1)[1] if a.startswith("-D") and "=" in a else a
             if os.path.isabs(a) and a.startswith(build + os.sep):
                 paths.add(os.path.relpath(a, build))
@@ -253,19 +273,36 @@ def main():
         print(out)
         print("the unmutated tree does not build", file=sys.stderr)
         return 2
-    ctest_cmd = ["ctest", "--test-dir", build, "-R", test_regex, "--stop-on-failure",
-                 "-j%d" % args.jobs]
-    t1 = time.time()
-    rc, out = run(ctest_cmd)
-    base_seconds = time.time() - t1
-    if rc != 0:
-        print(out)
-        print("the unmutated tree fails its tests", file=sys.stderr)
-        return 2
-    print("%d tests (%.1f s unmutated), build %.0f s" % (len(keep), base_seconds, t1 - t0),
-          flush=True)
-    timeout = max(60.0, 10 * base_seconds)
+    def ctest_cmd(names):
+        return ["ctest", "--test-dir", build, "-R",
+                "^(" + "|".join(re.escape(n) for n in names) + ")$", "--stop-on-failure",
+                "-j%d" % args.jobs]
 
+    base = []
+    t1 = time.time()
+    for g in groups:
+        t = time.time()
+        rc, out = run(ctest_cmd(g))
+        base.append(time.time() - t)
+        if rc != 0:
+            print(out)
+            print("the unmutated tree fails its tests", file=sys.stderr)
+            return 2
+    print("%d tests in %d groups (%s s unmutated), first build %.0f s" %
+          (len(keep), len(groups), " + ".join("%.1f" % b for b in base), t1 - t0), flush=True)
+
+    def run_tests():
+        """0 if every group passes, else the failing test's name."""
+        for g, b in zip(groups, base):
+            rc, out = run(ctest_cmd(g), timeout=max(60.0, 10 * b))
+            if rc == "timeout":
+                return "timeout"
+            if rc != 0:
+                failed = re.findall(r"\d+ - (\S+) \(", out)
+                return failed[0] if failed else "exit %s" % rc
+        return 0
+
+    t0 = time.time()  # --seconds counts the mutants only, not the first build
     killed = survived = compile_fail = equiv = 0
     survivors = []
     for i, m in enumerate(sample):
@@ -289,15 +326,14 @@ def main():
                 compile_fail += 1
                 verdict = "compile error"
             else:
-                rc, out = run(ctest_cmd, timeout=timeout)
-                if rc == 0:
+                by = run_tests()
+                if by == 0:
                     survived += 1
                     survivors.append(m)
                     verdict = "SURVIVED"
                 else:
                     killed += 1
-                    failed = re.findall(r"\d+ - (\S+) \(", out)
-                    verdict = "killed by " + (failed[0] if failed else str(rc))
+                    verdict = "killed by " + by
         finally:
             with open(path, "w", encoding="utf-8") as f:
                 f.write(orig)
