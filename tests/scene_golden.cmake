@@ -1,5 +1,6 @@
 # Run 'psxgte scene' on one bundled scene and compare the trace and the PNG
-# byte for byte with the golden files.
+# byte for byte with the golden files. The goldens are psxgte's own earlier
+# output: this detects a change, not an error.
 #   cmake -DPSXGTE=... -DSCENE=x.scene -DGOLDEN=dir/x -DOUT=dir/x -P scene_golden.cmake
 file(REMOVE ${OUT}.trace ${OUT}.png)
 execute_process(COMMAND ${PSXGTE} scene ${SCENE} --trace ${OUT}.trace --image ${OUT}.png
