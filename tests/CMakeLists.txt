@@ -1,4 +1,20 @@
 set(VEC_DIR ${PROJECT_SOURCE_DIR}/vectors)
+
+# ctest runs a target through CMAKE_CROSSCOMPILING_EMULATOR by itself, but
+# not a program started by sh or a cmake -P script: those get the emulator
+# (empty in a native build) as PSXGTE_EMU, or the CLI as CLI.
+set(PSXGTE_EMU ${CMAKE_CROSSCOMPILING_EMULATOR})
+set(CLI ${PSXGTE_EMU} $<TARGET_FILE:psxgte_cli>)
+string(REPLACE ";" " " PSXGTE_EMU_SH "${PSXGTE_EMU}")
+# The nested builds below and the consumer projects need the toolchain file
+# by absolute path (a relative one is relative to this build tree).
+set(PSXGTE_TOOLCHAIN)
+if(CMAKE_TOOLCHAIN_FILE)
+  get_filename_component(PSXGTE_TOOLCHAIN ${CMAKE_TOOLCHAIN_FILE} ABSOLUTE BASE_DIR ${CMAKE_BINARY_DIR})
+  if(NOT EXISTS ${PSXGTE_TOOLCHAIN})
+    get_filename_component(PSXGTE_TOOLCHAIN ${CMAKE_TOOLCHAIN_FILE} ABSOLUTE BASE_DIR ${PROJECT_SOURCE_DIR})
+  endif()
+endif()
 set(VEC_FILES
   ${VEC_DIR}/ps1-tests-gte.vec
   ${VEC_DIR}/psx-hardware-tests.vec
@@ -16,27 +32,27 @@ set(EXPECT_SH ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
 set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/bad)
 foreach(bad truncated badhex reg64 opcode overlong empty binary garbage opcode26 nocases)
   add_test(NAME check.bad.${bad}
-    COMMAND ${EXPECT_SH} 2 "^${BAD}/${bad}\\.vec:[0-9]+: " $<TARGET_FILE:psxgte_cli> check ${BAD}/${bad}.vec)
+    COMMAND sh ${EXPECT_SH} 2 "^${BAD}/${bad}\\.vec:[0-9]+: " ${CLI} check ${BAD}/${bad}.vec)
 endforeach()
 add_test(NAME check.bad.missing_file
-  COMMAND ${EXPECT_SH} 2 "^${BAD}/no-such\\.vec:0: cannot open" $<TARGET_FILE:psxgte_cli> check ${BAD}/no-such.vec)
+  COMMAND sh ${EXPECT_SH} 2 "^${BAD}/no-such\\.vec:0: cannot open" ${CLI} check ${BAD}/no-such.vec)
 add_test(NAME check.bad.unknown_option
-  COMMAND ${EXPECT_SH} 2 "unknown option" $<TARGET_FILE:psxgte_cli> check --bogus ${VEC_DIR}/psx-hardware-tests.vec)
+  COMMAND sh ${EXPECT_SH} 2 "unknown option" ${CLI} check --bogus ${VEC_DIR}/psx-hardware-tests.vec)
 add_test(NAME check.bad.unknown_filter
-  COMMAND ${EXPECT_SH} 2 "unknown opcode 'FOO'" $<TARGET_FILE:psxgte_cli> check --opcode FOO ${VEC_DIR}/psx-hardware-tests.vec)
+  COMMAND sh ${EXPECT_SH} 2 "unknown opcode 'FOO'" ${CLI} check --opcode FOO ${VEC_DIR}/psx-hardware-tests.vec)
 # A bad file among good ones: nothing is reported for the good ones either.
 add_test(NAME check.bad.no_partial_report
-  COMMAND ${EXPECT_SH} 2 "^${BAD}/badhex\\.vec:2: value '0000000g' is not hex$" $<TARGET_FILE:psxgte_cli> check ${VEC_DIR}/psx-hardware-tests.vec ${BAD}/badhex.vec)
+  COMMAND sh ${EXPECT_SH} 2 "^${BAD}/badhex\\.vec:2: value '0000000g' is not hex$" ${CLI} check ${VEC_DIR}/psx-hardware-tests.vec ${BAD}/badhex.vec)
 
 # Filters and failure reports.
 add_test(NAME check.filter.ncds
-  COMMAND ${EXPECT_SH} 0 "^50 passed, 0 failed$" $<TARGET_FILE:psxgte_cli> check --opcode NCDS ${VEC_DIR}/ps1-tests-gte.vec)
+  COMMAND sh ${EXPECT_SH} 0 "^50 passed, 0 failed$" ${CLI} check --opcode NCDS ${VEC_DIR}/ps1-tests-gte.vec)
 add_test(NAME check.filter.none
-  COMMAND ${EXPECT_SH} 0 "^50 passed, 0 failed$" $<TARGET_FILE:psxgte_cli> check -q --opcode none ${VEC_DIR}/ps1-tests-gte.vec)
+  COMMAND sh ${EXPECT_SH} 0 "^50 passed, 0 failed$" ${CLI} check -q --opcode none ${VEC_DIR}/ps1-tests-gte.vec)
 add_test(NAME check.failure_report
-  COMMAND ${EXPECT_SH} 1 "^  FLAG     expected 80400000, actual 00400000; missing: ERROR$" $<TARGET_FILE:psxgte_cli> check ${CMAKE_CURRENT_SOURCE_DIR}/data/wrong-flag.vec)
+  COMMAND sh ${EXPECT_SH} 1 "^  FLAG     expected 80400000, actual 00400000; missing: ERROR$" ${CLI} check ${CMAKE_CURRENT_SOURCE_DIR}/data/wrong-flag.vec)
 add_test(NAME check.failure_summary
-  COMMAND ${EXPECT_SH} 1 "^1 passed, 1 failed$" $<TARGET_FILE:psxgte_cli> check ${CMAKE_CURRENT_SOURCE_DIR}/data/wrong-flag.vec)
+  COMMAND sh ${EXPECT_SH} 1 "^1 passed, 1 failed$" ${CLI} check ${CMAKE_CURRENT_SOURCE_DIR}/data/wrong-flag.vec)
 
 # Unit tests.
 foreach(t test_regs test_decisions readme_example)
@@ -53,7 +69,14 @@ target_link_libraries(header_c99 PRIVATE psxgte)
 set_target_properties(header_c99 PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 target_compile_options(header_c99 PRIVATE -Wall -Wextra -Wpedantic -pedantic-errors -Werror)
 include(CheckLanguage)
-check_language(CXX)
+if(CMAKE_CROSSCOMPILING AND NOT CMAKE_CXX_COMPILER)
+  # check_language would find the host's C++ compiler
+  add_test(NAME unit.header_cxx COMMAND ${CMAKE_COMMAND} -E echo
+    "skipped: the toolchain file names no C++ compiler")
+  set_tests_properties(unit.header_cxx PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
+else()
+  check_language(CXX)
+endif()
 if(CMAKE_CXX_COMPILER)
   enable_language(CXX)
   add_executable(header_cxx header_cxx.cpp)
@@ -80,7 +103,7 @@ foreach(scene ${SCENE_EXAMPLES})
   get_filename_component(stem ${scene} NAME_WE)
   list(APPEND SCENE_GOLDEN_TRACES ${SCENE_GOLDEN_DIR}/${stem}.trace)
   add_test(NAME scene.golden.${stem}
-    COMMAND ${CMAKE_COMMAND} -DPSXGTE=$<TARGET_FILE:psxgte_cli> -DSCENE=${scene}
+    COMMAND ${CMAKE_COMMAND} -DPSXGTE=$<TARGET_FILE:psxgte_cli> "-DEMU=${PSXGTE_EMU}" -DSCENE=${scene}
             -DGOLDEN=${SCENE_GOLDEN_DIR}/${stem} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scene-${stem}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/scene_golden.cmake)
   # 'psxgte replay' checks every read of the golden trace, and 'psxgte
@@ -97,7 +120,7 @@ foreach(scene ${SCENE_EXAMPLES})
     add_test(NAME scene.needs.${stem}
       COMMAND psxgte_cli needs ${SCENE_GOLDEN_DIR}/${stem}.trace)
     set_tests_properties(scene.needs.${stem} PROPERTIES
-      PASS_REGULAR_EXPRESSION "PSXGTE_COMMANDS=${needs}(\n|$)")
+      PASS_REGULAR_EXPRESSION "PSXGTE_COMMANDS=${needs}(\r?\n|$)")
   endif()
 endforeach()
 add_test(NAME scene.unit COMMAND test_scene ${SCENE_GOLDEN_TRACES})
@@ -106,12 +129,12 @@ file(GLOB SCENE_BAD ${CMAKE_CURRENT_SOURCE_DIR}/scenes/bad/*.scene)
 foreach(scene ${SCENE_BAD})
   get_filename_component(stem ${scene} NAME_WE)
   add_test(NAME scene.bad.${stem}
-    COMMAND ${CMAKE_COMMAND} -DPSXGTE=$<TARGET_FILE:psxgte_cli> -DSCENE=${scene}
+    COMMAND ${CMAKE_COMMAND} -DPSXGTE=$<TARGET_FILE:psxgte_cli> "-DEMU=${PSXGTE_EMU}" -DSCENE=${scene}
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bad-${stem}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/scene_bad.cmake)
 endforeach()
 add_test(NAME scene.unwritable
-  COMMAND ${CMAKE_COMMAND} -DPSXGTE=$<TARGET_FILE:psxgte_cli>
+  COMMAND ${CMAKE_COMMAND} -DPSXGTE=$<TARGET_FILE:psxgte_cli> "-DEMU=${PSXGTE_EMU}"
           -DSCENE=${PROJECT_SOURCE_DIR}/examples/scenes/cube-saturate.scene
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/unwritable
           -P ${CMAKE_CURRENT_SOURCE_DIR}/scene_unwritable.cmake)
@@ -120,7 +143,9 @@ set_tests_properties(scene.usage PROPERTIES WILL_FAIL ON)
 
 # ---------------------------------------------------------------- traces
 set(TRACE_DATA ${PROJECT_SOURCE_DIR}/tests/data)
-set(EXPECT ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:psxgte_cli>)
+# EMU |-separated like ARGS: EXPECT is a list, a ; would split it
+string(REPLACE ";" "|" emu "${PSXGTE_EMU}")
+set(EXPECT ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:psxgte_cli> "-DEMU=${emu}")
 set(EXPECT_SCRIPT -P ${PROJECT_SOURCE_DIR}/tests/expect.cmake)
 
 # Every .vec file replays as a trace with exactly the totals of 'check'.
@@ -143,8 +168,8 @@ add_test(NAME trace.fifo
   COMMAND ${EXPECT} "-DARGS=replay|${TRACE_DATA}/fifo.trace"
           "-DOUT1=^8 passed, 0 failed\n$" ${EXPECT_SCRIPT})
 add_test(NAME trace.stdin
-  COMMAND sh -c "$<TARGET_FILE:psxgte_cli> replay - < ${TRACE_DATA}/fifo.trace")
-set_tests_properties(trace.stdin PROPERTIES PASS_REGULAR_EXPRESSION "^8 passed, 0 failed\n$")
+  COMMAND sh -c "${PSXGTE_EMU_SH} $<TARGET_FILE:psxgte_cli> replay - < ${TRACE_DATA}/fifo.trace")
+set_tests_properties(trace.stdin PROPERTIES PASS_REGULAR_EXPRESSION "^8 passed, 0 failed\r?\n$")
 
 # A failing trace: the diagnostic itself is checked.
 add_test(NAME trace.fail_report
@@ -248,6 +273,10 @@ endforeach()
 # its psxgte CLI is NAME_CLI.
 function(psxgte_variant_build name)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  set(toolchain)
+  if(PSXGTE_TOOLCHAIN)
+    set(toolchain -DCMAKE_TOOLCHAIN_FILE=${PSXGTE_TOOLCHAIN})
+  endif()
   set(${name}_CLI ${dir}/psxgte${CMAKE_EXECUTABLE_SUFFIX} PARENT_SCOPE)
   add_test(NAME ${name}.build
     COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${PROJECT_SOURCE_DIR} ${dir}
@@ -256,7 +285,7 @@ function(psxgte_variant_build name)
         ${ARGN}
         -DPSXGTE_BUILD_TESTS=OFF -DPSXGTE_BUILD_TOOLS=ON -DPSXGTE_SIZE_VARIANTS=OFF
         -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
-        -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER}
+        -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER} ${toolchain}
         "-DCMAKE_C_FLAGS=${CMAKE_C_FLAGS}"
         "-DCMAKE_EXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
         -DPSXGTE_WERROR=${PSXGTE_WERROR})
@@ -269,15 +298,15 @@ endfunction()
 # vectors as not built.
 psxgte_variant_build(subset -DPSXGTE_COMMANDS=RTPT,NCDT,AVSZ3,NCLIP)
 add_test(NAME subset.passes_its_commands
-  COMMAND ${subset_CLI} check --quiet --opcode RTPT,NCDT,AVSZ3,NCLIP,none ${VEC_FILES} ${SPEC_VEC})
+  COMMAND ${PSXGTE_EMU} ${subset_CLI} check --quiet --opcode RTPT,NCDT,AVSZ3,NCLIP,none ${VEC_FILES} ${SPEC_VEC})
 set_tests_properties(subset.passes_its_commands PROPERTIES FIXTURES_REQUIRED subset
-  PASS_REGULAR_EXPRESSION "^[1-9][0-9]* passed, 0 failed\n$")
+  PASS_REGULAR_EXPRESSION "^[1-9][0-9]* passed, 0 failed\r?\n$")
 add_test(NAME subset.refuses_the_rest
-  COMMAND ${subset_CLI} check --quiet
+  COMMAND ${PSXGTE_EMU} ${subset_CLI} check --quiet
     --opcode 0x00,RTPS,OP,DPCS,INTPL,MVMVA,NCDS,CDP,0x1A,NCCS,CC,NCS,NCT,SQR,DCPL,DPCT,AVSZ4,GPF,GPL,NCCT
     ${VEC_FILES} ${SPEC_VEC})
 set_tests_properties(subset.refuses_the_rest PROPERTIES FIXTURES_REQUIRED subset
-  PASS_REGULAR_EXPRESSION "^0 passed, 0 failed, [1-9][0-9]* not built\n$")
+  PASS_REGULAR_EXPRESSION "^0 passed, 0 failed, [1-9][0-9]* not built\r?\n$")
 if(PSXGTE_SIZE_VARIANTS)
   add_test(NAME subset.code_left_out
     COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:psxgte_size_scene>
@@ -293,9 +322,9 @@ endif()
 psxgte_variant_build(portable -DPSXGTE_NO_SIMD=ON)
 foreach(tier exact noflags)
   add_test(NAME portable.vectors.${tier}
-    COMMAND ${portable_CLI} check --quiet --tier ${tier} ${VEC_FILES} ${SPEC_VEC})
+    COMMAND ${PSXGTE_EMU} ${portable_CLI} check --quiet --tier ${tier} ${VEC_FILES} ${SPEC_VEC})
   set_tests_properties(portable.vectors.${tier} PROPERTIES FIXTURES_REQUIRED portable
-    PASS_REGULAR_EXPRESSION "^[1-9][0-9]* passed, 0 failed\n$")
+    PASS_REGULAR_EXPRESSION "^[1-9][0-9]* passed, 0 failed\r?\n$")
 endforeach()
 
 # Differential test against the frozen reference GTE (tests/ref).

@@ -1,14 +1,16 @@
 # Run one command and check what it did. Used by tests/CMakeLists.txt:
-#   cmake -DPROG=exe -DARGS=a|b|c [-DRC=n] [-DOUT1=regex ...] [-DERR1=regex ...]
+#   cmake -DPROG=exe [-DEMU=emu|args] -DARGS=a|b|c [-DRC=n] [-DOUT1=regex ...] [-DERR1=regex ...]
 #         [-DNOT1=regex ...] [-DSAME_ARGS=x|y] [-DLONG_LINE=file]
 #         [-DNO_FILE=path] [-DTHEN_ARGS=x|y] -P expect.cmake
 # OUTn / ERRn must match stdout / stderr, NOTn must not match stdout,
 # SAME_ARGS is a second command whose stdout must be identical,
 # LONG_LINE is written first (a 1 MiB line), NO_FILE must not exist after
 # the run, THEN_ARGS runs after the first command and must exit 0; its
-# stdout is then the one OUTn and NOTn look at.
+# stdout is then the one OUTn and NOTn look at. PROG runs through EMU (a
+# cross build's emulator); carriage returns are dropped from its output.
 cmake_minimum_required(VERSION 3.16)
 string(REPLACE "|" ";" args "${ARGS}")
+string(REPLACE "|" ";" EMU "${EMU}")
 if(DEFINED LONG_LINE)
   string(REPEAT "0123456789abcdef" 65536 chunk)
   file(WRITE "${LONG_LINE}" "w RBK 0x${chunk}\n")
@@ -16,8 +18,10 @@ endif()
 if(DEFINED NO_FILE)
   file(REMOVE "${NO_FILE}")
 endif()
-execute_process(COMMAND ${PROG} ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out
+execute_process(COMMAND ${EMU} ${PROG} ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out
                 ERROR_VARIABLE err)
+string(REPLACE "\r" "" out "${out}")
+string(REPLACE "\r" "" err "${err}")
 if(NOT DEFINED RC)
   set(RC 0)
 endif()
@@ -27,8 +31,9 @@ if(NOT rc STREQUAL RC)
 endif()
 if(DEFINED THEN_ARGS AND rc STREQUAL RC)
   string(REPLACE "|" ";" args3 "${THEN_ARGS}")
-  execute_process(COMMAND ${PROG} ${args3} RESULT_VARIABLE rc3 OUTPUT_VARIABLE out3
+  execute_process(COMMAND ${EMU} ${PROG} ${args3} RESULT_VARIABLE rc3 OUTPUT_VARIABLE out3
                   ERROR_VARIABLE err3)
+  string(REPLACE "\r" "" out3 "${out3}")
   if(NOT rc3 EQUAL 0)
     set(bad "${bad}'${THEN_ARGS}' exited ${rc3}:\n${out3}${err3}\n")
   endif()
@@ -47,7 +52,8 @@ foreach(i 1 2 3 4 5 6)
 endforeach()
 if(DEFINED SAME_ARGS)
   string(REPLACE "|" ";" args2 "${SAME_ARGS}")
-  execute_process(COMMAND ${PROG} ${args2} OUTPUT_VARIABLE out2 ERROR_VARIABLE err2)
+  execute_process(COMMAND ${EMU} ${PROG} ${args2} OUTPUT_VARIABLE out2 ERROR_VARIABLE err2)
+  string(REPLACE "\r" "" out2 "${out2}")
   if(NOT out STREQUAL out2)
     set(bad "${bad}output differs from '${SAME_ARGS}':\n${out2}\n")
   endif()

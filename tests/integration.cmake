@@ -14,6 +14,14 @@ endfunction()
 
 psxgte_c_test(test_savestate SOURCES test_savestate.c LIBS psxgte_tools)
 add_test(NAME api.savestate COMMAND test_savestate ${VEC_FILES})
+# The x86-64 blob loads on this target, and this target writes it byte for
+# byte (its own blob is left in savestate-written.bin for the other way round).
+psxgte_c_test(test_savestate_xplat SOURCES test_savestate_xplat.c LIBS psxgte)
+set(PSXGTE_X86_BLOB ${CMAKE_CURRENT_SOURCE_DIR}/data/savestate-x86_64)
+add_test(NAME api.savestate.x86_64_loads
+  COMMAND test_savestate_xplat load ${PSXGTE_X86_BLOB}.bin ${PSXGTE_X86_BLOB}.regs)
+add_test(NAME api.savestate.x86_64_written
+  COMMAND test_savestate_xplat same ${PSXGTE_X86_BLOB}.bin ${CMAKE_CURRENT_BINARY_DIR}/savestate-written.bin)
 psxgte_c_test(test_timing SOURCES test_timing.c LIBS psxgte_tools)
 add_test(NAME api.timing COMMAND test_timing)
 psxgte_c_test(test_liveness SOURCES test_liveness.c LIBS psxgte_tools)
@@ -49,7 +57,7 @@ if(PSXGTE_ENABLE_HOOKS)
 endif()
 add_test(NAME hooks.on COMMAND test_hooks_on ${VEC_FILES})
 add_test(NAME hooks.same_results COMMAND ${CMAKE_COMMAND}
-  -DA=$<TARGET_FILE:test_hooks_on> -DB=$<TARGET_FILE:test_hooks_off>
+  -DA=$<TARGET_FILE:test_hooks_on> -DB=$<TARGET_FILE:test_hooks_off> "-DEMU=${PSXGTE_EMU}"
   "-DARGS=${VEC_FILES}" -P ${CMAKE_CURRENT_SOURCE_DIR}/same_output.cmake)
 
 # ---- exported symbols of the static library and of a shared build
@@ -60,11 +68,17 @@ set_target_properties(psxgte_shared_check PROPERTIES C_STANDARD 99 C_EXTENSIONS 
   C_VISIBILITY_PRESET hidden)
 target_compile_definitions(psxgte_shared_check PRIVATE PSXGTE_BUILDING ${PSXGTE_SOURCE_DEFS}
   PUBLIC PSXGTE_SHARED)
-find_program(PSXGTE_NM NAMES nm llvm-nm)
+# The target's nm (a cross toolchain's own, found by CMake as CMAKE_NM).
+if(CMAKE_NM)
+  set(PSXGTE_NM ${CMAKE_NM})
+else()
+  find_program(PSXGTE_NM NAMES nm llvm-nm)
+endif()
 if(PSXGTE_NM)
   add_test(NAME package.symbols COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.sh
     ${PSXGTE_NM} ${PROJECT_SOURCE_DIR}/include/psxgte.h
-    $<TARGET_FILE:psxgte> $<TARGET_FILE:psxgte_shared_check> $<TARGET_FILE:psxgte_hooks>)
+    $<TARGET_FILE:psxgte> $<TARGET_FILE:psxgte_shared_check> $<TARGET_FILE:psxgte_hooks>
+    ${CMAKE_OBJDUMP})
 endif()
 
 # ---- API reference covers every public function
@@ -84,7 +98,8 @@ set(PSXGTE_CONSUMER_ARGS
   -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${CMAKE_BINARY_DIR}
   -DPREFIX=${PSXGTE_TEST_PREFIX} -DGENERATOR=${CMAKE_GENERATOR}
   -DC_COMPILER=${CMAKE_C_COMPILER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
-  "-DC_FLAGS=${CMAKE_C_FLAGS}" "-DLINK_FLAGS=${CMAKE_EXE_LINKER_FLAGS}")
+  "-DC_FLAGS=${CMAKE_C_FLAGS}" "-DLINK_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+  -DTOOLCHAIN=${PSXGTE_TOOLCHAIN} "-DEMU=${PSXGTE_EMU}" -DEXE=${CMAKE_EXECUTABLE_SUFFIX})
 foreach(mode install package pkgconfig subdir)
   add_test(NAME package.${mode} COMMAND ${CMAKE_COMMAND} -DMODE=${mode}
     ${PSXGTE_CONSUMER_ARGS} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer.cmake)

@@ -1,7 +1,7 @@
-# Run programs A and B with the list ARGS; both must succeed and print the
-# same non-empty output.
-execute_process(COMMAND ${A} ${ARGS} RESULT_VARIABLE ra OUTPUT_VARIABLE oa)
-execute_process(COMMAND ${B} ${ARGS} RESULT_VARIABLE rb OUTPUT_VARIABLE ob)
+# Run programs A and B (through EMU, a cross build's emulator) with the list
+# ARGS; both must succeed and print the same non-empty output.
+execute_process(COMMAND ${EMU} ${A} ${ARGS} RESULT_VARIABLE ra OUTPUT_VARIABLE oa)
+execute_process(COMMAND ${EMU} ${B} ${ARGS} RESULT_VARIABLE rb OUTPUT_VARIABLE ob)
 message(STATUS "${A}: ${oa}")
 message(STATUS "${B}: ${ob}")
 if(NOT ra EQUAL 0 OR NOT rb EQUAL 0)

@@ -1,7 +1,7 @@
 # A bad scene must exit 2 with the "FILE:LINE: message" its first line
 # announces ("# expect: NAME:LINE: message"), and leave existing output
 # files untouched and create none.
-#   cmake -DPSXGTE=... -DSCENE=bad.scene -DOUT=dir/stem -P scene_bad.cmake
+#   cmake -DPSXGTE=... [-DEMU=emulator] -DSCENE=bad.scene -DOUT=dir/stem -P scene_bad.cmake
 file(STRINGS ${SCENE} first LIMIT_COUNT 1)
 if(NOT first MATCHES "^# expect: (.+)$")
   message(FATAL_ERROR "${SCENE}: first line is not '# expect: NAME:LINE: message'")
@@ -9,7 +9,7 @@ endif()
 set(expect "${CMAKE_MATCH_1}")
 file(REMOVE ${OUT}.png)
 file(WRITE ${OUT}.trace "keep\n")
-execute_process(COMMAND ${PSXGTE} scene ${SCENE} --trace ${OUT}.trace --image ${OUT}.png
+execute_process(COMMAND ${EMU} ${PSXGTE} scene ${SCENE} --trace ${OUT}.trace --image ${OUT}.png
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 2)
   message(FATAL_ERROR "exit status ${rc}, expected 2; stderr: ${err}")

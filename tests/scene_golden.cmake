@@ -1,8 +1,8 @@
 # Run 'psxgte scene' on one bundled scene and compare the trace and the PNG
 # byte for byte with the golden files.
-#   cmake -DPSXGTE=... -DSCENE=x.scene -DGOLDEN=dir/x -DOUT=dir/x -P scene_golden.cmake
+#   cmake -DPSXGTE=... [-DEMU=emulator] -DSCENE=x.scene -DGOLDEN=dir/x -DOUT=dir/x -P scene_golden.cmake
 file(REMOVE ${OUT}.trace ${OUT}.png)
-execute_process(COMMAND ${PSXGTE} scene ${SCENE} --trace ${OUT}.trace --image ${OUT}.png
+execute_process(COMMAND ${EMU} ${PSXGTE} scene ${SCENE} --trace ${OUT}.trace --image ${OUT}.png
                 RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "psxgte scene ${SCENE} exited ${rc}: ${err}")

@@ -1,8 +1,8 @@
 # An output that cannot be written: exit 2, and the other output (whose
 # temporary file was already complete) is not left behind either.
-#   cmake -DPSXGTE=... -DSCENE=x.scene -DOUT=dir/stem -P scene_unwritable.cmake
+#   cmake -DPSXGTE=... [-DEMU=emulator] -DSCENE=x.scene -DOUT=dir/stem -P scene_unwritable.cmake
 file(REMOVE ${OUT}.trace)
-execute_process(COMMAND ${PSXGTE} scene ${SCENE} --trace ${OUT}.trace
+execute_process(COMMAND ${EMU} ${PSXGTE} scene ${SCENE} --trace ${OUT}.trace
                         --image ${OUT}-no-such-dir/x.png
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 2)
