@@ -153,8 +153,8 @@ add_test(NAME scene.unwritable
           -P ${CMAKE_CURRENT_SOURCE_DIR}/scene_unwritable.cmake)
 # No scene file: exit 2 with the usage text, nothing written.
 add_test(NAME scene.usage
-  COMMAND ${EXPECT_SH} 2 "^usage: psxgte scene FILE \\[--trace OUT\\] \\[--image OUT\\.png\\]$"
-          $<TARGET_FILE:psxgte_cli> scene)
+  COMMAND sh ${EXPECT_SH} 2 "^usage: psxgte scene FILE \\[--trace OUT\\] \\[--image OUT\\.png\\]$"
+          ${CLI} scene)
 
 # ---------------------------------------------------------------- traces
 set(TRACE_DATA ${PROJECT_SOURCE_DIR}/tests/data)
