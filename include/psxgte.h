@@ -204,6 +204,53 @@ PSXGTE_API uint32_t psxgte_cfc2(const psxgte_state *s, unsigned n);
 PSXGTE_API void psxgte_mtc2(psxgte_state *s, unsigned n, uint32_t value);
 PSXGTE_API void psxgte_ctc2(psxgte_state *s, unsigned n, uint32_t value);
 
+/* The same four moves inline, for interpreters and recompilers that issue
+ * them per instruction; same results as the functions above in every
+ * register. With a constant n a plain register is a single load or store.
+ * The constants are bit masks over n (bit n for register n): data
+ * registers not stored as whole words 0xB00F8FAA, of those sign-extended
+ * 0x00000F2A and zero-extended 0x000F0080, the rest (SXYP, IRGB, ORGB,
+ * LZCR: 0xB0008000) call psxgte_mfc2/psxgte_mtc2; control registers
+ * sign-extended 0x6C101010, and FLAG (31) calls psxgte_ctc2. */
+static inline uint32_t psxgte_mfc2_inline(const psxgte_state *s, unsigned n)
+{
+    n &= 31u;
+    if ((0xB0008000u >> n) & 1u)
+        return psxgte_mfc2(s, n);
+    return s->reg[n];
+}
+
+static inline uint32_t psxgte_cfc2_inline(const psxgte_state *s, unsigned n)
+{
+    return s->reg[32u + (n & 31u)];
+}
+
+static inline void psxgte_mtc2_inline(psxgte_state *s, unsigned n, uint32_t value)
+{
+    n &= 31u;
+    uint32_t bit = (uint32_t)1 << n;
+    if (!(bit & 0xB00F8FAAu))
+        s->reg[n] = value;
+    else if (bit & 0x00000F2Au)
+        s->reg[n] = ((value & 0xFFFFu) ^ 0x8000u) - 0x8000u;
+    else if (bit & 0x000F0080u)
+        s->reg[n] = value & 0xFFFFu;
+    else
+        psxgte_mtc2(s, n, value);
+}
+
+static inline void psxgte_ctc2_inline(psxgte_state *s, unsigned n, uint32_t value)
+{
+    n &= 31u;
+    uint32_t bit = (uint32_t)1 << n;
+    if (!(bit & 0xEC101010u))
+        s->reg[32u + n] = value;
+    else if (bit & 0x6C101010u)
+        s->reg[32u + n] = ((value & 0xFFFFu) ^ 0x8000u) - 0x8000u;
+    else
+        psxgte_ctc2(s, n, value);
+}
+
 /* Side-effect-free access for savestates and tests. get_raw returns what a
  * read returns. set_raw stores a register as a write would store it, but
  * SXYP sets SXY2 without pushing, and the derived IRGB, ORGB and LZCR

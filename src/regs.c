@@ -113,9 +113,35 @@ void psxgte_write(psxgte_state *s, unsigned reg, uint32_t value)
     }
 }
 
+/* The moves test the register number against bit masks, most common
+ * form first: whole words, then 16-bit sign- and zero-extended ones; the
+ * derived registers and FLAG go to the general functions. The 5-bit field
+ * needs no range check. The masks (bit n for register n) are the store
+ * forms of psxgte_i_reg_forms; test_regs checks that they agree. */
+#define DATA_NOT_WORD 0xB00F8FAAu /* SXYP, IRGB, ORGB, LZCR and the 16-bit ones */
+#define DATA_SIGNED 0x00000F2Au   /* VZ0..2, IR0..3 */
+#define DATA_UNSIGNED 0x000F0080u /* OTZ, SZ0..3 */
+#define DATA_DERIVED 0xB0008000u  /* SXYP, IRGB, ORGB, LZCR */
+#define CTRL_NOT_WORD 0xEC101010u /* FLAG and the 16-bit ones */
+#define CTRL_SIGNED 0x6C101010u   /* RT33, L33, LB3, H, DQA, ZSF3, ZSF4 */
+
+/* Out of line so that the common path keeps its registers. */
+static PSXGTE_I_NOINLINE void write_derived(psxgte_state *s, unsigned reg, uint32_t value)
+{
+    psxgte_write(s, reg, value);
+}
+
+static PSXGTE_I_NOINLINE uint32_t read_derived(const psxgte_state *s, unsigned reg)
+{
+    return psxgte_get_raw(s, reg);
+}
+
 uint32_t psxgte_mfc2(const psxgte_state *s, unsigned n)
 {
-    return psxgte_get_raw(s, n & 31u);
+    n &= 31u;
+    if ((DATA_DERIVED >> n) & 1u)
+        return read_derived(s, n);
+    return s->reg[n];
 }
 
 uint32_t psxgte_cfc2(const psxgte_state *s, unsigned n)
@@ -125,12 +151,28 @@ uint32_t psxgte_cfc2(const psxgte_state *s, unsigned n)
 
 void psxgte_mtc2(psxgte_state *s, unsigned n, uint32_t value)
 {
-    psxgte_write(s, n & 31u, value);
+    n &= 31u;
+    uint32_t bit = 1u << n;
+    if (!(bit & DATA_NOT_WORD))
+        s->reg[n] = value;
+    else if (bit & DATA_SIGNED)
+        s->reg[n] = sext16(value);
+    else if (bit & DATA_UNSIGNED)
+        s->reg[n] = value & 0xFFFFu;
+    else
+        write_derived(s, n, value);
 }
 
 void psxgte_ctc2(psxgte_state *s, unsigned n, uint32_t value)
 {
-    psxgte_set_raw(s, 32u + (n & 31u), value);
+    n &= 31u;
+    uint32_t bit = 1u << n;
+    if (!(bit & CTRL_NOT_WORD))
+        s->reg[32u + n] = value;
+    else if (bit & CTRL_SIGNED)
+        s->reg[32u + n] = sext16(value);
+    else
+        write_derived(s, PSXGTE_FLAG, value);
 }
 
 static const char *const reg_names[64] = {

@@ -161,6 +161,78 @@ static void test_moves(void)
     CHECK_EQ(psxgte_cfc2(&s, 31), 0xFFFFF000u);
 }
 
+/* A state with every register holding something different (set_raw, so
+ * in store form), for comparing moves on a non-trivial register file. */
+static void busy_state(psxgte_state *s, uint32_t seed)
+{
+    psxgte_reset(s);
+    for (unsigned r = 0; r < 64; r++) {
+        seed = seed * 1664525u + 1013904223u;
+        psxgte_set_raw(s, r, seed);
+    }
+}
+
+/* The four moves, out of line and inline, against psxgte_write and
+ * psxgte_read of register n or 32 + n: every register number, field bits
+ * above the fifth, values at the 16-bit edges; the whole register file
+ * must match, so a move touching a neighbour fails too. */
+static void test_moves_match_write(void)
+{
+    static const uint32_t values[] = {0,          0x7FFF,     0x8000,     0xFFFF,
+                                      0x00010001, 0x12348000, 0xFFFF7FFF, 0x80000000,
+                                      0xFFFFFFFF, 0x7FFFFFFF, 0x0000F0F0, 0xF0F00F0F};
+    static const unsigned high[] = {0, 32, 0xFFFFFFE0u};
+    for (unsigned n = 0; n < 32; n++) {
+        for (size_t h = 0; h < sizeof high / sizeof high[0]; h++) {
+            unsigned field = n | high[h];
+            for (size_t v = 0; v < sizeof values / sizeof values[0]; v++) {
+                psxgte_state want, got;
+                for (unsigned ctrl = 0; ctrl < 2; ctrl++) {
+                    busy_state(&want, n * 97u + (unsigned)v);
+                    psxgte_write(&want, n + 32u * ctrl, values[v]);
+                    for (unsigned form = 0; form < 2; form++) {
+                        busy_state(&got, n * 97u + (unsigned)v);
+                        if (ctrl && form)
+                            psxgte_ctc2_inline(&got, field, values[v]);
+                        else if (ctrl)
+                            psxgte_ctc2(&got, field, values[v]);
+                        else if (form)
+                            psxgte_mtc2_inline(&got, field, values[v]);
+                        else
+                            psxgte_mtc2(&got, field, values[v]);
+                        CHECK(memcmp(got.reg, want.reg, sizeof want.reg) == 0);
+                    }
+                }
+                busy_state(&got, n * 31u + (unsigned)v);
+                CHECK_EQ(psxgte_mfc2(&got, field), psxgte_read(&got, n));
+                CHECK_EQ(psxgte_mfc2_inline(&got, field), psxgte_read(&got, n));
+                CHECK_EQ(psxgte_cfc2(&got, field), psxgte_read(&got, 32u + n));
+                CHECK_EQ(psxgte_cfc2_inline(&got, field), psxgte_read(&got, 32u + n));
+            }
+        }
+    }
+    /* constant register numbers, as a recompiler emits them */
+    psxgte_state s;
+    psxgte_reset(&s);
+    psxgte_mtc2_inline(&s, PSXGTE_VZ0, 0x12348000);
+    psxgte_mtc2_inline(&s, PSXGTE_SZ1, 0xFFFF8001);
+    psxgte_mtc2_inline(&s, PSXGTE_VXY0, 0x80017FFF);
+    psxgte_mtc2_inline(&s, PSXGTE_SXYP, 0x00050006);
+    psxgte_mtc2_inline(&s, PSXGTE_IRGB, 0x7FFF);
+    psxgte_ctc2_inline(&s, PSXGTE_H - 32, 0x8000);
+    psxgte_ctc2_inline(&s, PSXGTE_FLAG - 32, 0x00002000);
+    CHECK_EQ(psxgte_mfc2_inline(&s, PSXGTE_VZ0), 0xFFFF8000u);
+    CHECK_EQ(psxgte_mfc2_inline(&s, PSXGTE_SZ1), 0x8001u);
+    CHECK_EQ(psxgte_mfc2_inline(&s, PSXGTE_VXY0), 0x80017FFFu);
+    CHECK_EQ(psxgte_mfc2_inline(&s, PSXGTE_SXYP), 0x00050006u);
+    CHECK_EQ(psxgte_mfc2_inline(&s, PSXGTE_SXY2), 0x00050006u);
+    CHECK_EQ(psxgte_mfc2_inline(&s, PSXGTE_IR2), 0xF80u);
+    CHECK_EQ(psxgte_mfc2_inline(&s, PSXGTE_ORGB), 0x7FFFu);
+    CHECK_EQ(psxgte_mfc2_inline(&s, PSXGTE_LZCR), 32u);
+    CHECK_EQ(psxgte_cfc2_inline(&s, PSXGTE_H - 32), 0xFFFF8000u);
+    CHECK_EQ(psxgte_cfc2_inline(&s, PSXGTE_FLAG - 32), 0x80002000u);
+}
+
 /* MIPS encodings: COP2 = 0x12 << 26; rs 0/2/4/6 = MF/CF/MT/CT; bit 25 = command. */
 static void test_cop2_words(void)
 {
@@ -211,6 +283,7 @@ int main(void)
     test_flag_write();
     test_raw();
     test_moves();
+    test_moves_match_write();
     test_cop2_words();
     test_names();
     TEST_DONE();
