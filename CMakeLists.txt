@@ -141,7 +141,7 @@ if(PSXGTE_BUILD_TOOLS OR PSXGTE_BUILD_TESTS)
   set_target_properties(psxgte_cli PROPERTIES OUTPUT_NAME psxgte C_STANDARD 99 C_EXTENSIONS OFF)
   target_compile_options(psxgte_cli PRIVATE ${PSXGTE_WARNINGS})
   target_compile_definitions(psxgte_cli PRIVATE _POSIX_C_SOURCE=200809L)
-  target_link_libraries(psxgte_cli PRIVATE psxgte_tools)
+  target_link_libraries(psxgte_cli PRIVATE psxgte_tools ${CMAKE_DL_LIBS})
 
   # Lit scenes: 'psxgte scene' (docs/scene-format.md)
   target_sources(psxgte_tools PRIVATE

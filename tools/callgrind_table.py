@@ -1,69 +1,119 @@
 #!/usr/bin/env python3
-"""Instructions per command (callgrind Ir) for the issue's table.
+"""Instructions per command (callgrind Ir) against the speed goals.
 
-For every row and tier, runs
+For every command word of tools/peers.csv (all 22 commands, both MVMVA
+words) and for the polygon workload, in the exact and the no-flags tier,
+and in two builds (the default Release build, -O3, and the same at
+-DCMAKE_C_FLAGS_RELEASE="-O2 -DNDEBUG", the flags an embedding emulator
+often uses), runs
     valgrind --tool=callgrind psxgte bench --command WORD --tier T --iterations N
 for two loop lengths N1 < N2 and prints (Ir(N2) - Ir(N1)) / (N2 - N1) minus
 the same difference for `--command none` (the per-iteration input refresh),
 so the figure is the cost of one psxgte_execute call (call included).
+
+The polygon rows are `psxgte bench --workload polygon`: a polygon as a game
+issues it (6 vertex writes, RTPT, 3 SXY reads, NCLIP, MAC0 read, AVSZ3, OTZ
+read, 6 normal writes, NCDT, 3 RGB reads; every move through MTC2/MFC2),
+once with the moves as calls of psxgte_mtc2/psxgte_mfc2 and once with
+the header's inline forms, net of the same loop without the GTE
+(`--workload polygon --command none`).
+
+The peer columns come from tools/peers.csv: DuckStation at
+stenzek/duckstation 06e6d4c2c8e8, pcsx_rearmed at notaz/pcsx_rearmed
+f8c6f9c6d004 (flagged gte.c; flag-less gte_nf.c), measured in one harness
+with the harness's own cost subtracted, as psxgte's figures here are net
+of the refresh. Each row's goal (exact against the best flagged peer,
+no-flags against the flag-less one) is the speed issue's: half the peer
+where it needs 110 or more, 0.75x for OP and GPF, 0.85x for NCLIP, AVSZ3,
+AVSZ4 and SQR, half for the polygon. Exit 1 if any row of any measured
+build is over its goal, 2 on bad usage or a failed build/run.
+
+The -O2 build is taken from --bench-o2, or else configured and built by
+this script in --o2-dir (only the psxgte program; tests, fuzzers and size
+variants off). --builds default measures the --bench build alone.
 
 With --batch IMPL (avx2 or sse4.1), instead the batch table: instructions
 per element of `--path batch --impl IMPL` against the single calls, for
 the lighting commands (per element against psxgte_execute, baseline
 subtracted) and for whole triangles (RTPT then NCDT, against the two
 psxgte_execute calls; the batch also does the twelve input writes), exact
-and no-flags; exit 1 if a ratio is below 4. valgrind runs no AVX-512, so that kernel is measured
-in wall time only (psxgte bench).
+and no-flags, on the --bench build; exit 1 if a ratio is below 4. valgrind
+runs no AVX-512, so that kernel is measured in wall time only (psxgte
+bench).
 
-usage: tools/callgrind_table.py [--bench build/psxgte] [--path execute|decoded]
-                                [--batch avx2|sse4.1]
+usage: tools/callgrind_table.py [--bench build/psxgte] [--bench-o2 PATH]
+                                [--o2-dir build-o2] [--builds default,o2]
+                                [--path execute|decoded] [--batch avx2|sse4.1]
                                 [--n1 1000] [--n2 3000] [--format md|csv]
-Standard library only; needs valgrind on PATH.
+Standard library only; needs valgrind on PATH (and cmake for the -O2 build).
 """
 import argparse
+import csv
 import os
 import re
 import subprocess
 import sys
 import tempfile
 
-# (label, word, best exact peer, goal exact, best flag-less peer, goal flag-less)
-ROWS = [
-    ("NCDS 0x0E80413", "0x0E80413", 413, 206, 298, 149),
-    ("NCDT 0x0F80416", "0x0F80416", 1169, 584, 789, 394),
-    ("NCCS 0x108041B", "0x108041B", 329, 164, 248, 124),
-    ("NCCT 0x118043F", "0x118043F", 878, 439, 642, 321),
-    ("CDP 0x1280414", "0x1280414", 344, 172, 243, 121),
-    ("CC 0x138041C", "0x138041C", 272, 136, 170, 85),
-    ("MVMVA 0x04A6412 (sf=1 lm=1 mx=1 v=0 cv=3)", "0x04A6412", 229, 114, 177, 88),
-    ("MVMVA 0x04DA412 (sf=1 lm=1 mx=2 v=3 cv=1)", "0x04DA412", 229, 114, 177, 88),
-    ("DCPL 0x0680029", "0x0680029", 180, 90, 168, 84),
-    ("DPCS 0x0780010", "0x0780010", 159, 79, 155, 77),
-    ("DPCT 0x0F8002A", "0x0F8002A", 422, 211, 336, 168),
-    ("INTPL 0x0980011", "0x0980011", 175, 87, 163, 81),
-]
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
+# The issue's goals, exact / no-flags, by command word (peers.csv order).
+GOALS = {
+    "0x0E80413": (190, 140), "0x0F80416": (549, 378), "0x108041B": (158, 117),
+    "0x118043F": (423, 305), "0x1280414": (157, 111), "0x138041C": (125, 77),
+    "0x04A6412": (105, 80), "0x04DA412": (105, 80), "0x0680029": (77, 74),
+    "0x0780010": (69, 71), "0x0F8002A": (191, 156), "0x0980011": (74, 71),
+    "0x0180001": (128, 99), "0x0280030": (316, 243), "0x1400006": (34, 40),
+    "0x158002D": (27, 37), "0x168002E": (29, 39), "0x170000C": (59, 51),
+    "0x0A00428": (51, 49), "0x190003D": (72, 69), "0x1A0003E": (57, 47),
+    "0x0C8041E": (135, 98), "0x0D80420": (364, 263), "polygon": (1062, 790),
+}
+MVMVA_FIELDS = {"0x04A6412": "sf=1 lm=1 mx=1 v=0 cv=3", "0x04DA412": "sf=1 lm=1 mx=2 v=3 cv=1"}
+# (label, bench arguments after `bench`) of the polygon rows
+POLYGON = [("polygon, moves as psxgte_mtc2/mfc2 calls", ["--workload", "polygon", "--moves", "call"]),
+           ("polygon, moves inline (header forms)", ["--workload", "polygon", "--moves", "inline"])]
 
 BATCH_ROWS = [("NCDS", "0x0E80413"), ("NCDT", "0x0F80416"), ("NCCS", "0x108041B"),
               ("NCCT", "0x118043F"), ("CC", "0x138041C"), ("CDP", "0x1280414")]
 TRIANGLE = ("RTPT + NCDT (triangle)", "0x0280030")
 
 
-def ir(bench, word, tier, path, n, impl=None):
+class Failure(Exception):
+    """A build or a measured run failed."""
+
+
+def read_peers():
+    with open(os.path.join(ROOT, "tools", "peers.csv")) as f:
+        return list(csv.DictReader(line for line in f if not line.startswith("#")))
+
+
+def ir_args(bench, args):
     with tempfile.TemporaryDirectory() as d:
         out = os.path.join(d, "cg.out")
-        cmd = ["valgrind", "--tool=callgrind", "--callgrind-out-file=" + out,
-               bench, "bench", "--command", word, "--tier", tier, "--path", path,
-               "--iterations", str(n)]
-        if impl:
-            cmd += ["--impl", impl]
-        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        cmd = ["valgrind", "--tool=callgrind", "--callgrind-out-file=" + out, bench, "bench"] + args
+        p = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                           universal_newlines=True)
+        if p.returncode != 0:
+            raise Failure("%s: exit %d\n%s" % (" ".join(cmd), p.returncode, p.stderr[-2000:]))
         with open(out) as f:
             for line in f:
                 m = re.match(r"(?:summary|totals):\s+(\d+)", line)
                 if m:
                     return int(m.group(1))
-    raise RuntimeError("no Ir total in callgrind output")
+    raise Failure("no Ir total in callgrind output of %s" % " ".join(cmd))
+
+
+def ir(bench, word, tier, path, n, impl=None):
+    args = ["--command", word, "--tier", tier, "--path", path, "--iterations", str(n)]
+    if impl:
+        args += ["--impl", impl]
+    return ir_args(bench, args)
+
+
+def slope(bench, args, n1, n2):
+    """Ir per iteration of `psxgte bench ARGS --iterations N`."""
+    return (ir_args(bench, args + ["--iterations", str(n2)]) -
+            ir_args(bench, args + ["--iterations", str(n1)])) / (n2 - n1)
 
 
 def per_command(bench, word, tier, path, n1, n2, base):
@@ -112,12 +162,60 @@ def batch_table(a):
         else:
             print("%s,%.1f,%.1f,%.2f,%.1f,%.1f,%.2f" % ((word,) + tuple(cells)))
         sys.stdout.flush()
-    sys.exit(0 if ok else 1)
+    return 0 if ok else 1
+
+
+def build_o2(o2_dir):
+    """Configure and build the psxgte program at -O2; returns its path."""
+    cfg = ["cmake", "-S", ROOT, "-B", o2_dir, "-DCMAKE_BUILD_TYPE=Release",
+           "-DCMAKE_C_FLAGS_RELEASE=-O2 -DNDEBUG", "-DPSXGTE_BUILD_TESTS=OFF",
+           "-DPSXGTE_SIZE_VARIANTS=OFF", "-DPSXGTE_BUILD_FUZZERS=OFF"]
+    for cmd in (cfg, ["cmake", "--build", o2_dir, "--target", "psxgte_cli", "-j2"]):
+        p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                           universal_newlines=True)
+        if p.returncode != 0:
+            raise Failure("%s: exit %d\n%s" % (" ".join(cmd), p.returncode, p.stdout[-3000:]))
+    for name in ("psxgte", "psxgte.exe"):
+        path = os.path.join(o2_dir, name)
+        if os.path.exists(path):
+            return path
+    raise Failure("no psxgte program in %s after the build" % o2_dir)
+
+
+def rows_to_measure():
+    """(key, label, best flagged peer, who, flag-less peer) per row."""
+    out = []
+    for p in read_peers():
+        if p["word"] not in GOALS and p["command"] != "polygon":
+            continue
+        flagged = [(int(p[k]), n) for k, n in (("duckstation", "DuckStation"),
+                                               ("pcsx_rearmed", "pcsx_rearmed")) if p[k]]
+        best, who = min(flagged)
+        nf = int(p["pcsx_rearmed_nf"])
+        if p["command"] == "polygon":
+            for label, args in POLYGON:
+                out.append(("polygon", label, args, best, who, nf))
+        else:
+            label = "%s %s" % (p["command"], p["word"])
+            if p["word"] in MVMVA_FIELDS:
+                label += " (%s)" % MVMVA_FIELDS[p["word"]]
+            out.append((p["word"], label, None, best, who, nf))
+    return out
+
+
+def measure(bench, path, key, args, tier, n1, n2, base):
+    if args is None:
+        return per_command(bench, key, tier, path, n1, n2, base[tier])
+    return (slope(bench, args + ["--tier", tier], n1, n2) -
+            slope(bench, args + ["--command", "none", "--tier", tier], n1, n2))
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--bench", default="build/psxgte")
+    ap.add_argument("--bench-o2", help="psxgte built with -O2 (default: build it in --o2-dir)")
+    ap.add_argument("--o2-dir", default=os.path.join(ROOT, "build-o2"))
+    ap.add_argument("--builds", default="default,o2")
     ap.add_argument("--path", default="execute", choices=["execute", "decoded"])
     ap.add_argument("--batch", choices=["avx2", "sse4.1"])
     ap.add_argument("--n1", type=int, default=1000)
@@ -125,33 +223,69 @@ def main():
     ap.add_argument("--format", default="md", choices=["md", "csv"])
     a = ap.parse_args()
     if a.n2 <= a.n1:
-        sys.exit("callgrind_table: --n2 must be larger than --n1")
-    if a.batch:
-        batch_table(a)
-    base = {}
-    for tier in ("exact", "noflags"):
-        base[tier] = (ir(a.bench, "none", tier, a.path, a.n2) -
-                      ir(a.bench, "none", tier, a.path, a.n1)) / (a.n2 - a.n1)
-    if a.format == "md":
-        print("| command word | best exact peer (Ir) | goal exact | psxgte exact (Ir) "
-              "| best flag-less peer (Ir) | goal flag-less | psxgte noflags (Ir) |")
-        print("|---|---|---|---|---|---|---|")
-    else:
-        print("command,peer_exact,goal_exact,exact,peer_noflags,goal_noflags,noflags")
-    ok = True
-    for label, word, pe, ge, pn, gn in ROWS:
-        e = per_command(a.bench, word, "exact", a.path, a.n1, a.n2, base["exact"])
-        n = per_command(a.bench, word, "noflags", a.path, a.n1, a.n2, base["noflags"])
-        ok = ok and e <= ge and n <= gn
+        ap.error("--n2 must be larger than --n1")
+    builds = a.builds.split(",")
+    if not builds or any(b not in ("default", "o2") for b in builds) or len(set(builds)) != len(builds):
+        ap.error("--builds is a list of default and o2")
+    try:
+        if a.batch:
+            return batch_table(a)
+        benches = {}
+        if "default" in builds:
+            benches["default"] = a.bench
+        if "o2" in builds:
+            benches["o2"] = a.bench_o2 or build_o2(a.o2_dir)
+        base = {}
+        for b, bench in benches.items():
+            base[b] = {}
+            for tier in ("exact", "noflags"):
+                base[b][tier] = (ir(bench, "none", tier, a.path, a.n2) -
+                                 ir(bench, "none", tier, a.path, a.n1)) / (a.n2 - a.n1)
+        names = {"default": "default", "o2": "-O2"}
         if a.format == "md":
-            print("| %s | %d | <= %d | %.0f | %d | <= %d | %.0f |" % (label, pe, ge, e, pn, gn, n))
+            both = " / ".join(names[b] for b in builds)
+            print("| command word | best flagged peer (Ir) | goal exact | psxgte exact %s "
+                  "| ratio | rearmed flag-less (Ir) | goal no-flags | psxgte no-flags %s "
+                  "| ratio |" % (both, both))
+            print("|---|--:|--:|--:|--:|--:|--:|--:|--:|")
         else:
-            print("%s,%d,%d,%.1f,%d,%d,%.1f" % (word, pe, ge, e, pn, gn, n))
-        sys.stdout.flush()
-    print("(refresh baseline subtracted: %.1f Ir exact, %.1f Ir noflags; N = %d and %d)"
-          % (base["exact"], base["noflags"], a.n1, a.n2), file=sys.stderr)
-    sys.exit(0 if ok else 1)
+            print("command,label,build,peer_exact,peer_who,goal_exact,exact,ratio_exact,"
+                  "peer_noflags,goal_noflags,noflags,ratio_noflags,ok")
+        ok = True
+        for key, label, args, best, who, nf in rows_to_measure():
+            ge, gn = GOALS[key]
+            got = {}
+            for b in builds:
+                e = measure(benches[b], a.path, key, args, "exact", a.n1, a.n2, base[b])
+                n = measure(benches[b], a.path, key, args, "noflags", a.n1, a.n2, base[b])
+                row_ok = e <= ge and n <= gn
+                ok = ok and row_ok
+                got[b] = (e, n)
+                if a.format == "csv":
+                    print("%s,%s,%s,%d,%s,%d,%.1f,%.3f,%d,%d,%.1f,%.3f,%d"
+                          % (key, label, b, best, who, ge, e, e / best, nf, gn, n, n / nf,
+                             row_ok))
+            if a.format == "md":
+                def cell(i, goal):
+                    return " / ".join("%.0f%s" % (got[b][i], "" if got[b][i] <= goal else " (over)")
+                                      for b in builds)
+
+                def ratio(i, peer):
+                    return " / ".join("%.2f" % (got[b][i] / peer) for b in builds)
+                print("| %s | %d (%s) | <= %d | %s | %s | %d | <= %d | %s | %s |"
+                      % (label, best, who, ge, cell(0, ge), ratio(0, best), nf, gn,
+                         cell(1, gn), ratio(1, nf)))
+            sys.stdout.flush()
+        print("(net of the input refresh: %s; N = %d and %d; builds: %s)"
+              % ("; ".join("%s %.1f Ir exact, %.1f Ir noflags" % (names[b], base[b]["exact"],
+                                                                 base[b]["noflags"])
+                           for b in builds), a.n1, a.n2,
+                 ", ".join("%s %s" % (names[b], benches[b]) for b in builds)), file=sys.stderr)
+        return 0 if ok else 1
+    except (Failure, OSError) as e:
+        print("callgrind_table: %s" % e, file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

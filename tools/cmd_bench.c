@@ -16,8 +16,15 @@
 #include <strings.h>
 #include <time.h>
 
+#if defined(_WIN32)
+#  include <windows.h>
+#else
+#  include <dlfcn.h>
+#endif
+
 #include "commands.h"
 #include "psxgte.h"
+#include "psxgte_bench_api.h"
 #include "util.h"
 
 /* Command words as the PS1 SDK issues them. */
@@ -201,6 +208,372 @@ static void run_none(bench_setup *b, unsigned long n)
     }
 }
 
+/* ---- the polygon workload: a polygon as a game issues it, every move
+ * through MTC2/MFC2: 6 vertex writes, RTPT, 3 SXY reads, NCLIP, MAC0 read,
+ * AVSZ3, OTZ read, 6 normal writes, NCDT, 3 RGB reads. The vertices are one
+ * input set's V0..V2, the normals those of the set three further on. */
+#define POLY_RTPT 0x0280030u
+#define POLY_NCLIP 0x1400006u
+#define POLY_AVSZ3 0x158002Du
+#define POLY_NCDT 0x0F80416u
+enum { MOVES_CALL, MOVES_INLINE };
+static uint32_t poly_sink[8];
+
+static void run_polygon_call(bench_setup *b, unsigned long n)
+{
+    psxgte_state *s = &b->state;
+    uint32_t *o = poly_sink;
+    for (unsigned long i = 0; i < n; i++) {
+        const uint32_t *v = b->inputs[i % NUM_INPUTS], *nm = b->inputs[(i + 3) % NUM_INPUTS];
+        psxgte_mtc2(s, 0, v[0]);
+        psxgte_mtc2(s, 1, v[1]);
+        psxgte_mtc2(s, 2, v[2]);
+        psxgte_mtc2(s, 3, v[3]);
+        psxgte_mtc2(s, 4, v[4]);
+        psxgte_mtc2(s, 5, v[5]);
+        psxgte_execute(s, POLY_RTPT);
+        o[0] = psxgte_mfc2(s, 12);
+        o[1] = psxgte_mfc2(s, 13);
+        o[2] = psxgte_mfc2(s, 14);
+        psxgte_execute(s, POLY_NCLIP);
+        o[3] = psxgte_mfc2(s, 24);
+        psxgte_execute(s, POLY_AVSZ3);
+        o[4] = psxgte_mfc2(s, 7);
+        psxgte_mtc2(s, 0, nm[0]);
+        psxgte_mtc2(s, 1, nm[1]);
+        psxgte_mtc2(s, 2, nm[2]);
+        psxgte_mtc2(s, 3, nm[3]);
+        psxgte_mtc2(s, 4, nm[4]);
+        psxgte_mtc2(s, 5, nm[5]);
+        psxgte_execute(s, POLY_NCDT);
+        o[5] = psxgte_mfc2(s, 20);
+        o[6] = psxgte_mfc2(s, 21);
+        o[7] = psxgte_mfc2(s, 22);
+    }
+}
+
+/* The same with the header's inline moves (register numbers constant). */
+static void run_polygon_inline(bench_setup *b, unsigned long n)
+{
+    psxgte_state *s = &b->state;
+    uint32_t *o = poly_sink;
+    for (unsigned long i = 0; i < n; i++) {
+        const uint32_t *v = b->inputs[i % NUM_INPUTS], *nm = b->inputs[(i + 3) % NUM_INPUTS];
+        psxgte_mtc2_inline(s, 0, v[0]);
+        psxgte_mtc2_inline(s, 1, v[1]);
+        psxgte_mtc2_inline(s, 2, v[2]);
+        psxgte_mtc2_inline(s, 3, v[3]);
+        psxgte_mtc2_inline(s, 4, v[4]);
+        psxgte_mtc2_inline(s, 5, v[5]);
+        psxgte_execute(s, POLY_RTPT);
+        o[0] = psxgte_mfc2_inline(s, 12);
+        o[1] = psxgte_mfc2_inline(s, 13);
+        o[2] = psxgte_mfc2_inline(s, 14);
+        psxgte_execute(s, POLY_NCLIP);
+        o[3] = psxgte_mfc2_inline(s, 24);
+        psxgte_execute(s, POLY_AVSZ3);
+        o[4] = psxgte_mfc2_inline(s, 7);
+        psxgte_mtc2_inline(s, 0, nm[0]);
+        psxgte_mtc2_inline(s, 1, nm[1]);
+        psxgte_mtc2_inline(s, 2, nm[2]);
+        psxgte_mtc2_inline(s, 3, nm[3]);
+        psxgte_mtc2_inline(s, 4, nm[4]);
+        psxgte_mtc2_inline(s, 5, nm[5]);
+        psxgte_execute(s, POLY_NCDT);
+        o[5] = psxgte_mfc2_inline(s, 20);
+        o[6] = psxgte_mfc2_inline(s, 21);
+        o[7] = psxgte_mfc2_inline(s, 22);
+    }
+}
+
+/* The loop alone: the same input loads and output stores, no GTE. */
+static void run_polygon_none(bench_setup *b, unsigned long n)
+{
+    uint32_t *o = poly_sink;
+    for (unsigned long i = 0; i < n; i++) {
+        const uint32_t *v = b->inputs[i % NUM_INPUTS], *nm = b->inputs[(i + 3) % NUM_INPUTS];
+        for (unsigned k = 0; k < 6; k++) {
+            uint32_t x = v[k], y = nm[k];
+#if defined(__GNUC__)
+            __asm__ volatile("" : : "r"(x), "r"(y));
+#endif
+            (void)x;
+            (void)y;
+        }
+        for (unsigned k = 0; k < 8; k++)
+            o[k] = (uint32_t)k;
+#if defined(__GNUC__)
+        __asm__ volatile("" : : "r"(o) : "memory");
+#endif
+    }
+}
+
+/* ---- another GTE behind the five functions of psxgte_bench_api.h */
+typedef struct bench_side {
+    psxgte_bench_reset_fn reset;
+    psxgte_bench_write_fn write;
+    psxgte_bench_read_fn read;
+    psxgte_bench_execute_fn execute;
+    psxgte_bench_regs_fn regs; /* may be NULL */
+} bench_side;
+
+/* psxgte through the same interface, so that both sides pay the same calls. */
+static psxgte_state side_gte;
+static psxgte_tier side_tier = PSXGTE_TIER_EXACT;
+static void own_reset(void)
+{
+    psxgte_reset(&side_gte);
+    psxgte_set_tier(&side_gte, side_tier);
+}
+static void own_write(unsigned reg, uint32_t value) { psxgte_write(&side_gte, reg, value); }
+static uint32_t own_read(unsigned reg) { return psxgte_read(&side_gte, reg); }
+static void own_execute(uint32_t command) { psxgte_execute(&side_gte, command); }
+static uint32_t *own_regs(void) { return side_gte.reg; }
+
+/* The harness alone (examples/bench_against/empty.c built in). */
+static uint32_t empty_reg[64];
+static void empty_reset(void) {}
+static void empty_write(unsigned reg, uint32_t value) { (void)reg; (void)value; }
+static uint32_t empty_read(unsigned reg) { (void)reg; return 0; }
+static void empty_execute(uint32_t command) { (void)command; }
+static uint32_t *empty_regs(void) { return empty_reg; }
+
+static const bench_side own_side = {own_reset, own_write, own_read, own_execute, own_regs};
+static const bench_side empty_side = {empty_reset, empty_write, empty_read, empty_execute,
+                                      empty_regs};
+
+/* Look up one function (NULL if absent); object and function pointers
+ * have the same size on every platform with dlsym. */
+static void *side_sym(void *handle, const char *name)
+{
+#if defined(_WIN32)
+    FARPROC f = GetProcAddress((HMODULE)handle, name);
+    void *p = NULL;
+    memcpy(&p, &f, sizeof p < sizeof f ? sizeof p : sizeof f);
+    return p;
+#else
+    return dlsym(handle, name);
+#endif
+}
+
+static void side_get(void *fn, size_t size, void *handle, const char *name)
+{
+    void *sym = side_sym(handle, name);
+    memcpy(fn, &sym, size);
+}
+
+/* Load LIB; 0 and a message on stderr if it cannot be used. */
+static int side_load(bench_side *g, const char *path)
+{
+#if defined(_WIN32)
+    void *h = (void *)LoadLibraryA(path);
+    if (!h) {
+        fprintf(stderr, "psxgte bench: %s: cannot load (error %lu)\n", path,
+                (unsigned long)GetLastError());
+        return 0;
+    }
+#else
+    void *h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    if (!h) {
+        fprintf(stderr, "psxgte bench: %s: cannot load: %s\n", path, dlerror());
+        return 0;
+    }
+#endif
+    typedef char fn_fits[sizeof(void *) == sizeof(psxgte_bench_reset_fn) ? 1 : -1];
+    (void)sizeof(fn_fits);
+    memset(g, 0, sizeof *g);
+    side_get(&g->reset, sizeof g->reset, h, PSXGTE_BENCH_RESET);
+    side_get(&g->write, sizeof g->write, h, PSXGTE_BENCH_WRITE);
+    side_get(&g->read, sizeof g->read, h, PSXGTE_BENCH_READ);
+    side_get(&g->execute, sizeof g->execute, h, PSXGTE_BENCH_EXECUTE);
+    side_get(&g->regs, sizeof g->regs, h, PSXGTE_BENCH_REGS);
+    const char *missing = !g->reset ? PSXGTE_BENCH_RESET : !g->write ? PSXGTE_BENCH_WRITE
+                          : !g->read ? PSXGTE_BENCH_READ : !g->execute ? PSXGTE_BENCH_EXECUTE
+                          : NULL;
+    if (missing) {
+        fprintf(stderr, "psxgte bench: %s: does not define %s (include/psxgte_bench_api.h)\n",
+                path, missing);
+        return 0;
+    }
+    return 1;
+}
+
+/* Put the bench's fixed state into a side: every control register but
+ * FLAG, then the data registers that are plain storage. */
+static void side_init(const bench_side *g, const bench_setup *b)
+{
+    g->reset();
+    for (unsigned r = 32; r < 63; r++)
+        g->write(r, psxgte_read(&b->state, r));
+    for (unsigned r = 0; r < 31; r++)
+        if (r != PSXGTE_SXYP && r != PSXGTE_IRGB && r != PSXGTE_ORGB)
+            g->write(r, psxgte_read(&b->state, r));
+}
+
+/* The refresh of data registers 0..27 from input set k: a copy into the
+ * side's registers when it shows them, else writes (SXYP left out). */
+static void side_refresh(const bench_side *g, uint32_t *regs, const uint32_t *in)
+{
+    if (regs) {
+        memcpy(regs, in, NUM_REFRESH * sizeof in[0]);
+        return;
+    }
+    for (unsigned r = 0; r < NUM_REFRESH; r++)
+        if (r != PSXGTE_SXYP)
+            g->write(r, in[r]);
+}
+
+/* One command (or the refresh alone, word < 0) N times on a side. */
+static void side_run(const bench_side *g, const bench_setup *b, long word, unsigned long n)
+{
+    uint32_t *regs = g->regs ? g->regs() : NULL;
+    for (unsigned long i = 0; i < n; i++) {
+        side_refresh(g, regs, b->inputs[i % NUM_INPUTS]);
+        if (word >= 0)
+            g->execute((uint32_t)word);
+#if defined(__GNUC__)
+        else
+            __asm__ volatile("" : : "r"(regs) : "memory");
+#endif
+    }
+}
+
+static void side_polygon(const bench_side *g, const bench_setup *b, unsigned long n)
+{
+    uint32_t *o = poly_sink;
+    for (unsigned long i = 0; i < n; i++) {
+        const uint32_t *v = b->inputs[i % NUM_INPUTS], *nm = b->inputs[(i + 3) % NUM_INPUTS];
+        for (unsigned k = 0; k < 6; k++)
+            g->write(k, v[k]);
+        g->execute(POLY_RTPT);
+        o[0] = g->read(12);
+        o[1] = g->read(13);
+        o[2] = g->read(14);
+        g->execute(POLY_NCLIP);
+        o[3] = g->read(24);
+        g->execute(POLY_AVSZ3);
+        o[4] = g->read(7);
+        for (unsigned k = 0; k < 6; k++)
+            g->write(k, nm[k]);
+        g->execute(POLY_NCDT);
+        o[5] = g->read(20);
+        o[6] = g->read(21);
+        o[7] = g->read(22);
+    }
+}
+
+static uint32_t side_sum(const bench_side *g)
+{
+    uint32_t h = 0;
+    for (unsigned i = 0; i < 64; i++)
+        h = h * 31u + g->read(i);
+    for (unsigned k = 0; k < 8; k++)
+        h = h * 31u + poly_sink[k];
+    return h;
+}
+
+/* Both sides from the same state, every input set: the command (or eight
+ * polygons) and then every register read back must agree. Prints the
+ * first difference; returns 1 if there was one. */
+static int side_compare(const bench_side *a, const bench_side *o, const bench_setup *b,
+                        long word, const char *label)
+{
+    uint32_t ra[64], ro[64], pa[8], po[8];
+    for (unsigned k = 0; k < NUM_INPUTS; k++) {
+        const bench_side *g[2] = {a, o};
+        uint32_t *r[2] = {ra, ro}, *p[2] = {pa, po};
+        for (unsigned j = 0; j < 2; j++) {
+            side_init(g[j], b);
+            if (word < 0) {
+                side_polygon(g[j], b, k + 1);
+            } else {
+                uint32_t *regs = g[j]->regs ? g[j]->regs() : NULL;
+                side_refresh(g[j], regs, b->inputs[k]);
+                g[j]->execute((uint32_t)word);
+            }
+            for (unsigned i = 0; i < 64; i++)
+                r[j][i] = g[j]->read(i);
+            memcpy(p[j], poly_sink, sizeof pa);
+        }
+        for (unsigned i = 0; i < 64; i++) {
+            if (ra[i] != ro[i]) {
+                printf("registers differ: %s, input set %u: %s psxgte %08x, other %08x\n", label,
+                       k, psxgte_reg_name(i), (unsigned)ra[i], (unsigned)ro[i]);
+                return 1;
+            }
+        }
+        if (word < 0 && memcmp(pa, po, sizeof pa)) {
+            printf("registers differ: %s, input set %u: the values read back\n", label, k);
+            return 1;
+        }
+    }
+    return 0;
+}
+
+static double now_ns(void);
+
+/* ns per iteration of one workload on a side (word -2: the polygon). */
+static double side_time(const bench_side *g, const bench_setup *b, long word, unsigned long n)
+{
+    side_init(g, b);
+    double t0 = now_ns();
+    if (word == -2)
+        side_polygon(g, b, n);
+    else
+        side_run(g, b, word, n);
+    return (now_ns() - t0) / (double)n;
+}
+
+static double median(double *t, unsigned long r);
+
+/* --against: every command and the polygon, psxgte and the other side
+ * timed in turn (with the empty side and the refresh-only loops), net of
+ * the harness, then the registers compared. */
+static int bench_against(const bench_side *other, const bench_side *empty, unsigned long n,
+                         unsigned long repeats, int csv)
+{
+    bench_setup b;
+    bench_init(&b, side_tier);
+    double *t = malloc(repeats * 6 * sizeof *t);
+    if (!t)
+        return EXIT_BAD_INPUT;
+    if (csv)
+        printf("workload,word,psxgte_ns,other_ns,other_over_psxgte\n");
+    else
+        printf("%-8s %-9s %10s %10s %8s\n", "workload", "word", "psxgte_ns", "other_ns",
+               "other/ps");
+    const bench_side *sides[3] = {&own_side, other, empty};
+    int differ = 0;
+    for (size_t c = 0; c <= NUM_BENCH_CMDS; c++) {
+        int poly = c == NUM_BENCH_CMDS;
+        long word = poly ? -2 : (long)bench_cmds[c].word;
+        double net[3];
+        for (unsigned j = 0; j < 3; j++) {
+            for (unsigned long r = 0; r < repeats; r++) {
+                t[r] = side_time(sides[j], &b, word, n);
+                t[repeats + r] = poly ? 0 : side_time(sides[j], &b, -1, n);
+            }
+            net[j] = median(t, repeats) - median(t + repeats, repeats);
+        }
+        double ps = net[0] - net[2], ot = net[1] - net[2];
+        const char *label = poly ? "polygon" : bench_cmds[c].name;
+        if (csv)
+            printf("%s,%s0x%07X,%.2f,%.2f,%.2f\n", label, "", poly ? 0u : (unsigned)word, ps, ot,
+                   ps > 0 ? ot / ps : 0.0);
+        else
+            printf("%-8s 0x%07X %10.2f %10.2f %8.2f\n", label, poly ? 0u : (unsigned)word, ps,
+                   ot, ps > 0 ? ot / ps : 0.0);
+        differ |= side_compare(&own_side, other, &b, poly ? -1 : word, label);
+    }
+    free(t);
+    if (!csv)
+        printf("(ns per command or polygon, median of %lu interleaved runs of %lu, net of the "
+               "harness: the empty implementation and the input refresh subtracted)\n",
+               repeats, n);
+    printf("%s\n", differ ? "registers: DIFFER" : "registers: identical");
+    return differ ? EXIT_MISMATCH : EXIT_PASS;
+}
+
 /* Anything not to optimise away, folded into the exit-visible checksum. */
 static uint32_t state_sum(const psxgte_state *s)
 {
@@ -243,11 +616,19 @@ static int cmp_double(const void *a, const void *b)
     return x < y ? -1 : x > y;
 }
 
+static double median(double *t, unsigned long r)
+{
+    qsort(t, r, sizeof *t, cmp_double);
+    return t[r / 2];
+}
+
 static void bench_usage(FILE *f)
 {
     fprintf(f,
             "usage: psxgte bench [--format table|csv|json] [--repeats R] [--iterations N]\n"
             "       psxgte bench --command C [--tier T] [--path P] --iterations N\n"
+            "       psxgte bench --workload polygon [--moves M] [--command none] [--tier T]\n"
+            "                    --iterations N\n"
             "  Without --command: for every command (as the PS1 SDK issues it), tier\n"
             "  and path, ns per command (median of R repeats of N commands, default\n"
             "  7 x 200000, with min and max) and millions of commands per second, on\n"
@@ -265,7 +646,26 @@ static void bench_usage(FILE *f)
             "               colours and FLAG out), psxgte_run_batch for the others; it\n"
             "               does its own input writes instead of the refresh; for RTPT,\n"
             "               psxgte_triangle_batch of RTPT then NCDT (one triangle each)\n"
-            "  --impl auto|scalar|sse4.1|avx2|avx512   batch implementation (default auto)\n");
+            "  --impl auto|scalar|sse4.1|avx2|avx512   batch implementation (default auto)\n"
+            "  --workload polygon [--moves call|inline]   instead of one command, a polygon\n"
+            "               as a game issues it: 6 vertex writes, RTPT, 3 SXY reads, NCLIP,\n"
+            "               MAC0 read, AVSZ3, OTZ read, 6 normal writes, NCDT, 3 RGB reads,\n"
+            "               every move through psxgte_mtc2/psxgte_mfc2 (call, default) or\n"
+            "               their inline forms; with --command none the loop alone\n"
+            "\n"
+            "       psxgte bench --against LIB [--empty LIB] [--tier T] [--iterations N]\n"
+            "                    [--repeats R] [--format table|csv]\n"
+            "       psxgte bench --against LIB --side psxgte|other|empty\n"
+            "                    (--command C | --workload polygon) --iterations N\n"
+            "  Another GTE in a shared object with the five functions of\n"
+            "  include/psxgte_bench_api.h against psxgte through the same functions:\n"
+            "  for every command and the polygon, ns per run of each (median of R\n"
+            "  interleaved runs of N, default 7 x 100000), net of the harness (an\n"
+            "  empty implementation, built in or --empty, and the input refresh\n"
+            "  subtracted); then both run every input set from the same state and\n"
+            "  every register read back must agree (exit 1 if not). With --side, N\n"
+            "  runs on one side for instruction counts (tools/callgrind_table.py\n"
+            "  --against LIB prints them side by side).\n");
 }
 
 static int parse_ulong(const char *s, unsigned long *out)
@@ -298,7 +698,8 @@ int cmd_bench(int argc, char **argv)
 {
     const char *format = "table";
     long word = -2;
-    int have_command = 0, path = PATH_EXECUTE;
+    int have_command = 0, path = PATH_EXECUTE, polygon = 0, moves = MOVES_CALL;
+    const char *against = NULL, *empty = NULL, *side = NULL;
     psxgte_tier tier = PSXGTE_TIER_EXACT;
     unsigned long iterations = 0, repeats = 7;
     for (int i = 1; i < argc; i++) {
@@ -357,6 +758,31 @@ int cmd_bench(int argc, char **argv)
                 return EXIT_BAD_INPUT;
             }
             bench_impl = (psxgte_batch_impl)m;
+        } else if (!strcmp(a, "--workload")) {
+            if (strcmp(v, "polygon")) {
+                fprintf(stderr, "psxgte bench: --workload must be polygon\n");
+                return EXIT_BAD_INPUT;
+            }
+            polygon = 1;
+        } else if (!strcmp(a, "--moves")) {
+            if (!strcmp(v, "call"))
+                moves = MOVES_CALL;
+            else if (!strcmp(v, "inline"))
+                moves = MOVES_INLINE;
+            else {
+                fprintf(stderr, "psxgte bench: --moves must be call or inline\n");
+                return EXIT_BAD_INPUT;
+            }
+        } else if (!strcmp(a, "--against")) {
+            against = v;
+        } else if (!strcmp(a, "--empty")) {
+            empty = v;
+        } else if (!strcmp(a, "--side")) {
+            if (strcmp(v, "psxgte") && strcmp(v, "other") && strcmp(v, "empty")) {
+                fprintf(stderr, "psxgte bench: --side must be psxgte, other or empty\n");
+                return EXIT_BAD_INPUT;
+            }
+            side = v;
         } else if (!strcmp(a, "--iterations")) {
             if (!parse_ulong(v, &iterations) || iterations == 0) {
                 fprintf(stderr, "psxgte bench: --iterations must be a positive number\n");
@@ -372,6 +798,66 @@ int cmd_bench(int argc, char **argv)
             bench_usage(stderr);
             return EXIT_BAD_INPUT;
         }
+    }
+
+    if (polygon && have_command && word != -1) {
+        fprintf(stderr, "psxgte bench: --workload polygon takes no --command but 'none'\n");
+        return EXIT_BAD_INPUT;
+    }
+    if ((empty || side) && !against) {
+        fprintf(stderr, "psxgte bench: --empty and --side need --against LIB\n");
+        return EXIT_BAD_INPUT;
+    }
+    if (against) {
+        bench_side other, quiet = empty_side;
+        if (!side_load(&other, against) || (empty && !side_load(&quiet, empty)))
+            return EXIT_BAD_INPUT;
+        side_tier = tier;
+        if (polygon && have_command) {
+            fprintf(stderr, "psxgte bench: with --against, the polygon's harness is --side "
+                            "empty (no --command none)\n");
+            return EXIT_BAD_INPUT;
+        }
+        if (!side && (have_command || polygon)) {
+            fprintf(stderr, "psxgte bench: with --against, --command and --workload need "
+                            "--side psxgte|other|empty\n");
+            return EXIT_BAD_INPUT;
+        }
+        if (!side)
+            return bench_against(&other, &quiet, iterations ? iterations : 100000, repeats,
+                                 !strcmp(format, "csv"));
+        if (!iterations || !(have_command || polygon)) {
+            fprintf(stderr, "psxgte bench: --side needs --command C or --workload polygon, "
+                            "and --iterations N\n");
+            return EXIT_BAD_INPUT;
+        }
+        const bench_side *g = !strcmp(side, "psxgte") ? &own_side
+                              : !strcmp(side, "other") ? &other : &quiet;
+        bench_setup b;
+        bench_init(&b, tier);
+        side_init(g, &b);
+        if (polygon)
+            side_polygon(g, &b, iterations);
+        else
+            side_run(g, &b, word, iterations);
+        printf("checksum %08x\n", (unsigned)side_sum(g));
+        return EXIT_PASS;
+    }
+
+    if (polygon && iterations) {
+        bench_setup b;
+        bench_init(&b, tier);
+        if (have_command)
+            run_polygon_none(&b, iterations);
+        else if (moves == MOVES_INLINE)
+            run_polygon_inline(&b, iterations);
+        else
+            run_polygon_call(&b, iterations);
+        uint32_t h = state_sum(&b.state);
+        for (unsigned k = 0; k < 8; k++)
+            h = h * 31u + poly_sink[k];
+        printf("checksum %08x\n", (unsigned)h);
+        return EXIT_PASS;
     }
 
     if (have_command) {

@@ -121,6 +121,8 @@ class Sources:
                         return list(csv.DictReader(f))
             cmd = [sys.executable, os.path.join(ROOT, "tools", "callgrind_table.py"),
                    "--bench", self.psxgte, "--format", "csv"] + list(args)
+            if "--batch" not in args:
+                cmd += ["--builds", "default"]
             p = run(cmd)
             # callgrind_table.py exits 1 when a goal is missed: the figures stand
             if p.returncode not in (0, 1) or not p.stdout.strip():
@@ -216,7 +218,9 @@ def gen_peers(src):
         ratio = own / best
         verdict = "faster" if ratio < 1 else "slower" if ratio > 1 else "level"
         cell = lambda k: p[k] if p[k] else "-"
-        out.append(["%s %s" % (p["command"], p["word"]), cell("duckstation"),
+        name = "%s %s" % (p["command"], p["word"]) if p["word"] else \
+            "a polygon as a game issues it (moves through MTC2/MFC2)"
+        out.append([name, cell("duckstation"),
                     cell("pcsx_rearmed"), cell("pcsx_rearmed_nf"), str(own),
                     "%.2f (%s than %s)" % (ratio, verdict, who) if verdict != "level"
                     else "1.00 (level with %s)" % who])
@@ -225,7 +229,7 @@ def gen_peers(src):
 
 
 def words_table(rows):
-    return [["%s %s" % (mnemonic(r["command"]), r["command"]),
+    return [[r["label"],
              "%.0f" % float(r["exact"]), "%.0f" % float(r["noflags"])] for r in rows]
 
 
@@ -235,7 +239,8 @@ MNEMONICS = {}
 def mnemonic(word):
     if not MNEMONICS:
         for p in read_peers():
-            MNEMONICS[int(p["word"], 16)] = p["command"]
+            if p["word"]:
+                MNEMONICS[int(p["word"], 16)] = p["command"]
     return MNEMONICS.get(int(word, 16), "")
 
 
