@@ -41,10 +41,20 @@ and no-flags, on the --bench build; exit 1 if a ratio is below 4. valgrind
 runs no AVX-512, so that kernel is measured in wall time only (psxgte
 bench).
 
+With --against LIB (a shared object with the functions of
+include/psxgte_bench_api.h; see `psxgte bench --help`), instead psxgte and
+that GTE side by side, both through those functions (`psxgte bench
+--against LIB --side psxgte|other|empty`): per command
+(X(C) - X(none)) - (E(C) - E(none)) and per polygon X(polygon) - E(polygon),
+X the side and E the empty implementation (built in, or --empty LIB), so
+both columns are net of the same harness; in the --tier given (psxgte's
+side; exact by default), on the --bench build; exit 0.
+
 usage: tools/callgrind_table.py [--bench build/psxgte] [--bench-o2 PATH]
                                 [--o2-dir build-o2] [--builds default,o2]
                                 [--path execute|decoded] [--batch avx2|sse4.1]
                                 [--n1 1000] [--n2 3000] [--format md|csv]
+                                [--against LIB [--empty LIB] [--tier exact]]
 Standard library only; needs valgrind on PATH (and cmake for the -O2 build).
 """
 import argparse
@@ -165,6 +175,39 @@ def batch_table(a):
     return 0 if ok else 1
 
 
+def against_table(a):
+    """psxgte and another GTE through the bench interface, net Ir side by side."""
+    def side_args(side, extra):
+        args = ["--against", a.against, "--side", side, "--tier", a.tier] + extra
+        return args + (["--empty", a.empty] if a.empty else [])
+
+    def per(side, extra):
+        return slope(a.bench, side_args(side, extra), a.n1, a.n2)
+    none = {side: per(side, ["--command", "none"]) for side in ("psxgte", "other", "empty")}
+    if a.format == "md":
+        print("| workload | psxgte (Ir) | %s (Ir) | other / psxgte |" % os.path.basename(a.against))
+        print("|---|--:|--:|--:|")
+    else:
+        print("workload,psxgte,other,ratio")
+    rows = [(p["command"], p["word"]) for p in read_peers() if p["word"]] + [("polygon", None)]
+    for name, word in rows:
+        extra = ["--workload", "polygon"] if word is None else ["--command", word]
+        got = {}
+        for side in ("psxgte", "other", "empty"):
+            got[side] = per(side, extra) - (0 if word is None else none[side])
+        ps, ot = got["psxgte"] - got["empty"], got["other"] - got["empty"]
+        label = name if word is None else "%s %s" % (name, word)
+        if a.format == "md":
+            print("| %s | %.0f | %.0f | %.2f |" % (label, ps, ot, ot / ps if ps > 0 else 0))
+        else:
+            print("%s,%.1f,%.1f,%.3f" % (word or name, ps, ot, ot / ps if ps > 0 else 0))
+        sys.stdout.flush()
+    print("(net of the harness: the empty implementation's cost per command or polygon, "
+          "and each side's input refresh, subtracted; N = %d and %d)" % (a.n1, a.n2),
+          file=sys.stderr)
+    return 0
+
+
 def build_o2(o2_dir):
     """Configure and build the psxgte program at -O2; returns its path."""
     cfg = ["cmake", "-S", ROOT, "-B", o2_dir, "-DCMAKE_BUILD_TYPE=Release",
@@ -221,6 +264,9 @@ def main():
     ap.add_argument("--n1", type=int, default=1000)
     ap.add_argument("--n2", type=int, default=3000)
     ap.add_argument("--format", default="md", choices=["md", "csv"])
+    ap.add_argument("--against", help="another GTE (shared object, psxgte_bench_api.h)")
+    ap.add_argument("--empty", help="the empty implementation (default: built in)")
+    ap.add_argument("--tier", default="exact", choices=["exact", "noflags", "precise"])
     a = ap.parse_args()
     if a.n2 <= a.n1:
         ap.error("--n2 must be larger than --n1")
@@ -230,6 +276,8 @@ def main():
     try:
         if a.batch:
             return batch_table(a)
+        if a.against:
+            return against_table(a)
         benches = {}
         if "default" in builds:
             benches["default"] = a.bench

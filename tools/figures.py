@@ -15,6 +15,7 @@ produced here from a command of the repository:
     peers         tools/peers.csv: the peer comparison         (exact)
     ir.execute    tools/callgrind_table.py                     (within 2 %)
     ir.decoded    tools/callgrind_table.py --path decoded      (within 2 %)
+    ir.goals      tools/callgrind_table.py --builds default,o2  (within 2 %)
     ir.batch      tools/callgrind_table.py --batch avx2        (within 2 %)
     ir.batch.sse41 tools/callgrind_table.py --batch sse4.1     (within 2 %)
 
@@ -46,7 +47,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 REGION = re.compile(r"(<!-- figures:([\w.-]+) -->)(.*?)(<!-- /figures -->)", re.S)
 CMAKE_REGION = re.compile(r"(# figures:([\w.-]+)\n)(.*?)(# /figures)", re.S)
 CHEAP = ["vectors", "scenes", "errors", "sizes", "peers", "report"]
-CALLGRIND = ["ir.execute", "ir.decoded", "ir.batch", "ir.batch.sse41"]
+CALLGRIND = ["ir.execute", "ir.decoded", "ir.goals", "ir.batch", "ir.batch.sse41"]
 TOLERANCE = {name: 0.02 for name in CALLGRIND}
 
 
@@ -121,7 +122,7 @@ class Sources:
                         return list(csv.DictReader(f))
             cmd = [sys.executable, os.path.join(ROOT, "tools", "callgrind_table.py"),
                    "--bench", self.psxgte, "--format", "csv"] + list(args)
-            if "--batch" not in args:
+            if "--batch" not in args and "--builds" not in args:
                 cmd += ["--builds", "default"]
             p = run(cmd)
             # callgrind_table.py exits 1 when a goal is missed: the figures stand
@@ -249,6 +250,34 @@ def gen_ir_execute(src):
                  words_table(src.callgrind()), "lrr")
 
 
+def gen_ir_goals(src):
+    """Every command and the polygon against its goal, default and -O2 builds."""
+    rows = src.callgrind("--builds", "default,o2")
+    order, by = [], {}
+    for r in rows:
+        if r["label"] not in by:
+            order.append(r["label"])
+            by[r["label"]] = {}
+        by[r["label"]][r["build"]] = r
+    out = []
+    for label in order:
+        d, o = by[label]["default"], by[label]["o2"]
+
+        def cell(col, goal):
+            return " / ".join("%.0f%s" % (float(x[col]), "" if float(x[col]) <= goal else " (over)")
+                              for x in (d, o))
+
+        def ratio(col):
+            return " / ".join("%.2f" % float(x[col]) for x in (d, o))
+        ge, gn = int(d["goal_exact"]), int(d["goal_noflags"])
+        out.append([label, "%s (%s)" % (d["peer_exact"], d["peer_who"]), "<= %d" % ge,
+                    cell("exact", ge), ratio("ratio_exact"), d["peer_noflags"], "<= %d" % gn,
+                    cell("noflags", gn), ratio("ratio_noflags")])
+    return table(["command word", "best flagged peer (Ir)", "goal exact",
+                  "psxgte exact default / -O2", "ratio", "rearmed flag-less (Ir)",
+                  "goal no-flags", "psxgte no-flags default / -O2", "ratio"], out, "lrrrrrrrr")
+
+
 def gen_ir_decoded(src):
     return table(["command word", "psxgte exact (Ir)", "psxgte no-flags (Ir)"],
                  words_table(src.callgrind("--path", "decoded")), "lrr")
@@ -285,6 +314,7 @@ GENERATORS = {
     "peers": gen_peers,
     "ir.execute": gen_ir_execute,
     "ir.decoded": gen_ir_decoded,
+    "ir.goals": gen_ir_goals,
     "ir.batch": gen_ir_batch,
     "ir.batch.sse41": gen_ir_batch_sse41,
 }
