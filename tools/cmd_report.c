@@ -1,6 +1,7 @@
 /*
  * psxgte report: error against run time for every tier and lighting
- * command, and the library size per PSXGTE_COMMANDS configuration.
+ * command, and the library and minimal-program size per configuration
+ * (command subsets, no SIMD, no decode-once).
  * Writes report.md, report.csv and report.svg into --out DIR.
  * SPDX-License-Identifier: MIT
  */
@@ -16,6 +17,7 @@
 #include "commands.h"
 #include "psxgte.h"
 #include "report_config.h"
+#include "report_plot.h"
 #include "stiff.h"
 #include "vec.h"
 
@@ -32,8 +34,6 @@ static const struct {
 
 static const char *const tier_names[PSXGTE_NUM_TIERS] = {"exact", "noflags", "precise",
                                                           "float"};
-static const char *const tier_colours[PSXGTE_NUM_TIERS] = {"#1f77b4", "#2ca02c", "#ff7f0e",
-                                                            "#d62728"};
 
 enum { SET_HW, SET_SCENE, SET_STIFF, NUM_SETS };
 static const char *const set_names[NUM_SETS] = {"hw", "scene", "stiff"};
@@ -59,6 +59,7 @@ static row rows[NUM_CMDS][PSXGTE_NUM_TIERS];
 #define TIME_STATES 256u
 #define TIME_REPEATS 15
 #define TIME_ITERS 20000ul
+#define FRACTION_BITS 4u /* what psxgte_precise_colour adds to a colour byte */
 
 static double absd(double x)
 {
@@ -340,84 +341,163 @@ static int has_colour(unsigned i)
 static void write_md_table(FILE *f, unsigned set)
 {
     char a[32], b[32], c[32], d[32];
-    fprintf(f, "| command | tier | ns/cmd | cases | regs differing | FLAG differing | colour max "
+    fprintf(f, "| command | tier | cases | regs differing | FLAG differing | colour max "
                "| colour mean | IR max | IR mean |\n");
-    fprintf(f, "|---|---|--:|--:|--:|--:|--:|--:|--:|--:|\n");
+    fprintf(f, "|---|---|--:|--:|--:|--:|--:|--:|--:|\n");
     for (unsigned i = 0; i < NUM_CMDS; i++)
         for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++) {
             const row *r = &rows[i][t];
             const stats *s = &r->set[set];
             if (s->not_built) {
-                fprintf(f, "| %s | %s | not built | | | | | | | |\n", commands[i].name,
+                fprintf(f, "| %s | %s | not built | | | | | | |\n", commands[i].name,
                         tier_names[t]);
                 continue;
             }
-            fprintf(f, "| %s | %s | %.1f | %lu | %lu | %lu | %s | %s | %s | %s |\n",
-                    commands[i].name, tier_names[t], r->ns, s->cases, s->regs, s->flags,
+            fprintf(f, "| %s | %s | %lu | %lu | %lu | %s | %s | %s | %s |\n",
+                    commands[i].name, tier_names[t], s->cases, s->regs, s->flags,
                     has_colour(i) ? fmt_err(a, sizeof a, s->col_max) : "-",
                     has_colour(i) ? fmt_err(b, sizeof b, mean(s->col_sum, s->col_n)) : "-",
                     fmt_err(c, sizeof c, s->ir_max), fmt_err(d, sizeof d, mean(s->ir_sum, s->ir_n)));
         }
 }
 
-/* One row per command: time per tier, scene error of the inexact outputs. */
+/* One row per command: the scene error of the inexact outputs. */
 static void write_summary(FILE *f)
 {
     char a[32], b[32], c[32], d[32];
     fprintf(f, "## Summary (realistic scene corpus)\n\n");
-    fprintf(f, "ns per command, and the error against exact (mean / max; colour in 8-bit "
-               "units, MVMVA: IR units). EXACT and NOFLAGS have no error in any register but "
-               "FLAG; PRECISE's bytes are exact, its error is that of its unrounded colour.\n\n");
-    fprintf(f, "| command | exact ns | noflags ns | precise ns | float ns | precise error | "
-               "float error |\n|---|--:|--:|--:|--:|--:|--:|\n");
+    fprintf(f, "Error against exact (mean / max; colour in 8-bit units, MVMVA: IR units). "
+               "EXACT and NOFLAGS have no error in any register but FLAG; PRECISE's bytes are "
+               "the exact ones, and its colour carries %u more fraction bits: the last column "
+               "is how far that finer colour is from the exact byte.\n\n", FRACTION_BITS);
+    fprintf(f, "| command | float error | precise: bytes | precise: extra fraction |\n"
+               "|---|--:|--:|--:|\n");
     for (unsigned i = 0; i < NUM_CMDS; i++) {
         const row *r = rows[i];
         if (!built(i)) {
-            fprintf(f, "| %s | not built | | | | | |\n", commands[i].name);
+            fprintf(f, "| %s | not built | | |\n", commands[i].name);
             continue;
         }
         const stats *p = &r[PSXGTE_TIER_PRECISE].set[SET_SCENE];
         const stats *x = &r[PSXGTE_TIER_FLOAT].set[SET_SCENE];
+        const char *bytes = p->regs == 0 && p->flags == 0 ? "exact" : "NOT exact";
         if (has_colour(i))
-            fprintf(f, "| %s | %.1f | %.1f | %.1f | %.1f | %s / %s | %s / %s |\n",
-                    commands[i].name, r[0].ns, r[1].ns, r[2].ns, r[3].ns,
-                    fmt_err(a, sizeof a, mean(p->col_sum, p->col_n)),
-                    fmt_err(b, sizeof b, p->col_max),
+            fprintf(f, "| %s | %s / %s | %s | %s / %s |\n", commands[i].name,
                     fmt_err(c, sizeof c, mean(x->col_sum, x->col_n)),
-                    fmt_err(d, sizeof d, x->col_max));
+                    fmt_err(d, sizeof d, x->col_max), bytes,
+                    fmt_err(a, sizeof a, mean(p->col_sum, p->col_n)),
+                    fmt_err(b, sizeof b, p->col_max));
         else
-            fprintf(f, "| %s | %.1f | %.1f | %.1f | %.1f | 0 / 0 | %s / %s (IR) |\n",
-                    commands[i].name, r[0].ns, r[1].ns, r[2].ns, r[3].ns,
+            fprintf(f, "| %s | %s / %s (IR) | %s | - (no colour) |\n", commands[i].name,
                     fmt_err(c, sizeof c, mean(x->ir_sum, x->ir_n)),
-                    fmt_err(d, sizeof d, x->ir_max));
+                    fmt_err(d, sizeof d, x->ir_max), bytes);
     }
     fprintf(f, "\n");
 }
 
 typedef struct size_row {
-    const char *name, *commands, *path;
+    const char *name, *label, *commands, *defs, *lib, *program;
 } size_row;
 static const size_row variants[] = {REPORT_VARIANTS};
 
-static void write_md(FILE *f, unsigned long hw_cases, double seconds)
+/* The CPU the times were measured on: /proc/cpuinfo's model name. */
+static void machine_name(char *buf, size_t n)
+{
+    snprintf(buf, n, "an unnamed machine");
+    FILE *f = fopen("/proc/cpuinfo", "r");
+    if (!f)
+        return;
+    char line[512];
+    while (fgets(line, sizeof line, f)) {
+        if (strncmp(line, "model name", 10))
+            continue;
+        char *v = strchr(line, ':');
+        if (!v)
+            break;
+        v++;
+        while (*v == ' ' || *v == '\t')
+            v++;
+        v[strcspn(v, "\r\n")] = '\0';
+        if (*v)
+            snprintf(buf, n, "%s", v);
+        break;
+    }
+    fclose(f);
+}
+
+/* Size of the allocated sections of one file, or 0 when unreadable. */
+static uint64_t alloc_size(const char *path, uint64_t *text)
+{
+    uint64_t t = 0, a = 0;
+    if (lib_sizes(path, &t, &a))
+        return 0;
+    if (text)
+        *text = t;
+    return a;
+}
+
+static void write_sizes(FILE *f)
+{
+    fprintf(f, "<!-- report:sizes -->\n");
+    fprintf(f, "Built with %s, flags %s.\n\n", REPORT_COMPILER,
+            REPORT_C_FLAGS[0] ? REPORT_C_FLAGS : "(none)");
+    if (!variants[0].name) {
+        uint64_t text = 0, alloc = alloc_size(REPORT_MAIN_LIB, &text);
+        fprintf(f, "The size variants are not available in this build (configure with "
+                   "-DPSXGTE_SIZE_VARIANTS=ON).\n\n");
+        if (alloc)
+            fprintf(f, "This build's library (%s): %llu code bytes, %llu code + data bytes.\n",
+                    psxgte_commands_built(), (unsigned long long)text,
+                    (unsigned long long)alloc);
+        fprintf(f, "<!-- /report -->\n");
+        return;
+    }
+    uint64_t full = alloc_size(variants[0].lib, NULL);
+    fprintf(f, "| configuration | commands | library code | library code + data | share of "
+               "the full library | minimal program |\n|---|---|--:|--:|--:|--:|\n");
+    for (const size_row *v = variants; v->name; v++) {
+        uint64_t text = 0, alloc = alloc_size(v->lib, &text), prog = alloc_size(v->program, NULL);
+        char which[256];
+        snprintf(which, sizeof which, "%s%s%s",
+                 !strcmp(v->commands, "ALL") ? "all" : v->commands[0] ? v->commands : "none",
+                 v->defs[0] ? ", " : "", v->defs);
+        if (!alloc || !prog) {
+            fprintf(f, "| %s | %s | not available | | | |\n", v->label, which);
+            continue;
+        }
+        fprintf(f, "| %s | %s | %llu | %llu | %.0f %% | %llu |\n", v->label, which,
+                (unsigned long long)text, (unsigned long long)alloc,
+                full ? 100.0 * (double)alloc / (double)full : 0.0, (unsigned long long)prog);
+    }
+    fprintf(f, "\nBytes of the allocated sections (code, read-only data, data): of the "
+               "static library's objects, and of the minimal program (examples/minimal: "
+               "reset, one command word, one register read) linked against it. Every "
+               "configuration carries the four tiers.\n");
+    fprintf(f, "<!-- /report -->\n");
+}
+
+static void write_md(FILE *f, unsigned long hw_cases, double seconds, const char *machine)
 {
     fprintf(f, "# Error against run time\n\n");
-    fprintf(f, "Generated by `psxgte report` (%s) in %.1f s. Errors are against the exact tier, "
-               "which reproduces every hardware vector. *ns/cmd*: median of %d timing loops "
-               "over %u realistic states (the command word the PS1 SDK issues). *regs "
+    fprintf(f, "Generated by `psxgte report` (%s). Errors are against the exact tier, "
+               "which reproduces every hardware vector. *regs "
                "differing*: registers other than FLAG that differ from the exact tier, summed "
                "over the cases; *FLAG differing*: cases whose FLAG differs. *colour*: absolute "
                "error of the pushed colours in 8-bit units (the precise tier: its unrounded "
-               "colour clamped to 0..255); *IR*: absolute error of IR1..3 in IR units.\n\n",
-            PSXGTE_VERSION_STRING, seconds, TIME_REPEATS, TIME_STATES);
-    write_summary(f);
-    fprintf(f, "## Realistic scene corpus (%u states per command, fixed seed)\n\n", SCENE_CASES);
-    write_md_table(f, SET_SCENE);
-    fprintf(f, "\n## Hardware vectors (%lu cases of these commands)\n\n", hw_cases);
-    write_md_table(f, SET_HW);
-    fprintf(f, "\n## Stiff and extreme suite (generated, fixed seed)\n\n");
-    write_md_table(f, SET_STIFF);
-    fprintf(f, "\n## Timing spread (ns per command: median, min..max)\n\n| command |");
+               "colour clamped to 0..255); *IR*: absolute error of IR1..3 in IR units. "
+               "Everything but the run times is deterministic; `tools/figures.py --check` "
+               "compares it with a fresh run.\n\n",
+            PSXGTE_VERSION_STRING);
+    char when[64] = "an unknown date";
+    time_t now = time(NULL);
+    struct tm *utc = gmtime(&now);
+    if (utc)
+        strftime(when, sizeof when, "%Y-%m-%d %H:%M UTC", utc);
+    fprintf(f, "<!-- report:timing -->\n## Run time\n\nOn %s, %s; this run took %.1f s. ns per "
+               "command: median, and min..max, of %d timing loops of %lu commands over %u "
+               "realistic states (the command word the PS1 SDK issues), the tiers taking "
+               "turns. Times vary with the machine and its load.\n\n| command |",
+            machine, when, seconds, TIME_REPEATS, TIME_ITERS, TIME_STATES);
     for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++)
         fprintf(f, " %s |", tier_names[t]);
     fprintf(f, "\n|---|");
@@ -427,26 +507,23 @@ static void write_md(FILE *f, unsigned long hw_cases, double seconds)
     for (unsigned i = 0; i < NUM_CMDS; i++) {
         fprintf(f, "| %s |", commands[i].name);
         for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++)
-            fprintf(f, " %.1f (%.1f..%.1f) |", rows[i][t].ns, rows[i][t].ns_min,
-                    rows[i][t].ns_max);
+            if (built(i))
+                fprintf(f, " %.1f (%.1f..%.1f) |", rows[i][t].ns, rows[i][t].ns_min,
+                        rows[i][t].ns_max);
+            else
+                fprintf(f, " not built |");
         fprintf(f, "\n");
     }
-    fprintf(f, "\n## Library size per PSXGTE_COMMANDS configuration\n\n");
-    fprintf(f, "| configuration | commands | code bytes | code + data bytes |\n|---|---|--:|--:|\n");
-    for (const size_row *v = variants; v->name; v++) {
-        uint64_t text, alloc;
-        if (lib_sizes(v->path, &text, &alloc))
-            fprintf(f, "| %s | %s | not available | |\n", v->name, v->commands);
-        else
-            fprintf(f, "| %s | %s | %llu | %llu |\n", v->name, v->commands[0] ? v->commands : "(none)",
-                    (unsigned long long)text, (unsigned long long)alloc);
-    }
-    uint64_t text, alloc;
-    if (!lib_sizes(REPORT_MAIN_LIB, &text, &alloc))
-        fprintf(f, "| this build | %s | %llu | %llu |\n", psxgte_commands_built(),
-                (unsigned long long)text, (unsigned long long)alloc);
-    fprintf(f, "\nAll configurations carry the four tiers; sizes are the allocated sections "
-               "(code, read-only data, data) of the static library's objects.\n");
+    fprintf(f, "<!-- /report -->\n\n");
+    write_summary(f);
+    fprintf(f, "## Realistic scene corpus (%u states per command, fixed seed)\n\n", SCENE_CASES);
+    write_md_table(f, SET_SCENE);
+    fprintf(f, "\n## Hardware vectors (%lu cases of these commands)\n\n", hw_cases);
+    write_md_table(f, SET_HW);
+    fprintf(f, "\n## Stiff and extreme suite (generated, fixed seed)\n\n");
+    write_md_table(f, SET_STIFF);
+    fprintf(f, "\n## Library size per configuration\n\n");
+    write_sizes(f);
 }
 
 static void write_csv(FILE *f)
@@ -479,102 +556,35 @@ static double plot_error(unsigned i, unsigned t, unsigned set)
     return has_colour(i) ? mean(s->col_sum, s->col_n) : mean(s->ir_sum, s->ir_n);
 }
 
-static void write_svg(FILE *f)
+/* Every built command in every tier on the scene corpus, and the float
+ * tier on the stiff suite; a tier whose registers are the exact ones goes
+ * into the plot's error-0 band (for precise: its bytes). */
+static void write_svg(FILE *f, const char *machine)
 {
-    const double W = 820, H = 500, L = 80, R = 150, T = 40, B = 60;
-    const double pw = W - L - R, ph = H - T - B;
-    double xmax = 0, emin = 1e9, emax = 0;
-    for (unsigned i = 0; i < NUM_CMDS; i++)
-        for (unsigned t = 0; t < PSXGTE_NUM_TIERS && built(i); t++)
-            for (unsigned set = SET_SCENE; set <= SET_STIFF; set++) {
-                double e = plot_error(i, t, set);
-                if (rows[i][t].ns > xmax)
-                    xmax = rows[i][t].ns;
-                if (e > 0 && e < emin)
-                    emin = e;
-                if (e > emax)
-                    emax = e;
-            }
-    /* Decades d0..d1 of the log axis; an error of 0 gets its own row below. */
-    int d0 = emin < 1e9 ? (int)floor(log10(emin)) : -3, d1 = emax > 0 ? (int)ceil(log10(emax)) : 1;
-    if (d0 < -6)
-        d0 = -6;
-    if (d0 > -2)
-        d0 = -2;
-    if (d1 < 1)
-        d1 = 1;
-    xmax = xmax > 0 ? xmax * 1.1 : 1.0;
-    double zero_y = T + ph;                 /* row for error 0 */
-    double y_lo = T + ph - 30, y_hi = T;     /* decade d0 .. d1 */
-#define XPOS(ns) (L + (ns) / xmax * pw)
-#define YPOS(e) ((e) <= 0 ? zero_y : y_lo - ((log10(e) - d0) / (d1 - d0)) * (y_lo - y_hi))
-    fprintf(f, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
-               "viewBox=\"0 0 %.0f %.0f\" font-family=\"sans-serif\" font-size=\"12\">\n",
-            W, H, W, H);
-    fprintf(f, "<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n");
-    fprintf(f, "<text x=\"%.0f\" y=\"22\" font-size=\"15\">psxgte: error against run time "
-               "(filled: realistic scene corpus, hollow: stiff/extreme suite)</text>\n", L);
-    /* Axes and grid. */
-    fprintf(f, "<rect x=\"%.0f\" y=\"%.0f\" width=\"%.0f\" height=\"%.0f\" fill=\"none\" "
-               "stroke=\"#444\"/>\n", L, T, pw, ph);
-    for (int d = d0; d <= d1; d++) {
-        double y = y_lo - ((double)(d - d0) / (d1 - d0)) * (y_lo - y_hi);
-        fprintf(f, "<line x1=\"%.0f\" x2=\"%.0f\" y1=\"%.1f\" y2=\"%.1f\" stroke=\"#ddd\"/>\n",
-                L, L + pw, y, y);
-        fprintf(f, "<text x=\"%.0f\" y=\"%.1f\" text-anchor=\"end\">1e%d</text>\n", L - 6, y + 4, d);
-    }
-    fprintf(f, "<text x=\"%.0f\" y=\"%.1f\" text-anchor=\"end\">0</text>\n", L - 6, zero_y - 2);
-    for (int k = 0; k <= 5; k++) {
-        double ns = xmax * k / 5.0, x = XPOS(ns);
-        fprintf(f, "<line x1=\"%.1f\" x2=\"%.1f\" y1=\"%.0f\" y2=\"%.0f\" stroke=\"#eee\"/>\n", x,
-                x, T, T + ph);
-        fprintf(f, "<text x=\"%.1f\" y=\"%.0f\" text-anchor=\"middle\">%.0f</text>\n", x,
-                T + ph + 18, ns);
-    }
-    fprintf(f, "<text x=\"%.0f\" y=\"%.0f\" text-anchor=\"middle\">ns per command (median)</text>\n",
-            L + pw / 2, H - 18);
-    fprintf(f, "<text transform=\"translate(20 %.0f) rotate(-90)\" text-anchor=\"middle\">mean "
-               "abs. error vs exact (colour, 8-bit units; MVMVA: IR units)</text>\n", T + ph / 2);
-    /* One grey line per command through its tiers, then the points. */
+    static report_point pts[NUM_CMDS * (PSXGTE_NUM_TIERS + 4)];
+    unsigned n = 0;
     for (unsigned i = 0; i < NUM_CMDS; i++) {
         if (!built(i))
             continue;
-        fprintf(f, "<polyline fill=\"none\" stroke=\"#bbb\" points=\"");
         for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++)
-            fprintf(f, "%.1f,%.1f ", XPOS(rows[i][t].ns), YPOS(plot_error(i, t, SET_SCENE)));
-        fprintf(f, "\"/>\n");
-    }
-    for (unsigned i = 0; i < NUM_CMDS; i++)
-        for (unsigned t = 0; t < PSXGTE_NUM_TIERS && built(i); t++) {
-            double x = XPOS(rows[i][t].ns), y = YPOS(plot_error(i, t, SET_SCENE));
-            double ys = YPOS(plot_error(i, t, SET_STIFF));
-            if (has_colour(i)) {
-                fprintf(f, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"4\" fill=\"%s\"/>\n", x, y,
-                        tier_colours[t]);
-                fprintf(f, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"4\" fill=\"none\" "
-                           "stroke=\"%s\"/>\n", x, ys, tier_colours[t]);
-            } else {
-                fprintf(f, "<rect x=\"%.1f\" y=\"%.1f\" width=\"8\" height=\"8\" fill=\"%s\"/>\n",
-                        x - 4, y - 4, tier_colours[t]);
-                fprintf(f, "<rect x=\"%.1f\" y=\"%.1f\" width=\"8\" height=\"8\" fill=\"none\" "
-                           "stroke=\"%s\"/>\n", x - 4, ys - 4, tier_colours[t]);
+            for (unsigned set = SET_SCENE; set <= SET_STIFF; set++) {
+                const stats *s = &rows[i][t].set[set];
+                int exact = s->regs == 0 && (t == PSXGTE_TIER_NOFLAGS || s->flags == 0);
+                if (set == SET_STIFF && exact)
+                    continue; /* the same place as the scene point */
+                report_point *p = &pts[n++];
+                p->label = commands[i].name;
+                p->tier = t;
+                p->stiff = set == SET_STIFF;
+                p->ir_units = !has_colour(i);
+                p->exact_bytes = exact;
+                p->ns = rows[i][t].ns;
+                p->ns_min = rows[i][t].ns_min;
+                p->ns_max = rows[i][t].ns_max;
+                p->err = plot_error(i, t, set);
             }
-            if (t == PSXGTE_TIER_FLOAT)
-                fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"10\">%s</text>\n", x + 6,
-                        y + 3, commands[i].name);
-        }
-    for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++) {
-        double y = T + 20 + 20 * t;
-        fprintf(f, "<circle cx=\"%.0f\" cy=\"%.0f\" r=\"5\" fill=\"%s\"/>\n", L + pw + 20, y,
-                tier_colours[t]);
-        fprintf(f, "<text x=\"%.0f\" y=\"%.0f\">%s</text>\n", L + pw + 32, y + 4, tier_names[t]);
     }
-    fprintf(f, "<rect x=\"%.0f\" y=\"%.0f\" width=\"8\" height=\"8\" fill=\"#777\"/>\n",
-            L + pw + 16, T + 116);
-    fprintf(f, "<text x=\"%.0f\" y=\"%.0f\">MVMVA (IR)</text>\n", L + pw + 32, T + 124);
-    fprintf(f, "</svg>\n");
-#undef XPOS
-#undef YPOS
+    report_plot_svg(f, pts, n, machine, TIME_REPEATS, FRACTION_BITS);
 }
 
 /* ------------------------------------------------------------ main */
@@ -704,9 +714,11 @@ int cmd_report(int argc, char **argv)
         remove(csv.tmp);
         return EXIT_BAD_INPUT;
     }
-    write_md(md.f, (unsigned long)hw, seconds);
+    char machine[256];
+    machine_name(machine, sizeof machine);
+    write_md(md.f, (unsigned long)hw, seconds, machine);
     write_csv(csv.f);
-    write_svg(svg.f);
+    write_svg(svg.f, machine);
     int bad = out_close(&md);
     bad |= out_close(&csv);
     bad |= out_close(&svg);

@@ -183,14 +183,15 @@ def gen_errors(src):
         if fl["scene_cases"] == "0":
             out.append([c, "not built", "", ""])
             continue
+        bytes_ = "exact" if pr["scene_regs"] == "0" and pr["scene_flag"] == "0" else "NOT exact"
         if c == "MVMVA":  # no colour: IR units
             out.append([c, "%s / %s (IR)" % (fmt_err(float(fl["scene_ir_mean"])),
                                              fmt_err(float(fl["scene_ir_max"]))),
-                        "exact", "- (no colour)"])
+                        bytes_, "- (no colour)"])
         else:
             out.append([c, "%s / %s" % (fmt_err(float(fl["scene_colour_mean"])),
                                         fmt_err(float(fl["scene_colour_max"]))),
-                        "exact", "%s / %s" % (fmt_err(float(pr["scene_colour_mean"])),
+                        bytes_, "%s / %s" % (fmt_err(float(pr["scene_colour_mean"])),
                                               fmt_err(float(pr["scene_colour_max"])))])
     return table(["command", "float: error (mean / max)", "precise: bytes",
                   "precise: extra fraction (mean / max)"], out, "lrrr")

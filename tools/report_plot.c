@@ -9,6 +9,7 @@
 #include "report_plot.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "psxgte.h"
@@ -17,9 +18,11 @@ static const char *const tier_colour[PSXGTE_NUM_TIERS] = {"#1f77b4", "#2ca02c", 
                                                           "#d62728"};
 
 /* Geometry of the picture (SVG user units = pixels). */
-enum { W = 1040, H = 760, ML = 80, MR = 250, MT = 78, MB = 64 };
+enum { W = 1040, H = 860, ML = 80, MR = 250, MT = 78, MB = 64 };
 #define PW (W - ML - MR)
-#define ROW_H 62.0      /* one row of the error-0 band */
+#define LANES 4         /* points of one row of the error-0 band, staggered */
+#define LANE_H 16.0
+#define ROW_H (24.0 + LANES * LANE_H + 4)
 #define GAP 34.0        /* the axis break */
 #define FONT 11.0
 #define CHAR_W 6.9      /* a generous average width of one character at FONT */
@@ -52,44 +55,62 @@ static int free_at(const layout *l, rect r, rect bounds)
     return 1;
 }
 
-/* Put text near (x, y): beside the point if there is room, otherwise
- * further out with a thin leader line back to the point. */
+typedef struct spot {
+    double dx, dy, cost;
+} spot;
+
+static int by_cost(const void *a, const void *b)
+{
+    double x = ((const spot *)a)->cost, y = ((const spot *)b)->cost;
+    return x < y ? -1 : x > y;
+}
+
+/* Put text near (x, y): beside the point if there is room, otherwise at
+ * the nearest free place (horizontal moves cost less than vertical ones)
+ * with a thin leader line back to the point. */
 static void place_label(FILE *f, layout *l, double x, double y, const char *text, rect bounds)
 {
-    double w = CHAR_W * (double)strlen(text), h = FONT + 2;
-    static const double dirs[8][2] = {{1, 0},  {-1, 0}, {0, -1}, {0, 1},
-                                      {1, -1}, {1, 1},  {-1, -1}, {-1, 1}};
-    rect best = {0, 0, 0, 0};
-    int found = 0, leader = 0;
-    for (int ring = 0; ring < 12 && !found; ring++) {
-        double d = 7 + 13 * ring;
-        for (unsigned k = 0; k < 8 && !found; k++) {
-            double cx = x + dirs[k][0] * d, cy = y + dirs[k][1] * (ring == 0 ? 9 : d * 0.8);
-            rect r;
-            r.x0 = dirs[k][0] > 0 ? cx : dirs[k][0] < 0 ? cx - w : cx - w / 2;
-            r.y0 = cy - h / 2;
-            r.x1 = r.x0 + w;
-            r.y1 = r.y0 + h;
-            if (free_at(l, r, bounds)) {
-                best = r;
-                found = 1;
-                leader = ring > 0;
-            }
+    static spot spots[2 * 12 * 31];
+    static unsigned nspots;
+    static const double dxs[12] = {10, 18, 28, 42, 58, 76, 96, 120, 150, 190, 240, 300};
+    if (!nspots) {
+        for (int k = -15; k <= 15; k++)
+            for (unsigned d = 0; d < 12; d++)
+                for (int side = -1; side <= 1; side += 2) {
+                    spot *s = &spots[nspots++];
+                    s->dx = side * dxs[d];
+                    s->dy = 7.0 * k;
+                    s->cost = dxs[d] + 2.2 * fabs(s->dy) + (side < 0 ? 4 : 0);
+                }
+        qsort(spots, nspots, sizeof spots[0], by_cost);
+    }
+    double w = CHAR_W * (double)strlen(text), h = FONT + 1;
+    rect best = {x + 7, y - h / 2, x + 7 + w, y + h / 2};
+    int leader = 0;
+    for (unsigned k = 0; k < nspots; k++) {
+        const spot *s = &spots[k];
+        rect r;
+        r.x0 = s->dx > 0 ? x + s->dx : x + s->dx - w;
+        r.x1 = r.x0 + w;
+        r.y0 = y + s->dy - h / 2;
+        r.y1 = r.y0 + h;
+        if (free_at(l, r, bounds)) {
+            best = r;
+            leader = fabs(s->dx) > 12 || s->dy != 0;
+            break;
         }
     }
-    if (!found) { /* no room anywhere near: right of the point, as it falls */
-        best = (rect){x + 7, y - h / 2, x + 7 + w, y + h / 2};
-        leader = 0;
-    }
-    occupy(l, best.x0, best.y0, best.x1, best.y1);
+    occupy(l, best.x0 - 1, best.y0, best.x1 + 1, best.y1);
     if (leader) {
         double lx = best.x1 < x ? best.x1 : best.x0 > x ? best.x0 : (best.x0 + best.x1) / 2;
-        double ly = best.y1 < y ? best.y1 : best.y0 > y ? best.y0 : (best.y0 + best.y1) / 2;
-        fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#999\" "
+        double ly = (best.y0 + best.y1) / 2;
+        fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#aaa\" "
                    "stroke-width=\"0.7\"/>\n", x, y, lx, ly);
     }
-    fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"%.0f\">%s</text>\n", best.x0 + 1,
-            best.y1 - 3, FONT, text);
+    /* a white halo keeps the text readable over the time bars */
+    fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"%.0f\" stroke=\"white\" "
+               "stroke-width=\"3\" paint-order=\"stroke\">%s</text>\n", best.x0 + 1,
+            best.y1 - 2.5, FONT, text);
 }
 
 static double x_of(double ns, double lo, double hi)
@@ -224,8 +245,13 @@ void report_plot_svg(FILE *f, const report_point *pts, unsigned n, const char *m
         const report_point *p = &pts[i];
         double x = x_of(p->ns, xlo, xhi), y;
         if (p->exact_bytes) {
-            unsigned row = p->tier < 3 ? p->tier : 2;
-            y = band0 + row * ROW_H + ROW_H * 0.62;
+            /* lane: rank by time among the points of this row */
+            unsigned row = p->tier < 3 ? p->tier : 2, rank = 0;
+            for (unsigned k = 0; k < m; k++)
+                if (pts[k].exact_bytes && (pts[k].tier < 3 ? pts[k].tier : 2) == row &&
+                    (pts[k].ns < p->ns || (pts[k].ns == p->ns && k < i)))
+                    rank++;
+            y = band0 + row * ROW_H + 24 + (rank % LANES) * LANE_H + LANE_H / 2;
         } else {
             y = Y_OF(p->err > 0 ? p->err : pow(10, ylo));
         }
@@ -237,7 +263,7 @@ void report_plot_svg(FILE *f, const report_point *pts, unsigned n, const char *m
                        "stroke=\"%s\" stroke-width=\"1\" fill=\"none\"/>\n", x0, y - 3, x0, y,
                     x1, x1, y - 3, tier_colour[p->tier % PSXGTE_NUM_TIERS]);
         }
-        occupy(&lay, x - 6, y - 6, x + 6, y + 6);
+        occupy(&lay, x - 8, y - 7, x + 8, y + 7); /* a label never touches another point */
     }
     for (unsigned i = 0; i < m; i++)
         marker(f, &pts[i], px[i], py[i]);
