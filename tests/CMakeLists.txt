@@ -350,3 +350,22 @@ if(CMAKE_BUILD_TYPE STREQUAL "Debug")
 else()
   add_test(NAME batch.single_calls COMMAND test_batch --rounds 300 ${VEC_FILES})
 endif()
+
+# Figures of README and docs/ against what this build measures
+# (tools/figures.py; the callgrind figures are checked by .ci/run).
+find_program(PSXGTE_PYTHON3 python3)
+if(PSXGTE_PYTHON3)
+  add_test(NAME figures.cheap
+    COMMAND ${PSXGTE_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/figures.py --check
+      --psxgte $<TARGET_FILE:psxgte_cli> --only vectors,scenes,errors,peers,report)
+  # Sizes are exact for the compiler and flags they name; other builds skip.
+  add_test(NAME figures.sizes
+    COMMAND ${PSXGTE_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/figures.py --check
+      --psxgte $<TARGET_FILE:psxgte_cli> --only sizes)
+  set_tests_properties(figures.sizes PROPERTIES SKIP_RETURN_CODE 77)
+  # The report's plot, checked as SVG and rendered to PNG (report.png here).
+  add_test(NAME report.plot
+    COMMAND ${PSXGTE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/report_plot.py
+      $<TARGET_FILE:psxgte_cli> ${CMAKE_CURRENT_BINARY_DIR}/report-plot)
+  set_tests_properties(report.plot PROPERTIES SKIP_RETURN_CODE 77)
+endif()
