@@ -263,7 +263,7 @@ static void test_moves_match_write(void)
                             psxgte_mtc2_inline(&got, field, values[v]);
                         else
                             psxgte_mtc2(&got, field, values[v]);
-                        CHECK(memcmp(got.reg, want.reg, sizeof want.reg) == 0);
+                        CHECK(memcmp(got.reg, want.reg, sizeof want.reg) == 0, "register %u ctrl %u form %u value %u", n, ctrl, form, (unsigned)v);
                     }
                 }
                 busy_state(&got, n * 31u + (unsigned)v);
