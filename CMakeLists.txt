@@ -47,15 +47,14 @@ psxgte_write_config(${PSXGTE_CONFIG_DIR} ${PSXGTE_COMMANDS})
 # ---------------------------------------------------------------- library
 set(PSXGTE_SOURCES
   src/regs.c
-  src/geometry.c
-  src/lighting.c
+  src/commands_gen.c
   src/float_tier.c
   src/dispatch.c
-  src/decode.c
   src/batch.c
-  src/batch_sse41.c
-  src/batch_avx2.c
-  src/batch_avx512.c
+  src/x86/cpu_features.c
+  src/x86/batch_sse41.c
+  src/x86/batch_avx2.c
+  src/x86/batch_avx512.c
   src/version.c
   src/savestate.c
   src/timing.c
@@ -183,6 +182,16 @@ endif()
 if(PSXGTE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  # src/commands_gen.c is checked in: it must be what src/gen/gen_commands.py
+  # makes of src/commands.tbl (and the check must notice a difference).
+  find_program(PSXGTE_PYTHON3 python3)
+  if(PSXGTE_PYTHON3)
+    set(gen ${CMAKE_CURRENT_SOURCE_DIR}/src/gen/gen_commands.py)
+    add_test(NAME commands.generated COMMAND ${PSXGTE_PYTHON3} ${gen} --check)
+    add_test(NAME commands.generated.detects_a_difference
+      COMMAND ${PSXGTE_PYTHON3} ${gen} --check --out ${CMAKE_CURRENT_SOURCE_DIR}/src/commands.tbl)
+    set_tests_properties(commands.generated.detects_a_difference PROPERTIES WILL_FAIL TRUE)
+  endif()
 endif()
 
 # ---------------------------------------------------------------- install

@@ -33,7 +33,7 @@ extern "C" {
 #  else
 #    define PSXGTE_API __declspec(dllimport)
 #  endif
-#elif defined(__GNUC__)
+#elif defined(__GNUC__) && !defined(_WIN32) && !defined(__CYGWIN__)
 #  define PSXGTE_API __attribute__((visibility("default")))
 #else
 #  define PSXGTE_API

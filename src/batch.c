@@ -21,7 +21,7 @@
 #include <string.h>
 
 #include "batch_impl.h"
-#include "blocks.h"
+#include "fast_blocks.h"
 
 /* Lanes do not call the precision hooks (hooks.h), so a build with hooks
  * runs every batch as single calls. The test compares the hook's
@@ -59,19 +59,17 @@ typedef const psxgte_i_block_fn (*block_table)[BATCH_SHAPES];
 
 int psxgte_batch_impl_available(psxgte_batch_impl impl)
 {
+    unsigned f = psxgte_i_cpu_features();
     switch (impl) {
     case PSXGTE_BATCH_AUTO:
     case PSXGTE_BATCH_SCALAR:
         return 1;
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__)) && !defined(PSXGTE_NO_SIMD)
     case PSXGTE_BATCH_SSE41:
-        return __builtin_cpu_supports("sse4.1") != 0;
+        return (f & PSXGTE_I_CPU_SSE41) != 0;
     case PSXGTE_BATCH_AVX2:
-        return __builtin_cpu_supports("avx2") != 0;
+        return (f & PSXGTE_I_CPU_AVX2) != 0;
     case PSXGTE_BATCH_AVX512:
-        return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
-               __builtin_cpu_supports("avx512dq");
-#endif
+        return (f & PSXGTE_I_CPU_AVX512) != 0;
     default:
         return 0;
     }
@@ -128,23 +126,24 @@ static void matrix_rows(const uint32_t *r, unsigned base, uint32_t m12[3], uint3
     m3[2] = r[base + 4] & 0xFFFFu;
 }
 
-/* Shape of a supported command; 0 for the others. */
+/* Shape of a supported command (the batch column of src/commands.tbl);
+ * 0 for the others and for commands not built. */
 static int shape(uint32_t cmd, psxgte_i_bconst *k)
 {
-    switch (cmd & 0x3Fu) {
-    case PSXGTE_OP_NCS: k->shape = BATCH_SHAPE_NC1; k->colour = BATCH_NC; break;
-    case PSXGTE_OP_NCT: k->shape = BATCH_SHAPE_NC3; k->colour = BATCH_NC; break;
-    case PSXGTE_OP_NCCS: k->shape = BATCH_SHAPE_NCC1; k->colour = BATCH_NCC; break;
-    case PSXGTE_OP_NCCT: k->shape = BATCH_SHAPE_NCC3; k->colour = BATCH_NCC; break;
-    case PSXGTE_OP_NCDS: k->shape = BATCH_SHAPE_NCD1; k->colour = BATCH_NCD; break;
-    case PSXGTE_OP_NCDT: k->shape = BATCH_SHAPE_NCD3; k->colour = BATCH_NCD; break;
-    case PSXGTE_OP_CC: k->shape = BATCH_SHAPE_CC; k->colour = BATCH_NCC; break;
-    case PSXGTE_OP_CDP: k->shape = BATCH_SHAPE_CDP; k->colour = BATCH_NCD; break;
-    default: return 0;
-    }
-    k->light1 = k->shape != BATCH_SHAPE_CC && k->shape != BATCH_SHAPE_CDP;
-    k->passes = k->shape == BATCH_SHAPE_NC3 || k->shape == BATCH_SHAPE_NCC3 ||
-                k->shape == BATCH_SHAPE_NCD3 ? 3 : 1;
+    /* colour stage and passes of each lighting shape, by BATCH_SHAPE_* */
+    static const struct {
+        int8_t colour, light1, passes;
+    } shapes[BATCH_SHAPES] = {
+        {BATCH_NC, 1, 1},  {BATCH_NC, 1, 3},  {BATCH_NCC, 1, 1}, {BATCH_NCC, 1, 3},
+        {BATCH_NCD, 1, 1}, {BATCH_NCD, 1, 3}, {BATCH_NCC, 0, 1}, {BATCH_NCD, 0, 1},
+    };
+    int sh = psxgte_i_batch_shape[cmd & 0x3Fu];
+    if (sh < 0 || sh >= BATCH_SHAPES)
+        return 0;
+    k->shape = sh;
+    k->colour = shapes[sh].colour;
+    k->light1 = shapes[sh].light1;
+    k->passes = shapes[sh].passes;
     return 1;
 }
 
@@ -273,7 +272,7 @@ int psxgte_light_batch(psxgte_state *s, uint32_t command, size_t n, const uint32
                        uint32_t *rgb, uint32_t *flag, psxgte_batch_impl impl)
 {
     psxgte_i_bconst k;
-    if (!shape(command, &k) || !rgb || !psxgte_opcode_built(command & 0x3Fu))
+    if (!shape(command, &k) || !rgb)
         return PSXGTE_BATCH_UNSUPPORTED;
     if (!psxgte_batch_impl_available(impl))
         return PSXGTE_BATCH_UNAVAILABLE;
@@ -395,8 +394,8 @@ int psxgte_triangle_batch(psxgte_state *s, uint32_t rtpt, uint32_t colour, size_
 {
     psxgte_i_bconst k;
     psxgte_i_rconst kr;
-    if (!shape(colour, &k) || k.passes != 3 || !k.light1 || (rtpt & 0x3Fu) != PSXGTE_OP_RTPT ||
-        !rgb || !psxgte_opcode_built(PSXGTE_OP_RTPT) || !psxgte_opcode_built(colour & 0x3Fu))
+    if (!shape(colour, &k) || k.passes != 3 || !k.light1 ||
+        psxgte_i_batch_shape[rtpt & 0x3Fu] != BATCH_SHAPE_TRI || !rgb)
         return PSXGTE_BATCH_UNSUPPORTED;
     if (!psxgte_batch_impl_available(impl))
         return PSXGTE_BATCH_UNAVAILABLE;

@@ -1,14 +1,19 @@
 /*
  * Internal interface of the lighting and triangle batches: constants
  * prepared once per batch, blocks of BATCH_LANES elements in lanes
- * (structure of arrays), and the SIMD block kernels (batch_sse41.c,
- * batch_avx2.c, batch_avx512.c; only called after a run-time CPU check).
+ * (structure of arrays), and the SIMD block kernels (x86/batch_sse41.c,
+ * x86/batch_avx2.c, x86/batch_avx512.c; only called after a run-time CPU check).
  * SPDX-License-Identifier: MIT
  */
 #ifndef PSXGTE_BATCH_IMPL_H
 #define PSXGTE_BATCH_IMPL_H
 
 #include "internal.h"
+
+/* x86/cpu_features.c: the instruction sets of the running CPU that the
+ * batch kernels use (0 on other architectures and PSXGTE_NO_SIMD builds). */
+enum { PSXGTE_I_CPU_SSE41 = 1, PSXGTE_I_CPU_AVX2 = 2, PSXGTE_I_CPU_AVX512 = 4 };
+PSXGTE_INTERNAL unsigned psxgte_i_cpu_features(void);
 
 #define BATCH_LANES 16 /* elements per block: a multiple of every kernel's width */
 
@@ -33,7 +38,8 @@ typedef struct psxgte_i_bconst {
 /* Shapes (index of the kernel tables). */
 enum {
     BATCH_SHAPE_NC1, BATCH_SHAPE_NC3, BATCH_SHAPE_NCC1, BATCH_SHAPE_NCC3,
-    BATCH_SHAPE_NCD1, BATCH_SHAPE_NCD3, BATCH_SHAPE_CC, BATCH_SHAPE_CDP, BATCH_SHAPES
+    BATCH_SHAPE_NCD1, BATCH_SHAPE_NCD3, BATCH_SHAPE_CC, BATCH_SHAPE_CDP, BATCH_SHAPES,
+    BATCH_SHAPE_TRI /* the three-vertex projection of psxgte_triangle_batch */
 };
 
 /* blocks * BATCH_LANES elements from in (stride words each: 2 for the

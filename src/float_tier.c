@@ -521,31 +521,138 @@ FL_FN void fl_gp(psxgte_state *s, uint32_t cmd, int gpl)
 FL_FN void fl_gpf(psxgte_state *s, uint32_t cmd) { fl_gp(s, cmd, 0); }
 FL_FN void fl_gpl(psxgte_state *s, uint32_t cmd) { fl_gp(s, cmd, 1); }
 
-/* Entry points, only for the commands built (PSXGTE_COMMANDS). The static
- * bodies of the others are unused and dropped by the compiler. */
-#define FL_DEFINE(name)                                                        \
-    PSXGTE_I_WHEN(PSXGTE_I_HAVE_##name, void psxgte_i_##name##_fl(psxgte_state *s, uint32_t cmd) \
-                  { fl_##name(s, cmd); })
-
-FL_DEFINE(rtps)
-FL_DEFINE(rtpt)
-FL_DEFINE(nclip)
-FL_DEFINE(avsz3)
-FL_DEFINE(avsz4)
-FL_DEFINE(mvmva)
-FL_DEFINE(sqr)
-FL_DEFINE(op)
-FL_DEFINE(ncs)
-FL_DEFINE(nct)
-FL_DEFINE(nccs)
-FL_DEFINE(ncct)
-FL_DEFINE(ncds)
-FL_DEFINE(ncdt)
-FL_DEFINE(cc)
-FL_DEFINE(cdp)
-FL_DEFINE(dcpl)
-FL_DEFINE(dpcs)
-FL_DEFINE(dpct)
-FL_DEFINE(intpl)
-FL_DEFINE(gpf)
-FL_DEFINE(gpl)
+/* Entry points (commands_gen.c), only for the commands built
+ * (PSXGTE_COMMANDS): the static bodies of the others are unused and
+ * dropped by the compiler. */
+#if PSXGTE_HAVE_RTPS
+PSXGTE_INTERNAL void psxgte_i_float_rtps(psxgte_state *s, uint32_t cmd)
+{
+    fl_rtps(s, cmd);
+}
+#endif
+#if PSXGTE_HAVE_RTPT
+PSXGTE_INTERNAL void psxgte_i_float_rtpt(psxgte_state *s, uint32_t cmd)
+{
+    fl_rtpt(s, cmd);
+}
+#endif
+#if PSXGTE_HAVE_NCLIP
+PSXGTE_INTERNAL void psxgte_i_float_nclip(psxgte_state *s, uint32_t cmd)
+{
+    fl_nclip(s, cmd);
+}
+#endif
+#if PSXGTE_HAVE_AVSZ3
+PSXGTE_INTERNAL void psxgte_i_float_avsz3(psxgte_state *s, uint32_t cmd)
+{
+    fl_avsz3(s, cmd);
+}
+#endif
+#if PSXGTE_HAVE_AVSZ4
+PSXGTE_INTERNAL void psxgte_i_float_avsz4(psxgte_state *s, uint32_t cmd)
+{
+    fl_avsz4(s, cmd);
+}
+#endif
+#if PSXGTE_HAVE_MVMVA
+PSXGTE_INTERNAL void psxgte_i_float_mvmva(psxgte_state *s, uint32_t cmd)
+{
+    fl_mvmva(s, cmd);
+}
+#endif
+#if PSXGTE_HAVE_SQR
+PSXGTE_INTERNAL void psxgte_i_float_sqr(psxgte_state *s, uint32_t cmd)
+{
+    fl_sqr(s, cmd);
+}
+#endif
+#if PSXGTE_HAVE_OP
+PSXGTE_INTERNAL void psxgte_i_float_op(psxgte_state *s, uint32_t cmd)
+{
+    fl_op(s, cmd);
+}
+#endif
+#if PSXGTE_HAVE_NCS
+PSXGTE_INTERNAL void psxgte_i_float_ncs(psxgte_state *s, uint32_t cmd)
+{
+    fl_ncs(s, cmd);
+}
+#endif
+#if PSXGTE_HAVE_NCT
+PSXGTE_INTERNAL void psxgte_i_float_nct(psxgte_state *s, uint32_t cmd)
+{
+    fl_nct(s, cmd);
+}
+#endif
+#if PSXGTE_HAVE_NCCS
+PSXGTE_INTERNAL void psxgte_i_float_nccs(psxgte_state *s, uint32_t cmd)
+{
+    fl_nccs(s, cmd);
+}
+#endif
+#if PSXGTE_HAVE_NCCT
+PSXGTE_INTERNAL void psxgte_i_float_ncct(psxgte_state *s, uint32_t cmd)
+{
+    fl_ncct(s, cmd);
+}
+#endif
+#if PSXGTE_HAVE_NCDS
+PSXGTE_INTERNAL void psxgte_i_float_ncds(psxgte_state *s, uint32_t cmd)
+{
+    fl_ncds(s, cmd);
+}
+#endif
+#if PSXGTE_HAVE_NCDT
+PSXGTE_INTERNAL void psxgte_i_float_ncdt(psxgte_state *s, uint32_t cmd)
+{
+    fl_ncdt(s, cmd);
+}
+#endif
+#if PSXGTE_HAVE_CC
+PSXGTE_INTERNAL void psxgte_i_float_cc(psxgte_state *s, uint32_t cmd)
+{
+    fl_cc(s, cmd);
+}
+#endif
+#if PSXGTE_HAVE_CDP
+PSXGTE_INTERNAL void psxgte_i_float_cdp(psxgte_state *s, uint32_t cmd)
+{
+    fl_cdp(s, cmd);
+}
+#endif
+#if PSXGTE_HAVE_DCPL
+PSXGTE_INTERNAL void psxgte_i_float_dcpl(psxgte_state *s, uint32_t cmd)
+{
+    fl_dcpl(s, cmd);
+}
+#endif
+#if PSXGTE_HAVE_DPCS
+PSXGTE_INTERNAL void psxgte_i_float_dpcs(psxgte_state *s, uint32_t cmd)
+{
+    fl_dpcs(s, cmd);
+}
+#endif
+#if PSXGTE_HAVE_DPCT
+PSXGTE_INTERNAL void psxgte_i_float_dpct(psxgte_state *s, uint32_t cmd)
+{
+    fl_dpct(s, cmd);
+}
+#endif
+#if PSXGTE_HAVE_INTPL
+PSXGTE_INTERNAL void psxgte_i_float_intpl(psxgte_state *s, uint32_t cmd)
+{
+    fl_intpl(s, cmd);
+}
+#endif
+#if PSXGTE_HAVE_GPF
+PSXGTE_INTERNAL void psxgte_i_float_gpf(psxgte_state *s, uint32_t cmd)
+{
+    fl_gpf(s, cmd);
+}
+#endif
+#if PSXGTE_HAVE_GPL
+PSXGTE_INTERNAL void psxgte_i_float_gpl(psxgte_state *s, uint32_t cmd)
+{
+    fl_gpl(s, cmd);
+}
+#endif

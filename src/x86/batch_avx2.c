@@ -4,7 +4,7 @@
  * this only when the CPU reports AVX2.
  * SPDX-License-Identifier: MIT
  */
-#include "batch_impl.h"
+#include "../batch_impl.h"
 
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__)) && !defined(PSXGTE_NO_SIMD)
 #include <immintrin.h>
@@ -15,16 +15,11 @@
 #define psxgte_i_batch_blocks_avx2_k psxgte_i_batch_blocks_avx2
 #define psxgte_i_tri_blocks_avx2_k psxgte_i_tri_blocks_avx2
 typedef __m256i VT;
+typedef __m256 VF;
 #define VW 8
 #define VLOAD(p) _mm256_loadu_si256((const __m256i *)(const void *)(p))
 #define VSTORE(p, v) _mm256_storeu_si256((__m256i *)(void *)(p), (v))
-#define VSET1(x) _mm256_set1_epi32(x)
 #define VZERO _mm256_setzero_si256()
-#define VADD _mm256_add_epi32
-#define VSUB _mm256_sub_epi32
-#define VSLLI _mm256_slli_epi32
-#define VSRAI(v, n) _mm256_sra_epi32((v), _mm_cvtsi32_si128(n))
-#define VSRA _mm256_sra_epi32
 /* Words 0, 2, .., 14 and 1, 3, .., 15 of p. */
 #define VDEINT2(p, e, o)                                                      \
     do {                                                                      \
@@ -46,10 +41,6 @@ typedef __m256i VT;
             _mm256_blend_epi32(_mm256_blend_epi32(a_, b_, 0x49), c_, 0x92),   \
             _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7));                       \
     } while (0)
-#define VBLEND16(a, b) _mm256_blend_epi16((a), (b), 0xAA)
-#define VPACKS32 _mm256_packs_epi32
-#define VPACKUS16 _mm256_packus_epi16
-#define VSHUFB _mm256_shuffle_epi8
 /* the same 16 bytes in both halves */
 #define VSET1B(...) _mm256_setr_epi8(__VA_ARGS__, __VA_ARGS__)
 /* The inverse of VDEINT3: element-major words 0..23 of p from x, y, z. */
@@ -66,36 +57,144 @@ typedef __m256i VT;
 #define VLOADH(p, hi)                                                         \
     _mm256_inserti128_si256(_mm256_castsi128_si256(_mm_loadu_si128((const __m128i *)(const void *)(p))), \
                             _mm_loadu_si128((const __m128i *)(const void *)((p) + (hi))), 1)
-#define VUNPLO32 _mm256_unpacklo_epi32
-#define VUNPHI32 _mm256_unpackhi_epi32
-#define VUNPLO64 _mm256_unpacklo_epi64
-#define VUNPHI64 _mm256_unpackhi_epi64
-#define VMADD _mm256_madd_epi16
-#define VMAX _mm256_max_epi32
-#define VMINU _mm256_min_epu32
-#define VMIN _mm256_min_epi32
-#define VAND _mm256_and_si256
-#define VANDN _mm256_andnot_si256
-#define VOR _mm256_or_si256
-#define VXOR _mm256_xor_si256
-#define VCMPEQ _mm256_cmpeq_epi32
 /* Eight word loads rather than vpgatherdd, which is slow on many CPUs. */
 #define VGATHER(p, s)                                                         \
     _mm256_setr_epi32((int)(p)[0], (int)(p)[s], (int)(p)[2 * (s)], (int)(p)[3 * (s)],      \
                       (int)(p)[4 * (s)], (int)(p)[5 * (s)], (int)(p)[6 * (s)], (int)(p)[7 * (s)])
 
-#define VCMPGT _mm256_cmpgt_epi32
-#define VSRLI _mm256_srli_epi32
-#define VMULLO _mm256_mullo_epi32
-#define VSHLV _mm256_sllv_epi32
-#define VCVTPS _mm256_cvtepi32_ps
-#define VCVTTPS _mm256_cvttps_epi32
-#define VCASTSI _mm256_castps_si256
-#define VDIVPS _mm256_div_ps
-#define VSETPS _mm256_set1_ps
 
-#include "batch_kernel.h"
-#include "batch_kernel_rtpt.h"
+/* Lane operations the templates call (functions or macros alike). */
+KFN VT VSET1(int x)
+{
+    return _mm256_set1_epi32(x);
+}
+KFN VT VADD(VT a, VT b)
+{
+    return _mm256_add_epi32(a, b);
+}
+KFN VT VSUB(VT a, VT b)
+{
+    return _mm256_sub_epi32(a, b);
+}
+KFN VT VSLLI(VT a, int n)
+{
+    return _mm256_slli_epi32(a, n);
+}
+KFN VT VSRAI(VT v, int n)
+{
+    return _mm256_sra_epi32(v, _mm_cvtsi32_si128(n));
+}
+KFN VT VSRA(VT a, __m128i n)
+{
+    return _mm256_sra_epi32(a, n);
+}
+KFN VT VBLEND16(VT a, VT b)
+{
+    return _mm256_blend_epi16(a, b, 0xAA);
+}
+KFN VT VPACKS32(VT a, VT b)
+{
+    return _mm256_packs_epi32(a, b);
+}
+KFN VT VPACKUS16(VT a, VT b)
+{
+    return _mm256_packus_epi16(a, b);
+}
+KFN VT VSHUFB(VT a, VT b)
+{
+    return _mm256_shuffle_epi8(a, b);
+}
+KFN VT VUNPLO32(VT a, VT b)
+{
+    return _mm256_unpacklo_epi32(a, b);
+}
+KFN VT VUNPHI32(VT a, VT b)
+{
+    return _mm256_unpackhi_epi32(a, b);
+}
+KFN VT VUNPLO64(VT a, VT b)
+{
+    return _mm256_unpacklo_epi64(a, b);
+}
+KFN VT VUNPHI64(VT a, VT b)
+{
+    return _mm256_unpackhi_epi64(a, b);
+}
+KFN VT VMADD(VT a, VT b)
+{
+    return _mm256_madd_epi16(a, b);
+}
+KFN VT VMAX(VT a, VT b)
+{
+    return _mm256_max_epi32(a, b);
+}
+KFN VT VMINU(VT a, VT b)
+{
+    return _mm256_min_epu32(a, b);
+}
+KFN VT VMIN(VT a, VT b)
+{
+    return _mm256_min_epi32(a, b);
+}
+KFN VT VAND(VT a, VT b)
+{
+    return _mm256_and_si256(a, b);
+}
+KFN VT VANDN(VT a, VT b)
+{
+    return _mm256_andnot_si256(a, b);
+}
+KFN VT VOR(VT a, VT b)
+{
+    return _mm256_or_si256(a, b);
+}
+KFN VT VXOR(VT a, VT b)
+{
+    return _mm256_xor_si256(a, b);
+}
+KFN VT VCMPEQ(VT a, VT b)
+{
+    return _mm256_cmpeq_epi32(a, b);
+}
+KFN VT VCMPGT(VT a, VT b)
+{
+    return _mm256_cmpgt_epi32(a, b);
+}
+KFN VT VSRLI(VT a, int n)
+{
+    return _mm256_srli_epi32(a, n);
+}
+KFN VT VMULLO(VT a, VT b)
+{
+    return _mm256_mullo_epi32(a, b);
+}
+KFN VT VSHLV(VT a, VT b)
+{
+    return _mm256_sllv_epi32(a, b);
+}
+KFN VF VCVTPS(VT a)
+{
+    return _mm256_cvtepi32_ps(a);
+}
+KFN VT VCVTTPS(VF a)
+{
+    return _mm256_cvttps_epi32(a);
+}
+KFN VT VCASTSI(VF a)
+{
+    return _mm256_castps_si256(a);
+}
+KFN VF VDIVPS(VF a, VF b)
+{
+    return _mm256_div_ps(a, b);
+}
+KFN VF VSETPS(float x)
+{
+    return _mm256_set1_ps(x);
+}
+
+#include "../batch_kernel.h"
+#include "../batch_kernel_rtpt.h"
 
 #else
 /* Never selected without the CPU check; present so the tables link. */

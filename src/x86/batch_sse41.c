@@ -4,7 +4,7 @@
  * this only when the CPU reports SSE4.1.
  * SPDX-License-Identifier: MIT
  */
-#include "batch_impl.h"
+#include "../batch_impl.h"
 
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__)) && !defined(PSXGTE_NO_SIMD)
 #include <immintrin.h>
@@ -15,17 +15,12 @@
 #define psxgte_i_batch_blocks_sse41_k psxgte_i_batch_blocks_sse41
 #define psxgte_i_tri_blocks_sse41_k psxgte_i_tri_blocks_sse41
 typedef __m128i VT;
+typedef __m128 VF;
 #define VW 4
 #define KDIRT_SHIFT 1
 #define VLOAD(p) _mm_loadu_si128((const __m128i *)(const void *)(p))
 #define VSTORE(p, v) _mm_storeu_si128((__m128i *)(void *)(p), (v))
-#define VSET1(x) _mm_set1_epi32(x)
 #define VZERO _mm_setzero_si128()
-#define VADD _mm_add_epi32
-#define VSUB _mm_sub_epi32
-#define VSLLI _mm_slli_epi32
-#define VSRAI(v, n) _mm_sra_epi32((v), _mm_cvtsi32_si128(n))
-#define VSRA _mm_sra_epi32
 /* Words 0, 2, 4, 6 and 1, 3, 5, 7 of p. */
 #define VDEINT2(p, e, o)                                                      \
     do {                                                                      \
@@ -41,10 +36,6 @@ typedef __m128i VT;
         (y) = _mm_shuffle_epi32(_mm_blend_epi16(_mm_blend_epi16(a_, b_, 0xC3), c_, 0x30), 0xB1); \
         (z) = _mm_shuffle_epi32(_mm_blend_epi16(_mm_blend_epi16(a_, b_, 0x0C), c_, 0xC3), 0xC6); \
     } while (0)
-#define VBLEND16(a, b) _mm_blend_epi16((a), (b), 0xAA)
-#define VPACKS32 _mm_packs_epi32
-#define VPACKUS16 _mm_packus_epi16
-#define VSHUFB _mm_shuffle_epi8
 #define VSET1B(...) _mm_setr_epi8(__VA_ARGS__)
 /* The inverse of VDEINT3: element-major words 0..11 of p from x, y, z
  * (each of its dword shuffles is its own inverse). */
@@ -57,36 +48,141 @@ typedef __m128i VT;
         VSTORE((p) + 8, _mm_blend_epi16(_mm_blend_epi16(z_, x_, 0x0C), y_, 0x30)); \
     } while (0)
 #define VLOADH(p, hi) ((void)(hi), VLOAD(p))
-#define VUNPLO32 _mm_unpacklo_epi32
-#define VUNPHI32 _mm_unpackhi_epi32
-#define VUNPLO64 _mm_unpacklo_epi64
-#define VUNPHI64 _mm_unpackhi_epi64
-#define VMADD _mm_madd_epi16
-#define VMAX _mm_max_epi32
-#define VMINU _mm_min_epu32
-#define VMIN _mm_min_epi32
-#define VAND _mm_and_si128
-#define VANDN _mm_andnot_si128
-#define VOR _mm_or_si128
-#define VXOR _mm_xor_si128
-#define VCMPEQ _mm_cmpeq_epi32
 #define VGATHER(p, s) _mm_set_epi32((int)(p)[3 * (s)], (int)(p)[2 * (s)], (int)(p)[s], (int)(p)[0])
 
-#define VCMPGT _mm_cmpgt_epi32
-#define VSRLI _mm_srli_epi32
-#define VMULLO _mm_mullo_epi32
 /* x << n per lane (0 <= n < 31) as x * 2^n, 2^n built as a float */
 #define VSHLV(x, n)                                                           \
     _mm_mullo_epi32((x), _mm_cvttps_epi32(_mm_castsi128_ps(                    \
                              _mm_slli_epi32(_mm_add_epi32((n), _mm_set1_epi32(127)), 23))))
-#define VCVTPS _mm_cvtepi32_ps
-#define VCVTTPS _mm_cvttps_epi32
-#define VCASTSI _mm_castps_si128
-#define VDIVPS _mm_div_ps
-#define VSETPS _mm_set1_ps
 
-#include "batch_kernel.h"
-#include "batch_kernel_rtpt.h"
+/* Lane operations the templates call (functions or macros alike). */
+KFN VT VSET1(int x)
+{
+    return _mm_set1_epi32(x);
+}
+KFN VT VADD(VT a, VT b)
+{
+    return _mm_add_epi32(a, b);
+}
+KFN VT VSUB(VT a, VT b)
+{
+    return _mm_sub_epi32(a, b);
+}
+KFN VT VSLLI(VT a, int n)
+{
+    return _mm_slli_epi32(a, n);
+}
+KFN VT VSRAI(VT v, int n)
+{
+    return _mm_sra_epi32(v, _mm_cvtsi32_si128(n));
+}
+KFN VT VSRA(VT a, __m128i n)
+{
+    return _mm_sra_epi32(a, n);
+}
+KFN VT VBLEND16(VT a, VT b)
+{
+    return _mm_blend_epi16(a, b, 0xAA);
+}
+KFN VT VPACKS32(VT a, VT b)
+{
+    return _mm_packs_epi32(a, b);
+}
+KFN VT VPACKUS16(VT a, VT b)
+{
+    return _mm_packus_epi16(a, b);
+}
+KFN VT VSHUFB(VT a, VT b)
+{
+    return _mm_shuffle_epi8(a, b);
+}
+KFN VT VUNPLO32(VT a, VT b)
+{
+    return _mm_unpacklo_epi32(a, b);
+}
+KFN VT VUNPHI32(VT a, VT b)
+{
+    return _mm_unpackhi_epi32(a, b);
+}
+KFN VT VUNPLO64(VT a, VT b)
+{
+    return _mm_unpacklo_epi64(a, b);
+}
+KFN VT VUNPHI64(VT a, VT b)
+{
+    return _mm_unpackhi_epi64(a, b);
+}
+KFN VT VMADD(VT a, VT b)
+{
+    return _mm_madd_epi16(a, b);
+}
+KFN VT VMAX(VT a, VT b)
+{
+    return _mm_max_epi32(a, b);
+}
+KFN VT VMINU(VT a, VT b)
+{
+    return _mm_min_epu32(a, b);
+}
+KFN VT VMIN(VT a, VT b)
+{
+    return _mm_min_epi32(a, b);
+}
+KFN VT VAND(VT a, VT b)
+{
+    return _mm_and_si128(a, b);
+}
+KFN VT VANDN(VT a, VT b)
+{
+    return _mm_andnot_si128(a, b);
+}
+KFN VT VOR(VT a, VT b)
+{
+    return _mm_or_si128(a, b);
+}
+KFN VT VXOR(VT a, VT b)
+{
+    return _mm_xor_si128(a, b);
+}
+KFN VT VCMPEQ(VT a, VT b)
+{
+    return _mm_cmpeq_epi32(a, b);
+}
+KFN VT VCMPGT(VT a, VT b)
+{
+    return _mm_cmpgt_epi32(a, b);
+}
+KFN VT VSRLI(VT a, int n)
+{
+    return _mm_srli_epi32(a, n);
+}
+KFN VT VMULLO(VT a, VT b)
+{
+    return _mm_mullo_epi32(a, b);
+}
+KFN VF VCVTPS(VT a)
+{
+    return _mm_cvtepi32_ps(a);
+}
+KFN VT VCVTTPS(VF a)
+{
+    return _mm_cvttps_epi32(a);
+}
+KFN VT VCASTSI(VF a)
+{
+    return _mm_castps_si128(a);
+}
+KFN VF VDIVPS(VF a, VF b)
+{
+    return _mm_div_ps(a, b);
+}
+KFN VF VSETPS(float x)
+{
+    return _mm_set1_ps(x);
+}
+
+#include "../batch_kernel.h"
+#include "../batch_kernel_rtpt.h"
 
 #else
 /* Never selected without the CPU check; present so the tables link. */

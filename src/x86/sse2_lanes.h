@@ -21,7 +21,7 @@
 
 #include <emmintrin.h>
 
-#include "blocks.h"
+#include "../fast_blocks.h"
 
 typedef struct vctx {
     __m128i sh;   /* shift count sh */

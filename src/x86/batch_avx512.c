@@ -6,7 +6,7 @@
  * all ones, so VCMPEQ / VCMPGT expand the mask.
  * SPDX-License-Identifier: MIT
  */
-#include "batch_impl.h"
+#include "../batch_impl.h"
 
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__)) && !defined(PSXGTE_NO_SIMD)
 #include <immintrin.h>
@@ -17,17 +17,11 @@
 #define psxgte_i_batch_blocks_avx512_k psxgte_i_batch_blocks_avx512
 #define psxgte_i_tri_blocks_avx512_k psxgte_i_tri_blocks_avx512
 typedef __m512i VT;
+typedef __m512 VF;
 #define VW 16
 #define VLOAD(p) _mm512_loadu_si512((const void *)(p))
 #define VSTORE(p, v) _mm512_storeu_si512((void *)(p), (v))
-#define VSET1(x) _mm512_set1_epi32(x)
 #define VZERO _mm512_setzero_si512()
-#define VADD _mm512_add_epi32
-#define VSUB _mm512_sub_epi32
-#define VSLLI _mm512_slli_epi32
-#define VSRAI(v, n) _mm512_sra_epi32((v), _mm_cvtsi32_si128(n))
-#define VSRA _mm512_sra_epi32
-#define VSRLI _mm512_srli_epi32
 /* Words 0, 2, .., 30 and 1, 3, .., 31 of p. */
 #define VDEINT2(p, e, o)                                                      \
     do {                                                                      \
@@ -67,10 +61,6 @@ typedef __m512i VT;
             _mm512_setr_epi32(0, 11, 27, 0, 12, 28, 0, 13, 29, 0, 14, 30, 0, 15, 31, 0), \
             _mm512_setr_epi32(26, 1, 2, 27, 4, 5, 28, 7, 8, 29, 10, 11, 30, 13, 14, 31))); \
     } while (0)
-#define VBLEND16(a, b) _mm512_mask_blend_epi16(0xAAAAAAAAu, (a), (b))
-#define VPACKS32 _mm512_packs_epi32
-#define VPACKUS16 _mm512_packus_epi16
-#define VSHUFB _mm512_shuffle_epi8
 /* the same 16 bytes in every 128-bit quarter */
 #define VSET1B(...) _mm512_broadcast_i32x4(_mm_setr_epi8(__VA_ARGS__))
 /* 128 bits at p, p + hi, p + 2 hi, p + 3 hi (lanes 0..3, 4..7, ...). */
@@ -80,35 +70,144 @@ typedef __m512i VT;
         _mm512_inserti32x4(_mm512_inserti32x4(_mm512_castsi128_si512(VQ(p)), VQ((p) + (hi)), 1), \
                            VQ((p) + 2 * (hi)), 2),                            \
         VQ((p) + 3 * (hi)), 3)
-#define VUNPLO32 _mm512_unpacklo_epi32
-#define VUNPHI32 _mm512_unpackhi_epi32
-#define VUNPLO64 _mm512_unpacklo_epi64
-#define VUNPHI64 _mm512_unpackhi_epi64
-#define VMADD _mm512_madd_epi16
-#define VMAX _mm512_max_epi32
-#define VMINU _mm512_min_epu32
-#define VMIN _mm512_min_epi32
-#define VAND _mm512_and_si512
-#define VANDN _mm512_andnot_si512
-#define VOR _mm512_or_si512
-#define VXOR _mm512_xor_si512
-#define VCMPEQ(a, b) _mm512_movm_epi32(_mm512_cmpeq_epi32_mask((a), (b)))
-#define VCMPGT(a, b) _mm512_movm_epi32(_mm512_cmpgt_epi32_mask((a), (b)))
 #define VGATHER(p, s)                                                         \
     _mm512_setr_epi32((int)(p)[0], (int)(p)[s], (int)(p)[2 * (s)], (int)(p)[3 * (s)],      \
                       (int)(p)[4 * (s)], (int)(p)[5 * (s)], (int)(p)[6 * (s)], (int)(p)[7 * (s)], \
                       (int)(p)[8 * (s)], (int)(p)[9 * (s)], (int)(p)[10 * (s)], (int)(p)[11 * (s)], \
                       (int)(p)[12 * (s)], (int)(p)[13 * (s)], (int)(p)[14 * (s)], (int)(p)[15 * (s)])
-#define VMULLO _mm512_mullo_epi32
-#define VSHLV _mm512_sllv_epi32
-#define VCVTPS _mm512_cvtepi32_ps
-#define VCVTTPS _mm512_cvttps_epi32
-#define VCASTSI _mm512_castps_si512
-#define VDIVPS _mm512_div_ps
-#define VSETPS _mm512_set1_ps
 
-#include "batch_kernel.h"
-#include "batch_kernel_rtpt.h"
+/* Lane operations the templates call (functions or macros alike). */
+KFN VT VSET1(int x)
+{
+    return _mm512_set1_epi32(x);
+}
+KFN VT VADD(VT a, VT b)
+{
+    return _mm512_add_epi32(a, b);
+}
+KFN VT VSUB(VT a, VT b)
+{
+    return _mm512_sub_epi32(a, b);
+}
+KFN VT VSLLI(VT a, int n)
+{
+    return _mm512_slli_epi32(a, n);
+}
+KFN VT VSRAI(VT v, int n)
+{
+    return _mm512_sra_epi32(v, _mm_cvtsi32_si128(n));
+}
+KFN VT VSRA(VT a, __m128i n)
+{
+    return _mm512_sra_epi32(a, n);
+}
+KFN VT VSRLI(VT a, int n)
+{
+    return _mm512_srli_epi32(a, n);
+}
+KFN VT VBLEND16(VT a, VT b)
+{
+    return _mm512_mask_blend_epi16(0xAAAAAAAAu, a, b);
+}
+KFN VT VPACKS32(VT a, VT b)
+{
+    return _mm512_packs_epi32(a, b);
+}
+KFN VT VPACKUS16(VT a, VT b)
+{
+    return _mm512_packus_epi16(a, b);
+}
+KFN VT VSHUFB(VT a, VT b)
+{
+    return _mm512_shuffle_epi8(a, b);
+}
+KFN VT VUNPLO32(VT a, VT b)
+{
+    return _mm512_unpacklo_epi32(a, b);
+}
+KFN VT VUNPHI32(VT a, VT b)
+{
+    return _mm512_unpackhi_epi32(a, b);
+}
+KFN VT VUNPLO64(VT a, VT b)
+{
+    return _mm512_unpacklo_epi64(a, b);
+}
+KFN VT VUNPHI64(VT a, VT b)
+{
+    return _mm512_unpackhi_epi64(a, b);
+}
+KFN VT VMADD(VT a, VT b)
+{
+    return _mm512_madd_epi16(a, b);
+}
+KFN VT VMAX(VT a, VT b)
+{
+    return _mm512_max_epi32(a, b);
+}
+KFN VT VMINU(VT a, VT b)
+{
+    return _mm512_min_epu32(a, b);
+}
+KFN VT VMIN(VT a, VT b)
+{
+    return _mm512_min_epi32(a, b);
+}
+KFN VT VAND(VT a, VT b)
+{
+    return _mm512_and_si512(a, b);
+}
+KFN VT VANDN(VT a, VT b)
+{
+    return _mm512_andnot_si512(a, b);
+}
+KFN VT VOR(VT a, VT b)
+{
+    return _mm512_or_si512(a, b);
+}
+KFN VT VXOR(VT a, VT b)
+{
+    return _mm512_xor_si512(a, b);
+}
+KFN VT VCMPEQ(VT a, VT b)
+{
+    return _mm512_movm_epi32(_mm512_cmpeq_epi32_mask(a, b));
+}
+KFN VT VCMPGT(VT a, VT b)
+{
+    return _mm512_movm_epi32(_mm512_cmpgt_epi32_mask(a, b));
+}
+KFN VT VMULLO(VT a, VT b)
+{
+    return _mm512_mullo_epi32(a, b);
+}
+KFN VT VSHLV(VT a, VT b)
+{
+    return _mm512_sllv_epi32(a, b);
+}
+KFN VF VCVTPS(VT a)
+{
+    return _mm512_cvtepi32_ps(a);
+}
+KFN VT VCVTTPS(VF a)
+{
+    return _mm512_cvttps_epi32(a);
+}
+KFN VT VCASTSI(VF a)
+{
+    return _mm512_castps_si512(a);
+}
+KFN VF VDIVPS(VF a, VF b)
+{
+    return _mm512_div_ps(a, b);
+}
+KFN VF VSETPS(float x)
+{
+    return _mm512_set1_ps(x);
+}
+
+#include "../batch_kernel.h"
+#include "../batch_kernel_rtpt.h"
 
 #else
 /* Never selected without the CPU check; present so the tables link. */

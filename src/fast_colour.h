@@ -1,0 +1,542 @@
+/*
+ * Fast bodies of the colour commands, beside their exact functions in
+ * exact_colour.h: portable C (fast_<name>) and three-channel lanes
+ * (lanes_<name>, on the helpers lanes.h picks for the target). Values stay
+ * in locals and FLAG is built once per command (fast_blocks.h says why
+ * that is exact). Each returns 1 when it has run the command, with every
+ * register and FLAG as the exact function leaves them, or 0 having changed
+ * nothing; the handler (commands_gen.c) then runs the exact function. They
+ * decline only in the tiers with FLAG, when a translation (BK, FC, or MAC
+ * for GPL) is too large to rule out a 44-bit overflow, and in lanes when a
+ * sum with sf = 1 leaves 32 bits.
+ * SPDX-License-Identifier: MIT
+ */
+#ifndef PSXGTE_FAST_COLOUR_H
+#define PSXGTE_FAST_COLOUR_H
+
+#include "exact_colour.h"
+#include "fast_blocks.h"
+#include "lanes.h"
+
+/* Equals exact_gpf and never declines: MAC = IR * IR0 >> sh is at most
+ * 2^30, never a MAC overflow. */
+PSXGTE_INLINE int fast_gpf(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    unsigned sh = cmd_sh(cmd);
+    int32_t lo = PSXGTE_CMD_LM(cmd) ? 0 : -0x8000;
+    fdirt d = {{0, 0, 0}, {0, 0, 0}};
+    int32_t mac[3], ir[3];
+    int32_t ir0 = s32(s->reg[PSXGTE_IR0]);
+    fload_ir(s, ir);
+    for (unsigned r = 0; r < 3; r++)
+        mac[r] = s32(asr64((int64_t)(ir[r] * ir0), sh));
+    fclamp3(mac, lo, ir, &d);
+    fstore_mac_ir(s, mac, ir);
+    fpush(s, mac, &d, mode);
+    fstore_flag(s, &d, 0, mode);
+    return 1;
+}
+
+/* Equals exact_gpl; MAC << 12 is a translation, declines when it does not fit. */
+PSXGTE_INLINE int fast_gpl(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    unsigned sh = cmd_sh(cmd);
+    int32_t lo = PSXGTE_CMD_LM(cmd) ? 0 : -0x8000;
+    fdirt d = {{0, 0, 0}, {0, 0, 0}};
+    if ((mode & MODE_FLAGS) && !(tr_fits(s, PSXGTE_MAC1)))
+        return 0;
+    int32_t mac[3], ir[3];
+    int32_t ir0 = s32(s->reg[PSXGTE_IR0]);
+    fload_ir(s, ir);
+    for (unsigned r = 0; r < 3; r++) {
+        int64_t m = (int64_t)s32(s->reg[PSXGTE_MAC1 + r]) * ((int64_t)1 << sh);
+        mac[r] = s32(asr64(m + (int64_t)(ir[r] * ir0), sh));
+    }
+    fclamp3(mac, lo, ir, &d);
+    fstore_mac_ir(s, mac, ir);
+    fpush(s, mac, &d, mode);
+    fstore_flag(s, &d, 0, mode);
+    return 1;
+}
+
+/* Portable bodies (targets without lanes, and PSXGTE_NO_SIMD builds). */
+/* The matrices and vectors of the lighting pipeline, loaded once. */
+typedef struct lightset {
+    int32_t llm[9], lcm[9];
+    int64_t bk[3], fc[3];
+} lightset;
+
+PSXGTE_INLINE void load_lightset(const psxgte_state *s, lightset *ls, int need_llm, int need_fc)
+{
+    if (need_llm)
+        load_matrix(s, MAT_LLM, ls->llm);
+    load_matrix(s, MAT_LCM, ls->lcm);
+    load_translation(s, PSXGTE_RBK, ls->bk);
+    if (need_fc)
+        load_translation(s, PSXGTE_RFC, ls->fc);
+}
+
+/* NC: IR = limB(LLM * Vk), MAC = BK + LCM * IR. */
+PSXGTE_INLINE void fnc(const psxgte_state *s, const lightset *ls, unsigned k, unsigned sh,
+                       int32_t lo, int32_t mac[3], int32_t ir[3], fdirt *d)
+{
+    flight1(s, ls->llm, k, sh, lo, ir, d);
+    flight2(ls->lcm, ls->bk, ir, sh, lo, mac, d);
+}
+
+/* Colour multiply: MAC = (C * IR) << 4 >> sh. */
+PSXGTE_INLINE void fcolmul(uint32_t rgbc, unsigned sh, int32_t lo, int32_t mac[3], int32_t ir[3],
+                           fdirt *d)
+{
+    int64_t base[3];
+    fcolour_times(rgbc, ir, base);
+    for (unsigned r = 0; r < 3; r++)
+        mac[r] = s32(asr64(base[r], sh));
+    fclamp3(mac, lo, ir, d);
+}
+
+/* Depth cue of (C * IR) << 4 towards FC. */
+PSXGTE_INLINE void fcoldepth(const int64_t fc[3], uint32_t rgbc, int32_t ir0, unsigned sh,
+                             int32_t lo, int32_t mac[3], int32_t ir[3], fdirt *d)
+{
+    int64_t base[3];
+    fcolour_times(rgbc, ir, base);
+    fdepthcue(fc, base, ir0, sh, lo, mac, ir, d);
+}
+
+/* The NC family without 44-bit checks (the fall-back covers them). */
+PSXGTE_INLINE int nc_family_scalar(psxgte_state *s, uint32_t cmd, unsigned mode, int kind,
+                                    unsigned passes)
+{
+    unsigned sh = cmd_sh(cmd);
+    int32_t lo = PSXGTE_CMD_LM(cmd) ? 0 : -0x8000;
+    fdirt d = {{0, 0, 0}, {0, 0, 0}};
+    if ((mode & MODE_FLAGS) &&
+        !(tr_fits(s, PSXGTE_RBK) && (kind != NC_DEPTH || tr_fits(s, PSXGTE_RFC)))) {
+        return 0;
+    }
+    lightset ls;
+    int32_t mac[3], ir[3];
+    uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    int32_t ir0 = s32(s->reg[PSXGTE_IR0]);
+    load_lightset(s, &ls, 1, kind == NC_DEPTH);
+    for (unsigned k = 0; k < passes; k++) {
+        fnc(s, &ls, k, sh, lo, mac, ir, &d);
+        if (kind == NC_COLOUR)
+            fcolmul(rgbc, sh, lo, mac, ir, &d);
+        else if (kind == NC_DEPTH)
+            fcoldepth(ls.fc, rgbc, ir0, sh, lo, mac, ir, &d);
+        if (passes == 3)
+            fpush_at(s, k, mac, &d, mode);
+    }
+    fstore_mac_ir(s, mac, ir);
+    if (passes == 1)
+        fpush(s, mac, &d, mode);
+    fstore_flag(s, &d, 0, mode);
+    return 1;
+}
+/* Equals exact_ncs; declines as nc_family_scalar does. */
+PSXGTE_INLINE int fast_ncs(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    return nc_family_scalar(s, cmd, mode, NC_PLAIN, 1);
+}
+
+/* Equals exact_nct; declines as nc_family_scalar does. */
+PSXGTE_INLINE int fast_nct(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    return nc_family_scalar(s, cmd, mode, NC_PLAIN, 3);
+}
+
+/* Equals exact_nccs; declines as nc_family_scalar does. */
+PSXGTE_INLINE int fast_nccs(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    return nc_family_scalar(s, cmd, mode, NC_COLOUR, 1);
+}
+
+/* Equals exact_ncct; declines as nc_family_scalar does. */
+PSXGTE_INLINE int fast_ncct(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    return nc_family_scalar(s, cmd, mode, NC_COLOUR, 3);
+}
+
+/* Equals exact_ncds; declines as nc_family_scalar does. */
+PSXGTE_INLINE int fast_ncds(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    return nc_family_scalar(s, cmd, mode, NC_DEPTH, 1);
+}
+
+/* Equals exact_ncdt; declines as nc_family_scalar does. */
+PSXGTE_INLINE int fast_ncdt(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    return nc_family_scalar(s, cmd, mode, NC_DEPTH, 3);
+}
+
+
+PSXGTE_INLINE int fast_cc(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    unsigned sh = cmd_sh(cmd);
+    int32_t lo = PSXGTE_CMD_LM(cmd) ? 0 : -0x8000;
+    fdirt d = {{0, 0, 0}, {0, 0, 0}};
+    if ((mode & MODE_FLAGS) && !(tr_fits(s, PSXGTE_RBK)))
+        return 0;
+    lightset ls;
+    int32_t mac[3], ir[3];
+    uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    load_lightset(s, &ls, 0, 0);
+    fload_ir(s, ir);
+    flight2(ls.lcm, ls.bk, ir, sh, lo, mac, &d);
+    fcolmul(rgbc, sh, lo, mac, ir, &d);
+    fstore_mac_ir(s, mac, ir);
+    fpush(s, mac, &d, mode);
+    fstore_flag(s, &d, 0, mode);
+    return 1;
+}
+
+PSXGTE_INLINE int fast_cdp(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    unsigned sh = cmd_sh(cmd);
+    int32_t lo = PSXGTE_CMD_LM(cmd) ? 0 : -0x8000;
+    fdirt d = {{0, 0, 0}, {0, 0, 0}};
+    if ((mode & MODE_FLAGS) && !(tr_fits(s, PSXGTE_RBK) & tr_fits(s, PSXGTE_RFC)))
+        return 0;
+    lightset ls;
+    int32_t mac[3], ir[3];
+    uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    int32_t ir0 = s32(s->reg[PSXGTE_IR0]);
+    load_lightset(s, &ls, 0, 1);
+    fload_ir(s, ir);
+    flight2(ls.lcm, ls.bk, ir, sh, lo, mac, &d);
+    fcoldepth(ls.fc, rgbc, ir0, sh, lo, mac, ir, &d);
+    fstore_mac_ir(s, mac, ir);
+    fpush(s, mac, &d, mode);
+    fstore_flag(s, &d, 0, mode);
+    return 1;
+}
+
+PSXGTE_INLINE int fast_dcpl(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    unsigned sh = cmd_sh(cmd);
+    int32_t lo = PSXGTE_CMD_LM(cmd) ? 0 : -0x8000;
+    fdirt d = {{0, 0, 0}, {0, 0, 0}};
+    if ((mode & MODE_FLAGS) && !(tr_fits(s, PSXGTE_RFC)))
+        return 0;
+    int32_t mac[3], ir[3];
+    int64_t fc[3];
+    load_translation(s, PSXGTE_RFC, fc);
+    fload_ir(s, ir);
+    fcoldepth(fc, s->reg[PSXGTE_RGBC], s32(s->reg[PSXGTE_IR0]), sh, lo, mac, ir, &d);
+    fstore_mac_ir(s, mac, ir);
+    fpush(s, mac, &d, mode);
+    fstore_flag(s, &d, 0, mode);
+    return 1;
+}
+
+/* base = colour bytes << 16 (IR fixed at 1.0). */
+PSXGTE_INLINE void fcolour_base(uint32_t colour, int64_t base[3])
+{
+    for (unsigned r = 0; r < 3; r++)
+        base[r] = (int64_t)colour_byte(colour, r) * 65536;
+}
+
+PSXGTE_INLINE int fast_dpcs(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    unsigned sh = cmd_sh(cmd);
+    int32_t lo = PSXGTE_CMD_LM(cmd) ? 0 : -0x8000;
+    fdirt d = {{0, 0, 0}, {0, 0, 0}};
+    if ((mode & MODE_FLAGS) && !(tr_fits(s, PSXGTE_RFC)))
+        return 0;
+    int32_t mac[3], ir[3];
+    int64_t fc[3], base[3];
+    load_translation(s, PSXGTE_RFC, fc);
+    fcolour_base(s->reg[PSXGTE_RGBC], base);
+    fdepthcue(fc, base, s32(s->reg[PSXGTE_IR0]), sh, lo, mac, ir, &d);
+    fstore_mac_ir(s, mac, ir);
+    fpush(s, mac, &d, mode);
+    fstore_flag(s, &d, 0, mode);
+    return 1;
+}
+
+/* Pass k reads RGBk, which the hardware sees as RGB0 after k pushes. */
+PSXGTE_INLINE int fast_dpct(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    unsigned sh = cmd_sh(cmd);
+    int32_t lo = PSXGTE_CMD_LM(cmd) ? 0 : -0x8000;
+    fdirt d = {{0, 0, 0}, {0, 0, 0}};
+    if ((mode & MODE_FLAGS) && !(tr_fits(s, PSXGTE_RFC)))
+        return 0;
+    int32_t mac[3], ir[3];
+    int64_t fc[3], base[3];
+    int32_t ir0 = s32(s->reg[PSXGTE_IR0]);
+    load_translation(s, PSXGTE_RFC, fc);
+    for (unsigned k = 0; k < 3; k++) {
+        fcolour_base(s->reg[PSXGTE_RGB0 + k], base);
+        fdepthcue(fc, base, ir0, sh, lo, mac, ir, &d);
+        fpush_at(s, k, mac, &d, mode);
+    }
+    fstore_mac_ir(s, mac, ir);
+    fstore_flag(s, &d, 0, mode);
+    return 1;
+}
+
+PSXGTE_INLINE int fast_intpl(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    unsigned sh = cmd_sh(cmd);
+    int32_t lo = PSXGTE_CMD_LM(cmd) ? 0 : -0x8000;
+    fdirt d = {{0, 0, 0}, {0, 0, 0}};
+    if ((mode & MODE_FLAGS) && !(tr_fits(s, PSXGTE_RFC)))
+        return 0;
+    int32_t mac[3], ir[3];
+    int64_t fc[3], base[3];
+    load_translation(s, PSXGTE_RFC, fc);
+    fload_ir(s, ir);
+    for (unsigned r = 0; r < 3; r++)
+        base[r] = (int64_t)ir[r] * 4096;
+    fdepthcue(fc, base, s32(s->reg[PSXGTE_IR0]), sh, lo, mac, ir, &d);
+    fstore_mac_ir(s, mac, ir);
+    fpush(s, mac, &d, mode);
+    fstore_flag(s, &d, 0, mode);
+    return 1;
+}
+
+#if PSXGTE_I_LANES
+/* SSE2 bodies (x86/sse2_lanes.h): the same order of operations in channel
+ * lanes. Results are stored only once the command is known to be exact on
+ * this path; otherwise it is redone on its full path. */
+
+/* NC in lanes: IR = limB(LLM * Vk), MAC = BK + LCM * IR. */
+PSXGTE_INLINE __m128i vnc(const psxgte_state *s, const vmat *llm, const vmat *lcm, __m128i bk,
+                          unsigned k, vctx *c, __m128i *ir, __m128i *packed)
+{
+    __m128i xy, z, p;
+    vload_vector(s, k, &xy, &z);
+    (void)vlimit_c(_mm_sra_epi32(vmatvec(llm, xy, z, c), c->sh), c, &p);
+    vpairs(p, &xy, &z);
+    __m128i mac = vshift_tr(bk, vmatvec(lcm, xy, z, c), c);
+    *ir = vlimit_c(mac, c, packed);
+    return mac;
+}
+
+/* BK + LCM * IR from the IR registers (CC, CDP). */
+PSXGTE_INLINE __m128i vlight_colour(const psxgte_state *s, const vmat *lcm, __m128i bk, vctx *c,
+                                    __m128i *ir, __m128i *packed)
+{
+    __m128i xy, z;
+    vpairs(vload_ir_packed(s), &xy, &z);
+    __m128i mac = vshift_tr(bk, vmatvec(lcm, xy, z, c), c);
+    *ir = vlimit_c(mac, c, packed);
+    return mac;
+}
+
+/* MAC = (C * IR) << 4 >> sh, IR = limB(MAC). */
+PSXGTE_INLINE __m128i vcolmul(uint32_t rgbc, vctx *c, __m128i *ir, __m128i *packed)
+{
+    __m128i mac = _mm_sra_epi32(vcolour_times(rgbc, *ir), c->sh);
+    *ir = vlimit_c(mac, c, packed);
+    return mac;
+}
+
+/* IR0 in lanes 0..2, lane 3 zero: the depth cue multiplies only the low
+ * word of each lane by it (the other word of the pair is zero). */
+PSXGTE_INLINE __m128i vir0(const psxgte_state *s)
+{
+    return _mm_shuffle_epi32(_mm_cvtsi32_si128((int)s->reg[PSXGTE_IR0]), 0x40);
+}
+
+/* The NC family in SSE2 (kind and passes constants of each caller); the
+ * three colours of a triple go straight into RGB0..2. */
+PSXGTE_INLINE int nc_family_lanes(psxgte_state *s, uint32_t cmd, unsigned mode, int kind,
+                                 unsigned passes)
+{
+    vctx c;
+    vctx_init(&c, cmd);
+    __m128i mac, ir, p;
+    (void)p;
+    __m128i macs[3];
+    uint32_t cols[3];
+    vmat llm = vload_matrix(s, MAT_LLM), lcm = vload_matrix(s, MAT_LCM);
+    __m128i bk = vload_tr(s, PSXGTE_RBK, &c, mode);
+    __m128i fc = kind == NC_DEPTH ? vload_tr(s, PSXGTE_RFC, &c, mode) : _mm_setzero_si128();
+    __m128i ir0 = kind == NC_DEPTH ? vir0(s) : _mm_setzero_si128();
+    uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    for (unsigned k = 0; k < passes; k++) {
+        mac = vnc(s, &llm, &lcm, bk, k, &c, &ir, &p);
+        if (kind == NC_COLOUR)
+            mac = vcolmul(rgbc, &c, &ir, &p);
+        else if (kind == NC_DEPTH)
+            mac = vdepthcue(fc, vcolour_times(rgbc, ir), ir0, &c, &ir, &p);
+        macs[k] = mac;
+        cols[k] = vcolour(mac, rgbc, &c);
+    }
+    if (vneed_full(&c)) {
+        return 0;
+    }
+    if (passes == 3)
+        for (unsigned k = 0; k < 3; k++)
+            vpush_at(s, k, macs[k], cols[k], mode);
+    vstore_mac_ir(s, mac, ir);
+    if (passes == 1)
+        vpush(s, mac, cols[0], mode);
+    vstore_flag(s, &c, mode);
+    return 1;
+}
+/* Equals exact_ncs; declines as nc_family_lanes does. */
+PSXGTE_INLINE int lanes_ncs(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    return nc_family_lanes(s, cmd, mode, NC_PLAIN, 1);
+}
+
+/* Equals exact_nct; declines as nc_family_lanes does. */
+PSXGTE_INLINE int lanes_nct(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    return nc_family_lanes(s, cmd, mode, NC_PLAIN, 3);
+}
+
+/* Equals exact_nccs; declines as nc_family_lanes does. */
+PSXGTE_INLINE int lanes_nccs(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    return nc_family_lanes(s, cmd, mode, NC_COLOUR, 1);
+}
+
+/* Equals exact_ncct; declines as nc_family_lanes does. */
+PSXGTE_INLINE int lanes_ncct(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    return nc_family_lanes(s, cmd, mode, NC_COLOUR, 3);
+}
+
+/* Equals exact_ncds; declines as nc_family_lanes does. */
+PSXGTE_INLINE int lanes_ncds(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    return nc_family_lanes(s, cmd, mode, NC_DEPTH, 1);
+}
+
+/* Equals exact_ncdt; declines as nc_family_lanes does. */
+PSXGTE_INLINE int lanes_ncdt(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    return nc_family_lanes(s, cmd, mode, NC_DEPTH, 3);
+}
+
+
+PSXGTE_INLINE int lanes_cc(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    vctx c;
+    vctx_init(&c, cmd);
+    __m128i mac, ir, p;
+    (void)p;
+    vmat lcm = vload_matrix_z(s, MAT_LCM, 1);
+    __m128i bk = vload_tr(s, PSXGTE_RBK, &c, mode);
+    uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    (void)vlight_colour(s, &lcm, bk, &c, &ir, &p);
+    mac = vcolmul(rgbc, &c, &ir, &p);
+    uint32_t col = vcolour(mac, rgbc, &c);
+    if (vneed_full(&c))
+        return 0;
+    vstore_mac_ir(s, mac, ir);
+    vpush(s, mac, col, mode);
+    vstore_flag(s, &c, mode);
+    return 1;
+}
+
+PSXGTE_INLINE int lanes_cdp(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    vctx c;
+    vctx_init(&c, cmd);
+    __m128i mac, ir, p;
+    (void)p;
+    vmat lcm = vload_matrix_z(s, MAT_LCM, 1);
+    __m128i bk = vload_tr(s, PSXGTE_RBK, &c, mode);
+    __m128i fc = vload_tr(s, PSXGTE_RFC, &c, mode);
+    uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    (void)vlight_colour(s, &lcm, bk, &c, &ir, &p);
+    mac = vdepthcue(fc, vcolour_times(rgbc, ir), vir0(s), &c, &ir, &p);
+    uint32_t col = vcolour(mac, rgbc, &c);
+    if (vneed_full(&c))
+        return 0;
+    vstore_mac_ir(s, mac, ir);
+    vpush(s, mac, col, mode);
+    vstore_flag(s, &c, mode);
+    return 1;
+}
+
+PSXGTE_INLINE int lanes_dcpl(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    vctx c;
+    vctx_init(&c, cmd);
+    __m128i mac, ir, p;
+    (void)p;
+    __m128i fc = vload_tr(s, PSXGTE_RFC, &c, mode);
+    uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    ir = vload_ir(s, &p);
+    mac = vdepthcue(fc, vcolour_times(rgbc, ir), vir0(s), &c, &ir, &p);
+    uint32_t col = vcolour(mac, rgbc, &c);
+    if (vneed_full(&c))
+        return 0;
+    vstore_mac_ir(s, mac, ir);
+    vpush(s, mac, col, mode);
+    vstore_flag(s, &c, mode);
+    return 1;
+}
+
+PSXGTE_INLINE int lanes_dpcs(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    vctx c;
+    vctx_init(&c, cmd);
+    __m128i mac, ir, p;
+    (void)p;
+    __m128i fc = vload_fc_bytes(s, &c, mode);
+    uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    mac = vdepthcue_a(fc, _mm_slli_epi32(vbytes(rgbc), 16), 1, vir0(s), &c, &ir, &p);
+    uint32_t col = vcolour_code(mac, rgbc, &c);
+    if (vneed_full(&c))
+        return 0;
+    vstore_mac_ir(s, mac, ir);
+    vpush(s, mac, col, mode);
+    vstore_flag(s, &c, mode);
+    return 1;
+}
+
+/* Pass k reads RGBk, which the hardware sees as RGB0 after k pushes. */
+PSXGTE_INLINE int lanes_dpct(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    vctx c;
+    vctx_init(&c, cmd);
+    __m128i mac, ir, p;
+    (void)p;
+    __m128i macs[3];
+    uint32_t cols[3];
+    __m128i fc = vload_fc_bytes(s, &c, mode);
+    __m128i ir0 = vir0(s);
+    uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    for (unsigned k = 0; k < 3; k++) {
+        __m128i base = _mm_slli_epi32(vbytes(s->reg[PSXGTE_RGB0 + k]), 16);
+        macs[k] = mac = vdepthcue_a(fc, base, 1, ir0, &c, &ir, &p);
+        cols[k] = vcolour(mac, rgbc, &c);
+    }
+    if (vneed_full(&c))
+        return 0;
+    for (unsigned k = 0; k < 3; k++)
+        vpush_at(s, k, macs[k], cols[k], mode);
+    vstore_mac_ir(s, mac, ir);
+    vstore_flag(s, &c, mode);
+    return 1;
+}
+
+PSXGTE_INLINE int lanes_intpl(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    vctx c;
+    vctx_init(&c, cmd);
+    __m128i mac, ir, p;
+    (void)p;
+    __m128i fc = vload_tr(s, PSXGTE_RFC, &c, mode);
+    ir = vload_ir(s, &p);
+    mac = vdepthcue(fc, _mm_slli_epi32(ir, 12), vir0(s), &c, &ir, &p);
+    uint32_t col = vcolour(mac, s->reg[PSXGTE_RGBC], &c);
+    if (vneed_full(&c))
+        return 0;
+    vstore_mac_ir(s, mac, ir);
+    vpush(s, mac, col, mode);
+    vstore_flag(s, &c, mode);
+    return 1;
+}
+#endif
+
+#endif
