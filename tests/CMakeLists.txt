@@ -1,4 +1,20 @@
 set(VEC_DIR ${PROJECT_SOURCE_DIR}/vectors)
+
+# ctest runs a target through CMAKE_CROSSCOMPILING_EMULATOR by itself, but
+# not a program started by sh or a cmake -P script: those get the emulator
+# (empty in a native build) as PSXGTE_EMU, or the CLI as CLI.
+set(PSXGTE_EMU ${CMAKE_CROSSCOMPILING_EMULATOR})
+set(CLI ${PSXGTE_EMU} $<TARGET_FILE:psxgte_cli>)
+string(REPLACE ";" " " PSXGTE_EMU_SH "${PSXGTE_EMU}")
+# The nested builds below and the consumer projects need the toolchain file
+# by absolute path (a relative one is relative to this build tree).
+set(PSXGTE_TOOLCHAIN)
+if(CMAKE_TOOLCHAIN_FILE)
+  get_filename_component(PSXGTE_TOOLCHAIN ${CMAKE_TOOLCHAIN_FILE} ABSOLUTE BASE_DIR ${CMAKE_BINARY_DIR})
+  if(NOT EXISTS ${PSXGTE_TOOLCHAIN})
+    get_filename_component(PSXGTE_TOOLCHAIN ${CMAKE_TOOLCHAIN_FILE} ABSOLUTE BASE_DIR ${PROJECT_SOURCE_DIR})
+  endif()
+endif()
 set(VEC_FILES
   ${VEC_DIR}/ps1-tests-gte.vec
   ${VEC_DIR}/psx-hardware-tests.vec
@@ -16,36 +32,54 @@ set(EXPECT_SH ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
 set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/bad)
 foreach(bad truncated badhex reg64 opcode overlong empty binary garbage opcode26 nocases)
   add_test(NAME check.bad.${bad}
-    COMMAND ${EXPECT_SH} 2 "^${BAD}/${bad}\\.vec:[0-9]+: " $<TARGET_FILE:psxgte_cli> check ${BAD}/${bad}.vec)
+    COMMAND sh ${EXPECT_SH} 2 "^${BAD}/${bad}\\.vec:[0-9]+: " ${CLI} check ${BAD}/${bad}.vec)
 endforeach()
 add_test(NAME check.bad.missing_file
-  COMMAND ${EXPECT_SH} 2 "^${BAD}/no-such\\.vec:0: cannot open" $<TARGET_FILE:psxgte_cli> check ${BAD}/no-such.vec)
+  COMMAND sh ${EXPECT_SH} 2 "^${BAD}/no-such\\.vec:0: cannot open" ${CLI} check ${BAD}/no-such.vec)
 add_test(NAME check.bad.unknown_option
-  COMMAND ${EXPECT_SH} 2 "unknown option" $<TARGET_FILE:psxgte_cli> check --bogus ${VEC_DIR}/psx-hardware-tests.vec)
+  COMMAND sh ${EXPECT_SH} 2 "unknown option" ${CLI} check --bogus ${VEC_DIR}/psx-hardware-tests.vec)
 add_test(NAME check.bad.unknown_filter
-  COMMAND ${EXPECT_SH} 2 "unknown opcode 'FOO'" $<TARGET_FILE:psxgte_cli> check --opcode FOO ${VEC_DIR}/psx-hardware-tests.vec)
+  COMMAND sh ${EXPECT_SH} 2 "unknown opcode 'FOO'" ${CLI} check --opcode FOO ${VEC_DIR}/psx-hardware-tests.vec)
 # A bad file among good ones: nothing is reported for the good ones either.
 add_test(NAME check.bad.no_partial_report
-  COMMAND ${EXPECT_SH} 2 "^${BAD}/badhex\\.vec:2: value '0000000g' is not hex$" $<TARGET_FILE:psxgte_cli> check ${VEC_DIR}/psx-hardware-tests.vec ${BAD}/badhex.vec)
+  COMMAND sh ${EXPECT_SH} 2 "^${BAD}/badhex\\.vec:2: value '0000000g' is not hex$" ${CLI} check ${VEC_DIR}/psx-hardware-tests.vec ${BAD}/badhex.vec)
 
 # Filters and failure reports.
 add_test(NAME check.filter.ncds
-  COMMAND ${EXPECT_SH} 0 "^50 passed, 0 failed$" $<TARGET_FILE:psxgte_cli> check --opcode NCDS ${VEC_DIR}/ps1-tests-gte.vec)
+  COMMAND sh ${EXPECT_SH} 0 "^50 passed, 0 failed$" ${CLI} check --opcode NCDS ${VEC_DIR}/ps1-tests-gte.vec)
 add_test(NAME check.filter.none
-  COMMAND ${EXPECT_SH} 0 "^50 passed, 0 failed$" $<TARGET_FILE:psxgte_cli> check -q --opcode none ${VEC_DIR}/ps1-tests-gte.vec)
+  COMMAND sh ${EXPECT_SH} 0 "^50 passed, 0 failed$" ${CLI} check -q --opcode none ${VEC_DIR}/ps1-tests-gte.vec)
 add_test(NAME check.failure_report
-  COMMAND ${EXPECT_SH} 1 "^  FLAG     expected 80400000, actual 00400000; missing: ERROR$" $<TARGET_FILE:psxgte_cli> check ${CMAKE_CURRENT_SOURCE_DIR}/data/wrong-flag.vec)
+  COMMAND sh ${EXPECT_SH} 1 "^  FLAG     expected 80400000, actual 00400000; missing: ERROR$" ${CLI} check ${CMAKE_CURRENT_SOURCE_DIR}/data/wrong-flag.vec)
 add_test(NAME check.failure_summary
-  COMMAND ${EXPECT_SH} 1 "^1 passed, 1 failed$" $<TARGET_FILE:psxgte_cli> check ${CMAKE_CURRENT_SOURCE_DIR}/data/wrong-flag.vec)
+  COMMAND sh ${EXPECT_SH} 1 "^1 passed, 1 failed$" ${CLI} check ${CMAKE_CURRENT_SOURCE_DIR}/data/wrong-flag.vec)
+
+# A C test program on the one harness (test_util.h): strict C99, the
+# project's warnings, the tests folder on the include path.
+function(psxgte_c_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;DEFS;ARGS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  set_target_properties(${name} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+  target_compile_options(${name} PRIVATE ${PSXGTE_WARNINGS})
+  target_compile_definitions(${name} PRIVATE _POSIX_C_SOURCE=200809L ${T_DEFS})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${T_LIBS})
+  if(PSXGTE_LIBM)
+    target_link_libraries(${name} PRIVATE ${PSXGTE_LIBM}) # the harness uses sqrt and lround
+  endif()
+endfunction()
 
 # Unit tests.
-foreach(t test_regs test_decisions readme_example)
-  add_executable(${t} ${t}.c)
-  target_link_libraries(${t} PRIVATE psxgte)
-  set_target_properties(${t} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-  target_compile_options(${t} PRIVATE ${PSXGTE_WARNINGS})
+foreach(t test_regs test_decisions)
+  psxgte_c_test(${t} SOURCES ${t}.c LIBS psxgte_tools)
   add_test(NAME unit.${t} COMMAND ${t})
 endforeach()
+# The README's example as printed there (it does not use the harness).
+add_executable(readme_example readme_example.c)
+target_link_libraries(readme_example PRIVATE psxgte)
+set_target_properties(readme_example PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+target_compile_options(readme_example PRIVATE ${PSXGTE_WARNINGS})
+add_test(NAME unit.readme_example COMMAND readme_example)
 
 # The public header alone, as strict C99 and (when a C++ compiler exists) C++.
 add_library(header_c99 OBJECT header_c99.c)
@@ -53,7 +87,14 @@ target_link_libraries(header_c99 PRIVATE psxgte)
 set_target_properties(header_c99 PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 target_compile_options(header_c99 PRIVATE -Wall -Wextra -Wpedantic -pedantic-errors -Werror)
 include(CheckLanguage)
-check_language(CXX)
+if(CMAKE_CROSSCOMPILING AND NOT CMAKE_CXX_COMPILER)
+  # check_language would find the host's C++ compiler
+  add_test(NAME unit.header_cxx COMMAND ${CMAKE_COMMAND} -E echo
+    "skipped: the toolchain file names no C++ compiler")
+  set_tests_properties(unit.header_cxx PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
+else()
+  check_language(CXX)
+endif()
 if(CMAKE_CXX_COMPILER)
   enable_language(CXX)
   add_executable(header_cxx header_cxx.cpp)
@@ -68,11 +109,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/integration.cmake)
 
 # ---------------------------------------------------------------- scenes
 # Unit tests of the scene tools, plus a re-execution of the golden traces.
-add_executable(test_scene test_scene.c)
-set_target_properties(test_scene PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-target_compile_options(test_scene PRIVATE ${PSXGTE_WARNINGS})
-target_compile_definitions(test_scene PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(test_scene PRIVATE psxgte_tools)
+psxgte_c_test(test_scene SOURCES test_scene.c LIBS psxgte_tools)
 file(GLOB SCENE_EXAMPLES ${PROJECT_SOURCE_DIR}/examples/scenes/*.scene)
 set(SCENE_GOLDEN_DIR ${CMAKE_CURRENT_SOURCE_DIR}/golden/scenes)
 set(SCENE_GOLDEN_TRACES)
@@ -80,47 +117,50 @@ foreach(scene ${SCENE_EXAMPLES})
   get_filename_component(stem ${scene} NAME_WE)
   list(APPEND SCENE_GOLDEN_TRACES ${SCENE_GOLDEN_DIR}/${stem}.trace)
   add_test(NAME scene.golden.${stem}
-    COMMAND ${CMAKE_COMMAND} -DPSXGTE=$<TARGET_FILE:psxgte_cli> -DSCENE=${scene}
+    COMMAND ${CMAKE_COMMAND} -DPSXGTE=$<TARGET_FILE:psxgte_cli> "-DEMU=${PSXGTE_EMU}" -DSCENE=${scene}
             -DGOLDEN=${SCENE_GOLDEN_DIR}/${stem} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scene-${stem}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/scene_golden.cmake)
   # 'psxgte replay' checks every read of the golden trace, and 'psxgte
   # needs' must list exactly the commands the scene's "# needs:" line names
   # (when those commands are built in)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/tools/cmd_replay.c)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/tools/cli/cmd_replay.c)
     add_test(NAME scene.replay.${stem}
       COMMAND psxgte_cli replay ${SCENE_GOLDEN_DIR}/${stem}.trace)
   endif()
   file(STRINGS ${scene} needs REGEX "^# needs: ")
-  if(EXISTS ${PROJECT_SOURCE_DIR}/tools/cmd_needs.c AND needs)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/tools/cli/cmd_needs.c AND needs)
     string(REGEX REPLACE "^# needs: " "" needs "${needs}")
     string(REPLACE " " "." needs "${needs}")
     add_test(NAME scene.needs.${stem}
       COMMAND psxgte_cli needs ${SCENE_GOLDEN_DIR}/${stem}.trace)
     set_tests_properties(scene.needs.${stem} PROPERTIES
-      PASS_REGULAR_EXPRESSION "PSXGTE_COMMANDS=${needs}(\n|$)")
+      PASS_REGULAR_EXPRESSION "PSXGTE_COMMANDS=${needs}(\r?\n|$)")
   endif()
 endforeach()
 add_test(NAME scene.unit COMMAND test_scene ${SCENE_GOLDEN_TRACES})
-set_tests_properties(scene.unit PROPERTIES PASS_REGULAR_EXPRESSION "all passed")
 file(GLOB SCENE_BAD ${CMAKE_CURRENT_SOURCE_DIR}/scenes/bad/*.scene)
 foreach(scene ${SCENE_BAD})
   get_filename_component(stem ${scene} NAME_WE)
   add_test(NAME scene.bad.${stem}
-    COMMAND ${CMAKE_COMMAND} -DPSXGTE=$<TARGET_FILE:psxgte_cli> -DSCENE=${scene}
+    COMMAND ${CMAKE_COMMAND} -DPSXGTE=$<TARGET_FILE:psxgte_cli> "-DEMU=${PSXGTE_EMU}" -DSCENE=${scene}
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bad-${stem}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/scene_bad.cmake)
 endforeach()
 add_test(NAME scene.unwritable
-  COMMAND ${CMAKE_COMMAND} -DPSXGTE=$<TARGET_FILE:psxgte_cli>
+  COMMAND ${CMAKE_COMMAND} -DPSXGTE=$<TARGET_FILE:psxgte_cli> "-DEMU=${PSXGTE_EMU}"
           -DSCENE=${PROJECT_SOURCE_DIR}/examples/scenes/cube-saturate.scene
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/unwritable
           -P ${CMAKE_CURRENT_SOURCE_DIR}/scene_unwritable.cmake)
-add_test(NAME scene.usage COMMAND psxgte_cli scene)
-set_tests_properties(scene.usage PROPERTIES WILL_FAIL ON)
+# No scene file: exit 2 with the usage text, nothing written.
+add_test(NAME scene.usage
+  COMMAND sh ${EXPECT_SH} 2 "^usage: psxgte scene FILE \\[--trace OUT\\] \\[--image OUT\\.png\\]$"
+          ${CLI} scene)
 
 # ---------------------------------------------------------------- traces
 set(TRACE_DATA ${PROJECT_SOURCE_DIR}/tests/data)
-set(EXPECT ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:psxgte_cli>)
+# EMU |-separated like ARGS: EXPECT is a list, a ; would split it
+string(REPLACE ";" "|" emu "${PSXGTE_EMU}")
+set(EXPECT ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:psxgte_cli> "-DEMU=${emu}")
 set(EXPECT_SCRIPT -P ${PROJECT_SOURCE_DIR}/tests/expect.cmake)
 
 # Every .vec file replays as a trace with exactly the totals of 'check'.
@@ -143,8 +183,8 @@ add_test(NAME trace.fifo
   COMMAND ${EXPECT} "-DARGS=replay|${TRACE_DATA}/fifo.trace"
           "-DOUT1=^8 passed, 0 failed\n$" ${EXPECT_SCRIPT})
 add_test(NAME trace.stdin
-  COMMAND sh -c "$<TARGET_FILE:psxgte_cli> replay - < ${TRACE_DATA}/fifo.trace")
-set_tests_properties(trace.stdin PROPERTIES PASS_REGULAR_EXPRESSION "^8 passed, 0 failed\n$")
+  COMMAND sh -c "${PSXGTE_EMU_SH} $<TARGET_FILE:psxgte_cli> replay - < ${TRACE_DATA}/fifo.trace")
+set_tests_properties(trace.stdin PROPERTIES PASS_REGULAR_EXPRESSION "^8 passed, 0 failed\r?\n$")
 
 # A failing trace: the diagnostic itself is checked.
 add_test(NAME trace.fail_report
@@ -182,6 +222,7 @@ foreach(bad
     "field_range.trace:1:9: field sf='2' out of range"
     "cmd_wide.trace:1:5: command word wider than 25 bits"
     "truncated.trace:2:11: truncated"
+    "extra.trace:2:9: unexpected text '4'"
     "truncated.vec:3:1: file ends inside case 'a'"
     "garbage.bin:1:[0-9]+: binary data")
   string(REGEX MATCH "^[^:]+" file "${bad}")
@@ -220,21 +261,36 @@ add_test(NAME trace.held_report
 add_test(NAME trace.stream_report
   COMMAND ${EXPECT} "-DARGS=replay|--stream|${TRACE_DATA}/fail.trace|${TRACE_DATA}/bad/unknown_reg.trace"
           -DRC=2 "-DOUT1=fail\\.trace:24: wrong:  RGB0 " "-DNOT1=passed" ${EXPECT_SCRIPT})
-# The benchmark runs (its figures are not checked: it is not a timed test).
+# The benchmark: its counts are those of the file (size from CMake, 79
+# statements and 8 commands in fifo.trace), each phase reports a time, a
+# rate and its ratio to tokenising. The times themselves are not checked:
+# this is not a timed test.
+file(SIZE ${TRACE_DATA}/fifo.trace fifo_bytes)
+set(bench_row "[0-9]+\\.[0-9]+ ms +[0-9]+\\.[0-9]+ MB/s +[0-9]+ commands/s +[0-9]+\\.[0-9]+x tokenise\n")
 add_test(NAME trace.bench_runs
   COMMAND ${EXPECT} "-DARGS=replay|--bench|${TRACE_DATA}/fifo.trace"
-          "-DOUT1=^bench: 1 file\\(s\\)" "-DOUT2=replay \\(parse \\+ execute\\)" ${EXPECT_SCRIPT})
+          "-DOUT1=^bench: 1 file\\(s\\), ${fifo_bytes} bytes, [1-9][0-9]* tokens, 79 statements, 8 commands\n"
+          "-DOUT2=\n  read \\+ tokenise +${bench_row}"
+          "-DOUT3=\n  parse only +${bench_row}"
+          "-DOUT4=\n  replay \\(parse \\+ execute\\) +${bench_row}$" ${EXPECT_SCRIPT})
 
 # ---------------------------------------------------------------- tiers
 # Hand-derived specification cases, then the tier properties (docs/tiers.md)
 # over every vector, those cases and the generated stiff/extreme suite.
 set(SPEC_VEC ${CMAKE_CURRENT_SOURCE_DIR}/spec-boundaries.vec)
 add_test(NAME spec.boundaries COMMAND psxgte_cli check ${SPEC_VEC})
-add_executable(tier_props tier_props.c)
-target_link_libraries(tier_props PRIVATE psxgte_tools)
-set_target_properties(tier_props PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-target_compile_options(tier_props PRIVATE ${PSXGTE_WARNINGS})
+psxgte_c_test(tier_props SOURCES tier_props.c LIBS psxgte_tools)
 add_test(NAME tiers.properties COMMAND tier_props ${VEC_FILES} ${SPEC_VEC})
+# FLOAT against the test's own double evaluation and its error bound on the
+# scene traces; PRECISE colours rounding both ways (test_tier_values.c).
+psxgte_c_test(test_tier_values SOURCES test_tier_values.c LIBS psxgte_tools)
+if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set(PSXGTE_TIER_STATES 300)
+else()
+  set(PSXGTE_TIER_STATES 3000)
+endif()
+add_test(NAME tiers.values
+  COMMAND test_tier_values --states ${PSXGTE_TIER_STATES} ${SCENE_GOLDEN_TRACES} ${VEC_FILES} ${SPEC_VEC})
 foreach(tier noflags precise)
   add_test(NAME tiers.${tier}.vectors
            COMMAND psxgte_cli check --quiet --tier ${tier} ${VEC_FILES} ${SPEC_VEC})
@@ -248,6 +304,10 @@ endforeach()
 # its psxgte CLI is NAME_CLI.
 function(psxgte_variant_build name)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  set(toolchain)
+  if(PSXGTE_TOOLCHAIN)
+    set(toolchain -DCMAKE_TOOLCHAIN_FILE=${PSXGTE_TOOLCHAIN})
+  endif()
   set(${name}_CLI ${dir}/psxgte${CMAKE_EXECUTABLE_SUFFIX} PARENT_SCOPE)
   add_test(NAME ${name}.build
     COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${PROJECT_SOURCE_DIR} ${dir}
@@ -256,7 +316,7 @@ function(psxgte_variant_build name)
         ${ARGN}
         -DPSXGTE_BUILD_TESTS=OFF -DPSXGTE_BUILD_TOOLS=ON -DPSXGTE_SIZE_VARIANTS=OFF
         -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
-        -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER}
+        -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER} ${toolchain}
         "-DCMAKE_C_FLAGS=${CMAKE_C_FLAGS}"
         "-DCMAKE_EXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
         -DPSXGTE_WERROR=${PSXGTE_WERROR})
@@ -269,15 +329,15 @@ endfunction()
 # vectors as not built.
 psxgte_variant_build(subset -DPSXGTE_COMMANDS=RTPT,NCDT,AVSZ3,NCLIP)
 add_test(NAME subset.passes_its_commands
-  COMMAND ${subset_CLI} check --quiet --opcode RTPT,NCDT,AVSZ3,NCLIP,none ${VEC_FILES} ${SPEC_VEC})
+  COMMAND ${PSXGTE_EMU} ${subset_CLI} check --quiet --opcode RTPT,NCDT,AVSZ3,NCLIP,none ${VEC_FILES} ${SPEC_VEC})
 set_tests_properties(subset.passes_its_commands PROPERTIES FIXTURES_REQUIRED subset
-  PASS_REGULAR_EXPRESSION "^[1-9][0-9]* passed, 0 failed\n$")
+  PASS_REGULAR_EXPRESSION "^[1-9][0-9]* passed, 0 failed\r?\n$")
 add_test(NAME subset.refuses_the_rest
-  COMMAND ${subset_CLI} check --quiet
+  COMMAND ${PSXGTE_EMU} ${subset_CLI} check --quiet
     --opcode 0x00,RTPS,OP,DPCS,INTPL,MVMVA,NCDS,CDP,0x1A,NCCS,CC,NCS,NCT,SQR,DCPL,DPCT,AVSZ4,GPF,GPL,NCCT
     ${VEC_FILES} ${SPEC_VEC})
 set_tests_properties(subset.refuses_the_rest PROPERTIES FIXTURES_REQUIRED subset
-  PASS_REGULAR_EXPRESSION "^0 passed, 0 failed, [1-9][0-9]* not built\n$")
+  PASS_REGULAR_EXPRESSION "^0 passed, 0 failed, [1-9][0-9]* not built\r?\n$")
 if(PSXGTE_SIZE_VARIANTS)
   add_test(NAME subset.code_left_out
     COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:psxgte_size_scene>
@@ -293,33 +353,17 @@ endif()
 psxgte_variant_build(portable -DPSXGTE_NO_SIMD=ON)
 foreach(tier exact noflags)
   add_test(NAME portable.vectors.${tier}
-    COMMAND ${portable_CLI} check --quiet --tier ${tier} ${VEC_FILES} ${SPEC_VEC})
+    COMMAND ${PSXGTE_EMU} ${portable_CLI} check --quiet --tier ${tier} ${VEC_FILES} ${SPEC_VEC})
   set_tests_properties(portable.vectors.${tier} PROPERTIES FIXTURES_REQUIRED portable
-    PASS_REGULAR_EXPRESSION "^[1-9][0-9]* passed, 0 failed\n$")
+    PASS_REGULAR_EXPRESSION "^[1-9][0-9]* passed, 0 failed\r?\n$")
 endforeach()
 
-# Differential test against the frozen reference GTE (tests/ref).
-add_library(psxgte_ref STATIC ref/ref_gte.c)
-target_include_directories(psxgte_ref PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
-set_target_properties(psxgte_ref PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-target_compile_options(psxgte_ref PRIVATE ${PSXGTE_WARNINGS})
-add_executable(test_diff test_diff.c)
-set_target_properties(test_diff PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-target_compile_options(test_diff PRIVATE ${PSXGTE_WARNINGS})
-target_link_libraries(test_diff PRIVATE psxgte_ref psxgte_tools m)
-if(CMAKE_BUILD_TYPE STREQUAL "Debug")
-  set(PSXGTE_DIFF_STATES 4000)
-else()
-  set(PSXGTE_DIFF_STATES 80000)
-endif()
-add_test(NAME diff.reference COMMAND test_diff --states ${PSXGTE_DIFF_STATES} ${VEC_FILES})
+# The independent oracle: vectors through it alone, and the differential
+# run of random and boundary states against the library.
+add_subdirectory(oracle)
 
 # Decode-once and batch paths against single psxgte_execute calls.
-add_executable(test_diff_decode test_diff_decode.c)
-set_target_properties(test_diff_decode PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-target_compile_options(test_diff_decode PRIVATE ${PSXGTE_WARNINGS})
-target_include_directories(test_diff_decode PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(test_diff_decode PRIVATE psxgte m)
+psxgte_c_test(test_diff_decode SOURCES test_diff_decode.c LIBS psxgte_tools)
 if(CMAKE_BUILD_TYPE STREQUAL "Debug")
   add_test(NAME diff.decode_batch COMMAND test_diff_decode 500)
 else()
@@ -327,13 +371,28 @@ else()
 endif()
 
 # Lighting / triangle batches against single calls, every implementation.
-add_executable(test_batch test_batch.c)
-set_target_properties(test_batch PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-target_compile_options(test_batch PRIVATE ${PSXGTE_WARNINGS})
-target_include_directories(test_batch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(test_batch PRIVATE psxgte_tools m)
+psxgte_c_test(test_batch SOURCES test_batch.c LIBS psxgte_tools)
 if(CMAKE_BUILD_TYPE STREQUAL "Debug")
   add_test(NAME batch.single_calls COMMAND test_batch --rounds 40 ${VEC_FILES})
 else()
   add_test(NAME batch.single_calls COMMAND test_batch --rounds 300 ${VEC_FILES})
+endif()
+
+# Figures of README and docs/ against what this build measures
+# (tools/figures.py; the callgrind figures are checked by .ci/run).
+find_program(PSXGTE_PYTHON3 python3)
+if(PSXGTE_PYTHON3)
+  add_test(NAME figures.cheap
+    COMMAND ${PSXGTE_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/figures.py --check
+      --psxgte $<TARGET_FILE:psxgte_cli> --only vectors,scenes,errors,peers,report)
+  # Sizes are exact for the compiler and flags they name; other builds skip.
+  add_test(NAME figures.sizes
+    COMMAND ${PSXGTE_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/figures.py --check
+      --psxgte $<TARGET_FILE:psxgte_cli> --only sizes)
+  set_tests_properties(figures.sizes PROPERTIES SKIP_RETURN_CODE 77)
+  # The report's plot, checked as SVG and rendered to PNG (report.png here).
+  add_test(NAME report.plot
+    COMMAND ${PSXGTE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/report_plot.py
+      $<TARGET_FILE:psxgte_cli> ${CMAKE_CURRENT_BINARY_DIR}/report-plot)
+  set_tests_properties(report.plot PROPERTIES SKIP_RETURN_CODE 77)
 endif()
