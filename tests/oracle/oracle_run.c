@@ -129,6 +129,18 @@ static void gen_state(writes *w)
         if (reg == PSXGTE_SXY2 && below(8) == 0)
             add(w, PSXGTE_SXYP, pair(extreme));
     }
+    if (below(8) == 0) {
+        /* The divider near its overflow condition: with RT row 3 zero,
+         * SZ3 = TRZ, and H = 2*SZ3 + 1 - d puts the quotient close to
+         * 0x20000 (d = 2: the clamp without flag for some SZ3) or on the
+         * H >= 2*SZ3 boundary (d = 0, 1). */
+        uint32_t z = 1 + below(0x7FFF);
+        uint32_t h = 2 * z + 1 - (below(2) ? below(4) : below(0x400));
+        add(w, PSXGTE_RT31RT32, 0);
+        add(w, PSXGTE_RT33, 0);
+        add(w, PSXGTE_TRZ, z);
+        add(w, PSXGTE_H, h);
+    }
 }
 
 /* Register moves only: random registers in random order, each possibly
