@@ -6,6 +6,8 @@ set(VEC_DIR ${PROJECT_SOURCE_DIR}/vectors)
 set(PSXGTE_EMU ${CMAKE_CROSSCOMPILING_EMULATOR})
 set(CLI ${PSXGTE_EMU} $<TARGET_FILE:psxgte_cli>)
 string(REPLACE ";" " " PSXGTE_EMU_SH "${PSXGTE_EMU}")
+# |-separated for a -D option kept in a list variable, which a ; would split
+string(REPLACE ";" "|" PSXGTE_EMU_BAR "${PSXGTE_EMU}")
 # The nested builds below and the consumer projects need the toolchain file
 # by absolute path (a relative one is relative to this build tree).
 set(PSXGTE_TOOLCHAIN)
@@ -158,9 +160,7 @@ add_test(NAME scene.usage
 
 # ---------------------------------------------------------------- traces
 set(TRACE_DATA ${PROJECT_SOURCE_DIR}/tests/data)
-# EMU |-separated like ARGS: EXPECT is a list, a ; would split it
-string(REPLACE ";" "|" emu "${PSXGTE_EMU}")
-set(EXPECT ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:psxgte_cli> "-DEMU=${emu}")
+set(EXPECT ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:psxgte_cli> "-DEMU=${PSXGTE_EMU_BAR}")
 set(EXPECT_SCRIPT -P ${PROJECT_SOURCE_DIR}/tests/expect.cmake)
 
 # Every .vec file replays as a trace with exactly the totals of 'check'.

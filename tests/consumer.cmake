@@ -5,9 +5,10 @@
 #   MODE=subdir     examples/consumer with psxgte through add_subdirectory
 # C_COMPILER, C_FLAGS and LINK_FLAGS are the parent build's, so a sanitizer
 # build links its consumers the same way; so are TOOLCHAIN (a cross build's
-# toolchain file), EMU (its emulator, which runs every program built) and
-# EXE (the executable suffix).
+# toolchain file), EMU (its emulator, |-separated, which runs every program
+# built) and EXE (the executable suffix).
 cmake_minimum_required(VERSION 3.16)
+string(REPLACE "|" ";" EMU "${EMU}")
 
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
