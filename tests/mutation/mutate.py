@@ -198,6 +198,8 @@ def main():
     ap.add_argument("--file", action="append", default=[], help="only this src/ file")
     ap.add_argument("--work", default=os.path.join(ROOT, "build-mutation"),
                     help="work directory (a copy of the tree and its build)")
+    ap.add_argument("--match", default=None,
+                    help="only mutants whose name matches this regular expression")
     ap.add_argument("--list", action="store_true", help="print the sample and stop")
     ap.add_argument("--min", type=float, default=None,
                     help="exit 1 if the score is below this percentage")
@@ -209,6 +211,8 @@ def main():
     for rel in source_files(ROOT, args.file):
         with open(os.path.join(ROOT, rel), encoding="utf-8") as f:
             allm.extend(enumerate_mutants(rel, f.read()))
+    if args.match:
+        allm = [m for m in allm if re.search(args.match, m["id"])]
     if not allm:
         print("no mutants (no source files matched)", file=sys.stderr)
         return 2
