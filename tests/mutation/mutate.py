@@ -16,6 +16,7 @@ import os
 import random
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -183,14 +184,40 @@ def run(cmd, cwd=None, timeout=None):
         return "timeout", out
 
 
-def copy_tree(src, dst):
-    if os.path.exists(dst):
-        shutil.rmtree(dst)
-    ignore = shutil.ignore_patterns("build*", ".git", "__pycache__")
-    shutil.copytree(src, dst, ignore=ignore, symlinks=True)
+def sync_tree(src, dst):
+    """Make dst a copy of src (build directories and .git left out). Only
+    files whose content differs are written, with a fresh time stamp, so
+    the incremental build redoes exactly what changed, whatever an earlier
+    interrupted run left behind."""
+    skip = lambda name: name.startswith("build") or name in (".git", "__pycache__")
+    seen = set()
+    for d, dirs, names in os.walk(src):
+        dirs[:] = [x for x in dirs if not skip(x)]
+        rel = os.path.relpath(d, src)
+        os.makedirs(os.path.join(dst, rel), exist_ok=True)
+        for n in names:
+            a, b = os.path.join(d, n), os.path.join(dst, rel, n)
+            seen.add(os.path.normpath(os.path.join(rel, n)))
+            with open(a, "rb") as f:
+                data = f.read()
+            old = None
+            if os.path.exists(b):
+                with open(b, "rb") as f:
+                    old = f.read()
+            if old != data:
+                with open(b, "wb") as f:
+                    f.write(data)
+                shutil.copymode(a, b)
+    for d, dirs, names in os.walk(dst):
+        rel = os.path.relpath(d, dst)
+        for n in names:
+            if os.path.normpath(os.path.join(rel, n)) not in seen:
+                os.remove(os.path.join(d, n))
 
 
 def main():
+    # A termination still runs the finally that puts the original file back.
+    signal.signal(signal.SIGTERM, lambda *a: sys.exit(143))
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--count", type=int, default=30, help="mutants to sample (0: all)")
@@ -227,7 +254,16 @@ def main():
 
     tree = os.path.join(args.work, "tree")
     build = os.path.join(args.work, "build")
-    copy_tree(ROOT, tree)
+    sync_tree(ROOT, tree)
+    # A file an earlier run did not get to restore (killed): its content is
+    # back, but its objects may still be the mutant's.
+    pending = os.path.join(args.work, "pending")
+    if os.path.exists(pending):
+        with open(pending, encoding="utf-8") as f:
+            stale = os.path.join(tree, f.read().strip())
+        if os.path.exists(stale):
+            os.utime(stale)
+        os.remove(pending)
     t0 = time.time()
     rc, out = run(["cmake", "-S", tree, "-B", build, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
                    "-DPSXGTE_BUILD_TOOLS=ON", "-DPSXGTE_BUILD_TESTS=ON",
@@ -322,6 +358,8 @@ def main():
             orig = f.read()
         off = m["offset"]
         assert orig[off:off + len(m["old"])] == m["old"], m["id"]
+        with open(pending, "w", encoding="utf-8") as f:
+            f.write(m["file"])
         try:
             with open(path, "w", encoding="utf-8") as f:
                 f.write(orig[:off] + m["new"] + orig[off + len(m["old"]):])
@@ -341,6 +379,7 @@ def main():
         finally:
             with open(path, "w", encoding="utf-8") as f:
                 f.write(orig)
+            os.remove(pending)
         print("[%d] %s: %s:%d: %s" % (i + 1, verdict, m["file"], m["line"], m["id"]), flush=True)
     # Leave the copy built from the original sources for the next run.
     run(build_cmd)
