@@ -42,10 +42,24 @@ int main(void)
             CHECK(psxgte_timing_stall(&t, now) == (uint32_t)cycles, "stall %02x", (unsigned)op);
         }
     }
-    /* psx-spx figures for a few. */
-    CHECK(psxgte_command_cycles(PSXGTE_OP_RTPS) == 15, "RTPS");
-    CHECK(psxgte_command_cycles(PSXGTE_OP_NCDT) == 44, "NCDT");
-    CHECK(psxgte_command_cycles(PSXGTE_OP_SQR) == 5, "SQR");
+    /* Every documented command's cycles, from the table of docs/gte-spec.md
+     * section 6 (psx-spx's figures), and the two aliases of section 8. */
+    static const struct {
+        unsigned op;
+        int cycles;
+    } table[] = {
+        {PSXGTE_OP_RTPS, 15}, {PSXGTE_OP_RTPT, 23},  {PSXGTE_OP_NCLIP, 8}, {PSXGTE_OP_AVSZ3, 5},
+        {PSXGTE_OP_AVSZ4, 6}, {PSXGTE_OP_MVMVA, 8},  {PSXGTE_OP_SQR, 5},   {PSXGTE_OP_OP, 6},
+        {PSXGTE_OP_NCS, 14},  {PSXGTE_OP_NCT, 30},   {PSXGTE_OP_NCCS, 17}, {PSXGTE_OP_NCCT, 39},
+        {PSXGTE_OP_NCDS, 19}, {PSXGTE_OP_NCDT, 44},  {PSXGTE_OP_CC, 11},   {PSXGTE_OP_CDP, 13},
+        {PSXGTE_OP_DCPL, 8},  {PSXGTE_OP_DPCS, 8},   {PSXGTE_OP_DPCT, 17}, {PSXGTE_OP_INTPL, 8},
+        {PSXGTE_OP_GPF, 5},   {PSXGTE_OP_GPL, 5},    {0x00, 15},           {0x1A, 8},
+    };
+    for (size_t i = 0; i < sizeof table / sizeof table[0]; i++)
+        if (psxgte_opcode_built(table[i].op))
+            CHECK(psxgte_command_cycles(table[i].op | 0x1FFFFC0u) == table[i].cycles,
+                  "opcode %02x: %d cycles, documented %d", table[i].op,
+                  psxgte_command_cycles(table[i].op), table[i].cycles);
 
     /* A stall never wraps, however far apart the cycles are. */
     t.busy_until = UINT64_MAX;
