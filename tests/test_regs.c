@@ -211,6 +211,52 @@ static void test_raw(void)
     }
 }
 
+/* What a write (MTC2/CTC2) does beyond a store: SXYP pushes the FIFO,
+ * IRGB sets IR1..3 from its three 5-bit fields. */
+static void model_write(uint32_t m[64], unsigned r, uint32_t v)
+{
+    if (r == PSXGTE_SXYP) {
+        m[PSXGTE_SXY0] = m[PSXGTE_SXY1];
+        m[PSXGTE_SXY1] = m[PSXGTE_SXY2];
+        m[PSXGTE_SXY2] = v;
+    } else if (r == PSXGTE_IRGB) {
+        for (unsigned c = 0; c < 3; c++)
+            m[PSXGTE_IR1 + c] = ((v >> (5 * c)) & 0x1Fu) << 7;
+    } else {
+        model_store(m, r, v);
+    }
+}
+
+/* Random writes through every entry point (psxgte_write, MTC2/CTC2 by
+ * register number), each followed by reads of all registers through
+ * psxgte_read and MFC2/CFC2, against the model. */
+static void test_write_read_model(void)
+{
+    psxgte_state s;
+    uint32_t m[64] = {0};
+    psxgte_reset(&s);
+    for (int i = 0; i < 4000; i++) {
+        unsigned r = test_rand() % 64, how = test_rand() % 2;
+        uint32_t v = test_rng_word(&test_default_rng);
+        if (how == 0)
+            psxgte_write(&s, r, v);
+        else if (r < 32)
+            psxgte_mtc2(&s, r, v);
+        else
+            psxgte_ctc2(&s, r - 32, v);
+        model_write(m, r, v);
+        for (unsigned q = 0; q < 64; q++) {
+            uint32_t want = model_read(m, q);
+            uint32_t got = psxgte_read(&s, q);
+            uint32_t moved = q < 32 ? psxgte_mfc2(&s, q) : psxgte_cfc2(&s, q - 32);
+            CHECK(got == want && moved == want,
+                  "after writing %08x to %s (%s): %s reads %08x, moves %08x, model %08x",
+                  (unsigned)v, psxgte_reg_name(r), how ? "move" : "psxgte_write",
+                  psxgte_reg_name(q), (unsigned)got, (unsigned)moved, (unsigned)want);
+        }
+    }
+}
+
 static void test_moves(void)
 {
     psxgte_state s;
@@ -273,6 +319,7 @@ int main(void)
     test_lzc();
     test_flag_write();
     test_raw();
+    test_write_read_model();
     test_moves();
     test_cop2_words();
     test_names();
