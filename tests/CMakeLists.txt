@@ -346,7 +346,8 @@ endif()
 add_test(NAME diff.reference COMMAND test_diff --states ${PSXGTE_DIFF_STATES} ${VEC_FILES})
 
 # Decode-once and batch paths against single psxgte_execute calls.
-psxgte_c_test(test_diff_decode SOURCES test_diff_decode.c LIBS psxgte_tools)
+psxgte_c_test(test_diff_decode SOURCES test_diff_decode.c LIBS psxgte_tools
+  DEFS PSXGTE_TEST_SPECIALISED=$<BOOL:${PSXGTE_DECODE_SPECIALISED}>)
 if(CMAKE_BUILD_TYPE STREQUAL "Debug")
   add_test(NAME diff.decode_batch COMMAND test_diff_decode 500)
 else()

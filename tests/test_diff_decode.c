@@ -48,8 +48,35 @@ static unsigned mvmva_handlers(psxgte_tier t)
     return distinct;
 }
 
+/* sf and lm built into the handler in the exact and no-flags tiers: over
+ * every opcode's four sf/lm combinations, as many distinct handlers in
+ * both, and more than one per opcode somewhere. */
+static unsigned sf_lm_handlers(psxgte_tier t)
+{
+    unsigned distinct = 0;
+    for (unsigned op = 0; op < 64; op++) {
+        if (op == PSXGTE_OP_MVMVA)
+            continue;
+        psxgte_decoded d[4];
+        for (unsigned f = 0; f < 4; f++) {
+            d[f] = psxgte_decode(PSXGTE_CMD(op, f >> 1, 0, 0, 0, f & 1), t);
+            unsigned g = 0;
+            while (g < f && d[g].run != d[f].run)
+                g++;
+            distinct += g == f;
+        }
+    }
+    return distinct;
+}
+
 static void check_mvmva_resolved(void)
 {
+    /* Without the specialised handlers (PSXGTE_DECODE_SPECIALISED=OFF)
+     * sf and lm are decoded at run time. */
+    unsigned exact_sf = sf_lm_handlers(PSXGTE_TIER_EXACT);
+    if (PSXGTE_TEST_SPECIALISED)
+        CHECK(exact_sf > 63, "sf/lm: %u handlers for 63 opcodes", exact_sf);
+    CHECK_EQ(sf_lm_handlers(PSXGTE_TIER_NOFLAGS), exact_sf);
     if (!psxgte_opcode_built(PSXGTE_OP_MVMVA))
         return;
     unsigned exact = mvmva_handlers(PSXGTE_TIER_EXACT);
