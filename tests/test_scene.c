@@ -12,12 +12,13 @@
 #include <string.h>
 #include <strings.h>
 
-#include "png.h"
+#include "common/util.h"
+#include "formats/png.h"
+#include "formats/tokens.h"
 #include "psxgte.h"
-#include "raster.h"
-#include "scene.h"
+#include "render/raster.h"
+#include "render/scene_gte.h"
 #include "test_util.h"
-#include "util.h"
 
 static uint32_t be32(const uint8_t *p)
 {

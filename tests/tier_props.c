@@ -12,7 +12,7 @@
  * Exit 0 if all hold, 1 otherwise (the first failures are printed).
  * SPDX-License-Identifier: MIT
  */
-#include "stiff.h"
+#include "suites/stiff.h"
 #include "test_util.h"
 
 typedef struct totals {
