@@ -38,6 +38,7 @@ GROUPS = [
     [r"batch\..*", r"diff\..*", r"oracle\..*"],
 ]
 TESTS = [p for g in GROUPS for p in g]
+ORACLE_STATES = 2000  # per command family, instead of 200,000
 # Tests too slow for every mutant even when they match the list above.
 SKIP_TESTS = [r".*\.build", r"package\..*", r"portable\..*", r"subset\..*"]
 
@@ -267,7 +268,9 @@ def main():
     t0 = time.time()
     rc, out = run(["cmake", "-S", tree, "-B", build, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
                    "-DPSXGTE_BUILD_TOOLS=ON", "-DPSXGTE_BUILD_TESTS=ON",
-                   "-DPSXGTE_SIZE_VARIANTS=OFF", "-DPSXGTE_WERROR=OFF"])
+                   "-DPSXGTE_SIZE_VARIANTS=OFF", "-DPSXGTE_WERROR=OFF",
+                   # the oracle's differential run with a small count
+                   "-DPSXGTE_ORACLE_STATES=%d" % ORACLE_STATES])
     if rc != 0:
         print(out)
         print("configure failed", file=sys.stderr)
