@@ -363,7 +363,8 @@ endforeach()
 add_subdirectory(oracle)
 
 # Decode-once and batch paths against single psxgte_execute calls.
-psxgte_c_test(test_diff_decode SOURCES test_diff_decode.c LIBS psxgte_tools)
+psxgte_c_test(test_diff_decode SOURCES test_diff_decode.c LIBS psxgte_tools
+  DEFS PSXGTE_TEST_SPECIALISED=$<BOOL:${PSXGTE_DECODE_SPECIALISED}>)
 if(CMAKE_BUILD_TYPE STREQUAL "Debug")
   add_test(NAME diff.decode_batch COMMAND test_diff_decode 500)
 else()
