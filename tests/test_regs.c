@@ -263,7 +263,9 @@ static void test_moves_match_write(void)
                             psxgte_mtc2_inline(&got, field, values[v]);
                         else
                             psxgte_mtc2(&got, field, values[v]);
-                        CHECK(memcmp(got.reg, want.reg, sizeof want.reg) == 0);
+                        CHECK(memcmp(got.reg, want.reg, sizeof want.reg) == 0,
+                              "%s%s to register %u, value 0x%08x", ctrl ? "ctc2" : "mtc2",
+                              form ? "_inline" : "", n, (unsigned)values[v]);
                     }
                 }
                 busy_state(&got, n * 31u + (unsigned)v);
