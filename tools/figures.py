@@ -10,6 +10,8 @@ markdown,
 produced here from a command of the repository:
 
     vectors       psxgte check --quiet vectors/*.vec          (exact)
+    scenes        psxgte scene + psxgte needs per bundled scene (exact; the
+                  region is in cmake/PsxgteSceneSubsets.cmake)
     errors        psxgte report: float / precise error table   (exact)
     sizes         psxgte report: library and program sizes     (exact, one compiler)
     peers         tools/peers.csv: the peer comparison         (exact)
@@ -25,7 +27,7 @@ and under another compiler or flags they are skipped with a message.
 
 usage: tools/figures.py [--psxgte build/psxgte] [--check] [--only GROUP,...]
                         [--callgrind-cache DIR]
-  GROUP: cheap (vectors errors sizes peers report), callgrind (the ir.*
+  GROUP: cheap (vectors scenes errors sizes peers report), callgrind (the ir.*
   regions, slow), or region names. Without --check the files are
   rewritten in place. Exit 0 all match (or written), 1 a figure differs,
   2 bad usage or a command failed, 77 (--check) nothing was compared
@@ -463,7 +465,7 @@ def main():
     for d in differ:
         print("figures: " + d)
     if a.check:
-        print("figures: %d regions compared, %d differ, %d skipped"
+        print("figures: %d regions compared, %d differences, %d skipped"
               % (compared, len(differ), len(skipped)))
         if differ:
             print("figures: regenerate with python3 tools/figures.py --only %s" % a.only)
