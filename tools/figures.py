@@ -19,6 +19,7 @@ produced here from a command of the repository:
     ir.decoded    tools/callgrind_table.py --path decoded      (within 2 %)
     ir.batch      tools/callgrind_table.py --batch avx2        (within 2 %)
     ir.batch.sse41 tools/callgrind_table.py --batch sse4.1     (within 2 %)
+    ir.batch.light, ir.batch.triangle   the AVX2 ratios, inline (within 2 %)
 
 docs/report.md, report.csv and report.svg are written by `psxgte report`
 as a whole; --check compares them too, leaving out what the report marks
@@ -48,7 +49,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 REGION = re.compile(r"(<!-- figures:([\w.-]+) -->)(.*?)(<!-- /figures -->)", re.S)
 CMAKE_REGION = re.compile(r"(# figures:([\w.-]+)\n)(.*?)(# /figures)", re.S)
 CHEAP = ["vectors", "scenes", "errors", "sizes", "peers", "report"]
-CALLGRIND = ["ir.execute", "ir.decoded", "ir.batch", "ir.batch.sse41"]
+CALLGRIND = ["ir.execute", "ir.decoded", "ir.batch", "ir.batch.sse41", "ir.batch.light",
+             "ir.batch.triangle"]
 TOLERANCE = {name: 0.02 for name in CALLGRIND}
 
 
@@ -275,6 +277,24 @@ def gen_ir_batch_sse41(src):
                  "lrrrrrr")
 
 
+def ratio_range(rows, key):
+    v = [float(r[key]) for r in rows]
+    lo, hi = "%.1f" % min(v), "%.1f" % max(v)
+    return lo if lo == hi else "%s-%s" % (lo, hi)
+
+
+def gen_ir_batch_light(src):
+    rows = [r for r in src.callgrind("--batch", "avx2") if int(r["command"], 16) != 0x0280030]
+    return "%s (exact) and %s (no-flags)" % (ratio_range(rows, "ratio_exact"),
+                                              ratio_range(rows, "ratio_noflags"))
+
+
+def gen_ir_batch_triangle(src):
+    rows = [r for r in src.callgrind("--batch", "avx2") if int(r["command"], 16) == 0x0280030]
+    return "%s (exact) and %s (no-flags)" % (ratio_range(rows, "ratio_exact"),
+                                              ratio_range(rows, "ratio_noflags"))
+
+
 GENERATORS = {
     "vectors": gen_vectors,
     "scenes": gen_scenes,
@@ -285,6 +305,8 @@ GENERATORS = {
     "ir.decoded": gen_ir_decoded,
     "ir.batch": gen_ir_batch,
     "ir.batch.sse41": gen_ir_batch_sse41,
+    "ir.batch.light": gen_ir_batch_light,
+    "ir.batch.triangle": gen_ir_batch_triangle,
 }
 
 
