@@ -357,7 +357,7 @@ find_program(PSXGTE_PYTHON3 python3)
 if(PSXGTE_PYTHON3)
   add_test(NAME figures.cheap
     COMMAND ${PSXGTE_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/figures.py --check
-      --psxgte $<TARGET_FILE:psxgte_cli> --only vectors,scenes,errors,peers,report)
+      --psxgte $<TARGET_FILE:psxgte_cli> --only vectors,savestate,scenes,errors,peers,report)
   # Sizes are exact for the compiler and flags they name; other builds skip.
   add_test(NAME figures.sizes
     COMMAND ${PSXGTE_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/figures.py --check

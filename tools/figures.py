@@ -10,6 +10,7 @@ markdown,
 produced here from a command of the repository:
 
     vectors       psxgte check --quiet vectors/*.vec          (exact)
+    savestate     PSXGTE_SAVESTATE_SIZE of include/psxgte.h    (exact)
     scenes        psxgte scene + psxgte needs per bundled scene (exact; the
                   region is in cmake/PsxgteSceneSubsets.cmake)
     errors        psxgte report: float / precise error table   (exact)
@@ -28,7 +29,7 @@ and under another compiler or flags they are skipped with a message.
 
 usage: tools/figures.py [--psxgte build/psxgte] [--check] [--only GROUP,...]
                         [--callgrind-cache DIR]
-  GROUP: cheap (vectors scenes errors sizes peers report), callgrind (the ir.*
+  GROUP: cheap (vectors savestate scenes errors sizes peers report), callgrind (the ir.*
   regions, slow), or region names. Without --check the files are
   rewritten in place. Exit 0 all match (or written), 1 a figure differs,
   2 bad usage or a command failed, 77 (--check) nothing was compared
@@ -48,7 +49,7 @@ import tempfile
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 REGION = re.compile(r"(<!-- figures:([\w.-]+) -->)(.*?)(<!-- /figures -->)", re.S)
 CMAKE_REGION = re.compile(r"(# figures:([\w.-]+)\n)(.*?)(# /figures)", re.S)
-CHEAP = ["vectors", "scenes", "errors", "sizes", "peers", "report"]
+CHEAP = ["vectors", "savestate", "scenes", "errors", "sizes", "peers", "report"]
 CALLGRIND = ["ir.execute", "ir.decoded", "ir.batch", "ir.batch.sse41", "ir.batch.light",
              "ir.batch.triangle"]
 TOLERANCE = {name: 0.02 for name in CALLGRIND}
@@ -154,6 +155,15 @@ def report_section(md, name):
 
 def gen_vectors(src):
     return str(src.check())
+
+
+def gen_savestate(src):
+    """PSXGTE_SAVESTATE_SIZE as the header defines it."""
+    with open(os.path.join(ROOT, "include", "psxgte.h")) as f:
+        m = re.search(r"^#define PSXGTE_SAVESTATE_SIZE (\d+)u?$", f.read(), re.M)
+    if not m:
+        raise Failed("include/psxgte.h defines no PSXGTE_SAVESTATE_SIZE")
+    return m.group(1)
 
 
 def gen_scenes(src):
@@ -298,6 +308,7 @@ def gen_ir_batch_triangle(src):
 GENERATORS = {
     "vectors": gen_vectors,
     "scenes": gen_scenes,
+    "savestate": gen_savestate,
     "errors": gen_errors,
     "sizes": gen_sizes,
     "peers": gen_peers,
