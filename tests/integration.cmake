@@ -4,6 +4,14 @@
 
 psxgte_c_test(test_savestate SOURCES test_savestate.c LIBS psxgte_tools)
 add_test(NAME api.savestate COMMAND test_savestate ${VEC_FILES})
+# The x86-64 blob loads on this target, and this target writes it byte for
+# byte (its own blob is left in savestate-written.bin for the other way round).
+psxgte_c_test(test_savestate_xplat SOURCES test_savestate_xplat.c LIBS psxgte)
+set(PSXGTE_X86_BLOB ${CMAKE_CURRENT_SOURCE_DIR}/data/savestate-x86_64)
+add_test(NAME api.savestate.x86_64_loads
+  COMMAND test_savestate_xplat load ${PSXGTE_X86_BLOB}.bin ${PSXGTE_X86_BLOB}.regs)
+add_test(NAME api.savestate.x86_64_written
+  COMMAND test_savestate_xplat same ${PSXGTE_X86_BLOB}.bin ${CMAKE_CURRENT_BINARY_DIR}/savestate-written.bin)
 psxgte_c_test(test_timing SOURCES test_timing.c LIBS psxgte_tools)
 add_test(NAME api.timing COMMAND test_timing)
 psxgte_c_test(test_liveness SOURCES test_liveness.c LIBS psxgte_tools)
@@ -22,8 +30,8 @@ target_compile_options(psxgte_hooks PRIVATE ${PSXGTE_WARNINGS})
 target_compile_definitions(psxgte_hooks PRIVATE PSXGTE_BUILDING ${PSXGTE_SOURCE_DEFS}
   PUBLIC PSXGTE_ENABLE_HOOKS=1)
 # The vector reader again, against this library instead of psxgte.
-add_library(psxgte_hooks_tools STATIC ${PROJECT_SOURCE_DIR}/tools/util.c
-  ${PROJECT_SOURCE_DIR}/tools/vec.c)
+add_library(psxgte_hooks_tools STATIC ${PROJECT_SOURCE_DIR}/tools/common/util.c
+  ${PROJECT_SOURCE_DIR}/tools/formats/vec.c)
 target_include_directories(psxgte_hooks_tools PUBLIC ${PROJECT_SOURCE_DIR}/tools)
 target_link_libraries(psxgte_hooks_tools PUBLIC psxgte_hooks)
 set_target_properties(psxgte_hooks_tools PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
@@ -39,7 +47,7 @@ if(PSXGTE_ENABLE_HOOKS)
 endif()
 add_test(NAME hooks.on COMMAND test_hooks_on ${VEC_FILES})
 add_test(NAME hooks.same_results COMMAND ${CMAKE_COMMAND}
-  -DA=$<TARGET_FILE:test_hooks_on> -DB=$<TARGET_FILE:test_hooks_off>
+  -DA=$<TARGET_FILE:test_hooks_on> -DB=$<TARGET_FILE:test_hooks_off> "-DEMU=${PSXGTE_EMU}"
   "-DARGS=${VEC_FILES}" -P ${CMAKE_CURRENT_SOURCE_DIR}/same_output.cmake)
 
 # ---- exported symbols of the static library and of a shared build
@@ -50,11 +58,17 @@ set_target_properties(psxgte_shared_check PROPERTIES C_STANDARD 99 C_EXTENSIONS 
   C_VISIBILITY_PRESET hidden)
 target_compile_definitions(psxgte_shared_check PRIVATE PSXGTE_BUILDING ${PSXGTE_SOURCE_DEFS}
   PUBLIC PSXGTE_SHARED)
-find_program(PSXGTE_NM NAMES nm llvm-nm)
+# The target's nm (a cross toolchain's own, found by CMake as CMAKE_NM).
+if(CMAKE_NM)
+  set(PSXGTE_NM ${CMAKE_NM})
+else()
+  find_program(PSXGTE_NM NAMES nm llvm-nm)
+endif()
 if(PSXGTE_NM)
   add_test(NAME package.symbols COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.sh
     ${PSXGTE_NM} ${PROJECT_SOURCE_DIR}/include/psxgte.h
-    $<TARGET_FILE:psxgte> $<TARGET_FILE:psxgte_shared_check> $<TARGET_FILE:psxgte_hooks>)
+    $<TARGET_FILE:psxgte> $<TARGET_FILE:psxgte_shared_check> $<TARGET_FILE:psxgte_hooks>
+    ${CMAKE_OBJDUMP})
 endif()
 
 # ---- API reference covers every public function
@@ -68,13 +82,37 @@ add_subdirectory(${PROJECT_SOURCE_DIR}/examples/savestate ${CMAKE_BINARY_DIR}/ex
 add_test(NAME example.interpreter COMMAND psxgte_example_interpreter)
 add_test(NAME example.savestate COMMAND psxgte_example_savestate)
 
+# ---- psxgte bench --against: psxgte wrapped as the other GTE must compute
+# what psxgte computes on every command and the polygon (and print a row
+# for each); the empty implementation as the other side must be caught
+# differing; an object without the interface is refused.
+if(NOT WIN32)
+  set(PSXGTE_BENCH_LIB psxgte_shared_check)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/examples/bench_against ${CMAKE_BINARY_DIR}/examples/bench_against)
+  set(bench_expect ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:psxgte_cli>)
+  set(against_row "[A-Z0-9]+ +0x[0-9A-F][0-9A-F][0-9A-F][0-9A-F][0-9A-F][0-9A-F][0-9A-F] +-?[0-9]+\\.[0-9]+ +-?[0-9]+\\.[0-9]+ +-?[0-9]+\\.[0-9]+\n")
+  string(REPEAT "${against_row}" 23 against_rows)
+  add_test(NAME bench.against
+    COMMAND ${bench_expect} "-DARGS=bench|--against|$<TARGET_FILE:psxgte_bench_wrap>|--empty|$<TARGET_FILE:psxgte_bench_empty>|--iterations|2000|--repeats|3"
+            "-DOUT1=^workload +word +psxgte_ns +other_ns +other/ps\n${against_rows}polygon +0x0000000 [^\n]+\n\\(ns per command[^\n]+\\)\nregisters: identical\n$"
+            -P ${PROJECT_SOURCE_DIR}/tests/expect.cmake)
+  add_test(NAME bench.against_differs
+    COMMAND ${bench_expect} "-DARGS=bench|--against|$<TARGET_FILE:psxgte_bench_empty>|--iterations|100|--repeats|1"
+            -DRC=1 "-DOUT1=\nregisters differ: NCDS, input set 0: [A-Z0-9]+ psxgte [0-9a-f]+, other [0-9a-f]+\n"
+            "-DOUT2=\nregisters: DIFFER\n$" -P ${PROJECT_SOURCE_DIR}/tests/expect.cmake)
+  add_test(NAME bench.against_not_a_gte
+    COMMAND ${bench_expect} "-DARGS=bench|--against|$<TARGET_FILE:psxgte_shared_check>"
+            -DRC=2 "-DERR1=does not define psxgte_bench_reset" -P ${PROJECT_SOURCE_DIR}/tests/expect.cmake)
+endif()
+
 # ---- consumers: installed package (CMake and pkg-config) and add_subdirectory
 set(PSXGTE_TEST_PREFIX ${CMAKE_BINARY_DIR}/test-install)
 set(PSXGTE_CONSUMER_ARGS
   -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${CMAKE_BINARY_DIR}
   -DPREFIX=${PSXGTE_TEST_PREFIX} -DGENERATOR=${CMAKE_GENERATOR}
   -DC_COMPILER=${CMAKE_C_COMPILER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
-  "-DC_FLAGS=${CMAKE_C_FLAGS}" "-DLINK_FLAGS=${CMAKE_EXE_LINKER_FLAGS}")
+  "-DC_FLAGS=${CMAKE_C_FLAGS}" "-DLINK_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+  -DTOOLCHAIN=${PSXGTE_TOOLCHAIN} "-DEMU=${PSXGTE_EMU}" -DEXE=${CMAKE_EXECUTABLE_SUFFIX})
 foreach(mode install package pkgconfig subdir)
   add_test(NAME package.${mode} COMMAND ${CMAKE_COMMAND} -DMODE=${mode}
     ${PSXGTE_CONSUMER_ARGS} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer.cmake)

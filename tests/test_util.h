@@ -15,8 +15,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "formats/vec.h"
 #include "psxgte.h"
-#include "vec.h"
 
 /* ------------------------------------------------------------ checks */
 

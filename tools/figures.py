@@ -18,6 +18,7 @@ produced here from a command of the repository:
     peers         tools/peers.csv: the peer comparison         (exact)
     ir.execute    tools/callgrind_table.py                     (within 2 %)
     ir.decoded    tools/callgrind_table.py --path decoded      (within 2 %)
+    ir.goals      tools/callgrind_table.py --builds default,o2  (within 2 %)
     ir.batch      tools/callgrind_table.py --batch avx2        (within 2 %)
     ir.batch.sse41 tools/callgrind_table.py --batch sse4.1     (within 2 %)
     ir.batch.light, ir.batch.triangle   the AVX2 ratios, inline (within 2 %)
@@ -50,8 +51,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 REGION = re.compile(r"(<!-- figures:([\w.-]+) -->)(.*?)(<!-- /figures -->)", re.S)
 CMAKE_REGION = re.compile(r"(# figures:([\w.-]+)\n)(.*?)(# /figures)", re.S)
 CHEAP = ["vectors", "savestate", "scenes", "errors", "sizes", "peers", "report"]
-CALLGRIND = ["ir.execute", "ir.decoded", "ir.batch", "ir.batch.sse41", "ir.batch.light",
-             "ir.batch.triangle"]
+CALLGRIND = ["ir.execute", "ir.decoded", "ir.goals", "ir.batch", "ir.batch.sse41",
+             "ir.batch.light", "ir.batch.triangle"]
 TOLERANCE = {name: 0.02 for name in CALLGRIND}
 
 
@@ -126,6 +127,8 @@ class Sources:
                         return list(csv.DictReader(f))
             cmd = [sys.executable, os.path.join(ROOT, "tools", "callgrind_table.py"),
                    "--bench", self.psxgte, "--format", "csv"] + list(args)
+            if "--batch" not in args and "--builds" not in args:
+                cmd += ["--builds", "default"]
             p = run(cmd)
             # callgrind_table.py exits 1 when a goal is missed: the figures stand
             if p.returncode not in (0, 1) or not p.stdout.strip():
@@ -231,7 +234,9 @@ def gen_peers(src):
         ratio = own / best
         verdict = "faster" if ratio < 1 else "slower" if ratio > 1 else "level"
         cell = lambda k: p[k] if p[k] else "-"
-        out.append(["%s %s" % (p["command"], p["word"]), cell("duckstation"),
+        name = "%s %s" % (p["command"], p["word"]) if p["word"] else \
+            "a polygon as a game issues it (moves through MTC2/MFC2)"
+        out.append([name, cell("duckstation"),
                     cell("pcsx_rearmed"), cell("pcsx_rearmed_nf"), str(own),
                     "%.2f (%s than %s)" % (ratio, verdict, who) if verdict != "level"
                     else "1.00 (level with %s)" % who])
@@ -240,7 +245,7 @@ def gen_peers(src):
 
 
 def words_table(rows):
-    return [["%s %s" % (mnemonic(r["command"]), r["command"]),
+    return [[r["label"],
              "%.0f" % float(r["exact"]), "%.0f" % float(r["noflags"])] for r in rows]
 
 
@@ -250,13 +255,42 @@ MNEMONICS = {}
 def mnemonic(word):
     if not MNEMONICS:
         for p in read_peers():
-            MNEMONICS[int(p["word"], 16)] = p["command"]
+            if p["word"]:
+                MNEMONICS[int(p["word"], 16)] = p["command"]
     return MNEMONICS.get(int(word, 16), "")
 
 
 def gen_ir_execute(src):
     return table(["command word", "psxgte exact (Ir)", "psxgte no-flags (Ir)"],
                  words_table(src.callgrind()), "lrr")
+
+
+def gen_ir_goals(src):
+    """Every command and the polygon against its goal, default and -O2 builds."""
+    rows = src.callgrind("--builds", "default,o2")
+    order, by = [], {}
+    for r in rows:
+        if r["label"] not in by:
+            order.append(r["label"])
+            by[r["label"]] = {}
+        by[r["label"]][r["build"]] = r
+    out = []
+    for label in order:
+        d, o = by[label]["default"], by[label]["o2"]
+
+        def cell(col, goal):
+            return " / ".join("%.0f%s" % (float(x[col]), "" if float(x[col]) <= goal else " (over)")
+                              for x in (d, o))
+
+        def ratio(col):
+            return " / ".join("%.2f" % float(x[col]) for x in (d, o))
+        ge, gn = int(d["goal_exact"]), int(d["goal_noflags"])
+        out.append([label, "%s (%s)" % (d["peer_exact"], d["peer_who"]), "<= %d" % ge,
+                    cell("exact", ge), ratio("ratio_exact"), d["peer_noflags"], "<= %d" % gn,
+                    cell("noflags", gn), ratio("ratio_noflags")])
+    return table(["command word", "best flagged peer (Ir)", "goal exact",
+                  "psxgte exact default / -O2", "ratio", "rearmed flag-less (Ir)",
+                  "goal no-flags", "psxgte no-flags default / -O2", "ratio"], out, "lrrrrrrrr")
 
 
 def gen_ir_decoded(src):
@@ -314,6 +348,7 @@ GENERATORS = {
     "peers": gen_peers,
     "ir.execute": gen_ir_execute,
     "ir.decoded": gen_ir_decoded,
+    "ir.goals": gen_ir_goals,
     "ir.batch": gen_ir_batch,
     "ir.batch.sse41": gen_ir_batch_sse41,
     "ir.batch.light": gen_ir_batch_light,

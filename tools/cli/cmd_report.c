@@ -1,0 +1,730 @@
+/*
+ * psxgte report: error against run time for every tier and lighting
+ * command, and the library and minimal-program size per configuration
+ * (command subsets, no SIMD, no decode-once).
+ * Writes report.md, report.csv and report.svg into --out DIR.
+ * SPDX-License-Identifier: MIT
+ */
+#include <dirent.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+
+#include "cli/commands.h"
+#include "formats/vec.h"
+#include "psxgte.h"
+#include "report_config.h"
+#include "render/report_plot.h"
+#include "suites/stiff.h"
+#include "formats/vec.h"
+
+/* The lighting commands, with the command word the PS1 SDK issues. */
+static const struct {
+    const char *name;
+    uint32_t word;
+} commands[] = {
+    {"NCDS", 0x0E80413}, {"NCDT", 0x0F80416}, {"NCCS", 0x108041B}, {"NCCT", 0x118043F},
+    {"CDP", 0x1280414},  {"CC", 0x138041C},   {"MVMVA", 0x04A6412}, {"DCPL", 0x0680029},
+    {"DPCS", 0x0780010}, {"DPCT", 0x0F8002A}, {"INTPL", 0x0980011},
+};
+#define NUM_CMDS (sizeof commands / sizeof commands[0])
+
+static const char *const tier_names[PSXGTE_NUM_TIERS] = {"exact", "noflags", "precise",
+                                                          "float"};
+
+enum { SET_HW, SET_SCENE, SET_STIFF, NUM_SETS };
+static const char *const set_names[NUM_SETS] = {"hw", "scene", "stiff"};
+
+/* Errors of one tier against EXACT over one set of cases. */
+typedef struct stats {
+    unsigned long cases, regs, flags; /* registers (not FLAG) and FLAGs differing */
+    double col_max, col_sum;
+    unsigned long col_n;
+    double ir_max, ir_sum;
+    unsigned long ir_n;
+    int not_built;
+} stats;
+
+typedef struct row {
+    stats set[NUM_SETS];
+    double ns, ns_min, ns_max;
+} row;
+
+static row rows[NUM_CMDS][PSXGTE_NUM_TIERS];
+
+#define SCENE_CASES 2000u
+#define TIME_STATES 256u
+#define TIME_REPEATS 15
+#define TIME_ITERS 20000ul
+#define FRACTION_BITS 4u /* what psxgte_precise_colour adds to a colour byte */
+
+static double absd(double x)
+{
+    return x < 0 ? -x : x;
+}
+
+/* Run one case in every tier and add each tier's differences from EXACT. */
+static void measure(stats st[PSXGTE_NUM_TIERS], const psxgte_state *s0, uint32_t cmd)
+{
+    psxgte_state e = *s0;
+    if (psxgte_execute_tier(&e, cmd, PSXGTE_TIER_EXACT) == PSXGTE_NOT_BUILT) {
+        for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++)
+            st[t].not_built = 1;
+        return;
+    }
+    unsigned pushes = gen_colour_pushes(cmd & 0x3Fu);
+    for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++) {
+        psxgte_state s = *s0;
+        stats *x = &st[t];
+        psxgte_execute_tier(&s, cmd, (psxgte_tier)t);
+        x->cases++;
+        for (unsigned r = 0; r < 64; r++) {
+            if (psxgte_read(&s, r) == psxgte_read(&e, r))
+                continue;
+            if (r == PSXGTE_FLAG)
+                x->flags++;
+            else
+                x->regs++;
+        }
+        for (unsigned k = 3 - pushes; k < 3; k++) {
+            float pc[3];
+            uint32_t rgb = psxgte_read(&s, PSXGTE_RGB0 + k);
+            uint32_t ref = psxgte_read(&e, PSXGTE_RGB0 + k);
+            psxgte_precise_colour(&s, k, pc);
+            for (unsigned c = 0; c < 3; c++) {
+                double v = (double)((rgb >> (8 * c)) & 0xFFu);
+                if (t == PSXGTE_TIER_PRECISE) /* the unrounded colour, clamped */
+                    v = pc[c] < 0.0f ? 0.0 : pc[c] > 255.0f ? 255.0 : (double)pc[c];
+                double d = absd(v - (double)((ref >> (8 * c)) & 0xFFu));
+                x->col_sum += d;
+                x->col_n++;
+                if (d > x->col_max)
+                    x->col_max = d;
+            }
+        }
+        for (unsigned r = PSXGTE_IR1; r <= PSXGTE_IR3; r++) {
+            double d = absd((double)(int32_t)psxgte_read(&s, r) -
+                            (double)(int32_t)psxgte_read(&e, r));
+            x->ir_sum += d;
+            x->ir_n++;
+            if (d > x->ir_max)
+                x->ir_max = d;
+        }
+    }
+}
+
+static int command_index(uint32_t cmd)
+{
+    for (unsigned i = 0; i < NUM_CMDS; i++)
+        if ((commands[i].word & 0x3Fu) == (cmd & 0x3Fu))
+            return (int)i;
+    return -1;
+}
+
+static void add_case(const psxgte_state *s0, uint32_t cmd, unsigned set)
+{
+    int i = command_index(cmd);
+    if (i < 0)
+        return;
+    stats st[PSXGTE_NUM_TIERS];
+    for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++)
+        st[t] = rows[i][t].set[set];
+    measure(st, s0, cmd);
+    for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++)
+        rows[i][t].set[set] = st[t];
+}
+
+static void on_stiff(const gen_case *c, void *ctx)
+{
+    (void)ctx;
+    psxgte_state s;
+    gen_load(&s, c);
+    add_case(&s, c->command, SET_STIFF);
+}
+
+typedef struct scene_buf {
+    psxgte_state *states;
+    unsigned long n;
+} scene_buf;
+
+static void on_scene(const gen_case *c, void *ctx)
+{
+    scene_buf *b = ctx;
+    gen_load(&b->states[b->n], c);
+    add_case(&b->states[b->n], c->command, SET_SCENE);
+    b->n++;
+}
+
+static double now_ns(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+/* ns per command of one loop of iters commands over the states. */
+static double time_loop(psxgte_state *work, uint32_t cmd, unsigned long iters)
+{
+    double t0 = now_ns();
+    for (unsigned long i = 0; i < iters; i++)
+        psxgte_execute(&work[i % TIME_STATES], cmd);
+    return (now_ns() - t0) / (double)iters;
+}
+
+/* Median, min and max of TIME_REPEATS loops per tier. The tiers take turns
+ * in every repeat, so load from other processes spreads over all of them;
+ * each tier works on its own copy of the same states. */
+static void time_command(row *r, const psxgte_state *scene, uint32_t cmd, unsigned long iters)
+{
+    static psxgte_state work[PSXGTE_NUM_TIERS][TIME_STATES];
+    double t[PSXGTE_NUM_TIERS][TIME_REPEATS];
+    for (unsigned tier = 0; tier < PSXGTE_NUM_TIERS; tier++)
+        for (unsigned k = 0; k < TIME_STATES; k++) {
+            work[tier][k] = scene[k];
+            psxgte_set_tier(&work[tier][k], (psxgte_tier)tier);
+        }
+    for (unsigned tier = 0; tier < PSXGTE_NUM_TIERS; tier++) /* warm-up */
+        (void)time_loop(work[tier], cmd, iters / 4);
+    for (unsigned rep = 0; rep < TIME_REPEATS; rep++)
+        for (unsigned tier = 0; tier < PSXGTE_NUM_TIERS; tier++)
+            t[tier][rep] = time_loop(work[tier], cmd, iters);
+    for (unsigned tier = 0; tier < PSXGTE_NUM_TIERS; tier++) {
+        qsort(t[tier], TIME_REPEATS, sizeof t[tier][0], cmp_double);
+        r[tier].ns = t[tier][TIME_REPEATS / 2];
+        r[tier].ns_min = t[tier][0];
+        r[tier].ns_max = t[tier][TIME_REPEATS - 1];
+    }
+}
+
+/* ------------------------------------------------------------ library size */
+
+static uint64_t le(const unsigned char *p, unsigned n)
+{
+    uint64_t v = 0;
+    for (unsigned i = n; i-- > 0;)
+        v = v << 8 | p[i];
+    return v;
+}
+
+/* Sum the allocated sections of one ELF64 little-endian image. */
+static int elf_sizes(const unsigned char *p, size_t len, uint64_t *text, uint64_t *alloc)
+{
+    if (len < 64 || memcmp(p, "\177ELF", 4) || p[4] != 2 || p[5] != 1)
+        return -1;
+    uint64_t shoff = le(p + 0x28, 8);
+    unsigned shentsize = (unsigned)le(p + 0x3A, 2), shnum = (unsigned)le(p + 0x3C, 2);
+    if (shentsize < 64 || shoff > len || (uint64_t)shnum * shentsize > len - shoff)
+        return -1;
+    for (unsigned i = 0; i < shnum; i++) {
+        const unsigned char *sh = p + shoff + (uint64_t)i * shentsize;
+        uint64_t flags = le(sh + 8, 8), size = le(sh + 32, 8);
+        if (!(flags & 2)) /* SHF_ALLOC */
+            continue;
+        *alloc += size;
+        if (flags & 4) /* SHF_EXECINSTR */
+            *text += size;
+    }
+    return 0;
+}
+
+/* Code and data bytes of a static archive or ELF file; -1 if unreadable. */
+static int lib_sizes(const char *path, uint64_t *text, uint64_t *alloc)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return -1;
+    unsigned char *buf = NULL;
+    size_t len = 0, cap = 0;
+    for (;;) {
+        if (len == cap) {
+            cap = cap ? cap * 2 : 1 << 16;
+            unsigned char *nb = realloc(buf, cap);
+            if (!nb) {
+                free(buf);
+                fclose(f);
+                return -1;
+            }
+            buf = nb;
+        }
+        size_t got = fread(buf + len, 1, cap - len, f);
+        len += got;
+        if (got == 0)
+            break;
+    }
+    fclose(f);
+    *text = *alloc = 0;
+    int rc = -1;
+    if (len >= 8 && !memcmp(buf, "!<arch>\n", 8)) {
+        size_t off = 8;
+        rc = 0;
+        while (off + 60 <= len) {
+            char sz[11];
+            memcpy(sz, buf + off + 48, 10);
+            sz[10] = '\0';
+            size_t msize = (size_t)strtoul(sz, NULL, 10);
+            off += 60;
+            if (msize > len - off)
+                break;
+            (void)elf_sizes(buf + off, msize, text, alloc); /* skips the index */
+            off += msize + (msize & 1);
+        }
+    } else {
+        rc = elf_sizes(buf, len, text, alloc);
+    }
+    free(buf);
+    return rc;
+}
+
+/* ------------------------------------------------------------ output */
+
+typedef struct out_file {
+    FILE *f;
+    char path[1024], tmp[1040];
+} out_file;
+
+static int out_open(out_file *o, const char *dir, const char *name)
+{
+    snprintf(o->path, sizeof o->path, "%s/%s", dir, name);
+    snprintf(o->tmp, sizeof o->tmp, "%s.tmp", o->path);
+    o->f = fopen(o->tmp, "w");
+    if (!o->f)
+        fprintf(stderr, "psxgte report: cannot write %s: %s\n", o->tmp, strerror(errno));
+    return o->f ? 0 : -1;
+}
+
+static int out_close(out_file *o)
+{
+    int bad = ferror(o->f) != 0;
+    bad |= fclose(o->f) != 0;
+    if (!bad && rename(o->tmp, o->path) == 0)
+        return 0;
+    fprintf(stderr, "psxgte report: cannot write %s\n", o->path);
+    remove(o->tmp);
+    return -1;
+}
+
+static double mean(double sum, unsigned long n)
+{
+    return n ? sum / (double)n : 0.0;
+}
+
+static const char *fmt_err(char *buf, size_t n, double v)
+{
+    if (v == 0.0)
+        snprintf(buf, n, "0");
+    else if (v < 0.01)
+        snprintf(buf, n, "%.2g", v);
+    else
+        snprintf(buf, n, "%.3g", v);
+    return buf;
+}
+
+static int built(unsigned i)
+{
+    return !rows[i][0].set[SET_SCENE].not_built;
+}
+
+static int has_colour(unsigned i)
+{
+    return gen_colour_pushes(commands[i].word & 0x3Fu) > 0;
+}
+
+static void write_md_table(FILE *f, unsigned set)
+{
+    char a[32], b[32], c[32], d[32];
+    fprintf(f, "| command | tier | cases | regs differing | FLAG differing | colour max "
+               "| colour mean | IR max | IR mean |\n");
+    fprintf(f, "|---|---|--:|--:|--:|--:|--:|--:|--:|\n");
+    for (unsigned i = 0; i < NUM_CMDS; i++)
+        for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++) {
+            const row *r = &rows[i][t];
+            const stats *s = &r->set[set];
+            if (s->not_built) {
+                fprintf(f, "| %s | %s | not built | | | | | | |\n", commands[i].name,
+                        tier_names[t]);
+                continue;
+            }
+            fprintf(f, "| %s | %s | %lu | %lu | %lu | %s | %s | %s | %s |\n",
+                    commands[i].name, tier_names[t], s->cases, s->regs, s->flags,
+                    has_colour(i) ? fmt_err(a, sizeof a, s->col_max) : "-",
+                    has_colour(i) ? fmt_err(b, sizeof b, mean(s->col_sum, s->col_n)) : "-",
+                    fmt_err(c, sizeof c, s->ir_max), fmt_err(d, sizeof d, mean(s->ir_sum, s->ir_n)));
+        }
+}
+
+/* One row per command: the scene error of the inexact outputs. */
+static void write_summary(FILE *f)
+{
+    char a[32], b[32], c[32], d[32];
+    fprintf(f, "## Summary (realistic scene corpus)\n\n");
+    fprintf(f, "Error against exact (mean / max; colour in 8-bit units, MVMVA: IR units). "
+               "EXACT and NOFLAGS have no error in any register but FLAG; PRECISE's bytes are "
+               "the exact ones, and its colour carries %u more fraction bits: the last column "
+               "is how far that finer colour is from the exact byte.\n\n", FRACTION_BITS);
+    fprintf(f, "| command | float error | precise: bytes | precise: extra fraction |\n"
+               "|---|--:|--:|--:|\n");
+    for (unsigned i = 0; i < NUM_CMDS; i++) {
+        const row *r = rows[i];
+        if (!built(i)) {
+            fprintf(f, "| %s | not built | | |\n", commands[i].name);
+            continue;
+        }
+        const stats *p = &r[PSXGTE_TIER_PRECISE].set[SET_SCENE];
+        const stats *x = &r[PSXGTE_TIER_FLOAT].set[SET_SCENE];
+        const char *bytes = p->regs == 0 && p->flags == 0 ? "exact" : "NOT exact";
+        if (has_colour(i))
+            fprintf(f, "| %s | %s / %s | %s | %s / %s |\n", commands[i].name,
+                    fmt_err(c, sizeof c, mean(x->col_sum, x->col_n)),
+                    fmt_err(d, sizeof d, x->col_max), bytes,
+                    fmt_err(a, sizeof a, mean(p->col_sum, p->col_n)),
+                    fmt_err(b, sizeof b, p->col_max));
+        else
+            fprintf(f, "| %s | %s / %s (IR) | %s | - (no colour) |\n", commands[i].name,
+                    fmt_err(c, sizeof c, mean(x->ir_sum, x->ir_n)),
+                    fmt_err(d, sizeof d, x->ir_max), bytes);
+    }
+    fprintf(f, "\n");
+}
+
+typedef struct size_row {
+    const char *name, *label, *commands, *defs, *lib, *program;
+} size_row;
+static const size_row variants[] = {REPORT_VARIANTS};
+
+/* The CPU the times were measured on: /proc/cpuinfo's model name. */
+static void machine_name(char *buf, size_t n)
+{
+    snprintf(buf, n, "an unnamed machine");
+    FILE *f = fopen("/proc/cpuinfo", "r");
+    if (!f)
+        return;
+    char line[512];
+    while (fgets(line, sizeof line, f)) {
+        if (strncmp(line, "model name", 10))
+            continue;
+        char *v = strchr(line, ':');
+        if (!v)
+            break;
+        v++;
+        while (*v == ' ' || *v == '\t')
+            v++;
+        v[strcspn(v, "\r\n")] = '\0';
+        if (*v)
+            snprintf(buf, n, "%s", v);
+        break;
+    }
+    fclose(f);
+}
+
+/* Size of the allocated sections of one file, or 0 when unreadable. */
+static uint64_t alloc_size(const char *path, uint64_t *text)
+{
+    uint64_t t = 0, a = 0;
+    if (lib_sizes(path, &t, &a))
+        return 0;
+    if (text)
+        *text = t;
+    return a;
+}
+
+static void write_sizes(FILE *f)
+{
+    fprintf(f, "<!-- report:sizes -->\n");
+    fprintf(f, "Built with %s, flags %s.\n\n", REPORT_COMPILER,
+            REPORT_C_FLAGS[0] ? REPORT_C_FLAGS : "(none)");
+    if (!variants[0].name) {
+        uint64_t text = 0, alloc = alloc_size(REPORT_MAIN_LIB, &text);
+        fprintf(f, "The size variants are not available in this build (configure with "
+                   "-DPSXGTE_SIZE_VARIANTS=ON).\n\n");
+        if (alloc)
+            fprintf(f, "This build's library (%s): %llu code bytes, %llu code + data bytes.\n",
+                    psxgte_commands_built(), (unsigned long long)text,
+                    (unsigned long long)alloc);
+        fprintf(f, "<!-- /report -->\n");
+        return;
+    }
+    uint64_t full = alloc_size(variants[0].lib, NULL);
+    fprintf(f, "| configuration | commands | library code | library code + data | share of "
+               "the full library | minimal program |\n|---|---|--:|--:|--:|--:|\n");
+    for (const size_row *v = variants; v->name; v++) {
+        uint64_t text = 0, alloc = alloc_size(v->lib, &text), prog = alloc_size(v->program, NULL);
+        char which[256];
+        snprintf(which, sizeof which, "%s%s%s",
+                 !strcmp(v->commands, "ALL") ? "all" : v->commands[0] ? v->commands : "none",
+                 v->defs[0] ? ", " : "", v->defs);
+        if (!alloc || !prog) {
+            fprintf(f, "| %s | %s | not available | | | |\n", v->label, which);
+            continue;
+        }
+        fprintf(f, "| %s | %s | %llu | %llu | %.0f %% | %llu |\n", v->label, which,
+                (unsigned long long)text, (unsigned long long)alloc,
+                full ? 100.0 * (double)alloc / (double)full : 0.0, (unsigned long long)prog);
+    }
+    fprintf(f, "\nBytes of the allocated sections (code, read-only data, data): of the "
+               "static library's objects, and of the minimal program (examples/minimal: "
+               "reset, one command word, one register read) linked against it. Every "
+               "configuration carries the four tiers.\n");
+    fprintf(f, "<!-- /report -->\n");
+}
+
+static void write_md(FILE *f, unsigned long hw_cases, double seconds, const char *machine)
+{
+    fprintf(f, "# Error against run time\n\n");
+    fprintf(f, "Generated by `psxgte report` (%s). Errors are against the exact tier, "
+               "which reproduces every hardware vector. *regs "
+               "differing*: registers other than FLAG that differ from the exact tier, summed "
+               "over the cases; *FLAG differing*: cases whose FLAG differs. *colour*: absolute "
+               "error of the pushed colours in 8-bit units (the precise tier: its unrounded "
+               "colour clamped to 0..255); *IR*: absolute error of IR1..3 in IR units. "
+               "Everything but the run times is deterministic; `tools/figures.py --check` "
+               "compares it with a fresh run.\n\n",
+            PSXGTE_VERSION_STRING);
+    char when[64] = "an unknown date";
+    time_t now = time(NULL);
+    struct tm *utc = gmtime(&now);
+    if (utc)
+        strftime(when, sizeof when, "%Y-%m-%d %H:%M UTC", utc);
+    fprintf(f, "<!-- report:timing -->\n## Run time\n\nOn %s, %s; this run took %.1f s. ns per "
+               "command: median, and min..max, of %d timing loops of %lu commands over %u "
+               "realistic states (the command word the PS1 SDK issues), the tiers taking "
+               "turns. Times vary with the machine and its load.\n\n| command |",
+            machine, when, seconds, TIME_REPEATS, TIME_ITERS, TIME_STATES);
+    for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++)
+        fprintf(f, " %s |", tier_names[t]);
+    fprintf(f, "\n|---|");
+    for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++)
+        fprintf(f, "--:|");
+    fprintf(f, "\n");
+    for (unsigned i = 0; i < NUM_CMDS; i++) {
+        fprintf(f, "| %s |", commands[i].name);
+        for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++)
+            if (built(i))
+                fprintf(f, " %.1f (%.1f..%.1f) |", rows[i][t].ns, rows[i][t].ns_min,
+                        rows[i][t].ns_max);
+            else
+                fprintf(f, " not built |");
+        fprintf(f, "\n");
+    }
+    fprintf(f, "<!-- /report -->\n\n");
+    write_summary(f);
+    fprintf(f, "## Realistic scene corpus (%u states per command, fixed seed)\n\n", SCENE_CASES);
+    write_md_table(f, SET_SCENE);
+    fprintf(f, "\n## Hardware vectors (%lu cases of these commands)\n\n", hw_cases);
+    write_md_table(f, SET_HW);
+    fprintf(f, "\n## Stiff and extreme suite (generated, fixed seed)\n\n");
+    write_md_table(f, SET_STIFF);
+    fprintf(f, "\n## Library size per configuration\n\n");
+    write_sizes(f);
+}
+
+static void write_csv(FILE *f)
+{
+    fprintf(f, "command,tier,ns_median,ns_min,ns_max");
+    for (unsigned s = 0; s < NUM_SETS; s++)
+        fprintf(f, ",%s_cases,%s_regs,%s_flag,%s_colour_max,%s_colour_mean,%s_ir_max,%s_ir_mean",
+                set_names[s], set_names[s], set_names[s], set_names[s], set_names[s],
+                set_names[s], set_names[s]);
+    fprintf(f, "\n");
+    for (unsigned i = 0; i < NUM_CMDS; i++)
+        for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++) {
+            const row *r = &rows[i][t];
+            fprintf(f, "%s,%s,%.2f,%.2f,%.2f", commands[i].name, tier_names[t], r->ns, r->ns_min,
+                    r->ns_max);
+            for (unsigned s = 0; s < NUM_SETS; s++) {
+                const stats *x = &r->set[s];
+                fprintf(f, ",%lu,%lu,%lu,%.6g,%.6g,%.6g,%.6g", x->cases, x->regs, x->flags,
+                        x->col_max, mean(x->col_sum, x->col_n), x->ir_max,
+                        mean(x->ir_sum, x->ir_n));
+            }
+            fprintf(f, "\n");
+        }
+}
+
+/* Error of a row: mean colour error, or for MVMVA mean IR error. */
+static double plot_error(unsigned i, unsigned t, unsigned set)
+{
+    const stats *s = &rows[i][t].set[set];
+    return has_colour(i) ? mean(s->col_sum, s->col_n) : mean(s->ir_sum, s->ir_n);
+}
+
+/* Every built command in every tier on the scene corpus, and the float
+ * tier on the stiff suite; a tier whose registers are the exact ones goes
+ * into the plot's error-0 band (for precise: its bytes). */
+static void write_svg(FILE *f, const char *machine)
+{
+    static report_point pts[NUM_CMDS * (PSXGTE_NUM_TIERS + 4)];
+    unsigned n = 0;
+    for (unsigned i = 0; i < NUM_CMDS; i++) {
+        if (!built(i))
+            continue;
+        for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++)
+            for (unsigned set = SET_SCENE; set <= SET_STIFF; set++) {
+                const stats *s = &rows[i][t].set[set];
+                int exact = s->regs == 0 && (t == PSXGTE_TIER_NOFLAGS || s->flags == 0);
+                if (set == SET_STIFF && exact)
+                    continue; /* the same place as the scene point */
+                report_point *p = &pts[n++];
+                p->label = commands[i].name;
+                p->tier = t;
+                p->stiff = set == SET_STIFF;
+                p->ir_units = !has_colour(i);
+                p->exact_bytes = exact;
+                p->ns = rows[i][t].ns;
+                p->ns_min = rows[i][t].ns_min;
+                p->ns_max = rows[i][t].ns_max;
+                p->err = plot_error(i, t, set);
+            }
+    }
+    report_plot_svg(f, pts, n, machine, TIME_REPEATS, FRACTION_BITS);
+}
+
+/* ------------------------------------------------------------ main */
+
+static void report_usage(FILE *f)
+{
+    fprintf(f,
+            "usage: psxgte report [--out DIR] [--vectors DIR]\n"
+            "  Measures every tier on the lighting commands (NCDS NCDT NCCS NCCT CDP CC\n"
+            "  MVMVA DCPL DPCS DPCT INTPL): differences from the exact tier on the\n"
+            "  hardware vectors (DIR/*.vec, default %s/vectors), on a generated realistic\n"
+            "  scene corpus and on the generated stiff/extreme suite, and ns per command.\n"
+            "  Writes report.md, report.csv and report.svg into --out DIR (default '.',\n"
+            "  created if missing). Exit 0 written, 2 unusable input or output.\n",
+            REPORT_SOURCE_DIR);
+}
+
+static int by_name(const void *a, const void *b)
+{
+    return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+/* Load every .vec file of dir (sorted by name) and add its cases; returns
+ * the number of cases or -1. */
+static long load_vectors(const char *dir)
+{
+    DIR *d = opendir(dir);
+    if (!d) {
+        fprintf(stderr, "psxgte report: cannot open vector directory %s: %s\n", dir,
+                strerror(errno));
+        return -1;
+    }
+    char *names[256];
+    size_t n = 0;
+    struct dirent *e;
+    while ((e = readdir(d)) && n < 256) {
+        size_t len = strlen(e->d_name);
+        if (len > 4 && !strcmp(e->d_name + len - 4, ".vec")) {
+            names[n] = malloc(strlen(dir) + len + 2);
+            if (!names[n])
+                break;
+            sprintf(names[n], "%s/%s", dir, e->d_name);
+            n++;
+        }
+    }
+    closedir(d);
+    qsort(names, n, sizeof names[0], by_name);
+    long cases = 0;
+    int bad = 0;
+    char err[512];
+    for (size_t i = 0; i < n; i++) {
+        vec_file vf;
+        if (!bad && vec_load(names[i], &vf, err, sizeof err)) {
+            fprintf(stderr, "%s\n", err);
+            bad = 1;
+        } else if (!bad) {
+            for (size_t k = 0; k < vf.ncases; k++) {
+                const vec_case *c = &vf.cases[k];
+                if (!c->has_command || command_index(c->command) < 0)
+                    continue;
+                psxgte_state s;
+                psxgte_reset(&s);
+                vec_apply_writes(c, &s);
+                add_case(&s, c->command, SET_HW);
+                cases++;
+            }
+            vec_free(&vf);
+        }
+        free(names[i]);
+    }
+    if (!bad && n == 0) {
+        fprintf(stderr, "psxgte report: no .vec files in %s\n", dir);
+        return -1;
+    }
+    return bad ? -1 : cases;
+}
+
+int cmd_report(int argc, char **argv)
+{
+    const char *out = ".", *vdir = REPORT_SOURCE_DIR "/vectors";
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            report_usage(stdout);
+            return EXIT_PASS;
+        } else if ((!strcmp(a, "--out") || !strcmp(a, "--vectors")) && i + 1 < argc) {
+            if (!strcmp(a, "--out"))
+                out = argv[++i];
+            else
+                vdir = argv[++i];
+        } else {
+            fprintf(stderr, "psxgte report: unexpected argument '%s'\n", a);
+            report_usage(stderr);
+            return EXIT_BAD_INPUT;
+        }
+    }
+    double t0 = now_ns();
+    long hw = load_vectors(vdir);
+    if (hw < 0)
+        return EXIT_BAD_INPUT;
+    stiff_generate(on_stiff, NULL);
+
+    static psxgte_state scene[SCENE_CASES];
+    for (unsigned i = 0; i < NUM_CMDS; i++) {
+        scene_buf b = {scene, 0};
+        scene_generate(commands[i].word, SCENE_CASES, on_scene, &b);
+        time_command(rows[i], scene, commands[i].word, TIME_ITERS);
+    }
+    double seconds = (now_ns() - t0) / 1e9;
+
+    out_file md, csv, svg;
+    if (mkdir(out, 0777) != 0 && errno != EEXIST) {
+        fprintf(stderr, "psxgte report: cannot create %s: %s\n", out, strerror(errno));
+        return EXIT_BAD_INPUT;
+    }
+    if (out_open(&md, out, "report.md"))
+        return EXIT_BAD_INPUT;
+    if (out_open(&csv, out, "report.csv")) {
+        fclose(md.f);
+        remove(md.tmp);
+        return EXIT_BAD_INPUT;
+    }
+    if (out_open(&svg, out, "report.svg")) {
+        fclose(md.f);
+        remove(md.tmp);
+        fclose(csv.f);
+        remove(csv.tmp);
+        return EXIT_BAD_INPUT;
+    }
+    char machine[256];
+    machine_name(machine, sizeof machine);
+    write_md(md.f, (unsigned long)hw, seconds, machine);
+    write_csv(csv.f);
+    write_svg(svg.f, machine);
+    int bad = out_close(&md);
+    bad |= out_close(&csv);
+    bad |= out_close(&svg);
+    if (bad)
+        return EXIT_BAD_INPUT;
+    printf("wrote %s/report.md, report.csv, report.svg (%.1f s)\n", out, seconds);
+    return EXIT_PASS;
+}
