@@ -260,9 +260,15 @@ def mnemonic(word):
     return MNEMONICS.get(int(word, 16), "")
 
 
+def default_build(rows):
+    """The rows of the default build (callgrind_table.py measures -O2 beside it)."""
+    return [r for r in rows if r.get("build", "default") == "default"]
+
+
 def gen_ir_execute(src):
+    # the same run as ir.goals, so callgrind measures each build once
     return table(["command word", "psxgte exact (Ir)", "psxgte no-flags (Ir)"],
-                 words_table(src.callgrind()), "lrr")
+                 words_table(default_build(src.callgrind("--builds", "default,o2"))), "lrr")
 
 
 def gen_ir_goals(src):
@@ -295,7 +301,8 @@ def gen_ir_goals(src):
 
 def gen_ir_decoded(src):
     return table(["command word", "psxgte exact (Ir)", "psxgte no-flags (Ir)"],
-                 words_table(src.callgrind("--path", "decoded")), "lrr")
+                 words_table(default_build(src.callgrind("--path", "decoded",
+                                                         "--builds", "default"))), "lrr")
 
 
 def batch_rows(rows):
