@@ -20,7 +20,6 @@
 #include "report_config.h"
 #include "render/report_plot.h"
 #include "suites/stiff.h"
-#include "formats/vec.h"
 
 /* The lighting commands, with the command word the PS1 SDK issues. */
 static const struct {
@@ -597,7 +596,10 @@ static void report_usage(FILE *f)
             "  Measures every tier on the lighting commands (NCDS NCDT NCCS NCCT CDP CC\n"
             "  MVMVA DCPL DPCS DPCT INTPL): differences from the exact tier on the\n"
             "  hardware vectors (DIR/*.vec, default %s/vectors), on a generated realistic\n"
-            "  scene corpus and on the generated stiff/extreme suite, and ns per command.\n"
+            "  scene corpus and on the generated stiff/extreme suite, and ns per command\n"
+            "  (median and min..max of the runs, on the CPU /proc/cpuinfo names); and the\n"
+            "  library and minimal-program sizes of the size variants\n"
+            "  (-DPSXGTE_SIZE_VARIANTS=ON) with the compiler and flags.\n"
             "  Writes report.md, report.csv and report.svg into --out DIR (default '.',\n"
             "  created if missing). Exit 0 written, 2 unusable input or output.\n",
             REPORT_SOURCE_DIR);
