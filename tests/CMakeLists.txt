@@ -310,7 +310,8 @@ function(psxgte_variant_build name)
         "-DCMAKE_C_FLAGS=${CMAKE_C_FLAGS}"
         "-DCMAKE_EXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
         -DPSXGTE_WERROR=${PSXGTE_WERROR})
-  set_tests_properties(${name}.build PROPERTIES FIXTURES_SETUP ${name} TIMEOUT 300)
+  # a whole build of the CLI: slow with a cross compiler on a busy machine
+  set_tests_properties(${name}.build PROPERTIES FIXTURES_SETUP ${name} TIMEOUT 900)
 endfunction()
 
 # ---------------------------------------------------------------- subset
