@@ -21,10 +21,11 @@ grep -v '^psxgte_set_hooks$' "$tmp.api" > "$tmp.required"
 [ -s "$tmp.required" ] || { echo "no PSXGTE_API functions found in $header"; exit 1; }
 
 # Defined global symbols; sanitizer and compiler runtime helpers excluded
-# (i686 GCC's PIC helpers __x86.get_pc_thunk.* are hidden, one per object).
+# (i686 GCC's PIC helpers __x86.get_pc_thunk.* are hidden, one per object;
+# mingw-w64's .refptr.NAME are its pointers to external data, one per object).
 defined() {
     "$nm" "$@" | awk 'NF >= 3 && $2 ~ /^[TDBRVWGS]$/ { print $3 }' |
-        grep -v -E '^(__asan|___asan|__odr_asan|__ubsan|__sanitizer|__sancov|__x86\.get_pc_thunk\.|_init$|_fini$)' |
+        grep -v -E '^(__asan|___asan|__odr_asan|__ubsan|__sanitizer|__sancov|__x86\.get_pc_thunk\.|\.refptr\.|_init$|_fini$)' |
         sort -u || true
 }
 
