@@ -171,6 +171,7 @@ typedef struct psxgte_state {
     uint32_t reg[64];
     uint32_t tier;              /* psxgte_tier used by psxgte_execute */
     int32_t precise_rgb[3][3];  /* PRECISE tier: MAC1..3 behind RGB0..2 */
+    uint32_t aspect[2];         /* display aspect ratio (psxgte_set_aspect_ratio); 0/0: the hardware's */
     struct {                    /* not saved; psxgte_reset clears them */
         void *user;
         psxgte_sxy_hook sxy;
@@ -186,6 +187,21 @@ PSXGTE_API void psxgte_reset(psxgte_state *s);
  * to EXACT. Out-of-range values select EXACT. */
 PSXGTE_API void psxgte_set_tier(psxgte_state *s, psxgte_tier tier);
 PSXGTE_API psxgte_tier psxgte_get_tier(const psxgte_state *s);
+
+/* Widescreen correction, as emulators offer it: for a display of aspect
+ * numerator:denominator, RTPS and RTPT (and the triangle batch) scale the
+ * projected x about OFX by (4/3) / (numerator/denominator), i.e. SX =
+ * OFX + trunc(q*IR1 * 4*denominator / (3*numerator)), the scaled value going
+ * into SXY2, the FIFO and the MAC0 overflow and SX2 saturation flags (which
+ * so describe the value stored, not the hardware's unscaled one). 0/0, or
+ * any ratio equal to 4:3, restores the hardware (the default; psxgte_reset
+ * clears it). Numerator and denominator are reduced; each must then be
+ * 1..0xFFFF. Returns 0, or -1 (nothing changed) for a ratio out of range or
+ * with one term zero. Saved in savestates (format version 2). */
+PSXGTE_API int psxgte_set_aspect_ratio(psxgte_state *s, unsigned numerator, unsigned denominator);
+/* The ratio set (reduced), 0/0 when the hardware's projection is used. */
+PSXGTE_API void psxgte_get_aspect_ratio(const psxgte_state *s, unsigned *numerator,
+                                        unsigned *denominator);
 
 /* ------------------------------------------------------------------------
  * Register moves with the hardware's side effects.
@@ -329,8 +345,8 @@ PSXGTE_API unsigned psxgte_version_number(void);
  * Savestates: the whole GTE as a versioned little-endian byte blob
  * (docs/api.md, "Savestate format"). Hooks are not saved.
  * ---------------------------------------------------------------------- */
-#define PSXGTE_SAVESTATE_SIZE 312u
-#define PSXGTE_SAVESTATE_VERSION 1u
+#define PSXGTE_SAVESTATE_SIZE 320u
+#define PSXGTE_SAVESTATE_VERSION 2u
 
 /* psxgte_load results; everything but OK leaves the state untouched. */
 enum psxgte_load_result {

@@ -328,14 +328,15 @@ static void write_vertices(psxgte_state *s, const uint32_t *w)
 
 /* RTPT constants. Returns 1 when the lanes of batch_kernel_rtpt.h are
  * exact: TR fits (no 44-bit overflow) and every RT row has |R1| + |R2| +
- * |R3| <= 0xFFFF (its three products fit in 32 bits). */
+ * |R3| <= 0xFFFF (its three products fit in 32 bits), at the hardware's 4:3. */
 static int prepare_rtpt(const psxgte_state *s, uint32_t cmd, psxgte_i_rconst *k)
 {
     const uint32_t *r = s->reg;
     k->sh = (int)PSXGTE_CMD_SF(cmd) * 12;
     k->lo = PSXGTE_CMD_LM(cmd) ? 0 : -0x8000;
     matrix_rows(r, PSXGTE_RT11RT12, k->rt12, k->rt3);
-    int fits = tr_fits(s, PSXGTE_TRX);
+    /* The lanes project at 4:3 only: the widescreen correction runs single calls. */
+    int fits = tr_fits(s, PSXGTE_TRX) && !s->aspect[0];
     for (unsigned i = 0; i < 3; i++) {
         int32_t sum = abs(lo16(k->rt12[i])) + abs(hi16(k->rt12[i])) + abs(lo16(k->rt3[i]));
         fits &= sum <= 0xFFFF;

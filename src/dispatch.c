@@ -1,5 +1,5 @@
 /*
- * Tier selection, the precise tier's colours and the whole-instruction
+ * Tier selection, the widescreen setting, the precise tier's colours and the whole-instruction
  * COP2 entry point. psxgte_execute, psxgte_decode and the tables behind
  * them are generated from src/commands.tbl (commands_gen.c).
  * SPDX-License-Identifier: MIT
@@ -14,6 +14,43 @@ void psxgte_set_tier(psxgte_state *s, psxgte_tier tier)
 psxgte_tier psxgte_get_tier(const psxgte_state *s)
 {
     return (psxgte_tier)s->tier;
+}
+
+static unsigned gcd(unsigned a, unsigned b)
+{
+    while (b) {
+        unsigned t = a % b;
+        a = b;
+        b = t;
+    }
+    return a;
+}
+
+int psxgte_set_aspect_ratio(psxgte_state *s, unsigned numerator, unsigned denominator)
+{
+    if (numerator == 0 && denominator == 0) {
+        s->aspect[0] = s->aspect[1] = 0;
+        return 0;
+    }
+    if (numerator == 0 || denominator == 0)
+        return -1;
+    unsigned g = gcd(numerator, denominator);
+    numerator /= g;
+    denominator /= g;
+    if (numerator > 0xFFFFu || denominator > 0xFFFFu)
+        return -1;
+    /* 4:3 is the hardware's own projection: stored as off, so the fast
+     * paths stay in use. */
+    int hardware = numerator == 4 && denominator == 3;
+    s->aspect[0] = hardware ? 0 : numerator;
+    s->aspect[1] = hardware ? 0 : denominator;
+    return 0;
+}
+
+void psxgte_get_aspect_ratio(const psxgte_state *s, unsigned *numerator, unsigned *denominator)
+{
+    *numerator = s->aspect[0];
+    *denominator = s->aspect[1];
 }
 
 void psxgte_precise_colour(const psxgte_state *s, unsigned fifo, float out[3])

@@ -89,7 +89,12 @@ PSXGTE_INLINE void rtp_vertex(psxgte_state *s, const int32_t rt[9], const int64_
 
     /* q = E(H, SZ3); x = F(q*IR1 + OFX); y = F(q*IR2 + OFY) */
     int64_t q = unr_divide(s->reg[PSXGTE_H] & 0xFFFFu, sz3, fl);
-    int64_t x = chk_mac0(q * ir1 + s32(s->reg[PSXGTE_OFX]), fl);
+    int64_t px = q * ir1;
+    /* Widescreen correction (not hardware; off unless set): q*IR1 scaled by
+     * 4*den / (3*num), truncated, before OFX (psxgte_set_aspect_ratio). */
+    if (s->aspect[0])
+        px = px * (4 * (int64_t)s->aspect[1]) / (3 * (int64_t)s->aspect[0]);
+    int64_t x = chk_mac0(px + s32(s->reg[PSXGTE_OFX]), fl);
     int64_t y = chk_mac0(q * ir2 + s32(s->reg[PSXGTE_OFY]), fl);
     PSXGTE_HOOK_SXY(s, x, y);
     /* SXY FIFO: SXY0 <- SXY1, SXY1 <- SXY2, SXY2 <- (limG(x >> 16), limG(y >> 16)) */

@@ -74,10 +74,11 @@ PSXGTE_INLINE void frtp_store(psxgte_state *s, const rtp_out *o)
     fstore_mac_ir(s, o->mac, o->ir);
 }
 
-/* Equals exact_rtps; declines when FLAG is wanted and TR does not fit. */
+/* Equals exact_rtps; declines when FLAG is wanted and TR does not fit, and
+ * under the widescreen correction. */
 PSXGTE_INLINE int fast_rtps(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
-    if ((mode & MODE_FLAGS) && !tr_fits(s, PSXGTE_TRX))
+    if (((mode & MODE_FLAGS) && !tr_fits(s, PSXGTE_TRX)) || s->aspect[0])
         return 0;
     uint32_t fl = 0;
     int32_t rt[9];
@@ -99,12 +100,13 @@ PSXGTE_INLINE int fast_rtps(psxgte_state *s, uint32_t cmd, unsigned mode)
     return 1;
 }
 
-/* Equals exact_rtpt; declines when FLAG is wanted and TR does not fit.
+/* Equals exact_rtpt; declines when FLAG is wanted and TR does not fit, and
+ * under the widescreen correction.
  * The FIFOs end holding SZ3 (old) and the three new SZ, and the three new
  * SXY, so each is stored in its final place. */
 PSXGTE_INLINE int fast_rtpt(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
-    if ((mode & MODE_FLAGS) && !tr_fits(s, PSXGTE_TRX))
+    if (((mode & MODE_FLAGS) && !tr_fits(s, PSXGTE_TRX)) || s->aspect[0])
         return 0;
     uint32_t fl = 0;
     int32_t rt[9];

@@ -260,7 +260,10 @@ FL_FN void fl_rtp_vertex(psxgte_state *s, unsigned k, uint32_t cmd, int last, ui
         if (q > 131071.0)
             q = 131071.0;
     }
-    double x = fl_mac0(q * ir1 + (double)s32(s->reg[PSXGTE_OFX]), fl);
+    double px = q * ir1;
+    if (s->aspect[0]) /* the widescreen correction, unrounded */
+        px = px * 4.0 * (double)s->aspect[1] / (3.0 * (double)s->aspect[0]);
+    double x = fl_mac0(px + (double)s32(s->reg[PSXGTE_OFX]), fl);
     double y = fl_mac0(q * ir2 + (double)s32(s->reg[PSXGTE_OFY]), fl);
     double sx = fl_limit(x / 65536.0, -1024.0, 1023.0, PSXGTE_FLAG_SX2_SAT, fl);
     double sy = fl_limit(y / 65536.0, -1024.0, 1023.0, PSXGTE_FLAG_SY2_SAT, fl);

@@ -7,6 +7,7 @@
  * Blob (all words little-endian, whatever the host):
  *   0  magic "PGTE"        4  format version     8  total size
  *   12 fields of walk_fields, 4 bytes each        last 4: CRC-32 of the rest
+ * Version 2 added the aspect ratio (two words); version 1 blobs still load.
  * SPDX-License-Identifier: MIT
  */
 #include <string.h>
@@ -18,12 +19,16 @@
 #define MAGIC2 0x54u
 #define MAGIC3 0x45u
 #define HEADER_SIZE 12u
-#define PAYLOAD_END (PSXGTE_SAVESTATE_SIZE - 4u)
+/* Version 1 (psxgte 0.1.0) had no aspect ratio: 8 bytes fewer. It still
+ * loads, with the hardware's 4:3 projection. */
+#define V1_SIZE (PSXGTE_SAVESTATE_SIZE - 8u)
 
 typedef struct stream {
     uint8_t *out;      /* saving: destination; NULL when loading */
     const uint8_t *in; /* loading: source */
     size_t pos;
+    size_t end;        /* where the fields stop and the CRC starts */
+    uint32_t version;  /* format version of the blob */
     int bad; /* a field failed its invariant, or the fields overran */
 } stream;
 
@@ -45,7 +50,7 @@ static void io_word(stream *io, uint32_t *field, uint32_t limit)
 {
     /* A field list longer than PSXGTE_SAVESTATE_SIZE says fails every
      * save and load instead of overrunning the buffer. */
-    if (io->pos + 4 > PAYLOAD_END) {
+    if (io->pos + 4 > io->end) {
         io->bad = 1;
         return;
     }
@@ -95,6 +100,16 @@ static void walk_fields(stream *io, psxgte_state *s)
     for (unsigned fifo = 0; fifo < 3; fifo++)
         for (unsigned c = 0; c < 3; c++)
             io_sword(io, &s->precise_rgb[fifo][c]);
+    if (io->version < 2) {
+        s->aspect[0] = 0;
+        s->aspect[1] = 0;
+        return;
+    }
+    io_word(io, &s->aspect[0], 0x10000u);
+    io_word(io, &s->aspect[1], 0x10000u);
+    /* Only what psxgte_set_aspect_ratio stores: 0/0, or both non-zero. */
+    if (!io->out && (s->aspect[0] == 0) != (s->aspect[1] == 0))
+        io->bad = 1;
 }
 
 /* CRC-32 (IEEE 802.3, reflected): detects every error of up to 32
@@ -133,11 +148,11 @@ size_t psxgte_save(const psxgte_state *s, uint8_t *buf, size_t len)
     buf[3] = MAGIC3;
     put32(buf + 4, PSXGTE_SAVESTATE_VERSION);
     put32(buf + 8, PSXGTE_SAVESTATE_SIZE);
-    stream io = {buf, NULL, HEADER_SIZE, 0};
+    stream io = {buf, NULL, HEADER_SIZE, PSXGTE_SAVESTATE_SIZE - 4u, PSXGTE_SAVESTATE_VERSION, 0};
     walk_fields(&io, &copy);
-    if (io.bad || io.pos != PAYLOAD_END)
+    if (io.bad || io.pos != io.end)
         return 0;
-    put32(buf + PAYLOAD_END, crc32(buf, PAYLOAD_END));
+    put32(buf + io.end, crc32(buf, io.end));
     return PSXGTE_SAVESTATE_SIZE;
 }
 
@@ -147,18 +162,20 @@ int psxgte_load(psxgte_state *s, const uint8_t *buf, size_t len)
         return PSXGTE_LOAD_BAD_SIZE;
     if (buf[0] != MAGIC0 || buf[1] != MAGIC1 || buf[2] != MAGIC2 || buf[3] != MAGIC3)
         return PSXGTE_LOAD_BAD_MAGIC;
-    if (get32(buf + 4) != PSXGTE_SAVESTATE_VERSION)
+    uint32_t version = get32(buf + 4);
+    if (version != 1u && version != PSXGTE_SAVESTATE_VERSION)
         return PSXGTE_LOAD_BAD_VERSION;
-    if (get32(buf + 8) != PSXGTE_SAVESTATE_SIZE || len < PSXGTE_SAVESTATE_SIZE)
+    size_t size = version == 1u ? V1_SIZE : PSXGTE_SAVESTATE_SIZE;
+    if (get32(buf + 8) != size || len < size)
         return PSXGTE_LOAD_BAD_SIZE;
-    if (get32(buf + PAYLOAD_END) != crc32(buf, PAYLOAD_END))
+    if (get32(buf + size - 4u) != crc32(buf, size - 4u))
         return PSXGTE_LOAD_BAD_CHECKSUM;
     /* Decode into a copy (which keeps the hooks and anything not saved)
      * and commit only if every field is valid. */
     psxgte_state next = *s;
-    stream io = {NULL, buf, HEADER_SIZE, 0};
+    stream io = {NULL, buf, HEADER_SIZE, size - 4u, version, 0};
     walk_fields(&io, &next);
-    if (io.bad || io.pos != PAYLOAD_END)
+    if (io.bad || io.pos != io.end)
         return PSXGTE_LOAD_BAD_STATE;
     *s = next;
     return PSXGTE_LOAD_OK;

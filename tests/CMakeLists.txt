@@ -155,8 +155,23 @@ add_test(NAME scene.unwritable
           -P ${CMAKE_CURRENT_SOURCE_DIR}/scene_unwritable.cmake)
 # No scene file: exit 2 with the usage text, nothing written.
 add_test(NAME scene.usage
-  COMMAND sh ${EXPECT_SH} 2 "^usage: psxgte scene FILE \\[--trace OUT\\] \\[--image OUT\\.png\\]$"
+  COMMAND sh ${EXPECT_SH} 2 "^usage: psxgte scene FILE \\[--trace OUT\\] \\[--image OUT\\.png\\] \\[--aspect N:D\\]$"
           ${CLI} scene)
+# The widescreen correction: a 16:9 image of a bundled scene (the torus keeps
+# its triangle count but loses some to the narrower projection), a bad ratio,
+# and --aspect with --trace refused (a trace replays at 4:3).
+add_test(NAME scene.aspect
+  COMMAND sh ${EXPECT_SH} 0 "^.*torus-lights\\.scene: 1600 triangles: 730 drawn, 870 back faces"
+          ${CLI} scene ${PROJECT_SOURCE_DIR}/examples/scenes/torus-lights.scene
+          --image ${CMAKE_CURRENT_BINARY_DIR}/torus-16-9.png --aspect 16:9)
+add_test(NAME scene.aspect_bad
+  COMMAND sh ${EXPECT_SH} 2 "^psxgte scene: --aspect takes N:D with 1\\.\\.65535 each \\(e\\.g\\. 16:9\\), not '16x9'$"
+          ${CLI} scene ${PROJECT_SOURCE_DIR}/examples/scenes/torus-lights.scene
+          --image ${CMAKE_CURRENT_BINARY_DIR}/never.png --aspect 16x9)
+add_test(NAME scene.aspect_trace
+  COMMAND sh ${EXPECT_SH} 2 "^psxgte scene: --aspect cannot be combined with --trace"
+          ${CLI} scene ${PROJECT_SOURCE_DIR}/examples/scenes/torus-lights.scene
+          --trace ${CMAKE_CURRENT_BINARY_DIR}/never.trace --aspect 21:9)
 
 # ---------------------------------------------------------------- traces
 set(TRACE_DATA ${PROJECT_SOURCE_DIR}/tests/data)

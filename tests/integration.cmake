@@ -12,6 +12,13 @@ add_test(NAME api.savestate.x86_64_loads
   COMMAND test_savestate_xplat load ${PSXGTE_X86_BLOB}.bin ${PSXGTE_X86_BLOB}.regs)
 add_test(NAME api.savestate.x86_64_written
   COMMAND test_savestate_xplat same ${PSXGTE_X86_BLOB}.bin ${CMAKE_CURRENT_BINARY_DIR}/savestate-written.bin)
+# A version 1 blob (psxgte 0.1.0, no aspect ratio) still loads, as 4:3.
+add_test(NAME api.savestate.v1_loads
+  COMMAND test_savestate_xplat load ${CMAKE_CURRENT_SOURCE_DIR}/data/savestate-v1-x86_64.bin
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/savestate-v1-x86_64.regs)
+# The widescreen correction: exact at 4:3, the scaled formula at other ratios.
+psxgte_c_test(test_aspect SOURCES test_aspect.c LIBS psxgte_tools)
+add_test(NAME api.aspect COMMAND test_aspect ${VEC_FILES})
 psxgte_c_test(test_timing SOURCES test_timing.c LIBS psxgte_tools)
 add_test(NAME api.timing COMMAND test_timing)
 psxgte_c_test(test_liveness SOURCES test_liveness.c LIBS psxgte_tools)

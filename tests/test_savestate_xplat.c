@@ -18,9 +18,10 @@
 
 #include "psxgte.h"
 
-/* A fixed state with every register, the tier and the PRECISE colours set:
- * random register words, then commands of the geometry and lighting groups
- * run in the PRECISE tier, then a tier that is not the default. */
+/* A fixed state with every register, the tier, the PRECISE colours and the
+ * aspect ratio set: random register words, then commands of the geometry and
+ * lighting groups run in the PRECISE tier at 16:9, then a tier that is not
+ * the default. */
 static void recipe(psxgte_state *s)
 {
     static const uint32_t commands[] = {
@@ -31,6 +32,7 @@ static void recipe(psxgte_state *s)
     uint32_t x = 0x2545F491u; /* xorshift32 */
     psxgte_reset(s);
     psxgte_set_tier(s, PSXGTE_TIER_PRECISE);
+    psxgte_set_aspect_ratio(s, 16, 9);
     for (unsigned r = 0; r < PSXGTE_NUM_REGS; r++) {
         x ^= x << 13;
         x ^= x >> 17;
@@ -52,8 +54,9 @@ static int write_file(const char *path, const void *data, size_t n)
     return 1;
 }
 
-/* The state as text: "NAME XXXXXXXX" for the 64 registers, "tier N", and
- * "precise F R G B" (colour units, exact multiples of 1/16). */
+/* The state as text: "NAME XXXXXXXX" for the 64 registers, "tier N",
+ * "precise F R G B" (colour units, exact multiples of 1/16) and "aspect N D"
+ * (a dump without it, of a version 1 blob, means 0/0). */
 static int write_dump(const char *path, const psxgte_state *s)
 {
     FILE *f = fopen(path, "wb");
@@ -69,6 +72,9 @@ static int write_dump(const char *path, const psxgte_state *s)
         psxgte_precise_colour(s, i, c);
         fprintf(f, "precise %u %.4f %.4f %.4f\n", i, c[0], c[1], c[2]);
     }
+    unsigned num, den;
+    psxgte_get_aspect_ratio(s, &num, &den);
+    fprintf(f, "aspect %u %u\n", num, den);
     return fclose(f) == 0;
 }
 
@@ -90,6 +96,7 @@ static int check_dump(const char *path, const psxgte_state *s)
     FILE *f = fopen(path, "r");
     char line[128];
     int bad = 0, lineno = 0, regs = 0, precise = 0, tier = 0;
+    unsigned want_num = 0, want_den = 0, num, den;
     if (!f) {
         fprintf(stderr, "%s: cannot open\n", path);
         return 1;
@@ -101,7 +108,9 @@ static int check_dump(const char *path, const psxgte_state *s)
         int t;
         float c[3], e[3];
         lineno++;
-        if (sscanf(line, "tier %d", &t) == 1) {
+        if (sscanf(line, "aspect %u %u", &want_num, &want_den) == 2) {
+            continue;
+        } else if (sscanf(line, "tier %d", &t) == 1) {
             tier++;
             if (t != (int)psxgte_get_tier(s)) {
                 printf("%s:%d: tier %d, loaded %d\n", path, lineno, t, (int)psxgte_get_tier(s));
@@ -133,6 +142,11 @@ static int check_dump(const char *path, const psxgte_state *s)
         }
     }
     fclose(f);
+    psxgte_get_aspect_ratio(s, &num, &den);
+    if (num != want_num || den != want_den) {
+        printf("%s: aspect %u:%u, loaded %u:%u\n", path, want_num, want_den, num, den);
+        bad++;
+    }
     if (regs != PSXGTE_NUM_REGS || tier != 1 || precise != 3) {
         printf("%s: %d registers, %d tier and %d precise lines (want 64, 1, 3)\n", path, regs,
                tier, precise);
@@ -159,7 +173,8 @@ int main(int argc, char **argv)
     }
     if (!strcmp(argv[1], "load")) {
         long n = read_file(argv[2], other, sizeof other);
-        if (n != (long)PSXGTE_SAVESTATE_SIZE) {
+        /* version 1 blobs (8 bytes shorter, no aspect ratio) load too */
+        if (n != (long)PSXGTE_SAVESTATE_SIZE && n != (long)PSXGTE_SAVESTATE_SIZE - 8) {
             printf("%s: %ld bytes, expected %u\n", argv[2], n, PSXGTE_SAVESTATE_SIZE);
             return 1;
         }

@@ -13,16 +13,19 @@
 #include "cli/commands.h"
 #include "formats/png.h"
 #include "render/raster.h"
+#include "psxgte.h"
 #include "render/scene_gte.h"
 
 static void scene_usage(FILE *f)
 {
     fprintf(f,
-            "usage: psxgte scene FILE [--trace OUT] [--image OUT.png]\n"
+            "usage: psxgte scene FILE [--trace OUT] [--image OUT.png] [--aspect N:D]\n"
             "  Reads a scene (docs/scene-format.md), runs the GTE program a PS1\n"
             "  program would for it through the library, and writes the trace of\n"
             "  every register move and command (docs/trace-format.md) and/or a PNG\n"
-            "  of the lit mesh. At least one output. Exit 0 written, 2 bad scene\n"
+            "  of the lit mesh. --aspect 16:9 draws with the widescreen correction\n"
+            "  (psxgte_set_aspect_ratio; images only: a trace replays at 4:3).\n"
+            "  At least one output. Exit 0 written, 2 bad scene\n"
             "  or output not writable (then no output file is changed).\n");
 }
 
@@ -74,9 +77,30 @@ static void discard(pending *p)
     p->made = 0;
 }
 
+/* "N:D" with 1..0xFFFF each (after reduction, as the library wants). */
+static int parse_aspect(const char *text, unsigned out[2])
+{
+    char *end;
+    if (text[0] < '0' || text[0] > '9')
+        return -1;
+    unsigned long n = strtoul(text, &end, 10);
+    if (*end != ':' || end[1] < '0' || end[1] > '9' || n > 0xFFFFu)
+        return -1;
+    unsigned long d = strtoul(end + 1, &end, 10);
+    if (*end || d > 0xFFFFu || n == 0 || d == 0)
+        return -1;
+    psxgte_state probe;
+    psxgte_reset(&probe);
+    if (psxgte_set_aspect_ratio(&probe, (unsigned)n, (unsigned)d))
+        return -1;
+    out[0] = (unsigned)n;
+    out[1] = (unsigned)d;
+    return 0;
+}
+
 int cmd_scene(int argc, char **argv)
 {
-    const char *file = NULL, *trace_path = NULL, *image_path = NULL;
+    const char *file = NULL, *trace_path = NULL, *image_path = NULL, *aspect = NULL;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
             scene_usage(stdout);
@@ -85,6 +109,8 @@ int cmd_scene(int argc, char **argv)
             trace_path = argv[++i];
         } else if (!strcmp(argv[i], "--image") && i + 1 < argc && !image_path) {
             image_path = argv[++i];
+        } else if (!strcmp(argv[i], "--aspect") && i + 1 < argc && !aspect) {
+            aspect = argv[++i];
         } else if (argv[i][0] != '-' && !file) {
             file = argv[i];
         } else {
@@ -98,12 +124,26 @@ int cmd_scene(int argc, char **argv)
         return EXIT_BAD_INPUT;
     }
 
+    unsigned ratio[2] = {0, 0};
+    if (aspect && parse_aspect(aspect, ratio)) {
+        fprintf(stderr, "psxgte scene: --aspect takes N:D with 1..65535 each (e.g. 16:9), not '%s'\n",
+                aspect);
+        return EXIT_BAD_INPUT;
+    }
+    if (aspect && trace_path) {
+        fprintf(stderr, "psxgte scene: --aspect cannot be combined with --trace: a trace replays "
+                        "at the hardware's 4:3\n");
+        return EXIT_BAD_INPUT;
+    }
+
     scene sc;
     char err[SCENE_ERR];
     if (scene_load(file, &sc, err, sizeof err)) {
         fprintf(stderr, "%s\n", err);
         return EXIT_BAD_INPUT;
     }
+    sc.aspect[0] = ratio[0];
+    sc.aspect[1] = ratio[1];
     textbuf trace = {0};
     raster_tri *tris = NULL;
     size_t ntris = 0;

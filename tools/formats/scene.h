@@ -44,6 +44,7 @@ typedef struct scene {
     int gouraud;
     uint8_t background[3];
     char name[64];         /* file name without directories, for the trace */
+    unsigned aspect[2];    /* display ratio for psxgte_set_aspect_ratio (CLI --aspect); 0/0: 4:3 */
 } scene;
 
 /* Parse a scene file (and the OBJ file it names). On error returns -1 with

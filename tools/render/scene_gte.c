@@ -227,6 +227,8 @@ int scene_run(const scene *sc, textbuf *trace, raster_tri **tris, size_t *ntris,
                    sc->fog ? "on" : "off", m->ntri);
     textbuf_printf(trace, "section setup\nreset\n");
     psxgte_reset(&g.s);
+    /* not a register move: the trace cannot say it (cmd_scene refuses --trace with it) */
+    psxgte_set_aspect_ratio(&g.s, sc->aspect[0], sc->aspect[1]);
     object_level(&g, sc);
     textbuf_printf(trace, "section frame\n");
 
