@@ -11,6 +11,7 @@ Standard library only.
 """
 import argparse
 import bisect
+import hashlib
 import json
 import os
 import random
@@ -185,6 +186,19 @@ def run(cmd, cwd=None, timeout=None):
         return "timeout", out
 
 
+def library_digest(build):
+    """Digest of the library's object files: a mutant that leaves them
+    unchanged (code this configuration does not compile, or an edit the
+    compiler undoes) cannot be told apart by any test of this build."""
+    h = hashlib.sha256()
+    for d, _, names in sorted(os.walk(os.path.join(build, "CMakeFiles", "psxgte.dir"))):
+        for n in sorted(names):
+            if n.endswith((".o", ".obj")):
+                with open(os.path.join(d, n), "rb") as f:
+                    h.update(n.encode() + b"\0" + f.read())
+    return h.hexdigest()
+
+
 def sync_tree(src, dst):
     """Make dst a copy of src (build directories and .git left out). Only
     files whose content differs are written, with a fresh time stamp, so
@@ -346,7 +360,8 @@ def main():
         return 0
 
     t0 = time.time()  # --seconds counts the mutants only, not the first build
-    killed = survived = compile_fail = equiv = 0
+    digest = library_digest(build)
+    killed = survived = compile_fail = equiv = unchanged = 0
     survivors = []
     for i, m in enumerate(sample):
         if args.seconds and time.time() - t0 > args.seconds:
@@ -370,6 +385,9 @@ def main():
             if rc != 0:
                 compile_fail += 1
                 verdict = "compile error"
+            elif library_digest(build) == digest:
+                unchanged += 1
+                verdict = "same objects"
             else:
                 by = run_tests()
                 if by == 0:
@@ -387,8 +405,9 @@ def main():
     # Leave the copy built from the original sources for the next run.
     run(build_cmd)
     n = killed + survived
-    print("compile failures (not counted): %d; equivalent (listed, not counted): %d"
-          % (compile_fail, equiv))
+    print("compile failures (not counted): %d; same objects as unmutated (not compiled in "
+          "this configuration, not counted): %d; equivalent (listed, not counted): %d"
+          % (compile_fail, unchanged, equiv))
     for m in survivors:
         print("survivor: %s" % m["id"])
     pct = 100.0 * killed / n if n else 100.0
