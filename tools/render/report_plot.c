@@ -206,8 +206,9 @@ void report_plot_svg(FILE *f, const report_point *pts, unsigned n, const char *m
                     x, x, top0, top1, stroke);
             fprintf(f, "<line x1=\"%.1f\" x2=\"%.1f\" y1=\"%.1f\" y2=\"%.1f\" stroke=\"%s\"/>\n",
                     x, x, band0, band1, stroke);
-            fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">%g</text>\n", x,
-                    band1 + 17, ns);
+            if (m == 1 || PW / (xhi - xlo) >= 170) /* 2 and 5 only where they fit */
+                fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">%g</text>\n",
+                        x, band1 + 17, ns);
         }
     fprintf(f, "<text x=\"%.1f\" y=\"%d\" text-anchor=\"middle\">ns per command "
                "(logarithmic)</text>\n", ML + PW / 2.0, H - 20);
