@@ -310,7 +310,8 @@ def main():
                 ok = ok and row_ok
                 got[b] = (e, n)
                 if a.format == "csv":
-                    print("%s,%s,%s,%d,%s,%d,%.1f,%.3f,%d,%d,%.1f,%.3f,%d"
+                    # the polygon labels hold commas: quoted as CSV quotes them
+                    print("%s,\"%s\",%s,%d,%s,%d,%.1f,%.3f,%d,%d,%.1f,%.3f,%d"
                           % (key, label, b, best, who, ge, e, e / best, nf, gn, n, n / nf,
                              row_ok))
             if a.format == "md":
