@@ -5,9 +5,7 @@
  */
 #include "blocks.h"
 #include "unr_table.h"
-#if defined(__SSE2__) && !defined(PSXGTE_NO_SIMD)
-#  include "simd_sse2.h"
-#endif
+#include "simd_vec3.h"
 
 /* E: the UNR reciprocal divide H / SZ3 (17-bit result, 16 fraction bits). */
 PSXGTE_INLINE uint32_t unr_divide(uint32_t h, uint32_t z, uint32_t *fl)
@@ -340,23 +338,24 @@ PSXGTE_INLINE void mvmva_fields(psxgte_state *s, uint32_t cmd, unsigned mode, un
         mvmva_full(s, cmd, mode);
         return;
     }
-#if defined(__SSE2__) && !defined(PSXGTE_NO_SIMD)
+#if PSXGTE_I_VEC3
     vctx c;
     vctx_init(&c, cmd);
     vmat m = vload_matrix(s, MAT_RT + 8u * mx);
-    __m128i xy, z, p, mac;
+    vpack xy, z, p;
+    vreg mac;
     if (vs == PSXGTE_V_IR) {
         (void)vload_ir(s, &p);
         vpairs(p, &xy, &z);
     } else {
         vload_vector(s, vs, &xy, &z);
     }
-    __m128i sum = vmatvec(&m, xy, z, &c);
+    vreg sum = vmatvec(&m, xy, z, &c);
     if (cv == PSXGTE_CV_NONE)
-        mac = _mm_sra_epi32(sum, c.sh);
+        mac = vsra_sh(sum, &c);
     else
         mac = vshift_tr(vload_tr(s, cv == PSXGTE_CV_TR ? PSXGTE_TRX : PSXGTE_RBK, &c, mode), sum, &c);
-    __m128i ir = vlimit_c(mac, &c, &p);
+    vreg ir = vlimit_c(mac, &c, &p);
     if (vneed_full(&c)) {
         mvmva_full(s, cmd, mode);
         return;

@@ -234,8 +234,10 @@ PSXGTE_INLINE void gpl_body(psxgte_state *s, uint32_t cmd, unsigned mode)
     fstore_flag(s, &d, 0, mode);
 }
 
-#if !defined(__SSE2__) || defined(PSXGTE_NO_SIMD)
-/* Portable bodies for targets without SSE2 (and PSXGTE_NO_SIMD builds). */
+#include "simd_vec3.h"
+
+#if !PSXGTE_I_VEC3
+/* Portable bodies for targets without SSE2 or NEON (and PSXGTE_NO_SIMD builds). */
 /* The matrices and vectors of the lighting pipeline, loaded once. */
 typedef struct lightset {
     int32_t llm[9], lcm[9];
@@ -421,55 +423,48 @@ PSXGTE_INLINE void intpl_scalar_body(psxgte_state *s, uint32_t cmd, unsigned mod
 
 #endif
 
-#if defined(__SSE2__) && !defined(PSXGTE_NO_SIMD)
-/* SSE2 bodies (simd_sse2.h): the same order of operations in channel
- * lanes. Results are stored only once the command is known to be exact on
- * this path; otherwise it is redone on its full path. */
-#include "simd_sse2.h"
+#if PSXGTE_I_VEC3
+/* Lane bodies (simd_vec3.h: SSE2 or NEON): the same order of operations in
+ * channel lanes. Results are stored only once the command is known to be
+ * exact on this path; otherwise it is redone on its full path. */
 
 /* NC in lanes: IR = limB(LLM * Vk), MAC = BK + LCM * IR. */
-PSXGTE_INLINE __m128i vnc(const psxgte_state *s, const vmat *llm, const vmat *lcm, __m128i bk,
-                          unsigned k, vctx *c, __m128i *ir, __m128i *packed)
+PSXGTE_INLINE vreg vnc(const psxgte_state *s, const vmat *llm, const vmat *lcm, vreg bk,
+                       unsigned k, vctx *c, vreg *ir, vpack *packed)
 {
-    __m128i xy, z, p;
+    vpack xy, z, p;
     vload_vector(s, k, &xy, &z);
-    (void)vlimit_c(_mm_sra_epi32(vmatvec(llm, xy, z, c), c->sh), c, &p);
+    (void)vlimit_c(vsra_sh(vmatvec(llm, xy, z, c), c), c, &p);
     vpairs(p, &xy, &z);
-    __m128i mac = vshift_tr(bk, vmatvec(lcm, xy, z, c), c);
+    vreg mac = vshift_tr(bk, vmatvec(lcm, xy, z, c), c);
     *ir = vlimit_c(mac, c, packed);
     return mac;
 }
 
 /* BK + LCM * IR from the IR registers (CC, CDP). */
-PSXGTE_INLINE __m128i vlight_colour(const psxgte_state *s, const vmat *lcm, __m128i bk, vctx *c,
-                                    __m128i *ir, __m128i *packed)
+PSXGTE_INLINE vreg vlight_colour(const psxgte_state *s, const vmat *lcm, vreg bk, vctx *c,
+                                 vreg *ir, vpack *packed)
 {
-    __m128i xy, z;
+    vpack xy, z;
     vpairs(vload_ir_packed(s), &xy, &z);
-    __m128i mac = vshift_tr(bk, vmatvec(lcm, xy, z, c), c);
+    vreg mac = vshift_tr(bk, vmatvec(lcm, xy, z, c), c);
     *ir = vlimit_c(mac, c, packed);
     return mac;
 }
 
 /* MAC = (C * IR) << 4 >> sh, IR = limB(MAC). */
-PSXGTE_INLINE __m128i vcolmul(uint32_t rgbc, vctx *c, __m128i *ir, __m128i *packed)
+PSXGTE_INLINE vreg vcolmul(uint32_t rgbc, vctx *c, vreg *ir, vpack *packed)
 {
-    __m128i mac = _mm_sra_epi32(vcolour_times(rgbc, *ir), c->sh);
+    vreg mac = vsra_sh(vcolour_times(rgbc, *ir), c);
     *ir = vlimit_c(mac, c, packed);
     return mac;
-}
-
-/* IR0 in lanes 0..2, lane 3 zero: the depth cue multiplies only the low
- * word of each lane by it (the other word of the pair is zero). */
-PSXGTE_INLINE __m128i vir0(const psxgte_state *s)
-{
-    return _mm_shuffle_epi32(_mm_cvtsi32_si128((int)s->reg[PSXGTE_IR0]), 0x40);
 }
 
 #define VEC_START                                                             \
     vctx c;                                                                   \
     vctx_init(&c, cmd);                                                       \
-    __m128i mac, ir, p;                                                       \
+    vreg mac, ir;                                                             \
+    vpack p;                                                                  \
     (void)p
 
 #define VEC_FULL_IF_NEEDED(name)                                              \
@@ -493,19 +488,19 @@ PSXGTE_INLINE __m128i vir0(const psxgte_state *s)
     vstore_mac_ir(s, mac, ir);                                                \
     vstore_flag(s, &c, mode)
 
-/* The NC family in SSE2 (kind and passes constants of each caller); the
+/* The NC family in lanes (kind and passes constants of each caller); the
  * three colours of a triple go straight into RGB0..2. */
 PSXGTE_INLINE void nc_family_vec(psxgte_state *s, uint32_t cmd, unsigned mode, int kind,
                                  unsigned passes,
                                  void (*full)(psxgte_state *, uint32_t, unsigned))
 {
     VEC_START;
-    __m128i macs[3];
+    vreg macs[3];
     uint32_t cols[3];
     vmat llm = vload_matrix(s, MAT_LLM), lcm = vload_matrix(s, MAT_LCM);
-    __m128i bk = vload_tr(s, PSXGTE_RBK, &c, mode);
-    __m128i fc = kind == NC_DEPTH ? vload_tr(s, PSXGTE_RFC, &c, mode) : _mm_setzero_si128();
-    __m128i ir0 = kind == NC_DEPTH ? vir0(s) : _mm_setzero_si128();
+    vreg bk = vload_tr(s, PSXGTE_RBK, &c, mode);
+    vreg fc = kind == NC_DEPTH ? vload_tr(s, PSXGTE_RFC, &c, mode) : vzero();
+    vpack ir0 = vir0(s); /* unused (and not loaded) unless kind is NC_DEPTH */
     uint32_t rgbc = s->reg[PSXGTE_RGBC];
     for (unsigned k = 0; k < passes; k++) {
         mac = vnc(s, &llm, &lcm, bk, k, &c, &ir, &p);
@@ -539,7 +534,7 @@ PSXGTE_INLINE void cc_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     VEC_START;
     vmat lcm = vload_matrix_z(s, MAT_LCM, 1);
-    __m128i bk = vload_tr(s, PSXGTE_RBK, &c, mode);
+    vreg bk = vload_tr(s, PSXGTE_RBK, &c, mode);
     uint32_t rgbc = s->reg[PSXGTE_RGBC];
     (void)vlight_colour(s, &lcm, bk, &c, &ir, &p);
     mac = vcolmul(rgbc, &c, &ir, &p);
@@ -551,8 +546,8 @@ PSXGTE_INLINE void cdp_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     VEC_START;
     vmat lcm = vload_matrix_z(s, MAT_LCM, 1);
-    __m128i bk = vload_tr(s, PSXGTE_RBK, &c, mode);
-    __m128i fc = vload_tr(s, PSXGTE_RFC, &c, mode);
+    vreg bk = vload_tr(s, PSXGTE_RBK, &c, mode);
+    vreg fc = vload_tr(s, PSXGTE_RFC, &c, mode);
     uint32_t rgbc = s->reg[PSXGTE_RGBC];
     (void)vlight_colour(s, &lcm, bk, &c, &ir, &p);
     mac = vdepthcue(fc, vcolour_times(rgbc, ir), vir0(s), &c, &ir, &p);
@@ -563,7 +558,7 @@ PSXGTE_INLINE void cdp_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 PSXGTE_INLINE void dcpl_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     VEC_START;
-    __m128i fc = vload_tr(s, PSXGTE_RFC, &c, mode);
+    vreg fc = vload_tr(s, PSXGTE_RFC, &c, mode);
     uint32_t rgbc = s->reg[PSXGTE_RGBC];
     ir = vload_ir(s, &p);
     mac = vdepthcue(fc, vcolour_times(rgbc, ir), vir0(s), &c, &ir, &p);
@@ -574,9 +569,9 @@ PSXGTE_INLINE void dcpl_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 PSXGTE_INLINE void dpcs_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     VEC_START;
-    __m128i fc = vload_fc_bytes(s, &c, mode);
+    vreg fc = vload_fc_bytes(s, &c, mode);
     uint32_t rgbc = s->reg[PSXGTE_RGBC];
-    mac = vdepthcue_a(fc, _mm_slli_epi32(vbytes(rgbc), 16), 1, vir0(s), &c, &ir, &p);
+    mac = vdepthcue_a(fc, vbytes16(rgbc), 1, vir0(s), &c, &ir, &p);
     uint32_t col = vcolour_code(mac, rgbc, &c);
     VEC_FINISH_SINGLE(dpcs, col);
 }
@@ -585,13 +580,13 @@ PSXGTE_INLINE void dpcs_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 PSXGTE_INLINE void dpct_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     VEC_START;
-    __m128i macs[3];
+    vreg macs[3];
     uint32_t cols[3];
-    __m128i fc = vload_fc_bytes(s, &c, mode);
-    __m128i ir0 = vir0(s);
+    vreg fc = vload_fc_bytes(s, &c, mode);
+    vpack ir0 = vir0(s);
     uint32_t rgbc = s->reg[PSXGTE_RGBC];
     for (unsigned k = 0; k < 3; k++) {
-        __m128i base = _mm_slli_epi32(vbytes(s->reg[PSXGTE_RGB0 + k]), 16);
+        vreg base = vbytes16(s->reg[PSXGTE_RGB0 + k]);
         macs[k] = mac = vdepthcue_a(fc, base, 1, ir0, &c, &ir, &p);
         cols[k] = vcolour(mac, rgbc, &c);
     }
@@ -601,9 +596,9 @@ PSXGTE_INLINE void dpct_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 PSXGTE_INLINE void intpl_vec_body(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     VEC_START;
-    __m128i fc = vload_tr(s, PSXGTE_RFC, &c, mode);
+    vreg fc = vload_tr(s, PSXGTE_RFC, &c, mode);
     ir = vload_ir(s, &p);
-    mac = vdepthcue(fc, _mm_slli_epi32(ir, 12), vir0(s), &c, &ir, &p);
+    mac = vdepthcue(fc, vshl12(ir), vir0(s), &c, &ir, &p);
     uint32_t col = vcolour(mac, s->reg[PSXGTE_RGBC], &c);
     VEC_FINISH_SINGLE(intpl, col);
 }

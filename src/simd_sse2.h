@@ -23,6 +23,11 @@
 
 #include "blocks.h"
 
+/* The lane types the bodies name (simd_vec3.h): 32-bit lanes, and the
+ * packed s16 form; both are one XMM register here. */
+typedef __m128i vreg;
+typedef __m128i vpack;
+
 typedef struct vctx {
     __m128i sh;   /* shift count sh */
     __m128i tsh;  /* shift count 12 - sh */
@@ -56,6 +61,17 @@ PSXGTE_INLINE void vctx_init(vctx *c, uint32_t cmd)
     c->ov = _mm_setzero_si128();
     c->sf = PSXGTE_CMD_SF(cmd);
     c->lm = PSXGTE_CMD_LM(cmd);
+}
+
+PSXGTE_INLINE __m128i vzero(void)
+{
+    return _mm_setzero_si128();
+}
+
+/* v >> sh (arithmetic). */
+PSXGTE_INLINE __m128i vsra_sh(__m128i v, const vctx *c)
+{
+    return _mm_sra_epi32(v, c->sh);
 }
 
 /* A matrix as row pairs a = (m_r1, m_r2) and third column c = (m_r3, 0). */
@@ -175,6 +191,25 @@ PSXGTE_INLINE __m128i vbytes(uint32_t w)
 {
     __m128i z = _mm_setzero_si128();
     return _mm_unpacklo_epi16(_mm_unpacklo_epi8(_mm_cvtsi32_si128((int)w), z), z);
+}
+
+/* Colour bytes << 16 (the depth cue base of DPCS and DPCT). */
+PSXGTE_INLINE __m128i vbytes16(uint32_t w)
+{
+    return _mm_slli_epi32(vbytes(w), 16);
+}
+
+/* v << 12 (the depth cue base of INTPL). */
+PSXGTE_INLINE __m128i vshl12(__m128i v)
+{
+    return _mm_slli_epi32(v, 12);
+}
+
+/* IR0 in lanes 0..2, lane 3 zero: the depth cue multiplies only the low
+ * word of each lane by it (the other word of the pair is zero). */
+PSXGTE_INLINE __m128i vir0(const psxgte_state *s)
+{
+    return _mm_shuffle_epi32(_mm_cvtsi32_si128((int)s->reg[PSXGTE_IR0]), 0x40);
 }
 
 /* (C * IR) << 4: C16 has zero upper halves, so pmaddwd is one product. */
