@@ -56,6 +56,7 @@ set(PSXGTE_SOURCES
   src/batch_sse41.c
   src/batch_avx2.c
   src/batch_avx512.c
+  src/arm/batch_neon.c
   src/version.c
   src/savestate.c
   src/timing.c

@@ -414,7 +414,8 @@ typedef enum psxgte_batch_impl {
     PSXGTE_BATCH_SCALAR = 1, /* portable: single commands one by one */
     PSXGTE_BATCH_SSE41 = 2,
     PSXGTE_BATCH_AVX2 = 3,
-    PSXGTE_BATCH_AVX512 = 4  /* AVX-512 F, BW and DQ */
+    PSXGTE_BATCH_AVX512 = 4, /* AVX-512 F, BW and DQ */
+    PSXGTE_BATCH_NEON = 5    /* ARM NEON: AArch64, or ARMv7 built with -mfpu=neon */
 } psxgte_batch_impl;
 #define PSXGTE_BATCH_UNSUPPORTED (-1) /* command or arguments not handled; nothing done */
 #define PSXGTE_BATCH_UNAVAILABLE (-2) /* impl not available on this CPU; nothing done */

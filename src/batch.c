@@ -72,6 +72,10 @@ int psxgte_batch_impl_available(psxgte_batch_impl impl)
         return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
                __builtin_cpu_supports("avx512dq");
 #endif
+#if PSXGTE_I_NEON
+    case PSXGTE_BATCH_NEON:
+        return 1; /* chosen at compile time (arm/neon_target.h) */
+#endif
     default:
         return 0;
     }
@@ -88,6 +92,7 @@ typedef struct kernels {
 static const kernels kernels_sse41 = {psxgte_i_batch_blocks_sse41, psxgte_i_tri_blocks_sse41};
 static const kernels kernels_avx2 = {psxgte_i_batch_blocks_avx2, psxgte_i_tri_blocks_avx2};
 static const kernels kernels_avx512 = {psxgte_i_batch_blocks_avx512, psxgte_i_tri_blocks_avx512};
+static const kernels kernels_neon = {psxgte_i_batch_blocks_neon, psxgte_i_tri_blocks_neon};
 
 /* The kernels of an implementation (AUTO: the widest the CPU has); NULL
  * for the scalar path. */
@@ -100,6 +105,8 @@ static const kernels *pick(psxgte_batch_impl impl)
             return &kernels_avx2;
         if (psxgte_batch_impl_available(PSXGTE_BATCH_SSE41))
             return &kernels_sse41;
+        if (psxgte_batch_impl_available(PSXGTE_BATCH_NEON))
+            return &kernels_neon;
         return NULL;
     }
     if (impl == PSXGTE_BATCH_AVX512)
@@ -108,6 +115,8 @@ static const kernels *pick(psxgte_batch_impl impl)
         return &kernels_avx2;
     if (impl == PSXGTE_BATCH_SSE41)
         return &kernels_sse41;
+    if (impl == PSXGTE_BATCH_NEON)
+        return &kernels_neon;
     return NULL;
 }
 

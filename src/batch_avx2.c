@@ -25,6 +25,9 @@ typedef __m256i VT;
 #define VSLLI _mm256_slli_epi32
 #define VSRAI(v, n) _mm256_sra_epi32((v), _mm_cvtsi32_si128(n))
 #define VSRA _mm256_sra_epi32
+/* shift counts of VSRA: one count in the low 64 bits of an XMM register */
+typedef __m128i VSH;
+#define VSHCOUNT(n) _mm_cvtsi32_si128(n)
 /* Words 0, 2, .., 14 and 1, 3, .., 15 of p. */
 #define VDEINT2(p, e, o)                                                      \
     do {                                                                      \

@@ -27,6 +27,9 @@ typedef __m512i VT;
 #define VSLLI _mm512_slli_epi32
 #define VSRAI(v, n) _mm512_sra_epi32((v), _mm_cvtsi32_si128(n))
 #define VSRA _mm512_sra_epi32
+/* shift counts of VSRA: one count in the low 64 bits of an XMM register */
+typedef __m128i VSH;
+#define VSHCOUNT(n) _mm_cvtsi32_si128(n)
 #define VSRLI _mm512_srli_epi32
 /* Words 0, 2, .., 30 and 1, 3, .., 31 of p. */
 #define VDEINT2(p, e, o)                                                      \

@@ -2,12 +2,14 @@
  * Internal interface of the lighting and triangle batches: constants
  * prepared once per batch, blocks of BATCH_LANES elements in lanes
  * (structure of arrays), and the SIMD block kernels (batch_sse41.c,
- * batch_avx2.c, batch_avx512.c; only called after a run-time CPU check).
+ * batch_avx2.c, batch_avx512.c, only called after a run-time CPU check;
+ * arm/batch_neon.c, built where the target has NEON).
  * SPDX-License-Identifier: MIT
  */
 #ifndef PSXGTE_BATCH_IMPL_H
 #define PSXGTE_BATCH_IMPL_H
 
+#include "arm/neon_target.h"
 #include "internal.h"
 
 #define BATCH_LANES 16 /* elements per block: a multiple of every kernel's width */
@@ -71,5 +73,9 @@ PSXGTE_INTERNAL extern const psxgte_i_tri_fn psxgte_i_tri_blocks_avx512[2][3];
 PSXGTE_INTERNAL extern const psxgte_i_block_fn psxgte_i_batch_blocks_sse41[2][BATCH_SHAPES];
 PSXGTE_INTERNAL extern const psxgte_i_block_fn psxgte_i_batch_blocks_avx2[2][BATCH_SHAPES];
 PSXGTE_INTERNAL extern const psxgte_i_block_fn psxgte_i_batch_blocks_avx512[2][BATCH_SHAPES];
+
+/* arm/batch_neon.c (tables of NULL unless PSXGTE_I_NEON) */
+PSXGTE_INTERNAL extern const psxgte_i_tri_fn psxgte_i_tri_blocks_neon[2][3];
+PSXGTE_INTERNAL extern const psxgte_i_block_fn psxgte_i_batch_blocks_neon[2][BATCH_SHAPES];
 
 #endif

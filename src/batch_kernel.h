@@ -1,7 +1,9 @@
 /*
  * Lighting block kernel, written once over a vector width: included by
- * batch_sse41.c (4 lanes), batch_avx2.c (8) and batch_avx512.c (16) after
- * they define VT, VW, the V* operations, KFN / KTARGET (target attributes) and KNAME.
+ * batch_sse41.c (4 lanes), batch_avx2.c (8), batch_avx512.c (16) and
+ * arm/batch_neon.c (4) after they define VT, VW, the V* operations, VSH
+ * (the type of a VSRA shift count) with VSHCOUNT(n), KFN / KTARGET
+ * (target attributes) and KNAME.
  * Lanes are elements; each channel has its own vector. The arithmetic is
  * the exact 32-bit lane form of simd_sse2.h (see there), with the limiters
  * as max/min and FLAG bits ORed per lane. batch.c only uses lanes when no
@@ -20,7 +22,7 @@
 
 /* Only the dirt of lim: (x - lo) >> w is zero exactly inside the range
  * (w = 15 for lo = 0, 16 for -0x8000). */
-KFN void KNAME(limflag)(VT x, VT lo, __m128i w, VT *dirt)
+KFN void KNAME(limflag)(VT x, VT lo, VSH w, VT *dirt)
 {
     *dirt = VOR(*dirt, VSRA(VSUB(x, lo), w));
 }
@@ -28,7 +30,7 @@ KFN void KNAME(limflag)(VT x, VT lo, __m128i w, VT *dirt)
 /* Clamp to [lo, 0x7FFF]; dirt non-zero where it saturated. With
  * three-operand instructions (VEX) x ^ clamp(x) is one operation less; the
  * two-operand SSE form would need copies, so it keeps the shift. */
-KFN VT KNAME(lim)(VT x, VT lo, __m128i w, VT *dirt, int flags)
+KFN VT KNAME(lim)(VT x, VT lo, VSH w, VT *dirt, int flags)
 {
     VT c = VMIN(VMAX(x, lo), VSET1(0x7FFF));
 #if defined(KDIRT_SHIFT)
@@ -99,7 +101,7 @@ KFN void KNAME(block)(const psxgte_i_bconst *k, const KNAME(kc) *c, const uint32
     const int sh = k->sh;
     VT fl = VZERO;
     VT lo = VSET1(k->lo), lo0 = VSET1(-0x8000);
-    __m128i w = _mm_cvtsi32_si128(k->lo ? 16 : 15), w16 = _mm_cvtsi32_si128(16);
+    VSH w = VSHCOUNT(k->lo ? 16 : 15), w16 = VSHCOUNT(16);
     VT ir0 = ir0p ? VAND(VLOAD(ir0p), VSET1(0xFFFF)) : VSET1((int)k->ir0);
     VT words[3], tv[6];
     if (light1 && passes == 3)

@@ -2,8 +2,10 @@
  * Triangle block kernel: RTPT in lanes (one triangle per lane, its three
  * vertices as three passes), then the colour command of batch_kernel.h on
  * the triangle's normals with the IR0 RTPT left. Included after
- * batch_kernel.h by batch_sse41.c and batch_avx2.c, which also define
- * VCMPGT, VSRLI, VMULLO and VSHLV (per-lane left shift).
+ * batch_kernel.h by batch_sse41.c, batch_avx2.c, batch_avx512.c and
+ * arm/batch_neon.c, which also define VCMPGT, VSRLI, VMULLO, VSHLV
+ * (per-lane left shift), VMINU and the float operations VCVTPS, VCVTTPS,
+ * VCASTSI, VDIVPS and VSETPS.
  *
  * Everything stays in 32-bit lanes. batch.c only uses them when TR fits
  * (tr_fits: no 44-bit overflow) and every row of RT has |R1|+|R2|+|R3| <=
@@ -92,7 +94,7 @@ KFN void KNAME(rtpt_block)(const psxgte_i_rconst *k, const KNAME(rc) *c, const u
 {
     const uint32_t E = PSXGTE_FLAG_ERROR;
     VT lo = VSET1(k->lo);
-    __m128i w = _mm_cvtsi32_si128(k->lo ? 16 : 15);
+    VSH w = VSHCOUNT(k->lo ? 16 : 15);
     VT tv[6], fl = VZERO;
     KNAME(load3)(in, 12, tv);
     VT q = VZERO;

@@ -26,6 +26,9 @@ typedef __m128i VT;
 #define VSLLI _mm_slli_epi32
 #define VSRAI(v, n) _mm_sra_epi32((v), _mm_cvtsi32_si128(n))
 #define VSRA _mm_sra_epi32
+/* shift counts of VSRA: one count in the low 64 bits of an XMM register */
+typedef __m128i VSH;
+#define VSHCOUNT(n) _mm_cvtsi32_si128(n)
 /* Words 0, 2, 4, 6 and 1, 3, 5, 7 of p. */
 #define VDEINT2(p, e, o)                                                      \
     do {                                                                      \

@@ -11,11 +11,12 @@
 #ifndef PSXGTE_SIMD_VEC3_H
 #define PSXGTE_SIMD_VEC3_H
 
+#include "arm/neon_target.h"
+
 #if !defined(PSXGTE_NO_SIMD) && defined(__SSE2__)
 #  include "simd_sse2.h"
 #  define PSXGTE_I_VEC3 1
-#elif !defined(PSXGTE_NO_SIMD) && defined(__GNUC__) && defined(__ARM_NEON) && \
-    defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+#elif PSXGTE_I_NEON
 #  include "arm/neon_vec3.h"
 #  define PSXGTE_I_VEC3 1
 #else

@@ -1,7 +1,7 @@
 /*
  * Lighting and triangle batches against the same sequence of single calls
  * (writes, psxgte_execute, reads): every output word and the whole final
- * state, for every implementation this CPU has (scalar, SSE4.1, AVX2, auto),
+ * state, for every implementation this CPU has (scalar, SSE4.1, AVX2, AVX-512, NEON, auto),
  * every tier, every supported command with all sf / lm combinations, on
  * random states and on every vector state.
  * usage: test_batch [--rounds N] [FILE.vec...]
@@ -19,7 +19,7 @@ enum { MAXN = 41 };
 static unsigned long failures, batches;
 static const unsigned ops[] = {PSXGTE_OP_NCS, PSXGTE_OP_NCT, PSXGTE_OP_NCCS, PSXGTE_OP_NCCT,
                                PSXGTE_OP_NCDS, PSXGTE_OP_NCDT, PSXGTE_OP_CC, PSXGTE_OP_CDP};
-static const char *const impl_names[] = {"auto", "scalar", "sse4.1", "avx2", "avx512"};
+static const char *const impl_names[] = {"auto", "scalar", "sse4.1", "avx2", "avx512", "neon"};
 
 static int is_triple(unsigned op)
 {
@@ -74,7 +74,7 @@ static void check_light(const psxgte_state *base, uint32_t cmd, size_t n, const 
                 want_rgb[e * outs + k] = psxgte_read(&a, outs == 3 ? PSXGTE_RGB0 + k : PSXGTE_RGB2);
             want_flag[e] = psxgte_read(&a, PSXGTE_FLAG);
         }
-        for (unsigned impl = 0; impl < 5; impl++) {
+        for (unsigned impl = 0; impl <= PSXGTE_BATCH_NEON; impl++) {
             if (!psxgte_batch_impl_available((psxgte_batch_impl)impl))
                 continue;
             psxgte_state b = *base;
@@ -132,7 +132,7 @@ static void check_triangles(const psxgte_state *base, uint32_t rtpt, uint32_t co
                 want_rgb[3 * e + k] = psxgte_read(&a, PSXGTE_RGB0 + k);
             want_flag[e] = psxgte_read(&a, PSXGTE_FLAG);
         }
-        for (unsigned impl = 0; impl < 5; impl++) {
+        for (unsigned impl = 0; impl <= PSXGTE_BATCH_NEON; impl++) {
             if (!psxgte_batch_impl_available((psxgte_batch_impl)impl))
                 continue;
             psxgte_state b = *base;
@@ -299,7 +299,7 @@ int main(int argc, char **argv)
     }
     divide_sweep();
     printf("%lu batches (", batches);
-    for (unsigned impl = 1; impl < 5; impl++)
+    for (unsigned impl = 1; impl <= PSXGTE_BATCH_NEON; impl++)
         printf("%s%s: %s", impl > 1 ? ", " : "", impl_names[impl],
                psxgte_batch_impl_available((psxgte_batch_impl)impl) ? "yes" : "not available here");
     printf("): %lu failures\n", failures);

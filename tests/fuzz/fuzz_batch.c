@@ -113,7 +113,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         want_flag[e] = psxgte_read(&a, PSXGTE_FLAG);
     }
 
-    for (unsigned impl = 0; impl <= PSXGTE_BATCH_AVX512; impl++) {
+    for (unsigned impl = 0; impl <= PSXGTE_BATCH_NEON; impl++) {
         if (!psxgte_batch_impl_available((psxgte_batch_impl)impl))
             continue;
         psxgte_state b = base;
