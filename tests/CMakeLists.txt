@@ -337,3 +337,24 @@ if(CMAKE_BUILD_TYPE STREQUAL "Debug")
 else()
   add_test(NAME batch.single_calls COMMAND test_batch --rounds 300 ${VEC_FILES})
 endif()
+
+# ---------------------------------------------------------------- fuzz targets as plain tests
+# The batch fuzz target (tests/fuzz/fuzz_batch.c: every batch kernel this
+# build has against single calls) driven by tests/fuzz/standalone_main.c:
+# its seed corpus, then seeded random edits of it. No libFuzzer needed, so
+# it also runs in cross builds under CMAKE_CROSSCOMPILING_EMULATOR (the NEON
+# kernels under qemu-aarch64).
+add_executable(fuzz_batch_standalone fuzz/fuzz_batch.c fuzz/standalone_main.c)
+set_target_properties(fuzz_batch_standalone PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+target_compile_options(fuzz_batch_standalone PRIVATE ${PSXGTE_WARNINGS})
+target_link_libraries(fuzz_batch_standalone PRIVATE psxgte)
+if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set(PSXGTE_FUZZ_BATCH_INPUTS 2000)
+else()
+  set(PSXGTE_FUZZ_BATCH_INPUTS 20000)
+endif()
+add_test(NAME fuzz.batch_standalone
+  COMMAND fuzz_batch_standalone --random ${PSXGTE_FUZZ_BATCH_INPUTS} --seed 1
+    ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/batch)
+set_tests_properties(fuzz.batch_standalone PROPERTIES
+  PASS_REGULAR_EXPRESSION "^[0-9]+ inputs, 0 failures")
