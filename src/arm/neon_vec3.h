@@ -3,13 +3,14 @@
  * -mfpu=neon): one vector holds the three channels in lanes 0..2.
  *
  * Contract: the same functions, with the same meaning, as the SSE2 blocks
- * of simd_sse2.h, which the fast bodies of lighting.c (nc_family_vec,
- * cc_vec_body .. intpl_vec_body) and geometry.c (mvmva_fields) call; each
- * body must equal its exact `_full` function on every input, and takes
- * that full path whenever vneed_full() says so. Selected by simd_vec3.h on
- * little-endian ARM with NEON (the 16-bit loads below read the low half of
- * a register word at its address). The includer provides psxgte_state,
- * the register indices and MODE_* (blocks.h).
+ * of x86/sse2_lanes.h, which the lane bodies of fast_colour.h (the NC
+ * family, CC, CDP, DCPL, DPCS, DPCT, INTPL) and fast_geometry.h (MVMVA)
+ * call; each body must equal the command's exact function (exact_colour.h,
+ * exact_geometry.h) on every input, and takes that exact path whenever
+ * vneed_full() says so. Selected by lanes.h where PSXGTE_I_NEON
+ * (neon_target.h: little-endian, since the 16-bit loads below read the low
+ * half of a register word at its address). Needs fast_blocks.h
+ * (psxgte_state, register indices, MODE_*).
  *
  * Types: vreg is 32-bit lanes (MAC, IR, TR, dirt); vpack is the s16 form
  * (a limited IR, a vector operand of vmatvec, IR0). Lane 3 carries
@@ -36,7 +37,7 @@
 
 #include <arm_neon.h>
 
-#include "../blocks.h"
+#include "../fast_blocks.h"
 
 typedef int32x4_t vreg;
 typedef int16x4_t vpack;
@@ -173,7 +174,7 @@ PSXGTE_INLINE vreg vload_ir(const psxgte_state *s, vpack *packed)
 {
     /* Lane loads, one per register, not one 16-byte load: IR1..3 are
      * usually stored just before, and a load spanning several recent
-     * stores is not forwarded from them (as on x86, see simd_sse2.h). */
+     * stores is not forwarded from them (as on x86, see x86/sse2_lanes.h). */
     const int32_t *r = (const int32_t *)(const void *)&s->reg[PSXGTE_IR1];
     vreg ir = vld1q_dup_s32(r);
     ir = vld1q_lane_s32(r + 1, ir, 1);
