@@ -418,3 +418,10 @@ add_test(NAME fuzz.batch_standalone
     ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/batch)
 set_tests_properties(fuzz.batch_standalone PROPERTIES
   PASS_REGULAR_EXPRESSION "^[0-9]+ inputs, 0 failures")
+
+# Workload of tools/qemu_count.py (guest instructions per command under
+# qemu-user; docs/performance.md): built, not run as a test.
+add_executable(qemu_count_driver qemu_count_driver.c)
+set_target_properties(qemu_count_driver PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+target_compile_options(qemu_count_driver PRIVATE ${PSXGTE_WARNINGS})
+target_link_libraries(qemu_count_driver PRIVATE psxgte)

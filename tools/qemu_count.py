@@ -1,0 +1,72 @@
+#!/usr/bin/env python3
+"""Guest instructions per command under qemu-user (no ARM timing).
+
+Runs tests/qemu_count_driver (built for the guest) under qemu with
+-singlestep (one instruction per translation block) and -d nochain,exec,
+whose log has one "Trace" line per executed block, i.e. per instruction.
+Each workload runs with K and with 0 repetitions; (count(K) - count(0)) / K
+is the cost of one command (or one batch element), process start and set-up
+cancelling out.
+
+usage: qemu_count.py [--qemu "qemu-aarch64 -L /usr/aarch64-linux-gnu"] [--k N]
+                     LABEL=DRIVER [LABEL=DRIVER...]
+Prints a Markdown table, one column per driver build, and the ratio of the
+first column to the last.
+"""
+import argparse
+import os
+import shlex
+import subprocess
+import sys
+import tempfile
+
+SINGLE = ["ncs", "nct", "nccs", "ncct", "ncds", "ncdt", "cc", "cdp", "dcpl", "dpcs",
+          "dpct", "intpl", "mvmva", "rtps", "rtpt"]
+BATCH = ["batch-ncs", "batch-nct", "batch-nccs", "batch-ncct", "batch-ncds", "batch-ncdt",
+         "batch-cc", "batch-cdp", "tri-nct", "tri-ncct", "tri-ncdt"]
+
+
+def count(qemu, driver, what, k):
+    with tempfile.TemporaryDirectory() as tmp:
+        log = os.path.join(tmp, "exec.log")
+        cmd = qemu + ["-singlestep", "-d", "nochain,exec", "-D", log, driver, what, str(k)]
+        r = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        if r.returncode != 0:
+            sys.exit("%s: exit %d: %s" % (" ".join(cmd), r.returncode, r.stderr.decode()))
+        n = 0
+        with open(log, "rb") as f:
+            for line in f:
+                if line.startswith(b"Trace"):
+                    n += 1
+        return n
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--qemu", default="qemu-aarch64 -L /usr/aarch64-linux-gnu")
+    ap.add_argument("--k", type=int, default=64)
+    ap.add_argument("drivers", nargs="+")
+    a = ap.parse_args()
+    qemu = shlex.split(a.qemu)
+    builds = []
+    for d in a.drivers:
+        label, _, path = d.partition("=")
+        if not path:
+            sys.exit("expected LABEL=DRIVER, got %r" % d)
+        builds.append((label, path))
+    print("| workload | " + " | ".join(l for l, _ in builds) +
+          (" | %s / %s |" % (builds[-1][0], builds[0][0]) if len(builds) > 1 else " |"))
+    print("|---" * (len(builds) + 1 + (len(builds) > 1)) + "|")
+    for what in SINGLE + BATCH:
+        per = []
+        for _, path in builds:
+            base = count(qemu, path, what, 0)
+            per.append((count(qemu, path, what, a.k) - base) / a.k)
+        row = "| %s | " % what + " | ".join("%.1f" % p for p in per)
+        if len(per) > 1:
+            row += " | %.2f" % (per[-1] / per[0])
+        print(row + " |")
+
+
+if __name__ == "__main__":
+    main()
