@@ -11,6 +11,7 @@
  * SPDX-License-Identifier: MIT
  */
 #define _POSIX_C_SOURCE 200809L
+#define _FILE_OFFSET_BITS 64 /* stat on 32-bit targets with large inode numbers */
 #include <dirent.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -120,8 +121,12 @@ static int add_dir(const char *path)
     qsort(names, n, sizeof names[0], cmp_names);
     for (size_t i = 0; i < n; i++) {
         struct stat st;
-        if (ok && stat(names[i], &st) == 0 && S_ISREG(st.st_mode))
+        if (ok && stat(names[i], &st) != 0) {
+            fprintf(stderr, "%s: cannot open\n", names[i]);
+            ok = 0;
+        } else if (ok && S_ISREG(st.st_mode)) {
             ok = add_file(names[i]);
+        }
         free(names[i]);
     }
     return ok;
