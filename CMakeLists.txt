@@ -55,6 +55,7 @@ set(PSXGTE_SOURCES
   src/x86/batch_sse41.c
   src/x86/batch_avx2.c
   src/x86/batch_avx512.c
+  src/arm/batch_neon.c
   src/version.c
   src/savestate.c
   src/timing.c

@@ -70,6 +70,10 @@ int psxgte_batch_impl_available(psxgte_batch_impl impl)
         return (f & PSXGTE_I_CPU_AVX2) != 0;
     case PSXGTE_BATCH_AVX512:
         return (f & PSXGTE_I_CPU_AVX512) != 0;
+#if PSXGTE_I_NEON
+    case PSXGTE_BATCH_NEON:
+        return 1; /* chosen at compile time (arm/neon_target.h) */
+#endif
     default:
         return 0;
     }
@@ -86,6 +90,7 @@ typedef struct kernels {
 static const kernels kernels_sse41 = {psxgte_i_batch_blocks_sse41, psxgte_i_tri_blocks_sse41};
 static const kernels kernels_avx2 = {psxgte_i_batch_blocks_avx2, psxgte_i_tri_blocks_avx2};
 static const kernels kernels_avx512 = {psxgte_i_batch_blocks_avx512, psxgte_i_tri_blocks_avx512};
+static const kernels kernels_neon = {psxgte_i_batch_blocks_neon, psxgte_i_tri_blocks_neon};
 
 /* The kernels of an implementation (AUTO: the widest the CPU has); NULL
  * for the scalar path. */
@@ -98,6 +103,8 @@ static const kernels *pick(psxgte_batch_impl impl)
             return &kernels_avx2;
         if (psxgte_batch_impl_available(PSXGTE_BATCH_SSE41))
             return &kernels_sse41;
+        if (psxgte_batch_impl_available(PSXGTE_BATCH_NEON))
+            return &kernels_neon;
         return NULL;
     }
     if (impl == PSXGTE_BATCH_AVX512)
@@ -106,6 +113,8 @@ static const kernels *pick(psxgte_batch_impl impl)
         return &kernels_avx2;
     if (impl == PSXGTE_BATCH_SSE41)
         return &kernels_sse41;
+    if (impl == PSXGTE_BATCH_NEON)
+        return &kernels_neon;
     return NULL;
 }
 

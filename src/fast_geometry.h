@@ -175,19 +175,20 @@ PSXGTE_INLINE int lanes_mvmva(psxgte_state *s, uint32_t cmd, unsigned mode, unsi
     vctx c;
     vctx_init(&c, cmd);
     vmat m = vload_matrix(s, MAT_RT + 8u * mx);
-    __m128i xy, z, p, mac;
+    vpack xy, z, p;
+    vreg mac;
     if (vs == PSXGTE_V_IR) {
         (void)vload_ir(s, &p);
         vpairs(p, &xy, &z);
     } else {
         vload_vector(s, vs, &xy, &z);
     }
-    __m128i sum = vmatvec(&m, xy, z, &c);
+    vreg sum = vmatvec(&m, xy, z, &c);
     if (cv == PSXGTE_CV_NONE)
-        mac = _mm_sra_epi32(sum, c.sh);
+        mac = vsra_sh(sum, &c);
     else
         mac = vshift_tr(vload_tr(s, cv == PSXGTE_CV_TR ? PSXGTE_TRX : PSXGTE_RBK, &c, mode), sum, &c);
-    __m128i ir = vlimit_c(mac, &c, &p);
+    vreg ir = vlimit_c(mac, &c, &p);
     if (vneed_full(&c)) {
         return 0;
     }

@@ -97,7 +97,10 @@ KFN VT VSRAI(VT v, int n)
 {
     return _mm512_sra_epi32(v, _mm_cvtsi32_si128(n));
 }
-KFN VT VSRA(VT a, __m128i n)
+/* shift counts of VSRA: one count in the low 64 bits of an XMM register */
+typedef __m128i VSH;
+#define VSHCOUNT(n) _mm_cvtsi32_si128(n)
+KFN VT VSRA(VT a, VSH n)
 {
     return _mm512_sra_epi32(a, n);
 }
