@@ -108,8 +108,8 @@ class Gte:
 
     # ---------------------------------------------------------- moves (§2)
     def make_writers(self):
-        """One small function per register (the same rules as write(),
-        without its chain of comparisons), for loading many states."""
+        """One small function per register: what MTC2/CTC2 of a 32-bit
+        value v (0 <= v < 2^32) does to the decoded fields (§2.1, §2.2)."""
         def vxy(k):
             def f(v):
                 vec = self.v[k]
@@ -145,17 +145,31 @@ class Gte:
                                ((v >> 16 & 0xFFFF) ^ 0x8000) - 0x8000]
             return f
 
-        def other(reg):
-            return lambda v: self.write(reg, v)
+        def sxyp(v):                    # push: the only write that moves the FIFO
+            self.sxy = [self.sxy[1], self.sxy[2], [s16(v), s16(v >> 16)]]
 
-        w = [other(reg) for reg in range(64)]
+        def irgb(v):                    # 5-bit fields into IR1..3, nothing kept
+            self.ir[1] = (v & 0x1F) << 7
+            self.ir[2] = (v >> 5 & 0x1F) << 7
+            self.ir[3] = (v >> 10 & 0x1F) << 7
+
+        def read_only(v):               # ORGB, LZCR
+            pass
+
+        def flag(v):                    # bits 30..12 stored, 31 recomputed
+            f = v & 0x7FFFF000
+            self.flag = f | B31 if f & ERROR_MASK else f
+
+        w = [None] * 64
         for k in range(3):
             w[2 * k] = vxy(k)
             w[2 * k + 1] = vz(k)
+            w[12 + k] = sxy(k)
+            w[20 + k] = item('crgb', k, int)
         for k in range(4):
             w[8 + k] = item('ir', k, s16)
-            w[24 + k] = item('mac', k, s32)
             w[16 + k] = item('sz', k, u16)
+            w[24 + k] = item('mac', k, s32)
         for base, name in ((32, 'rt'), (40, 'llm'), (48, 'lcm')):
             for k in range(4):
                 w[base + k] = pair(name, k)
@@ -163,86 +177,20 @@ class Gte:
         for base, name in ((37, 'tr'), (45, 'bk'), (53, 'fc')):
             for k in range(3):
                 w[base + k] = item(name, k, s32)
-        for k in range(3):
-            w[12 + k] = sxy(k)
-            w[20 + k] = item('crgb', k, int)
         for reg, name, conv in ((6, 'rgbc', int), (7, 'otz', u16), (23, 'res1', int),
                                 (30, 'lzcs', int), (56, 'ofx', s32), (57, 'ofy', s32),
                                 (58, 'h', u16), (59, 'dqa', s16), (60, 'dqb', s32),
                                 (61, 'zsf3', s16), (62, 'zsf4', s16)):
             w[reg] = attr(name, conv)
+        w[15] = sxyp
+        w[28] = irgb
+        w[29] = w[31] = read_only
+        w[63] = flag
+        assert None not in w
         return w
 
     def write(self, reg, v):
-        v &= M32
-        if reg < 32:
-            if reg < 6:
-                k = reg >> 1
-                if reg & 1:
-                    self.v[k][2] = s16(v)
-                else:
-                    self.v[k][0] = s16(v)
-                    self.v[k][1] = s16(v >> 16)
-            elif reg == 6:
-                self.rgbc = v
-            elif reg == 7:
-                self.otz = v & 0xFFFF
-            elif reg < 12:
-                self.ir[reg - 8] = s16(v)
-            elif reg < 15:
-                self.sxy[reg - 12] = [s16(v), s16(v >> 16)]
-            elif reg == 15:
-                self.sxy = [self.sxy[1], self.sxy[2], [s16(v), s16(v >> 16)]]
-            elif reg < 20:
-                self.sz[reg - 16] = v & 0xFFFF
-            elif reg < 23:
-                self.crgb[reg - 20] = v
-            elif reg == 23:
-                self.res1 = v
-            elif reg < 28:
-                self.mac[reg - 24] = s32(v)
-            elif reg == 28:
-                self.ir[1] = (v & 0x1F) << 7
-                self.ir[2] = ((v >> 5) & 0x1F) << 7
-                self.ir[3] = ((v >> 10) & 0x1F) << 7
-            elif reg == 30:
-                self.lzcs = v
-            # 29 ORGB, 31 LZCR: read-only
-            return
-        c = reg - 32
-        if c < 21 and c not in (5, 6, 7, 13, 14, 15):
-            m = self.rt if c < 5 else (self.llm if c < 13 else self.lcm)
-            k = c - (0 if c < 5 else (8 if c < 13 else 16))
-            if k == 4:
-                m[8] = s16(v)
-            else:
-                m[2 * k] = s16(v)
-                m[2 * k + 1] = s16(v >> 16)
-        elif c < 8:
-            self.tr[c - 5] = s32(v)
-        elif c < 16:
-            self.bk[c - 13] = s32(v)
-        elif c < 24:
-            self.fc[c - 21] = s32(v)
-        elif c == 24:
-            self.ofx = s32(v)
-        elif c == 25:
-            self.ofy = s32(v)
-        elif c == 26:
-            self.h = v & 0xFFFF
-        elif c == 27:
-            self.dqa = s16(v)
-        elif c == 28:
-            self.dqb = s32(v)
-        elif c == 29:
-            self.zsf3 = s16(v)
-        elif c == 30:
-            self.zsf4 = s16(v)
-        else:
-            f = v & 0x7FFFF000
-            if f & ERROR_MASK:
-                f |= B31
-            self.flag = f
+        self.writers[reg](v & M32)
 
     def orgb(self):
         out = 0
