@@ -47,15 +47,14 @@ psxgte_write_config(${PSXGTE_CONFIG_DIR} ${PSXGTE_COMMANDS})
 # ---------------------------------------------------------------- library
 set(PSXGTE_SOURCES
   src/regs.c
-  src/geometry.c
-  src/lighting.c
+  src/commands_gen.c
   src/float_tier.c
   src/dispatch.c
-  src/decode.c
   src/batch.c
-  src/batch_sse41.c
-  src/batch_avx2.c
-  src/batch_avx512.c
+  src/x86/cpu_features.c
+  src/x86/batch_sse41.c
+  src/x86/batch_avx2.c
+  src/x86/batch_avx512.c
   src/version.c
   src/savestate.c
   src/timing.c
@@ -93,36 +92,51 @@ if(PSXGTE_ENABLE_HOOKS)
   target_compile_definitions(psxgte PUBLIC PSXGTE_ENABLE_HOOKS=1)
 endif()
 
-# Static variants of the library for other command lists; `psxgte report`
-# lists their sizes. NAME, then the commands.
-# Off by default (six more library builds); the default preset turns it on.
+# Static variants of the library for the size table of `psxgte report`:
+# psxgte_add_variant(NAME LABEL [DEFS def...] COMMANDS cmd...) builds the
+# library with those commands and compile definitions (none of the main
+# build's), and the minimal program of examples/minimal linked against it.
+# Off by default (a dozen more library builds); the default preset turns it on.
 option(PSXGTE_SIZE_VARIANTS "Build library variants for the size table of psxgte report" OFF)
 set(PSXGTE_VARIANTS)
-function(psxgte_add_variant name)
+function(psxgte_add_variant name label)
+  cmake_parse_arguments(V "" "" "DEFS;COMMANDS" ${ARGN})
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/config-${name})
-  psxgte_write_config(${dir} ${ARGN})
-  add_library(psxgte_size_${name} STATIC ${PSXGTE_SOURCES})
-  target_include_directories(psxgte_size_${name} PRIVATE
-    ${CMAKE_CURRENT_SOURCE_DIR}/include ${dir})
+  psxgte_write_config(${dir} ${V_COMMANDS})
+  add_library(psxgte_size_${name} STATIC EXCLUDE_FROM_ALL ${PSXGTE_SOURCES})
+  target_include_directories(psxgte_size_${name} PRIVATE ${dir}
+    PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
   set_target_properties(psxgte_size_${name} PROPERTIES
     C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF C_VISIBILITY_PRESET hidden)
   target_compile_options(psxgte_size_${name} PRIVATE ${PSXGTE_WARNINGS})
-  target_compile_definitions(psxgte_size_${name} PRIVATE PSXGTE_BUILDING ${PSXGTE_SOURCE_DEFS})
-  string(REPLACE ";" " " label "${ARGN}")
+  target_compile_definitions(psxgte_size_${name} PRIVATE PSXGTE_BUILDING ${V_DEFS})
+  add_executable(psxgte_size_min_${name} EXCLUDE_FROM_ALL
+    ${CMAKE_CURRENT_SOURCE_DIR}/examples/minimal/main.c)
+  set_target_properties(psxgte_size_min_${name} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+  target_link_libraries(psxgte_size_min_${name} PRIVATE psxgte_size_${name})
+  if(PSXGTE_LIBM)
+    target_link_libraries(psxgte_size_min_${name} PRIVATE ${PSXGTE_LIBM})
+  endif()
+  string(REPLACE ";" " " commands "${V_COMMANDS}")
+  string(REPLACE ";" " " defs "${V_DEFS}")
   set(PSXGTE_VARIANTS ${PSXGTE_VARIANTS}
-    "{\"${name}\", \"${label}\", \"$<TARGET_FILE:psxgte_size_${name}>\"},"
+    "{\"${name}\", \"${label}\", \"${commands}\", \"${defs}\", \"$<TARGET_FILE:psxgte_size_${name}>\", \"$<TARGET_FILE:psxgte_size_min_${name}>\"},"
     PARENT_SCOPE)
+  set(PSXGTE_VARIANT_TARGETS ${PSXGTE_VARIANT_TARGETS} psxgte_size_min_${name} PARENT_SCOPE)
 endfunction()
 
 # ---------------------------------------------------------------- tools
 if(PSXGTE_BUILD_TOOLS OR PSXGTE_BUILD_TESTS)
+  # tools/common <- tools/formats <- tools/render <- tools/cli (and tools/suites
+  # beside formats): each layer includes only the ones before it.
   add_library(psxgte_tools STATIC
-    tools/util.c
-    tools/vec.c
-    tools/lines.c
-    tools/trace.c
-    tools/import.c
-    tools/stiff.c)
+    tools/common/util.c
+    tools/common/textbuf.c
+    tools/formats/vec.c
+    tools/formats/lines.c
+    tools/formats/trace.c
+    tools/formats/import.c
+    tools/suites/stiff.c)
   target_include_directories(psxgte_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
   target_link_libraries(psxgte_tools PUBLIC psxgte)
   set_target_properties(psxgte_tools PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
@@ -130,26 +144,29 @@ if(PSXGTE_BUILD_TOOLS OR PSXGTE_BUILD_TESTS)
   target_compile_definitions(psxgte_tools PRIVATE _POSIX_C_SOURCE=200809L)
 
   add_executable(psxgte_cli
-    tools/psxgte.c
-    tools/cmd_check.c
-    tools/cmd_replay.c
-    tools/cmd_run.c
-    tools/cmd_needs.c
-    tools/cmd_import.c
-    tools/cmd_report.c
-    tools/cmd_bench.c)
+    tools/cli/psxgte.c
+    tools/cli/cmd_check.c
+    tools/cli/cmd_replay.c
+    tools/cli/cmd_run.c
+    tools/cli/cmd_needs.c
+    tools/cli/cmd_import.c
+    tools/cli/cmd_report.c
+    tools/render/report_plot.c
+    tools/cli/cmd_bench.c)
   set_target_properties(psxgte_cli PROPERTIES OUTPUT_NAME psxgte C_STANDARD 99 C_EXTENSIONS OFF)
   target_compile_options(psxgte_cli PRIVATE ${PSXGTE_WARNINGS})
   target_compile_definitions(psxgte_cli PRIVATE _POSIX_C_SOURCE=200809L)
-  target_link_libraries(psxgte_cli PRIVATE psxgte_tools)
+  target_link_libraries(psxgte_cli PRIVATE psxgte_tools ${CMAKE_DL_LIBS})
 
   # Lit scenes: 'psxgte scene' (docs/scene-format.md)
   target_sources(psxgte_tools PRIVATE
-    tools/png.c tools/raster.c tools/scene.c tools/scene_mesh.c tools/scene_gte.c)
-  target_sources(psxgte_cli PRIVATE tools/cmd_scene.c)
+    tools/formats/png.c tools/formats/tokens.c tools/formats/mesh.c tools/formats/scene.c
+    tools/render/raster.c tools/render/scene_gte.c)
+  target_sources(psxgte_cli PRIVATE tools/cli/cmd_scene.c)
   if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
     # no fused multiply-add: the float conversions round the same everywhere
-    set_source_files_properties(tools/scene.c tools/scene_mesh.c tools/scene_gte.c
+    set_source_files_properties(tools/formats/scene.c tools/formats/mesh.c
+      tools/render/scene_gte.c
       PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
   endif()
   find_library(PSXGTE_LIBM m)
@@ -159,22 +176,28 @@ if(PSXGTE_BUILD_TOOLS OR PSXGTE_BUILD_TESTS)
 
   # psxgte report: default vector directory and the library variants to size.
   if(PSXGTE_SIZE_VARIANTS)
-    psxgte_add_variant(all ALL)
-    psxgte_add_variant(geometry RTPS RTPT NCLIP AVSZ3 AVSZ4 MVMVA SQR OP)
-    psxgte_add_variant(lighting NCS NCT NCCS NCCT NCDS NCDT CC CDP DCPL DPCS DPCT INTPL GPF GPL)
-    psxgte_add_variant(scene RTPT NCDT AVSZ3 NCLIP)
-    psxgte_add_variant(rtps RTPS)
-    psxgte_add_variant(none "")
-    foreach(v all geometry lighting scene rtps none)
-      add_dependencies(psxgte_cli psxgte_size_${v})
+    include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/PsxgteSceneSubsets.cmake)
+    set(PSXGTE_VARIANT_TARGETS)
+    psxgte_add_variant(full "every command" COMMANDS ALL)
+    foreach(scene ${PSXGTE_SCENE_SUBSETS})
+      psxgte_add_variant(scene-${scene} "scene ${scene}" COMMANDS ${PSXGTE_SCENE_SUBSET_${scene}})
     endforeach()
+    psxgte_add_variant(rtps "one command" COMMANDS RTPS)
+    psxgte_add_variant(none "no command" COMMANDS "")
+    psxgte_add_variant(no-simd "no SIMD" DEFS PSXGTE_NO_SIMD COMMANDS ALL)
+    psxgte_add_variant(no-decode "no decode-once" DEFS PSXGTE_NO_DECODE_SPECIALISED COMMANDS ALL)
+    add_dependencies(psxgte_cli ${PSXGTE_VARIANT_TARGETS})
   endif()
   string(REPLACE ";" " " variants "${PSXGTE_VARIANTS}")
+  string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type)
+  string(STRIP "${CMAKE_C_FLAGS} ${CMAKE_C_FLAGS_${build_type}}" report_flags)
   file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/report_config.h CONTENT
 "/* Generated by CMake for psxgte report. */
 #define REPORT_SOURCE_DIR \"${CMAKE_CURRENT_SOURCE_DIR}\"
 #define REPORT_MAIN_LIB \"$<TARGET_FILE:psxgte>\"
-#define REPORT_VARIANTS ${variants} {0, 0, 0}
+#define REPORT_COMPILER \"${CMAKE_C_COMPILER_ID} ${CMAKE_C_COMPILER_VERSION}\"
+#define REPORT_C_FLAGS \"${report_flags}\"
+#define REPORT_VARIANTS ${variants} {0, 0, 0, 0, 0, 0}
 ")
   target_include_directories(psxgte_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 endif()
@@ -183,6 +206,16 @@ endif()
 if(PSXGTE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  # src/commands_gen.c is checked in: it must be what src/gen/gen_commands.py
+  # makes of src/commands.tbl (and the check must notice a difference).
+  find_program(PSXGTE_PYTHON3 python3)
+  if(PSXGTE_PYTHON3)
+    set(gen ${CMAKE_CURRENT_SOURCE_DIR}/src/gen/gen_commands.py)
+    add_test(NAME commands.generated COMMAND ${PSXGTE_PYTHON3} ${gen} --check)
+    add_test(NAME commands.generated.detects_a_difference
+      COMMAND ${PSXGTE_PYTHON3} ${gen} --check --out ${CMAKE_CURRENT_SOURCE_DIR}/src/commands.tbl)
+    set_tests_properties(commands.generated.detects_a_difference PROPERTIES WILL_FAIL TRUE)
+  endif()
 endif()
 
 # ---------------------------------------------------------------- install

@@ -10,13 +10,18 @@ markdown,
 produced here from a command of the repository:
 
     vectors       psxgte check --quiet vectors/*.vec          (exact)
+    savestate     PSXGTE_SAVESTATE_SIZE of include/psxgte.h    (exact)
+    scenes        psxgte scene + psxgte needs per bundled scene (exact; the
+                  region is in cmake/PsxgteSceneSubsets.cmake)
     errors        psxgte report: float / precise error table   (exact)
     sizes         psxgte report: library and program sizes     (exact, one compiler)
     peers         tools/peers.csv: the peer comparison         (exact)
     ir.execute    tools/callgrind_table.py                     (within 2 %)
     ir.decoded    tools/callgrind_table.py --path decoded      (within 2 %)
+    ir.goals      tools/callgrind_table.py --builds default,o2  (within 2 %)
     ir.batch      tools/callgrind_table.py --batch avx2        (within 2 %)
     ir.batch.sse41 tools/callgrind_table.py --batch sse4.1     (within 2 %)
+    ir.batch.light, ir.batch.triangle   the AVX2 ratios, inline (within 2 %)
 
 docs/report.md, report.csv and report.svg are written by `psxgte report`
 as a whole; --check compares them too, leaving out what the report marks
@@ -25,7 +30,7 @@ and under another compiler or flags they are skipped with a message.
 
 usage: tools/figures.py [--psxgte build/psxgte] [--check] [--only GROUP,...]
                         [--callgrind-cache DIR]
-  GROUP: cheap (vectors errors sizes peers report), callgrind (the ir.*
+  GROUP: cheap (vectors savestate scenes errors sizes peers report), callgrind (the ir.*
   regions, slow), or region names. Without --check the files are
   rewritten in place. Exit 0 all match (or written), 1 a figure differs,
   2 bad usage or a command failed, 77 (--check) nothing was compared
@@ -45,8 +50,9 @@ import tempfile
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 REGION = re.compile(r"(<!-- figures:([\w.-]+) -->)(.*?)(<!-- /figures -->)", re.S)
 CMAKE_REGION = re.compile(r"(# figures:([\w.-]+)\n)(.*?)(# /figures)", re.S)
-CHEAP = ["vectors", "scenes", "errors", "sizes", "peers", "report"]
-CALLGRIND = ["ir.execute", "ir.decoded", "ir.batch", "ir.batch.sse41"]
+CHEAP = ["vectors", "savestate", "scenes", "errors", "sizes", "peers", "report"]
+CALLGRIND = ["ir.execute", "ir.decoded", "ir.goals", "ir.batch", "ir.batch.sse41",
+             "ir.batch.light", "ir.batch.triangle"]
 TOLERANCE = {name: 0.02 for name in CALLGRIND}
 
 
@@ -121,6 +127,8 @@ class Sources:
                         return list(csv.DictReader(f))
             cmd = [sys.executable, os.path.join(ROOT, "tools", "callgrind_table.py"),
                    "--bench", self.psxgte, "--format", "csv"] + list(args)
+            if "--batch" not in args and "--builds" not in args:
+                cmd += ["--builds", "default"]
             p = run(cmd)
             # callgrind_table.py exits 1 when a goal is missed: the figures stand
             if p.returncode not in (0, 1) or not p.stdout.strip():
@@ -150,6 +158,15 @@ def report_section(md, name):
 
 def gen_vectors(src):
     return str(src.check())
+
+
+def gen_savestate(src):
+    """PSXGTE_SAVESTATE_SIZE as the header defines it."""
+    with open(os.path.join(ROOT, "include", "psxgte.h")) as f:
+        m = re.search(r"^#define PSXGTE_SAVESTATE_SIZE (\d+)u?$", f.read(), re.M)
+    if not m:
+        raise Failed("include/psxgte.h defines no PSXGTE_SAVESTATE_SIZE")
+    return m.group(1)
 
 
 def gen_scenes(src):
@@ -183,14 +200,15 @@ def gen_errors(src):
         if fl["scene_cases"] == "0":
             out.append([c, "not built", "", ""])
             continue
+        bytes_ = "exact" if pr["scene_regs"] == "0" and pr["scene_flag"] == "0" else "NOT exact"
         if c == "MVMVA":  # no colour: IR units
             out.append([c, "%s / %s (IR)" % (fmt_err(float(fl["scene_ir_mean"])),
                                              fmt_err(float(fl["scene_ir_max"]))),
-                        "exact", "- (no colour)"])
+                        bytes_, "- (no colour)"])
         else:
             out.append([c, "%s / %s" % (fmt_err(float(fl["scene_colour_mean"])),
                                         fmt_err(float(fl["scene_colour_max"]))),
-                        "exact", "%s / %s" % (fmt_err(float(pr["scene_colour_mean"])),
+                        bytes_, "%s / %s" % (fmt_err(float(pr["scene_colour_mean"])),
                                               fmt_err(float(pr["scene_colour_max"])))])
     return table(["command", "float: error (mean / max)", "precise: bytes",
                   "precise: extra fraction (mean / max)"], out, "lrrr")
@@ -216,7 +234,9 @@ def gen_peers(src):
         ratio = own / best
         verdict = "faster" if ratio < 1 else "slower" if ratio > 1 else "level"
         cell = lambda k: p[k] if p[k] else "-"
-        out.append(["%s %s" % (p["command"], p["word"]), cell("duckstation"),
+        name = "%s %s" % (p["command"], p["word"]) if p["word"] else \
+            "a polygon as a game issues it (moves through MTC2/MFC2)"
+        out.append([name, cell("duckstation"),
                     cell("pcsx_rearmed"), cell("pcsx_rearmed_nf"), str(own),
                     "%.2f (%s than %s)" % (ratio, verdict, who) if verdict != "level"
                     else "1.00 (level with %s)" % who])
@@ -225,7 +245,7 @@ def gen_peers(src):
 
 
 def words_table(rows):
-    return [["%s %s" % (mnemonic(r["command"]), r["command"]),
+    return [[r["label"],
              "%.0f" % float(r["exact"]), "%.0f" % float(r["noflags"])] for r in rows]
 
 
@@ -235,18 +255,54 @@ MNEMONICS = {}
 def mnemonic(word):
     if not MNEMONICS:
         for p in read_peers():
-            MNEMONICS[int(p["word"], 16)] = p["command"]
+            if p["word"]:
+                MNEMONICS[int(p["word"], 16)] = p["command"]
     return MNEMONICS.get(int(word, 16), "")
 
 
+def default_build(rows):
+    """The rows of the default build (callgrind_table.py measures -O2 beside it)."""
+    return [r for r in rows if r.get("build", "default") == "default"]
+
+
 def gen_ir_execute(src):
+    # the same run as ir.goals, so callgrind measures each build once
     return table(["command word", "psxgte exact (Ir)", "psxgte no-flags (Ir)"],
-                 words_table(src.callgrind()), "lrr")
+                 words_table(default_build(src.callgrind("--builds", "default,o2"))), "lrr")
+
+
+def gen_ir_goals(src):
+    """Every command and the polygon against its goal, default and -O2 builds."""
+    rows = src.callgrind("--builds", "default,o2")
+    order, by = [], {}
+    for r in rows:
+        if r["label"] not in by:
+            order.append(r["label"])
+            by[r["label"]] = {}
+        by[r["label"]][r["build"]] = r
+    out = []
+    for label in order:
+        d, o = by[label]["default"], by[label]["o2"]
+
+        def cell(col, goal):
+            return " / ".join("%.0f%s" % (float(x[col]), "" if float(x[col]) <= goal else " (over)")
+                              for x in (d, o))
+
+        def ratio(col):
+            return " / ".join("%.2f" % float(x[col]) for x in (d, o))
+        ge, gn = int(d["goal_exact"]), int(d["goal_noflags"])
+        out.append([label, "%s (%s)" % (d["peer_exact"], d["peer_who"]), "<= %d" % ge,
+                    cell("exact", ge), ratio("ratio_exact"), d["peer_noflags"], "<= %d" % gn,
+                    cell("noflags", gn), ratio("ratio_noflags")])
+    return table(["command word", "best flagged peer (Ir)", "goal exact",
+                  "psxgte exact default / -O2", "ratio", "rearmed flag-less (Ir)",
+                  "goal no-flags", "psxgte no-flags default / -O2", "ratio"], out, "lrrrrrrrr")
 
 
 def gen_ir_decoded(src):
     return table(["command word", "psxgte exact (Ir)", "psxgte no-flags (Ir)"],
-                 words_table(src.callgrind("--path", "decoded")), "lrr")
+                 words_table(default_build(src.callgrind("--path", "decoded",
+                                                         "--builds", "default"))), "lrr")
 
 
 def batch_rows(rows):
@@ -272,16 +328,38 @@ def gen_ir_batch_sse41(src):
                  "lrrrrrr")
 
 
+def ratio_range(rows, key):
+    v = [float(r[key]) for r in rows]
+    lo, hi = "%.1f" % min(v), "%.1f" % max(v)
+    return lo if lo == hi else "%s-%s" % (lo, hi)
+
+
+def gen_ir_batch_light(src):
+    rows = [r for r in src.callgrind("--batch", "avx2") if int(r["command"], 16) != 0x0280030]
+    return "%s (exact) and %s (no-flags)" % (ratio_range(rows, "ratio_exact"),
+                                              ratio_range(rows, "ratio_noflags"))
+
+
+def gen_ir_batch_triangle(src):
+    rows = [r for r in src.callgrind("--batch", "avx2") if int(r["command"], 16) == 0x0280030]
+    return "%s (exact) and %s (no-flags)" % (ratio_range(rows, "ratio_exact"),
+                                              ratio_range(rows, "ratio_noflags"))
+
+
 GENERATORS = {
     "vectors": gen_vectors,
     "scenes": gen_scenes,
+    "savestate": gen_savestate,
     "errors": gen_errors,
     "sizes": gen_sizes,
     "peers": gen_peers,
     "ir.execute": gen_ir_execute,
     "ir.decoded": gen_ir_decoded,
+    "ir.goals": gen_ir_goals,
     "ir.batch": gen_ir_batch,
     "ir.batch.sse41": gen_ir_batch_sse41,
+    "ir.batch.light": gen_ir_batch_light,
+    "ir.batch.triangle": gen_ir_batch_triangle,
 }
 
 
@@ -462,7 +540,7 @@ def main():
     for d in differ:
         print("figures: " + d)
     if a.check:
-        print("figures: %d regions compared, %d differ, %d skipped"
+        print("figures: %d regions compared, %d differences, %d skipped"
               % (compared, len(differ), len(skipped)))
         if differ:
             print("figures: regenerate with python3 tools/figures.py --only %s" % a.only)
