@@ -189,19 +189,20 @@ int psxgte_cop2(psxgte_state *s, uint32_t instruction, uint32_t *gpr)
         return PSXGTE_NOT_HANDLED;
     if (instruction & (1u << 25))
         return psxgte_execute(s, instruction);
+    /* the header's inline moves: no second call for a plain register */
     unsigned rd = (instruction >> 11) & 31u;
     switch ((instruction >> 21) & 31u) {
     case 0: /* MFC2 */
-        *gpr = psxgte_mfc2(s, rd);
+        *gpr = psxgte_mfc2_inline(s, rd);
         return 0;
     case 2: /* CFC2 */
-        *gpr = psxgte_cfc2(s, rd);
+        *gpr = psxgte_cfc2_inline(s, rd);
         return 0;
     case 4: /* MTC2 */
-        psxgte_mtc2(s, rd, *gpr);
+        psxgte_mtc2_inline(s, rd, *gpr);
         return 0;
     case 6: /* CTC2 */
-        psxgte_ctc2(s, rd, *gpr);
+        psxgte_ctc2_inline(s, rd, *gpr);
         return 0;
     default:
         return PSXGTE_NOT_HANDLED;
