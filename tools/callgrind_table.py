@@ -80,8 +80,9 @@ GOALS = {
 }
 MVMVA_FIELDS = {"0x04A6412": "sf=1 lm=1 mx=1 v=0 cv=3", "0x04DA412": "sf=1 lm=1 mx=2 v=3 cv=1"}
 # (label, bench arguments after `bench`) of the polygon rows
-POLYGON = [("polygon, moves as psxgte_mtc2/mfc2 calls", ["--workload", "polygon", "--moves", "call"]),
-           ("polygon, moves inline (header forms)", ["--workload", "polygon", "--moves", "inline"])]
+POLYGON = [("polygon (moves as psxgte_mtc2/mfc2 calls)", ["--workload", "polygon", "--moves", "call"]),
+           ("polygon (moves inline, the header's forms)",
+            ["--workload", "polygon", "--moves", "inline"])]
 
 BATCH_ROWS = [("NCDS", "0x0E80413"), ("NCDT", "0x0F80416"), ("NCCS", "0x108041B"),
               ("NCCT", "0x118043F"), ("CC", "0x138041C"), ("CDP", "0x1280414")]
@@ -297,8 +298,10 @@ def main():
                   "| ratio |" % (both, both))
             print("|---|--:|--:|--:|--:|--:|--:|--:|--:|")
         else:
-            print("command,label,build,peer_exact,peer_who,goal_exact,exact,ratio_exact,"
-                  "peer_noflags,goal_noflags,noflags,ratio_noflags,ok")
+            out = csv.writer(sys.stdout, lineterminator="\n")
+            out.writerow(["command", "label", "build", "peer_exact", "peer_who", "goal_exact",
+                          "exact", "ratio_exact", "peer_noflags", "goal_noflags", "noflags",
+                          "ratio_noflags", "ok"])
         ok = True
         for key, label, args, best, who, nf in rows_to_measure():
             ge, gn = GOALS[key]
@@ -310,9 +313,8 @@ def main():
                 ok = ok and row_ok
                 got[b] = (e, n)
                 if a.format == "csv":
-                    print("%s,%s,%s,%d,%s,%d,%.1f,%.3f,%d,%d,%.1f,%.3f,%d"
-                          % (key, label, b, best, who, ge, e, e / best, nf, gn, n, n / nf,
-                             row_ok))
+                    out.writerow([key, label, b, best, who, ge, "%.1f" % e, "%.3f" % (e / best),
+                                  nf, gn, "%.1f" % n, "%.3f" % (n / nf), int(row_ok)])
             if a.format == "md":
                 def cell(i, goal):
                     return " / ".join("%.0f%s" % (got[b][i], "" if got[b][i] <= goal else " (over)")
