@@ -1,4 +1,22 @@
 set(VEC_DIR ${PROJECT_SOURCE_DIR}/vectors)
+
+# ctest runs a target through CMAKE_CROSSCOMPILING_EMULATOR by itself, but
+# not a program started by sh or a cmake -P script: those get the emulator
+# (empty in a native build) as PSXGTE_EMU, or the CLI as CLI.
+set(PSXGTE_EMU ${CMAKE_CROSSCOMPILING_EMULATOR})
+set(CLI ${PSXGTE_EMU} $<TARGET_FILE:psxgte_cli>)
+string(REPLACE ";" " " PSXGTE_EMU_SH "${PSXGTE_EMU}")
+# |-separated for a -D option kept in a list variable, which a ; would split
+string(REPLACE ";" "|" PSXGTE_EMU_BAR "${PSXGTE_EMU}")
+# The nested builds below and the consumer projects need the toolchain file
+# by absolute path (a relative one is relative to this build tree).
+set(PSXGTE_TOOLCHAIN)
+if(CMAKE_TOOLCHAIN_FILE)
+  get_filename_component(PSXGTE_TOOLCHAIN ${CMAKE_TOOLCHAIN_FILE} ABSOLUTE BASE_DIR ${CMAKE_BINARY_DIR})
+  if(NOT EXISTS ${PSXGTE_TOOLCHAIN})
+    get_filename_component(PSXGTE_TOOLCHAIN ${CMAKE_TOOLCHAIN_FILE} ABSOLUTE BASE_DIR ${PROJECT_SOURCE_DIR})
+  endif()
+endif()
 set(VEC_FILES
   ${VEC_DIR}/ps1-tests-gte.vec
   ${VEC_DIR}/psx-hardware-tests.vec
@@ -16,27 +34,27 @@ set(EXPECT_SH ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
 set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/bad)
 foreach(bad truncated badhex reg64 opcode overlong empty binary garbage opcode26 nocases)
   add_test(NAME check.bad.${bad}
-    COMMAND ${EXPECT_SH} 2 "^${BAD}/${bad}\\.vec:[0-9]+: " $<TARGET_FILE:psxgte_cli> check ${BAD}/${bad}.vec)
+    COMMAND sh ${EXPECT_SH} 2 "^${BAD}/${bad}\\.vec:[0-9]+: " ${CLI} check ${BAD}/${bad}.vec)
 endforeach()
 add_test(NAME check.bad.missing_file
-  COMMAND ${EXPECT_SH} 2 "^${BAD}/no-such\\.vec:0: cannot open" $<TARGET_FILE:psxgte_cli> check ${BAD}/no-such.vec)
+  COMMAND sh ${EXPECT_SH} 2 "^${BAD}/no-such\\.vec:0: cannot open" ${CLI} check ${BAD}/no-such.vec)
 add_test(NAME check.bad.unknown_option
-  COMMAND ${EXPECT_SH} 2 "unknown option" $<TARGET_FILE:psxgte_cli> check --bogus ${VEC_DIR}/psx-hardware-tests.vec)
+  COMMAND sh ${EXPECT_SH} 2 "unknown option" ${CLI} check --bogus ${VEC_DIR}/psx-hardware-tests.vec)
 add_test(NAME check.bad.unknown_filter
-  COMMAND ${EXPECT_SH} 2 "unknown opcode 'FOO'" $<TARGET_FILE:psxgte_cli> check --opcode FOO ${VEC_DIR}/psx-hardware-tests.vec)
+  COMMAND sh ${EXPECT_SH} 2 "unknown opcode 'FOO'" ${CLI} check --opcode FOO ${VEC_DIR}/psx-hardware-tests.vec)
 # A bad file among good ones: nothing is reported for the good ones either.
 add_test(NAME check.bad.no_partial_report
-  COMMAND ${EXPECT_SH} 2 "^${BAD}/badhex\\.vec:2: value '0000000g' is not hex$" $<TARGET_FILE:psxgte_cli> check ${VEC_DIR}/psx-hardware-tests.vec ${BAD}/badhex.vec)
+  COMMAND sh ${EXPECT_SH} 2 "^${BAD}/badhex\\.vec:2: value '0000000g' is not hex$" ${CLI} check ${VEC_DIR}/psx-hardware-tests.vec ${BAD}/badhex.vec)
 
 # Filters and failure reports.
 add_test(NAME check.filter.ncds
-  COMMAND ${EXPECT_SH} 0 "^50 passed, 0 failed$" $<TARGET_FILE:psxgte_cli> check --opcode NCDS ${VEC_DIR}/ps1-tests-gte.vec)
+  COMMAND sh ${EXPECT_SH} 0 "^50 passed, 0 failed$" ${CLI} check --opcode NCDS ${VEC_DIR}/ps1-tests-gte.vec)
 add_test(NAME check.filter.none
-  COMMAND ${EXPECT_SH} 0 "^50 passed, 0 failed$" $<TARGET_FILE:psxgte_cli> check -q --opcode none ${VEC_DIR}/ps1-tests-gte.vec)
+  COMMAND sh ${EXPECT_SH} 0 "^50 passed, 0 failed$" ${CLI} check -q --opcode none ${VEC_DIR}/ps1-tests-gte.vec)
 add_test(NAME check.failure_report
-  COMMAND ${EXPECT_SH} 1 "^  FLAG     expected 80400000, actual 00400000; missing: ERROR$" $<TARGET_FILE:psxgte_cli> check ${CMAKE_CURRENT_SOURCE_DIR}/data/wrong-flag.vec)
+  COMMAND sh ${EXPECT_SH} 1 "^  FLAG     expected 80400000, actual 00400000; missing: ERROR$" ${CLI} check ${CMAKE_CURRENT_SOURCE_DIR}/data/wrong-flag.vec)
 add_test(NAME check.failure_summary
-  COMMAND ${EXPECT_SH} 1 "^1 passed, 1 failed$" $<TARGET_FILE:psxgte_cli> check ${CMAKE_CURRENT_SOURCE_DIR}/data/wrong-flag.vec)
+  COMMAND sh ${EXPECT_SH} 1 "^1 passed, 1 failed$" ${CLI} check ${CMAKE_CURRENT_SOURCE_DIR}/data/wrong-flag.vec)
 
 # A C test program on the one harness (test_util.h): strict C99, the
 # project's warnings, the tests folder on the include path.
@@ -71,7 +89,14 @@ target_link_libraries(header_c99 PRIVATE psxgte)
 set_target_properties(header_c99 PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 target_compile_options(header_c99 PRIVATE -Wall -Wextra -Wpedantic -pedantic-errors -Werror)
 include(CheckLanguage)
-check_language(CXX)
+if(CMAKE_CROSSCOMPILING AND NOT CMAKE_CXX_COMPILER)
+  # check_language would find the host's C++ compiler
+  add_test(NAME unit.header_cxx COMMAND ${CMAKE_COMMAND} -E echo
+    "skipped: the toolchain file names no C++ compiler")
+  set_tests_properties(unit.header_cxx PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
+else()
+  check_language(CXX)
+endif()
 if(CMAKE_CXX_COMPILER)
   enable_language(CXX)
   add_executable(header_cxx header_cxx.cpp)
@@ -94,24 +119,24 @@ foreach(scene ${SCENE_EXAMPLES})
   get_filename_component(stem ${scene} NAME_WE)
   list(APPEND SCENE_GOLDEN_TRACES ${SCENE_GOLDEN_DIR}/${stem}.trace)
   add_test(NAME scene.golden.${stem}
-    COMMAND ${CMAKE_COMMAND} -DPSXGTE=$<TARGET_FILE:psxgte_cli> -DSCENE=${scene}
+    COMMAND ${CMAKE_COMMAND} -DPSXGTE=$<TARGET_FILE:psxgte_cli> "-DEMU=${PSXGTE_EMU}" -DSCENE=${scene}
             -DGOLDEN=${SCENE_GOLDEN_DIR}/${stem} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scene-${stem}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/scene_golden.cmake)
   # 'psxgte replay' checks every read of the golden trace, and 'psxgte
   # needs' must list exactly the commands the scene's "# needs:" line names
   # (when those commands are built in)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/tools/cmd_replay.c)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/tools/cli/cmd_replay.c)
     add_test(NAME scene.replay.${stem}
       COMMAND psxgte_cli replay ${SCENE_GOLDEN_DIR}/${stem}.trace)
   endif()
   file(STRINGS ${scene} needs REGEX "^# needs: ")
-  if(EXISTS ${PROJECT_SOURCE_DIR}/tools/cmd_needs.c AND needs)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/tools/cli/cmd_needs.c AND needs)
     string(REGEX REPLACE "^# needs: " "" needs "${needs}")
     string(REPLACE " " "." needs "${needs}")
     add_test(NAME scene.needs.${stem}
       COMMAND psxgte_cli needs ${SCENE_GOLDEN_DIR}/${stem}.trace)
     set_tests_properties(scene.needs.${stem} PROPERTIES
-      PASS_REGULAR_EXPRESSION "PSXGTE_COMMANDS=${needs}(\n|$)")
+      PASS_REGULAR_EXPRESSION "PSXGTE_COMMANDS=${needs}(\r?\n|$)")
   endif()
 endforeach()
 add_test(NAME scene.unit COMMAND test_scene ${SCENE_GOLDEN_TRACES})
@@ -119,23 +144,23 @@ file(GLOB SCENE_BAD ${CMAKE_CURRENT_SOURCE_DIR}/scenes/bad/*.scene)
 foreach(scene ${SCENE_BAD})
   get_filename_component(stem ${scene} NAME_WE)
   add_test(NAME scene.bad.${stem}
-    COMMAND ${CMAKE_COMMAND} -DPSXGTE=$<TARGET_FILE:psxgte_cli> -DSCENE=${scene}
+    COMMAND ${CMAKE_COMMAND} -DPSXGTE=$<TARGET_FILE:psxgte_cli> "-DEMU=${PSXGTE_EMU}" -DSCENE=${scene}
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bad-${stem}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/scene_bad.cmake)
 endforeach()
 add_test(NAME scene.unwritable
-  COMMAND ${CMAKE_COMMAND} -DPSXGTE=$<TARGET_FILE:psxgte_cli>
+  COMMAND ${CMAKE_COMMAND} -DPSXGTE=$<TARGET_FILE:psxgte_cli> "-DEMU=${PSXGTE_EMU}"
           -DSCENE=${PROJECT_SOURCE_DIR}/examples/scenes/cube-saturate.scene
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/unwritable
           -P ${CMAKE_CURRENT_SOURCE_DIR}/scene_unwritable.cmake)
 # No scene file: exit 2 with the usage text, nothing written.
 add_test(NAME scene.usage
-  COMMAND ${EXPECT_SH} 2 "^usage: psxgte scene FILE \\[--trace OUT\\] \\[--image OUT\\.png\\]$"
-          $<TARGET_FILE:psxgte_cli> scene)
+  COMMAND sh ${EXPECT_SH} 2 "^usage: psxgte scene FILE \\[--trace OUT\\] \\[--image OUT\\.png\\]$"
+          ${CLI} scene)
 
 # ---------------------------------------------------------------- traces
 set(TRACE_DATA ${PROJECT_SOURCE_DIR}/tests/data)
-set(EXPECT ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:psxgte_cli>)
+set(EXPECT ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:psxgte_cli> "-DEMU=${PSXGTE_EMU_BAR}")
 set(EXPECT_SCRIPT -P ${PROJECT_SOURCE_DIR}/tests/expect.cmake)
 
 # Every .vec file replays as a trace with exactly the totals of 'check'.
@@ -158,8 +183,8 @@ add_test(NAME trace.fifo
   COMMAND ${EXPECT} "-DARGS=replay|${TRACE_DATA}/fifo.trace"
           "-DOUT1=^8 passed, 0 failed\n$" ${EXPECT_SCRIPT})
 add_test(NAME trace.stdin
-  COMMAND sh -c "$<TARGET_FILE:psxgte_cli> replay - < ${TRACE_DATA}/fifo.trace")
-set_tests_properties(trace.stdin PROPERTIES PASS_REGULAR_EXPRESSION "^8 passed, 0 failed\n$")
+  COMMAND sh -c "${PSXGTE_EMU_SH} $<TARGET_FILE:psxgte_cli> replay - < ${TRACE_DATA}/fifo.trace")
+set_tests_properties(trace.stdin PROPERTIES PASS_REGULAR_EXPRESSION "^8 passed, 0 failed\r?\n$")
 
 # A failing trace: the diagnostic itself is checked.
 add_test(NAME trace.fail_report
@@ -256,6 +281,16 @@ set(SPEC_VEC ${CMAKE_CURRENT_SOURCE_DIR}/spec-boundaries.vec)
 add_test(NAME spec.boundaries COMMAND psxgte_cli check ${SPEC_VEC})
 psxgte_c_test(tier_props SOURCES tier_props.c LIBS psxgte_tools)
 add_test(NAME tiers.properties COMMAND tier_props ${VEC_FILES} ${SPEC_VEC})
+# FLOAT against the test's own double evaluation and its error bound on the
+# scene traces; PRECISE colours rounding both ways (test_tier_values.c).
+psxgte_c_test(test_tier_values SOURCES test_tier_values.c LIBS psxgte_tools)
+if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set(PSXGTE_TIER_STATES 300)
+else()
+  set(PSXGTE_TIER_STATES 3000)
+endif()
+add_test(NAME tiers.values
+  COMMAND test_tier_values --states ${PSXGTE_TIER_STATES} ${SCENE_GOLDEN_TRACES} ${VEC_FILES} ${SPEC_VEC})
 foreach(tier noflags precise)
   add_test(NAME tiers.${tier}.vectors
            COMMAND psxgte_cli check --quiet --tier ${tier} ${VEC_FILES} ${SPEC_VEC})
@@ -269,6 +304,10 @@ endforeach()
 # its psxgte CLI is NAME_CLI.
 function(psxgte_variant_build name)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  set(toolchain)
+  if(PSXGTE_TOOLCHAIN)
+    set(toolchain -DCMAKE_TOOLCHAIN_FILE=${PSXGTE_TOOLCHAIN})
+  endif()
   set(${name}_CLI ${dir}/psxgte${CMAKE_EXECUTABLE_SUFFIX} PARENT_SCOPE)
   add_test(NAME ${name}.build
     COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${PROJECT_SOURCE_DIR} ${dir}
@@ -277,7 +316,7 @@ function(psxgte_variant_build name)
         ${ARGN}
         -DPSXGTE_BUILD_TESTS=OFF -DPSXGTE_BUILD_TOOLS=ON -DPSXGTE_SIZE_VARIANTS=OFF
         -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
-        -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER}
+        -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER} ${toolchain}
         "-DCMAKE_C_FLAGS=${CMAKE_C_FLAGS}"
         "-DCMAKE_EXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
         -DPSXGTE_WERROR=${PSXGTE_WERROR})
@@ -290,15 +329,15 @@ endfunction()
 # vectors as not built.
 psxgte_variant_build(subset -DPSXGTE_COMMANDS=RTPT,NCDT,AVSZ3,NCLIP)
 add_test(NAME subset.passes_its_commands
-  COMMAND ${subset_CLI} check --quiet --opcode RTPT,NCDT,AVSZ3,NCLIP,none ${VEC_FILES} ${SPEC_VEC})
+  COMMAND ${PSXGTE_EMU} ${subset_CLI} check --quiet --opcode RTPT,NCDT,AVSZ3,NCLIP,none ${VEC_FILES} ${SPEC_VEC})
 set_tests_properties(subset.passes_its_commands PROPERTIES FIXTURES_REQUIRED subset
-  PASS_REGULAR_EXPRESSION "^[1-9][0-9]* passed, 0 failed\n$")
+  PASS_REGULAR_EXPRESSION "^[1-9][0-9]* passed, 0 failed\r?\n$")
 add_test(NAME subset.refuses_the_rest
-  COMMAND ${subset_CLI} check --quiet
+  COMMAND ${PSXGTE_EMU} ${subset_CLI} check --quiet
     --opcode 0x00,RTPS,OP,DPCS,INTPL,MVMVA,NCDS,CDP,0x1A,NCCS,CC,NCS,NCT,SQR,DCPL,DPCT,AVSZ4,GPF,GPL,NCCT
     ${VEC_FILES} ${SPEC_VEC})
 set_tests_properties(subset.refuses_the_rest PROPERTIES FIXTURES_REQUIRED subset
-  PASS_REGULAR_EXPRESSION "^0 passed, 0 failed, [1-9][0-9]* not built\n$")
+  PASS_REGULAR_EXPRESSION "^0 passed, 0 failed, [1-9][0-9]* not built\r?\n$")
 if(PSXGTE_SIZE_VARIANTS)
   add_test(NAME subset.code_left_out
     COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:psxgte_size_scene>
@@ -314,29 +353,18 @@ endif()
 psxgte_variant_build(portable -DPSXGTE_NO_SIMD=ON)
 foreach(tier exact noflags)
   add_test(NAME portable.vectors.${tier}
-    COMMAND ${portable_CLI} check --quiet --tier ${tier} ${VEC_FILES} ${SPEC_VEC})
+    COMMAND ${PSXGTE_EMU} ${portable_CLI} check --quiet --tier ${tier} ${VEC_FILES} ${SPEC_VEC})
   set_tests_properties(portable.vectors.${tier} PROPERTIES FIXTURES_REQUIRED portable
-    PASS_REGULAR_EXPRESSION "^[1-9][0-9]* passed, 0 failed\n$")
+    PASS_REGULAR_EXPRESSION "^[1-9][0-9]* passed, 0 failed\r?\n$")
 endforeach()
 
-# Differential test against the frozen reference GTE (tests/ref).
-add_library(psxgte_ref STATIC ref/ref_gte.c)
-target_include_directories(psxgte_ref PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
-set_target_properties(psxgte_ref PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-target_compile_options(psxgte_ref PRIVATE ${PSXGTE_WARNINGS})
-add_executable(test_diff test_diff.c)
-set_target_properties(test_diff PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-target_compile_options(test_diff PRIVATE ${PSXGTE_WARNINGS})
-target_link_libraries(test_diff PRIVATE psxgte_ref psxgte_tools m)
-if(CMAKE_BUILD_TYPE STREQUAL "Debug")
-  set(PSXGTE_DIFF_STATES 4000)
-else()
-  set(PSXGTE_DIFF_STATES 80000)
-endif()
-add_test(NAME diff.reference COMMAND test_diff --states ${PSXGTE_DIFF_STATES} ${VEC_FILES})
+# The independent oracle: vectors through it alone, and the differential
+# run of random and boundary states against the library.
+add_subdirectory(oracle)
 
 # Decode-once and batch paths against single psxgte_execute calls.
-psxgte_c_test(test_diff_decode SOURCES test_diff_decode.c LIBS psxgte_tools)
+psxgte_c_test(test_diff_decode SOURCES test_diff_decode.c LIBS psxgte_tools
+  DEFS PSXGTE_TEST_SPECIALISED=$<BOOL:${PSXGTE_DECODE_SPECIALISED}>)
 if(CMAKE_BUILD_TYPE STREQUAL "Debug")
   add_test(NAME diff.decode_batch COMMAND test_diff_decode 500)
 else()
@@ -349,4 +377,23 @@ if(CMAKE_BUILD_TYPE STREQUAL "Debug")
   add_test(NAME batch.single_calls COMMAND test_batch --rounds 40 ${VEC_FILES})
 else()
   add_test(NAME batch.single_calls COMMAND test_batch --rounds 300 ${VEC_FILES})
+endif()
+
+# Figures of README and docs/ against what this build measures
+# (tools/figures.py; the callgrind figures are checked by .ci/run).
+find_program(PSXGTE_PYTHON3 python3)
+if(PSXGTE_PYTHON3)
+  add_test(NAME figures.cheap
+    COMMAND ${PSXGTE_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/figures.py --check
+      --psxgte $<TARGET_FILE:psxgte_cli> --only vectors,savestate,scenes,errors,peers,report)
+  # Sizes are exact for the compiler and flags they name; other builds skip.
+  add_test(NAME figures.sizes
+    COMMAND ${PSXGTE_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/figures.py --check
+      --psxgte $<TARGET_FILE:psxgte_cli> --only sizes)
+  set_tests_properties(figures.sizes PROPERTIES SKIP_RETURN_CODE 77)
+  # The report's plot, checked as SVG and rendered to PNG (report.png here).
+  add_test(NAME report.plot
+    COMMAND ${PSXGTE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/report_plot.py
+      $<TARGET_FILE:psxgte_cli> ${CMAKE_CURRENT_BINARY_DIR}/report-plot)
+  set_tests_properties(report.plot PROPERTIES SKIP_RETURN_CODE 77)
 endif()

@@ -10,6 +10,9 @@ markdown,
 produced here from a command of the repository:
 
     vectors       psxgte check --quiet vectors/*.vec          (exact)
+    savestate     PSXGTE_SAVESTATE_SIZE of include/psxgte.h    (exact)
+    scenes        psxgte scene + psxgte needs per bundled scene (exact; the
+                  region is in cmake/PsxgteSceneSubsets.cmake)
     errors        psxgte report: float / precise error table   (exact)
     sizes         psxgte report: library and program sizes     (exact, one compiler)
     peers         tools/peers.csv: the peer comparison         (exact)
@@ -18,6 +21,7 @@ produced here from a command of the repository:
     ir.goals      tools/callgrind_table.py --builds default,o2  (within 2 %)
     ir.batch      tools/callgrind_table.py --batch avx2        (within 2 %)
     ir.batch.sse41 tools/callgrind_table.py --batch sse4.1     (within 2 %)
+    ir.batch.light, ir.batch.triangle   the AVX2 ratios, inline (within 2 %)
 
 docs/report.md, report.csv and report.svg are written by `psxgte report`
 as a whole; --check compares them too, leaving out what the report marks
@@ -26,7 +30,7 @@ and under another compiler or flags they are skipped with a message.
 
 usage: tools/figures.py [--psxgte build/psxgte] [--check] [--only GROUP,...]
                         [--callgrind-cache DIR]
-  GROUP: cheap (vectors errors sizes peers report), callgrind (the ir.*
+  GROUP: cheap (vectors savestate scenes errors sizes peers report), callgrind (the ir.*
   regions, slow), or region names. Without --check the files are
   rewritten in place. Exit 0 all match (or written), 1 a figure differs,
   2 bad usage or a command failed, 77 (--check) nothing was compared
@@ -46,8 +50,9 @@ import tempfile
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 REGION = re.compile(r"(<!-- figures:([\w.-]+) -->)(.*?)(<!-- /figures -->)", re.S)
 CMAKE_REGION = re.compile(r"(# figures:([\w.-]+)\n)(.*?)(# /figures)", re.S)
-CHEAP = ["vectors", "scenes", "errors", "sizes", "peers", "report"]
-CALLGRIND = ["ir.execute", "ir.decoded", "ir.goals", "ir.batch", "ir.batch.sse41"]
+CHEAP = ["vectors", "savestate", "scenes", "errors", "sizes", "peers", "report"]
+CALLGRIND = ["ir.execute", "ir.decoded", "ir.goals", "ir.batch", "ir.batch.sse41",
+             "ir.batch.light", "ir.batch.triangle"]
 TOLERANCE = {name: 0.02 for name in CALLGRIND}
 
 
@@ -155,6 +160,15 @@ def gen_vectors(src):
     return str(src.check())
 
 
+def gen_savestate(src):
+    """PSXGTE_SAVESTATE_SIZE as the header defines it."""
+    with open(os.path.join(ROOT, "include", "psxgte.h")) as f:
+        m = re.search(r"^#define PSXGTE_SAVESTATE_SIZE (\d+)u?$", f.read(), re.M)
+    if not m:
+        raise Failed("include/psxgte.h defines no PSXGTE_SAVESTATE_SIZE")
+    return m.group(1)
+
+
 def gen_scenes(src):
     """The commands of each bundled scene, as psxgte needs reports them."""
     names, lines = [], []
@@ -186,14 +200,15 @@ def gen_errors(src):
         if fl["scene_cases"] == "0":
             out.append([c, "not built", "", ""])
             continue
+        bytes_ = "exact" if pr["scene_regs"] == "0" and pr["scene_flag"] == "0" else "NOT exact"
         if c == "MVMVA":  # no colour: IR units
             out.append([c, "%s / %s (IR)" % (fmt_err(float(fl["scene_ir_mean"])),
                                              fmt_err(float(fl["scene_ir_max"]))),
-                        "exact", "- (no colour)"])
+                        bytes_, "- (no colour)"])
         else:
             out.append([c, "%s / %s" % (fmt_err(float(fl["scene_colour_mean"])),
                                         fmt_err(float(fl["scene_colour_max"]))),
-                        "exact", "%s / %s" % (fmt_err(float(pr["scene_colour_mean"])),
+                        bytes_, "%s / %s" % (fmt_err(float(pr["scene_colour_mean"])),
                                               fmt_err(float(pr["scene_colour_max"])))])
     return table(["command", "float: error (mean / max)", "precise: bytes",
                   "precise: extra fraction (mean / max)"], out, "lrrr")
@@ -245,9 +260,15 @@ def mnemonic(word):
     return MNEMONICS.get(int(word, 16), "")
 
 
+def default_build(rows):
+    """The rows of the default build (callgrind_table.py measures -O2 beside it)."""
+    return [r for r in rows if r.get("build", "default") == "default"]
+
+
 def gen_ir_execute(src):
+    # the same run as ir.goals, so callgrind measures each build once
     return table(["command word", "psxgte exact (Ir)", "psxgte no-flags (Ir)"],
-                 words_table(src.callgrind()), "lrr")
+                 words_table(default_build(src.callgrind("--builds", "default,o2"))), "lrr")
 
 
 def gen_ir_goals(src):
@@ -280,7 +301,8 @@ def gen_ir_goals(src):
 
 def gen_ir_decoded(src):
     return table(["command word", "psxgte exact (Ir)", "psxgte no-flags (Ir)"],
-                 words_table(src.callgrind("--path", "decoded")), "lrr")
+                 words_table(default_build(src.callgrind("--path", "decoded",
+                                                         "--builds", "default"))), "lrr")
 
 
 def batch_rows(rows):
@@ -306,9 +328,28 @@ def gen_ir_batch_sse41(src):
                  "lrrrrrr")
 
 
+def ratio_range(rows, key):
+    v = [float(r[key]) for r in rows]
+    lo, hi = "%.1f" % min(v), "%.1f" % max(v)
+    return lo if lo == hi else "%s-%s" % (lo, hi)
+
+
+def gen_ir_batch_light(src):
+    rows = [r for r in src.callgrind("--batch", "avx2") if int(r["command"], 16) != 0x0280030]
+    return "%s (exact) and %s (no-flags)" % (ratio_range(rows, "ratio_exact"),
+                                              ratio_range(rows, "ratio_noflags"))
+
+
+def gen_ir_batch_triangle(src):
+    rows = [r for r in src.callgrind("--batch", "avx2") if int(r["command"], 16) == 0x0280030]
+    return "%s (exact) and %s (no-flags)" % (ratio_range(rows, "ratio_exact"),
+                                              ratio_range(rows, "ratio_noflags"))
+
+
 GENERATORS = {
     "vectors": gen_vectors,
     "scenes": gen_scenes,
+    "savestate": gen_savestate,
     "errors": gen_errors,
     "sizes": gen_sizes,
     "peers": gen_peers,
@@ -317,6 +358,8 @@ GENERATORS = {
     "ir.goals": gen_ir_goals,
     "ir.batch": gen_ir_batch,
     "ir.batch.sse41": gen_ir_batch_sse41,
+    "ir.batch.light": gen_ir_batch_light,
+    "ir.batch.triangle": gen_ir_batch_triangle,
 }
 
 
@@ -497,7 +540,7 @@ def main():
     for d in differ:
         print("figures: " + d)
     if a.check:
-        print("figures: %d regions compared, %d differ, %d skipped"
+        print("figures: %d regions compared, %d differences, %d skipped"
               % (compared, len(differ), len(skipped)))
         if differ:
             print("figures: regenerate with python3 tools/figures.py --only %s" % a.only)
