@@ -24,6 +24,15 @@
 #  define PSXGTE_INLINE static inline
 #endif
 
+/* Full unrolling of the short fixed loops (three channels, three rows)
+ * that -O3 does on its own: gcc -O2 keeps them as loops, which costs SQR,
+ * GPF and GPL half again. Honoured by gcc and clang at every -O level. */
+#if defined(__GNUC__)
+#  define PSXGTE_UNROLL _Pragma("GCC unroll 16")
+#else
+#  define PSXGTE_UNROLL
+#endif
+
 #define MAC44_MAX ((int64_t)0x7FFFFFFFFFF)    /* 2^43 - 1 */
 #define MAC44_MIN (-(int64_t)0x80000000000)   /* -2^43 */
 

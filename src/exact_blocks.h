@@ -50,12 +50,14 @@ PSXGTE_INLINE void load_ir(const psxgte_state *s, int32_t v[3])
 /* Translation vector from three 32-bit registers, pre-shifted by 12. */
 PSXGTE_INLINE void load_translation(const psxgte_state *s, unsigned base, int64_t t[3])
 {
+    PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++)
         t[r] = (int64_t)s32(s->reg[base + r]) * 4096;
 }
 
 PSXGTE_INLINE void store_mac_ir(psxgte_state *s, const int32_t mac[3], int lm, uint32_t *fl)
 {
+    PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++) {
         s->reg[PSXGTE_MAC1 + r] = (uint32_t)mac[r];
         s->reg[PSXGTE_IR1 + r] = (uint32_t)lim_ir(mac[r], lm, (int)r + 1, fl);
@@ -68,6 +70,7 @@ PSXGTE_INLINE void matvec(psxgte_state *s, const int32_t m[9], const int32_t v[3
                           const int64_t *t, unsigned sh, int lm, uint32_t *fl)
 {
     int32_t mac[3];
+    PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++) {
         int i = (int)r + 1;
         int64_t acc = a44((t ? t[r] : 0) + (int64_t)m[3 * r] * v[0], i, fl);
@@ -93,6 +96,7 @@ PSXGTE_INLINE void push_colour(psxgte_state *s, uint32_t *fl, unsigned mode)
     PSXGTE_HOOK_COLOUR(s, s32(s->reg[PSXGTE_MAC1]), s32(s->reg[PSXGTE_MAC2]),
                        s32(s->reg[PSXGTE_MAC3]));
     if (mode & MODE_PRECISE) {
+        PSXGTE_UNROLL
         for (unsigned r = 0; r < 3; r++) {
             s->precise_rgb[0][r] = s->precise_rgb[1][r];
             s->precise_rgb[1][r] = s->precise_rgb[2][r];
@@ -111,6 +115,7 @@ PSXGTE_INLINE int32_t colour_byte(uint32_t w, unsigned r)
 PSXGTE_INLINE void colour_times_ir(const psxgte_state *s, int64_t base[3])
 {
     uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++)
         base[r] = (int64_t)colour_byte(rgbc, r) * lo16(s->reg[PSXGTE_IR1 + r]) * 16;
 }
@@ -121,6 +126,7 @@ PSXGTE_INLINE void colmul(psxgte_state *s, unsigned sh, int lm, uint32_t *fl)
     int64_t base[3];
     int32_t mac[3];
     colour_times_ir(s, base);
+    PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++)
         mac[r] = s32(asr64(a44(base[r], (int)r + 1, fl), sh));
     store_mac_ir(s, mac, lm, fl);
@@ -133,11 +139,13 @@ PSXGTE_INLINE void depthcue(psxgte_state *s, const int64_t base[3], unsigned sh,
 {
     int32_t ir[3], mac[3];
     int64_t ir0 = lo16(s->reg[PSXGTE_IR0]);
+    PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++) {
         int i = (int)r + 1;
         int64_t t = a44((int64_t)s32(s->reg[PSXGTE_RFC + r]) * 4096 - base[r], i, fl);
         ir[r] = lim_ir(s32(asr64(t, sh)), 0, i, fl);
     }
+    PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++)
         mac[r] = s32(asr64(a44(ir[r] * ir0 + base[r], (int)r + 1, fl), sh));
     store_mac_ir(s, mac, lm, fl);

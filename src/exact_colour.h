@@ -151,6 +151,7 @@ PSXGTE_INLINE void dpc_pass(psxgte_state *s, uint32_t colour, unsigned sh, int l
                             uint32_t *fl, unsigned mode)
 {
     int64_t base[3];
+    PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++)
         base[r] = (int64_t)colour_byte(colour, r) * 65536;
     depthcue(s, base, sh, lm, fl);
@@ -172,6 +173,7 @@ PSXGTE_INLINE void exact_dpct(psxgte_state *s, uint32_t cmd, unsigned mode)
     unsigned sh = cmd_sh(cmd);
     int lm = (int)PSXGTE_CMD_LM(cmd);
     uint32_t fl = 0;
+    PSXGTE_UNROLL
     for (unsigned k = 0; k < 3; k++)
         dpc_pass(s, s->reg[PSXGTE_RGB0], sh, lm, &fl, mode);
     store_flag(s, fl, mode);
@@ -183,6 +185,7 @@ PSXGTE_INLINE void exact_intpl(psxgte_state *s, uint32_t cmd, unsigned mode)
     int lm = (int)PSXGTE_CMD_LM(cmd);
     uint32_t fl = 0;
     int64_t base[3];
+    PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++)
         base[r] = (int64_t)lo16(s->reg[PSXGTE_IR1 + r]) * 4096;
     depthcue(s, base, sh, lm, &fl);
@@ -197,6 +200,7 @@ PSXGTE_INLINE void exact_gpl(psxgte_state *s, uint32_t cmd, unsigned mode)
     uint32_t fl = 0;
     int32_t mac[3];
     int64_t ir0 = lo16(s->reg[PSXGTE_IR0]);
+    PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++) {
         int64_t m = (int64_t)s32(s->reg[PSXGTE_MAC1 + r]) * ((int64_t)1 << sh);
         mac[r] = s32(asr64(a44(m + lo16(s->reg[PSXGTE_IR1 + r]) * ir0, (int)r + 1, &fl), sh));
@@ -214,6 +218,7 @@ PSXGTE_INLINE void exact_gpf(psxgte_state *s, uint32_t cmd, unsigned mode)
     uint32_t fl = 0;
     int32_t mac[3];
     int64_t ir0 = lo16(s->reg[PSXGTE_IR0]);
+    PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++)
         mac[r] = s32(asr64(a44(lo16(s->reg[PSXGTE_IR1 + r]) * ir0, (int)r + 1, &fl), sh));
     store_mac_ir(s, mac, lm, &fl);

@@ -53,6 +53,7 @@ PSXGTE_INLINE void rtp_vertex(psxgte_state *s, const int32_t rt[9], const int64_
     int64_t acc[3];
     load_vector(s, k, v);
     /* acc[r] = A(A(A(TR[r]<<12 + RT[r][0]*Vk.x) + RT[r][1]*Vk.y) + RT[r][2]*Vk.z) */
+    PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++) {
         int i = (int)r + 1;
         int64_t a = a44(tr[r] + (int64_t)rt[3 * r] * v[0], i, fl);
@@ -214,6 +215,7 @@ PSXGTE_INLINE void exact_mvmva(psxgte_state *s, uint32_t cmd, unsigned mode)
          * reach only FLAG; acc = A(A(M[r][1]*V[1]) + M[r][2]*V[2]) */
         int32_t mac[3];
         load_translation(s, PSXGTE_RFC, t);
+        PSXGTE_UNROLL
         for (unsigned r = 0; r < 3; r++) {
             int i = (int)r + 1;
             int64_t a = a44(t[r] + (int64_t)m[3 * r] * v[0], i, &fl);
@@ -234,6 +236,7 @@ PSXGTE_INLINE void exact_sqr(psxgte_state *s, uint32_t cmd, unsigned mode)
     unsigned sh = cmd_sh(cmd);
     int32_t v[3], mac[3];
     load_ir(s, v);
+    PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++)
         mac[r] = s32(asr64(a44((int64_t)v[r] * v[r], (int)r + 1, &fl), sh));
     store_mac_ir(s, mac, (int)PSXGTE_CMD_LM(cmd), &fl);

@@ -46,6 +46,7 @@ PSXGTE_INLINE int32_t fclamp(int32_t x, int32_t lo, uint32_t *dirt)
 
 PSXGTE_INLINE void fclamp3(const int32_t mac[3], int32_t lo, int32_t ir[3], fdirt *d)
 {
+    PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++)
         ir[r] = fclamp(mac[r], lo, &d->ir[r]);
 }
@@ -54,6 +55,7 @@ PSXGTE_INLINE void fclamp3(const int32_t mac[3], int32_t lo, int32_t ir[3], fdir
 PSXGTE_INLINE void fmatvec(const int32_t m[9], const int32_t v[3], const int64_t *t, unsigned sh,
                            int32_t mac[3])
 {
+    PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++) {
         int64_t a = (t ? t[r] : 0) + (int64_t)(m[3 * r] * v[0]) + (int64_t)(m[3 * r + 1] * v[1]) +
                     (int64_t)(m[3 * r + 2] * v[2]);
@@ -64,12 +66,14 @@ PSXGTE_INLINE void fmatvec(const int32_t m[9], const int32_t v[3], const int64_t
 /* IR1..3 as stored (already sign-extended). */
 PSXGTE_INLINE void fload_ir(const psxgte_state *s, int32_t v[3])
 {
+    PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++)
         v[r] = s32(s->reg[PSXGTE_IR1 + r]);
 }
 
 PSXGTE_INLINE void fstore_mac_ir(psxgte_state *s, const int32_t mac[3], const int32_t ir[3])
 {
+    PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++) {
         s->reg[PSXGTE_MAC1 + r] = (uint32_t)mac[r];
         s->reg[PSXGTE_IR1 + r] = (uint32_t)ir[r];
@@ -80,6 +84,7 @@ PSXGTE_INLINE void fstore_mac_ir(psxgte_state *s, const int32_t mac[3], const in
 PSXGTE_INLINE uint32_t fcolour(const int32_t mac[3], uint32_t code, fdirt *d)
 {
     uint32_t out = code & 0xFF000000u;
+    PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++) {
         int32_t c = (int32_t)asr64(mac[r], 4);
         int32_t v = c < 0 ? 0 : c;
@@ -99,6 +104,7 @@ PSXGTE_INLINE void fpush(psxgte_state *s, const int32_t mac[3], fdirt *d, unsign
     s->reg[PSXGTE_RGB2] = c;
     PSXGTE_HOOK_COLOUR(s, mac[0], mac[1], mac[2]);
     if (mode & MODE_PRECISE) {
+        PSXGTE_UNROLL
         for (unsigned r = 0; r < 3; r++) {
             s->precise_rgb[0][r] = s->precise_rgb[1][r];
             s->precise_rgb[1][r] = s->precise_rgb[2][r];
@@ -115,6 +121,7 @@ PSXGTE_INLINE void fpush_at(psxgte_state *s, unsigned k, const int32_t mac[3], f
     s->reg[PSXGTE_RGB0 + k] = fcolour(mac, s->reg[PSXGTE_RGBC], d);
     PSXGTE_HOOK_COLOUR(s, mac[0], mac[1], mac[2]);
     if (mode & MODE_PRECISE)
+        PSXGTE_UNROLL
         for (unsigned r = 0; r < 3; r++)
             s->precise_rgb[k][r] = mac[r];
 }
@@ -155,6 +162,7 @@ PSXGTE_INLINE void flight2(const int32_t lcm[9], const int64_t bk[3], int32_t ir
 PSXGTE_INLINE void fdepthcue(const int64_t fc[3], const int64_t base[3], int32_t ir0, unsigned sh,
                              int32_t lo, int32_t mac[3], int32_t ir[3], fdirt *d)
 {
+    PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++) {
         int32_t t = fclamp(s32(asr64(fc[r] - base[r], sh)), -0x8000, &d->ir[r]);
         mac[r] = s32(asr64((int64_t)t * ir0 + base[r], sh));
@@ -165,6 +173,7 @@ PSXGTE_INLINE void fdepthcue(const int64_t fc[3], const int64_t base[3], int32_t
 /* base = (C * IR) << 4 from RGBC. */
 PSXGTE_INLINE void fcolour_times(uint32_t rgbc, const int32_t ir[3], int64_t base[3])
 {
+    PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++)
         base[r] = (int64_t)(colour_byte(rgbc, r) * 16 * ir[r]);
 }

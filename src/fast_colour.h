@@ -28,6 +28,7 @@ PSXGTE_INLINE int fast_gpf(psxgte_state *s, uint32_t cmd, unsigned mode)
     int32_t mac[3], ir[3];
     int32_t ir0 = s32(s->reg[PSXGTE_IR0]);
     fload_ir(s, ir);
+    PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++)
         mac[r] = s32(asr64((int64_t)(ir[r] * ir0), sh));
     fclamp3(mac, lo, ir, &d);
@@ -48,6 +49,7 @@ PSXGTE_INLINE int fast_gpl(psxgte_state *s, uint32_t cmd, unsigned mode)
     int32_t mac[3], ir[3];
     int32_t ir0 = s32(s->reg[PSXGTE_IR0]);
     fload_ir(s, ir);
+    PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++) {
         int64_t m = (int64_t)s32(s->reg[PSXGTE_MAC1 + r]) * ((int64_t)1 << sh);
         mac[r] = s32(asr64(m + (int64_t)(ir[r] * ir0), sh));
@@ -90,6 +92,7 @@ PSXGTE_INLINE void fcolmul(uint32_t rgbc, unsigned sh, int32_t lo, int32_t mac[3
 {
     int64_t base[3];
     fcolour_times(rgbc, ir, base);
+    PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++)
         mac[r] = s32(asr64(base[r], sh));
     fclamp3(mac, lo, ir, d);
@@ -234,6 +237,7 @@ PSXGTE_INLINE int fast_dcpl(psxgte_state *s, uint32_t cmd, unsigned mode)
 /* base = colour bytes << 16 (IR fixed at 1.0). */
 PSXGTE_INLINE void fcolour_base(uint32_t colour, int64_t base[3])
 {
+    PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++)
         base[r] = (int64_t)colour_byte(colour, r) * 65536;
 }
@@ -268,6 +272,7 @@ PSXGTE_INLINE int fast_dpct(psxgte_state *s, uint32_t cmd, unsigned mode)
     int64_t fc[3], base[3];
     int32_t ir0 = s32(s->reg[PSXGTE_IR0]);
     load_translation(s, PSXGTE_RFC, fc);
+    PSXGTE_UNROLL
     for (unsigned k = 0; k < 3; k++) {
         fcolour_base(s->reg[PSXGTE_RGB0 + k], base);
         fdepthcue(fc, base, ir0, sh, lo, mac, ir, &d);
@@ -289,6 +294,7 @@ PSXGTE_INLINE int fast_intpl(psxgte_state *s, uint32_t cmd, unsigned mode)
     int64_t fc[3], base[3];
     load_translation(s, PSXGTE_RFC, fc);
     fload_ir(s, ir);
+    PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++)
         base[r] = (int64_t)ir[r] * 4096;
     fdepthcue(fc, base, s32(s->reg[PSXGTE_IR0]), sh, lo, mac, ir, &d);
@@ -371,6 +377,7 @@ PSXGTE_INLINE int nc_family_lanes(psxgte_state *s, uint32_t cmd, unsigned mode, 
         return 0;
     }
     if (passes == 3)
+        PSXGTE_UNROLL
         for (unsigned k = 0; k < 3; k++)
             vpush_at(s, k, macs[k], cols[k], mode);
     vstore_mac_ir(s, mac, ir);
@@ -506,6 +513,7 @@ PSXGTE_INLINE int lanes_dpct(psxgte_state *s, uint32_t cmd, unsigned mode)
     __m128i fc = vload_fc_bytes(s, &c, mode);
     __m128i ir0 = vir0(s);
     uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    PSXGTE_UNROLL
     for (unsigned k = 0; k < 3; k++) {
         __m128i base = _mm_slli_epi32(vbytes(s->reg[PSXGTE_RGB0 + k]), 16);
         macs[k] = mac = vdepthcue_a(fc, base, 1, ir0, &c, &ir, &p);
@@ -513,6 +521,7 @@ PSXGTE_INLINE int lanes_dpct(psxgte_state *s, uint32_t cmd, unsigned mode)
     }
     if (vneed_full(&c))
         return 0;
+    PSXGTE_UNROLL
     for (unsigned k = 0; k < 3; k++)
         vpush_at(s, k, macs[k], cols[k], mode);
     vstore_mac_ir(s, mac, ir);

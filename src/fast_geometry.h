@@ -29,6 +29,7 @@ PSXGTE_INLINE void frtp_vertex(psxgte_state *s, const int32_t rt[9], const int64
     int32_t v[3];
     int64_t acc[3];
     load_vector(s, k, v);
+    PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++) {
         acc[r] = tr[r] + (int64_t)(rt[3 * r] * v[0]) + (int64_t)(rt[3 * r + 1] * v[1]) +
                  (int64_t)(rt[3 * r + 2] * v[2]);

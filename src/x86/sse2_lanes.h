@@ -267,6 +267,7 @@ PSXGTE_INLINE void vpush(psxgte_state *s, __m128i mac, uint32_t colour, unsigned
     s->reg[PSXGTE_RGB2] = colour;
     PSXGTE_HOOK_COLOUR(s, vlane(mac, 0), vlane(mac, 1), vlane(mac, 2));
     if (mode & MODE_PRECISE) {
+        PSXGTE_UNROLL
         for (unsigned r = 0; r < 3; r++) {
             s->precise_rgb[0][r] = s->precise_rgb[1][r];
             s->precise_rgb[1][r] = s->precise_rgb[2][r];
