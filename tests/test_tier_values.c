@@ -22,7 +22,7 @@
  * SPDX-License-Identifier: MIT
  */
 #include "test_util.h"
-#include "trace.h"
+#include "formats/trace.h"
 
 /* ------------------------------------------------------------ model */
 

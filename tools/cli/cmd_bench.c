@@ -23,6 +23,7 @@
 #endif
 
 #include "cli/commands.h"
+#include "common/platform.h"
 #include "common/util.h"
 #include "psxgte.h"
 #include "psxgte_bench_api.h"
@@ -585,9 +586,7 @@ static uint32_t state_sum(const psxgte_state *s)
 
 static double now_ns(void)
 {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
+    return (double)platform_now_ns();
 }
 
 /* ns per run of `word` (negative: the refresh alone) on one path. */

@@ -7,10 +7,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "cli/commands.h"
+#include "common/platform.h"
 #include "formats/import.h"
 #include "formats/lines.h"
 
@@ -76,6 +75,8 @@ int cmd_import(int argc, char **argv)
     }
     FILE *f = stdout;
     char *tmp = NULL;
+    if (!strcmp(out, "-"))
+        platform_binary_stdout(); /* the same bytes on every platform */
     if (strcmp(out, "-")) {
         /* a temporary file beside OUT, renamed over it when complete */
         size_t n = strlen(out) + 16;
@@ -86,20 +87,9 @@ int cmd_import(int argc, char **argv)
             return EXIT_BAD_INPUT;
         }
         snprintf(tmp, n, "%s.tmpXXXXXX", out);
-        int fd = mkstemp(tmp);
-        if (fd >= 0) {
-            /* mkstemp creates 0600; give OUT the mode a plain create would */
-            mode_t mask = umask(0);
-            umask(mask);
-            fchmod(fd, 0666 & ~mask);
-        }
-        f = fd < 0 ? NULL : fdopen(fd, "w");
+        f = platform_create_temp(tmp);
         if (!f) {
             fprintf(stderr, "%s: cannot create: %s\n", out, strerror(errno));
-            if (fd >= 0) {
-                close(fd);
-                unlink(tmp);
-            }
             free(tmp);
             lines_close(&in);
             return EXIT_BAD_INPUT;
@@ -121,12 +111,12 @@ int cmd_import(int argc, char **argv)
             fprintf(stderr, "%s: write error: %s\n", out, strerror(errno));
             bad = 1;
         }
-        if (!bad && rename(tmp, out) != 0) {
+        if (!bad && platform_replace(tmp, out) != 0) {
             fprintf(stderr, "%s: cannot rename %s: %s\n", out, tmp, strerror(errno));
             bad = 1;
         }
         if (bad)
-            unlink(tmp);
+            remove(tmp);
         free(tmp);
     }
     return bad ? EXIT_BAD_INPUT : EXIT_PASS;

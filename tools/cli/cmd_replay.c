@@ -9,6 +9,7 @@
 #include <time.h>
 
 #include "cli/commands.h"
+#include "common/platform.h"
 #include "common/util.h"
 #include "formats/trace.h"
 #include "psxgte.h"
@@ -113,9 +114,7 @@ static int execute(trace_reader *r, FILE *out, tally *t, psxgte_tier tier)
 
 static double now(void)
 {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+    return (double)platform_now_ns() * 1e-9;
 }
 
 /* The baseline the issue measures against: read lines, split tokens. */

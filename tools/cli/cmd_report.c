@@ -15,6 +15,7 @@
 #include <time.h>
 
 #include "cli/commands.h"
+#include "common/platform.h"
 #include "formats/vec.h"
 #include "psxgte.h"
 #include "report_config.h"
@@ -161,9 +162,7 @@ static void on_scene(const gen_case *c, void *ctx)
 
 static double now_ns(void)
 {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
+    return (double)platform_now_ns();
 }
 
 static int cmp_double(const void *a, const void *b)
@@ -296,7 +295,7 @@ static int out_open(out_file *o, const char *dir, const char *name)
 {
     snprintf(o->path, sizeof o->path, "%s/%s", dir, name);
     snprintf(o->tmp, sizeof o->tmp, "%s.tmp", o->path);
-    o->f = fopen(o->tmp, "w");
+    o->f = fopen(o->tmp, "wb");
     if (!o->f)
         fprintf(stderr, "psxgte report: cannot write %s: %s\n", o->tmp, strerror(errno));
     return o->f ? 0 : -1;
@@ -306,7 +305,7 @@ static int out_close(out_file *o)
 {
     int bad = ferror(o->f) != 0;
     bad |= fclose(o->f) != 0;
-    if (!bad && rename(o->tmp, o->path) == 0)
+    if (!bad && platform_replace(o->tmp, o->path) == 0)
         return 0;
     fprintf(stderr, "psxgte report: cannot write %s\n", o->path);
     remove(o->tmp);
@@ -697,7 +696,7 @@ int cmd_report(int argc, char **argv)
     double seconds = (now_ns() - t0) / 1e9;
 
     out_file md, csv, svg;
-    if (mkdir(out, 0777) != 0 && errno != EEXIST) {
+    if (platform_mkdir(out) != 0 && errno != EEXIST) {
         fprintf(stderr, "psxgte report: cannot create %s: %s\n", out, strerror(errno));
         return EXIT_BAD_INPUT;
     }

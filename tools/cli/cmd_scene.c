@@ -7,10 +7,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "cli/commands.h"
+#include "common/platform.h"
 #include "formats/png.h"
 #include "render/raster.h"
 #include "render/scene_gte.h"
@@ -39,25 +38,12 @@ static int stage(pending *p, const void *data, size_t len)
         fprintf(stderr, "psxgte scene: %s: path too long\n", p->final);
         return -1;
     }
-    int fd = mkstemp(p->tmp);
-    if (fd < 0) {
+    FILE *f = platform_create_temp(p->tmp);
+    if (!f) {
         fprintf(stderr, "psxgte scene: %s: cannot create: %s\n", p->final, strerror(errno));
         return -1;
     }
     p->made = 1;
-    mode_t mask = umask(0);
-    umask(mask);
-    if (fchmod(fd, 0666 & ~mask)) { /* mkstemp makes 0600 */
-        close(fd);
-        fprintf(stderr, "psxgte scene: %s: %s\n", p->tmp, strerror(errno));
-        return -1;
-    }
-    FILE *f = fdopen(fd, "wb");
-    if (!f) {
-        close(fd);
-        fprintf(stderr, "psxgte scene: %s: %s\n", p->tmp, strerror(errno));
-        return -1;
-    }
     int bad = fwrite(data, 1, len, f) != len;
     bad |= fclose(f) != 0;
     if (bad) {
@@ -131,8 +117,8 @@ int cmd_scene(int argc, char **argv)
     pending pt = {trace_path, "", 0}, pi = {image_path, "", 0};
     int bad = (trace_path && stage(&pt, trace.p, trace.len)) ||
               (image_path && stage(&pi, png, pnglen));
-    if (!bad && ((trace_path && rename(pt.tmp, pt.final)) ||
-                 (image_path && rename(pi.tmp, pi.final)))) {
+    if (!bad && ((trace_path && platform_replace(pt.tmp, pt.final)) ||
+                 (image_path && platform_replace(pi.tmp, pi.final)))) {
         fprintf(stderr, "psxgte scene: cannot rename output into place: %s\n", strerror(errno));
         bad = 1;
     }

@@ -8,17 +8,15 @@
 
 #include <stddef.h>
 
+#include "common/platform.h"
+
 typedef struct textbuf {
     char *p;
     size_t len, cap;
     int failed;            /* out of memory: text lost */
 } textbuf;
 
-void textbuf_printf(textbuf *b, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 2, 3)))
-#endif
-    ;
+void textbuf_printf(textbuf *b, const char *fmt, ...) PLATFORM_PRINTF(2, 3);
 void textbuf_free(textbuf *b);
 
 #endif

@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "common/platform.h"
 #include "common/util.h"
 #include "formats/tokens.h"
 
@@ -50,11 +51,7 @@ typedef struct reader {
     int failed;
 } reader;
 
-static int fail(reader *r, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 2, 3)))
-#endif
-    ;
+static int fail(reader *r, const char *fmt, ...) PLATFORM_PRINTF(2, 3);
 static int fail(reader *r, const char *fmt, ...)
 {
     if (r->failed)

@@ -1,0 +1,119 @@
+/*
+ * POSIX and Windows versions of the calls in common/platform.h.
+ * SPDX-License-Identifier: MIT
+ */
+#include "common/platform.h"
+
+#include <errno.h>
+#include <stdlib.h>
+
+#if defined(_WIN32)
+#  include <direct.h>
+#  include <fcntl.h>
+#  include <io.h>
+#  include <windows.h>
+#else
+#  include <sys/stat.h>
+#  include <sys/types.h>
+#  include <time.h>
+#  include <unistd.h>
+#endif
+
+#if defined(_WIN32)
+
+uint64_t platform_now_ns(void)
+{
+    LARGE_INTEGER freq, now;
+    QueryPerformanceFrequency(&freq);
+    QueryPerformanceCounter(&now);
+    uint64_t f = (uint64_t)freq.QuadPart, t = (uint64_t)now.QuadPart;
+    /* whole seconds and the remainder apart, so t * 1e9 cannot overflow */
+    return t / f * 1000000000u + t % f * 1000000000u / f;
+}
+
+int platform_mkdir(const char *path)
+{
+    return _mkdir(path);
+}
+
+FILE *platform_create_temp(char *tmpl)
+{
+    /* MinGW's mkstemp opens in binary mode; the file gets the default
+     * permissions of the directory. */
+    int fd = mkstemp(tmpl);
+    if (fd < 0)
+        return NULL;
+    FILE *f = _fdopen(fd, "wb");
+    if (!f) {
+        int e = errno;
+        _close(fd);
+        remove(tmpl);
+        errno = e;
+    }
+    return f;
+}
+
+int platform_replace(const char *from, const char *to)
+{
+    if (MoveFileExA(from, to, MOVEFILE_REPLACE_EXISTING))
+        return 0;
+    DWORD e = GetLastError();
+    if (e == ERROR_FILE_NOT_FOUND || e == ERROR_PATH_NOT_FOUND)
+        errno = ENOENT;
+    else if (e == ERROR_ACCESS_DENIED || e == ERROR_SHARING_VIOLATION)
+        errno = EACCES;
+    else
+        errno = EIO;
+    return -1;
+}
+
+void platform_binary_stdout(void)
+{
+    fflush(stdout);
+    _setmode(_fileno(stdout), _O_BINARY);
+}
+
+#else
+
+uint64_t platform_now_ns(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (uint64_t)ts.tv_sec * 1000000000u + (uint64_t)ts.tv_nsec;
+}
+
+int platform_mkdir(const char *path)
+{
+    return mkdir(path, 0777);
+}
+
+FILE *platform_create_temp(char *tmpl)
+{
+    int fd = mkstemp(tmpl);
+    if (fd < 0)
+        return NULL;
+    /* mkstemp creates 0600; give the file the mode a plain create would */
+    mode_t mask = umask(0);
+    umask(mask);
+    FILE *f = NULL;
+    if (fchmod(fd, 0666 & ~mask) == 0)
+        f = fdopen(fd, "wb");
+    if (!f) {
+        int e = errno;
+        close(fd);
+        remove(tmpl);
+        errno = e;
+    }
+    return f;
+}
+
+int platform_replace(const char *from, const char *to)
+{
+    return rename(from, to);
+}
+
+void platform_binary_stdout(void)
+{
+}
+
+#endif
