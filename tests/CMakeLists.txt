@@ -338,6 +338,52 @@ add_test(NAME subset.refuses_the_rest
     ${VEC_FILES} ${SPEC_VEC})
 set_tests_properties(subset.refuses_the_rest PROPERTIES FIXTURES_REQUIRED subset
   PASS_REGULAR_EXPRESSION "^0 passed, 0 failed, [1-9][0-9]* not built\r?\n$")
+# Not built is never a pass and never silent, in every subcommand that
+# executes commands (torus-lights uses NCCT, which this build leaves out).
+add_test(NAME subset.replay_totals_equal_check
+  COMMAND ${CMAKE_COMMAND} -DCLI=${subset_CLI} "-DEMU=${PSXGTE_EMU}" "-DFILES=${VEC_FILES}"
+    -DEXPECT_EXIT=1 -P ${CMAKE_CURRENT_SOURCE_DIR}/same_totals.cmake)
+add_test(NAME full.replay_totals_equal_check
+  COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:psxgte_cli> "-DEMU=${PSXGTE_EMU}"
+    "-DFILES=${VEC_FILES}" -DEXPECT_EXIT=0 -P ${CMAKE_CURRENT_SOURCE_DIR}/same_totals.cmake)
+set(torus_trace ${CMAKE_CURRENT_SOURCE_DIR}/golden/scenes/torus-lights.trace)
+set(torus_scene ${PROJECT_SOURCE_DIR}/examples/scenes/torus-lights.scene)
+add_test(NAME subset.replay_names_not_built
+  COMMAND sh ${EXPECT_SH} 1 "^psxgte: NCCT is not built \\(PSXGTE_COMMANDS\\)$"
+    ${PSXGTE_EMU_SH} ${subset_CLI} replay --quiet ${torus_trace})
+add_test(NAME subset.replay_counts_not_built
+  COMMAND sh ${EXPECT_SH} 1 "^1 passed, 0 failed, 1 not built$"
+    ${PSXGTE_EMU_SH} ${subset_CLI} replay --quiet ${torus_trace})
+add_test(NAME subset.check_names_not_built
+  COMMAND sh ${EXPECT_SH} 1 "^psxgte: NCCS is not built \\(PSXGTE_COMMANDS\\)$"
+    ${PSXGTE_EMU_SH} ${subset_CLI} check --quiet --opcode NCCS ${VEC_FILES})
+add_test(NAME subset.run_refuses
+  COMMAND sh ${EXPECT_SH} 2 "^psxgte: NCCT is not built \\(PSXGTE_COMMANDS\\)$"
+    ${PSXGTE_EMU_SH} ${subset_CLI} run ${torus_trace})
+add_test(NAME subset.scene_refuses
+  COMMAND sh ${EXPECT_SH} 2 "commands are not in this build; nothing written$"
+    ${PSXGTE_EMU_SH} ${subset_CLI} scene ${torus_scene}
+    --image ${CMAKE_CURRENT_BINARY_DIR}/subset-torus-never.png)
+add_test(NAME subset.bench_refuses
+  COMMAND sh ${EXPECT_SH} 2 "^psxgte: NCCT is not built \\(PSXGTE_COMMANDS\\)$"
+    ${PSXGTE_EMU_SH} ${subset_CLI} bench --command NCCT --iterations 10)
+add_test(NAME subset.needs_limiters_not_known
+  COMMAND sh ${EXPECT_SH} 0 "^limiters that fired \\(FLAG bits after each command\\): not known"
+    ${PSXGTE_EMU_SH} ${subset_CLI} needs ${torus_trace})
+set_tests_properties(subset.replay_totals_equal_check subset.replay_names_not_built
+  subset.replay_counts_not_built subset.check_names_not_built subset.run_refuses
+  subset.scene_refuses subset.bench_refuses subset.needs_limiters_not_known
+  PROPERTIES FIXTURES_REQUIRED subset)
+# 'psxgte needs': a shell-pasteable option and a cmake -C file.
+add_test(NAME needs.option_pasteable
+  COMMAND sh ${EXPECT_SH} 0 "^-DPSXGTE_COMMANDS=AVSZ3,MVMVA,NCCT,NCLIP,RTPT$"
+    ${PSXGTE_EMU_SH} $<TARGET_FILE:psxgte_cli> needs ${torus_trace})
+add_test(NAME needs.cmake_needs_a_name
+  COMMAND sh ${EXPECT_SH} 2 "^psxgte needs: --cmake needs a file name$"
+    ${PSXGTE_EMU_SH} $<TARGET_FILE:psxgte_cli> needs ${torus_trace} --cmake)
+add_test(NAME needs.cmake_given_twice
+  COMMAND sh ${EXPECT_SH} 2 "^psxgte needs: --cmake given twice$"
+    ${PSXGTE_EMU_SH} $<TARGET_FILE:psxgte_cli> needs --cmake a.cmake --cmake b.cmake ${torus_trace})
 if(PSXGTE_SIZE_VARIANTS)
   add_test(NAME subset.code_left_out
     COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:psxgte_size_scene>

@@ -807,6 +807,26 @@ int cmd_bench(int argc, char **argv)
         fprintf(stderr, "psxgte bench: --empty and --side need --against LIB\n");
         return EXIT_BAD_INPUT;
     }
+    /* A time for a command the build left out would be the time of doing
+     * nothing: refuse before measuring, naming every such command. */
+    if (!side || !strcmp(side, "psxgte")) {
+        int missing = 0;
+        if (polygon && !have_command) {
+            static const unsigned poly_ops[] = {PSXGTE_OP_RTPT, PSXGTE_OP_NCLIP, PSXGTE_OP_AVSZ3,
+                                                PSXGTE_OP_NCDT};
+            for (size_t k = 0; k < sizeof poly_ops / sizeof poly_ops[0]; k++)
+                missing |= !util_opcode_available(poly_ops[k]);
+        } else if (have_command) {
+            missing = word >= 0 && !util_opcode_available((unsigned)word & 0x3Fu);
+        } else {
+            for (size_t c = 0; c < NUM_BENCH_CMDS; c++)
+                missing |= !util_opcode_available(bench_cmds[c].word & 0x3Fu);
+        }
+        if (missing) {
+            fprintf(stderr, "psxgte bench: not every command to measure is in this build\n");
+            return EXIT_BAD_INPUT;
+        }
+    }
     if (against) {
         bench_side other, quiet = empty_side;
         if (!side_load(&other, against) || (empty && !side_load(&quiet, empty)))

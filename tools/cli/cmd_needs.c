@@ -4,11 +4,13 @@
  * list for the PSXGTE_COMMANDS build option.
  * SPDX-License-Identifier: MIT
  */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cli/commands.h"
+#include "common/platform.h"
 #include "common/util.h"
 #include "formats/trace.h"
 #include "psxgte.h"
@@ -16,13 +18,17 @@
 static void needs_usage(FILE *f)
 {
     fprintf(f,
-            "usage: psxgte needs TRACE...\n"
+            "usage: psxgte needs [--cmake FILE] TRACE...\n"
             "  Executes the traces (exact tier, expected reads not checked) and\n"
             "  reports the commands with their field variants, the registers the\n"
             "  trace and the commands read and write, whether FLAG is read after a\n"
-            "  command set it, and which limiters fired. The last line,\n"
-            "  'PSXGTE_COMMANDS=A;B;...', is the value of the build option that\n"
-            "  selects commands. Exit 0, or 2 for unreadable or malformed input.\n");
+            "  command set it, and which limiters fired (not known when a command\n"
+            "  is not in this build; it is named on stderr). The last line,\n"
+            "  '-DPSXGTE_COMMANDS=A,B,...', is the CMake option that builds exactly\n"
+            "  these commands, as it can be pasted into a shell.\n"
+            "  --cmake FILE  also write it as a CMake initial-cache file, for\n"
+            "                'cmake -C FILE' (written whole or not at all)\n"
+            "  Exit 0, or 2 for unreadable or malformed input or an unwritable FILE.\n");
 }
 
 /* 1 if the command's result depends on sf and lm (not NCLIP/AVSZ3/AVSZ4
@@ -56,6 +62,7 @@ typedef struct needs {
     unsigned long flag_reads, flag_reads_nonzero;
     char first_flag_read[300];
     unsigned long statements, sections, commands;
+    int missing; /* a command not in this build ran: FLAG bits unknown */
 } needs;
 
 static const char *command_name(unsigned op)
@@ -134,7 +141,9 @@ static int scan(needs *n, const char *file)
             n->cmd_writes |= out;
             n->reset_reads |= in & ~n->written;
             n->written |= out;
-            psxgte_execute_tier(&s, st.command, PSXGTE_TIER_EXACT);
+            if (!util_opcode_available(op) ||
+                psxgte_execute_tier(&s, st.command, PSXGTE_TIER_EXACT) == PSXGTE_NOT_BUILT)
+                n->missing = 1;
             uint32_t fl = psxgte_read(&s, PSXGTE_FLAG);
             for (unsigned b = 12; b < 31; b++)
                 if (fl & (1u << b)) {
@@ -152,40 +161,91 @@ static int scan(needs *n, const char *file)
     return got < 0 ? -1 : 0;
 }
 
+/* FILE as a CMake initial-cache file (cmake -C FILE), replaced whole. */
+static int write_cmake(const char *path, const char *list)
+{
+    size_t n = strlen(path) + 16;
+    char *tmp = malloc(n);
+    if (!tmp) {
+        fprintf(stderr, "psxgte needs: out of memory\n");
+        return -1;
+    }
+    snprintf(tmp, n, "%s.tmpXXXXXX", path);
+    FILE *f = platform_create_temp(tmp);
+    if (!f) {
+        fprintf(stderr, "%s: cannot create: %s\n", path, strerror(errno));
+        free(tmp);
+        return -1;
+    }
+    fprintf(f, "# Written by psxgte needs: the commands the traces use.\n"
+               "set(PSXGTE_COMMANDS \"%s\" CACHE STRING \"\")\n", list);
+    int bad = ferror(f) != 0;
+    bad |= fclose(f) != 0;
+    if (bad || platform_replace(tmp, path) != 0) {
+        fprintf(stderr, "%s: cannot write: %s\n", path, strerror(errno));
+        remove(tmp);
+        free(tmp);
+        return -1;
+    }
+    free(tmp);
+    return 0;
+}
+
 int cmd_needs(int argc, char **argv)
 {
-    int first = argc;
+    /* options may come before or after the traces; after "--" all are traces */
+    int nfiles = 0, options = 1;
+    const char *cmake_file = NULL;
+    char **files = malloc((size_t)argc * sizeof *files);
+    if (!files) {
+        fprintf(stderr, "psxgte needs: out of memory\n");
+        return EXIT_BAD_INPUT;
+    }
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
-        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+        if (!options || !(a[0] == '-' && a[1])) {
+            files[nfiles++] = argv[i];
+        } else if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            free(files);
             needs_usage(stdout);
             return EXIT_PASS;
+        } else if (!strcmp(a, "--cmake")) {
+            const char *why = cmake_file ? "--cmake given twice"
+                              : (i + 1 >= argc || !argv[i + 1][0]) ? "--cmake needs a file name"
+                                                                  : NULL;
+            if (why) {
+                fprintf(stderr, "psxgte needs: %s\n", why);
+                free(files);
+                return EXIT_BAD_INPUT;
+            }
+            cmake_file = argv[++i];
         } else if (!strcmp(a, "--")) {
-            first = i + 1;
-            break;
-        } else if (a[0] == '-' && a[1]) {
+            options = 0;
+        } else {
             fprintf(stderr, "psxgte needs: unknown option '%s'\n", a);
             needs_usage(stderr);
+            free(files);
             return EXIT_BAD_INPUT;
-        } else {
-            first = i;
-            break;
         }
     }
-    if (first >= argc) {
+    if (!nfiles) {
+        free(files);
         needs_usage(stderr);
         return EXIT_BAD_INPUT;
     }
     needs *n = calloc(1, sizeof *n);
     if (!n) {
+        free(files);
         fprintf(stderr, "psxgte needs: out of memory\n");
         return EXIT_BAD_INPUT;
     }
-    for (int f = first; f < argc; f++)
-        if (scan(n, argv[f])) {
+    for (int f = 0; f < nfiles; f++)
+        if (scan(n, files[f])) {
             free(n);
+            free(files);
             return EXIT_BAD_INPUT;
         }
+    free(files);
 
     printf("%lu statements, %lu sections, %lu commands\n", n->statements, n->sections,
            n->commands);
@@ -244,9 +304,13 @@ int cmd_needs(int argc, char **argv)
     else
         printf("FLAG read after a command set it: no (the no-flags tier gives the same "
                "results)\n");
-    printf("limiters that fired (FLAG bits after each command):");
     int anyfired = 0;
-    for (int b = 30; b >= 12; b--) {
+    if (n->missing)
+        printf("limiters that fired (FLAG bits after each command): not known (a command "
+               "is not in this build)\n");
+    else
+        printf("limiters that fired (FLAG bits after each command):");
+    for (int b = 30; b >= 12 && !n->missing; b--) {
         if (!n->fired[b])
             continue;
         char name[32];
@@ -257,7 +321,8 @@ int cmd_needs(int argc, char **argv)
                 printf(" %s", command_name(op) ? command_name(op) : "(no command)");
         anyfired = 1;
     }
-    printf("%s\n", anyfired ? "" : " none");
+    if (!n->missing)
+        printf("%s\n", anyfired ? "" : " none");
     printf("commands:");
     for (unsigned i = 0; i < nused; i++) {
         if (i && !strcmp(command_name(used[i]), command_name(used[i - 1])))
@@ -265,13 +330,18 @@ int cmd_needs(int argc, char **argv)
         printf("%s%s", i ? "," : " ", command_name(used[i]));
     }
     printf("%s\n", nused ? "" : " none");
-    printf("PSXGTE_COMMANDS=");
+    /* commas: the option's value needs no quoting in a shell */
+    char list[64 * 8] = "";
+    size_t len = 0;
     for (unsigned i = 0; i < nused; i++) {
         if (i && !strcmp(command_name(used[i]), command_name(used[i - 1])))
             continue;
-        printf("%s%s", i ? ";" : "", command_name(used[i]));
+        len += (size_t)snprintf(list + len, sizeof list - len, "%s%s", len ? "," : "",
+                                command_name(used[i]));
     }
-    printf("\n");
+    printf("-DPSXGTE_COMMANDS=%s\n", list);
     free(n);
+    if (cmake_file && write_cmake(cmake_file, list))
+        return EXIT_BAD_INPUT;
     return EXIT_PASS;
 }

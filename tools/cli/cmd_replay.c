@@ -27,8 +27,10 @@ static void replay_usage(FILE *f)
             "  --tier T       exact (default), noflags (FLAG reads are not compared),\n"
             "                 precise or float\n"
             "  --bench        measure throughput instead (nothing is checked)\n"
-            "  Last line: 'N passed, N failed' (sections). Exit 0 all passed, 1 a\n"
-            "  section failed, 2 unreadable or malformed input (no summary line).\n");
+            "  Last line: 'N passed, N failed' (sections), plus ', N not built' when\n"
+            "  sections ran a command left out of this build (PSXGTE_COMMANDS); those\n"
+            "  count as neither. Exit 0 all passed, 1 a section failed or was not\n"
+            "  built, 2 unreadable or malformed input (no summary line).\n");
 }
 
 /* Read a whole trace for errors only. Returns 0, or -1 (message printed). */
@@ -46,8 +48,18 @@ static int validate(trace_reader *r)
 }
 
 typedef struct tally {
-    unsigned long passed, failed, commands, statements;
+    unsigned long passed, failed, not_built, commands, statements, missing;
 } tally;
+
+static void tally_section(tally *t, int failed, int missing)
+{
+    if (missing)
+        t->not_built++;
+    else if (failed)
+        t->failed++;
+    else
+        t->passed++;
+}
 
 /* Execute one open trace, mismatches to out (NULL: none); -1 on malformed
  * input (message printed). */
@@ -57,20 +69,18 @@ static int execute(trace_reader *r, FILE *out, tally *t, psxgte_tier tier)
     psxgte_reset(&s);
     psxgte_set_tier(&s, tier);
     trace_stmt st;
-    int got, open_section = 0, section_failed = 0;
+    /* a section that runs a command not in the build is not built, whatever
+     * its reads say: they did not see that command's results */
+    int got, open_section = 0, section_failed = 0, section_missing = 0;
     char section[TRACE_NAME_MAX + 1] = "";
     while ((got = trace_next(r, &st)) > 0) {
         t->statements++;
         switch (st.op) {
         case TRACE_SECTION:
-            if (open_section) {
-                if (section_failed)
-                    t->failed++;
-                else
-                    t->passed++;
-            }
+            if (open_section)
+                tally_section(t, section_failed, section_missing);
             open_section = 1;
-            section_failed = 0;
+            section_failed = section_missing = 0;
             snprintf(section, sizeof section, "%s", st.name);
             break;
         case TRACE_RESET:
@@ -82,7 +92,7 @@ static int execute(trace_reader *r, FILE *out, tally *t, psxgte_tier tier)
             break;
         case TRACE_READ: {
             uint32_t actual = psxgte_read(&s, st.reg);
-            if (st.checked && actual != st.value &&
+            if (st.checked && actual != st.value && !section_missing &&
                 !(tier == PSXGTE_TIER_NOFLAGS && st.reg == PSXGTE_FLAG)) {
                 section_failed = 1;
                 if (out) {
@@ -94,7 +104,11 @@ static int execute(trace_reader *r, FILE *out, tally *t, psxgte_tier tier)
         }
         case TRACE_COMMAND:
             t->commands++;
-            psxgte_execute(&s, st.command);
+            if (!util_opcode_available(st.command & 0x3Fu) ||
+                psxgte_execute(&s, st.command) == PSXGTE_NOT_BUILT) {
+                section_missing = 1;
+                t->missing++;
+            }
             break;
         }
     }
@@ -103,12 +117,8 @@ static int execute(trace_reader *r, FILE *out, tally *t, psxgte_tier tier)
         fprintf(stderr, "%s\n", trace_error(r));
         return -1;
     }
-    if (open_section) {
-        if (section_failed)
-            t->failed++;
-        else
-            t->passed++;
-    }
+    if (open_section)
+        tally_section(t, section_failed, section_missing);
     return 0;
 }
 
@@ -181,7 +191,7 @@ static int bench(char **files, int nfiles)
         unsigned long reps = 0;
         double t0 = now(), t1;
         do {
-            tally t = {0, 0, 0, 0};
+            tally t = {0, 0, 0, 0, 0, 0};
             unsigned long tok = 0, by = 0;
             if (bench_pass(p, files, nfiles, &t, &tok, &by))
                 return EXIT_BAD_INPUT;
@@ -191,6 +201,8 @@ static int bench(char **files, int nfiles)
             } else if (p == PASS_EXECUTE) {
                 commands = t.commands;
                 statements = t.statements;
+                if (t.missing) /* a time for commands that never ran means nothing */
+                    return EXIT_BAD_INPUT;
             }
             reps++;
             t1 = now();
@@ -253,7 +265,7 @@ int cmd_replay(int argc, char **argv)
         out = stream ? stdout : tmpfile();
     if (!quiet && !out)
         out = stdout; /* no temporary file: report as it comes */
-    tally t = {0, 0, 0, 0};
+    tally t = {0, 0, 0, 0, 0, 0};
     int bad = 0;
     for (int f = 0; f < nfiles && !bad; f++) {
         trace_reader r;
@@ -277,6 +289,9 @@ int cmd_replay(int argc, char **argv)
     }
     if (bad)
         return EXIT_BAD_INPUT;
-    printf("%lu passed, %lu failed\n", t.passed, t.failed);
-    return t.failed ? EXIT_MISMATCH : EXIT_PASS;
+    if (t.not_built)
+        printf("%lu passed, %lu failed, %lu not built\n", t.passed, t.failed, t.not_built);
+    else
+        printf("%lu passed, %lu failed\n", t.passed, t.failed);
+    return t.failed || t.missing ? EXIT_MISMATCH : EXIT_PASS;
 }

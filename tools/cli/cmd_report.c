@@ -16,6 +16,7 @@
 
 #include "cli/commands.h"
 #include "common/platform.h"
+#include "common/util.h"
 #include "formats/vec.h"
 #include "psxgte.h"
 #include "report_config.h"
@@ -68,11 +69,16 @@ static double absd(double x)
     return x < 0 ? -x : x;
 }
 
+/* Set when a measured command is not in this build (its rows say so). */
+static int report_not_built;
+
 /* Run one case in every tier and add each tier's differences from EXACT. */
 static void measure(stats st[PSXGTE_NUM_TIERS], const psxgte_state *s0, uint32_t cmd)
 {
     psxgte_state e = *s0;
-    if (psxgte_execute_tier(&e, cmd, PSXGTE_TIER_EXACT) == PSXGTE_NOT_BUILT) {
+    if (!util_opcode_available(cmd & 0x3Fu) ||
+        psxgte_execute_tier(&e, cmd, PSXGTE_TIER_EXACT) == PSXGTE_NOT_BUILT) {
+        report_not_built = 1;
         for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++)
             st[t].not_built = 1;
         return;
@@ -598,7 +604,8 @@ static void report_usage(FILE *f)
             "  hardware vectors (DIR/*.vec, default %s/vectors), on a generated realistic\n"
             "  scene corpus and on the generated stiff/extreme suite, and ns per command.\n"
             "  Writes report.md, report.csv and report.svg into --out DIR (default '.',\n"
-            "  created if missing). Exit 0 written, 2 unusable input or output.\n",
+            "  created if missing). Exit 0 written, 1 written but a command is not in\n"
+            "  this build (PSXGTE_COMMANDS), 2 unusable input or output.\n",
             REPORT_SOURCE_DIR);
 }
 
@@ -725,5 +732,5 @@ int cmd_report(int argc, char **argv)
     if (bad)
         return EXIT_BAD_INPUT;
     printf("wrote %s/report.md, report.csv, report.svg (%.1f s)\n", out, seconds);
-    return EXIT_PASS;
+    return report_not_built ? EXIT_MISMATCH : EXIT_PASS;
 }

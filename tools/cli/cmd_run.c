@@ -20,7 +20,8 @@ static void run_usage(FILE *f)
             "  power-on state without checking expected reads, then prints the final\n"
             "  value of every register (or only those asked for), decoded: FLAG bits\n"
             "  by name, SXY as x,y, colours as r,g,b,code, halves as signed numbers.\n"
-            "  Exit 0, or 2 for unreadable or malformed input.\n");
+            "  Exit 0, or 2 for unreadable or malformed input or a command left out\n"
+            "  of this build (PSXGTE_COMMANDS; named on stderr, nothing printed).\n");
 }
 
 static int16_t lo16s(uint32_t v)
@@ -126,14 +127,15 @@ int cmd_run(int argc, char **argv)
     psxgte_state s;
     psxgte_reset(&s);
     trace_stmt st;
-    int got;
+    int got, missing = 0;
     while ((got = trace_next(&r, &st)) > 0) {
         if (st.op == TRACE_RESET)
             psxgte_reset(&s);
         else if (st.op == TRACE_WRITE)
             psxgte_write(&s, st.reg, st.value);
-        else if (st.op == TRACE_COMMAND)
-            psxgte_execute(&s, st.command);
+        else if (st.op == TRACE_COMMAND && (!util_opcode_available(st.command & 0x3Fu) ||
+                                            psxgte_execute(&s, st.command) == PSXGTE_NOT_BUILT))
+            missing = 1;
     }
     if (got < 0) {
         fprintf(stderr, "%s\n", trace_error(&r));
@@ -141,6 +143,8 @@ int cmd_run(int argc, char **argv)
         return EXIT_BAD_INPUT;
     }
     trace_close(&r);
+    if (missing) /* the final registers would lack those commands' results */
+        return EXIT_BAD_INPUT;
     for (unsigned reg = 0; reg < 64; reg++) {
         if (any && !want[reg])
             continue;

@@ -21,8 +21,9 @@ static void scene_usage(FILE *f)
             "  Reads a scene (docs/scene-format.md), runs the GTE program a PS1\n"
             "  program would for it through the library, and writes the trace of\n"
             "  every register move and command (docs/trace-format.md) and/or a PNG\n"
-            "  of the lit mesh. At least one output. Exit 0 written, 2 bad scene\n"
-            "  or output not writable (then no output file is changed).\n");
+            "  of the lit mesh. At least one output. Exit 0 written, 2 bad scene,\n"
+            "  a command it needs left out of this build (PSXGTE_COMMANDS) or output\n"
+            "  not writable (then no output file is changed).\n");
 }
 
 typedef struct pending {
@@ -99,6 +100,11 @@ int cmd_scene(int argc, char **argv)
     scene_stats st;
     if (scene_run(&sc, &trace, &tris, &ntris, &st)) {
         fprintf(stderr, "psxgte scene: out of memory\n");
+        goto done;
+    }
+    if (st.not_built) { /* the picture and trace would lack their results */
+        fprintf(stderr, "psxgte scene: %s: %zu commands are not in this build; nothing written\n",
+                file, st.not_built);
         goto done;
     }
     if (image_path) {

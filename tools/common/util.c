@@ -161,6 +161,24 @@ void util_print_mismatch(FILE *f, unsigned reg, uint32_t expected, uint32_t actu
     fputc('\n', f);
 }
 
+int util_opcode_available(unsigned opcode)
+{
+    static unsigned char named[64];
+    opcode &= 0x3Fu;
+    if (psxgte_opcode_built(opcode))
+        return 1;
+    if (!named[opcode]) {
+        named[opcode] = 1;
+        const char *n = psxgte_opcode_name(opcode);
+        fflush(stdout);
+        if (n)
+            fprintf(stderr, "psxgte: %s is not built (PSXGTE_COMMANDS)\n", n);
+        else
+            fprintf(stderr, "psxgte: opcode 0x%02x is not built (PSXGTE_COMMANDS)\n", opcode);
+    }
+    return 0;
+}
+
 int util_parse_opcode(const char *s)
 {
     for (unsigned op = 0; op < 64; op++) {

@@ -38,6 +38,10 @@ const char *util_tier_name(int tier);
  * argv[*i] is another argument; 1 with *tier set (and *i past the name);
  * -1 after printing what is wrong. */
 int util_tier_option(const char *cmd, int argc, char **argv, int *i, psxgte_tier *tier);
+/* Whether opcode (0..63) runs in this build; when it does not, names it on
+ * stderr ("psxgte: NCCT is not built (PSXGTE_COMMANDS)"), once per opcode
+ * per process, so no result is ever reported for a command that never ran. */
+int util_opcode_available(unsigned opcode);
 /* Opcode from a mnemonic ("NCDS") or a number ("0x13", "19"); -1 if neither. */
 int util_parse_opcode(const char *s);
 

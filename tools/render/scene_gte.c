@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "common/util.h"
 #include "psxgte.h"
 
 /* ------------------------------------------------------------ logging */
@@ -16,7 +17,7 @@
 typedef struct gte {
     psxgte_state s;
     textbuf *t;
-    size_t commands, statements;
+    size_t commands, statements, not_built;
 } gte;
 
 static void w(gte *g, unsigned reg, uint32_t v)
@@ -38,7 +39,9 @@ static uint32_t r(gte *g, unsigned reg)
  * fields, the others only the ones they use. */
 static void cmd(gte *g, unsigned op, unsigned lm)
 {
-    psxgte_execute(&g->s, PSXGTE_CMD(op, 1, 0, 0, 0, lm));
+    if (!util_opcode_available(op) ||
+        psxgte_execute(&g->s, PSXGTE_CMD(op, 1, 0, 0, 0, lm)) == PSXGTE_NOT_BUILT)
+        g->not_built++;
     g->commands++;
     g->statements++;
     const char *name = psxgte_opcode_name(op);
@@ -52,7 +55,9 @@ static void cmd(gte *g, unsigned op, unsigned lm)
 
 static void mvmva(gte *g, unsigned mx, unsigned v, unsigned cv, unsigned lm)
 {
-    psxgte_execute(&g->s, PSXGTE_CMD(PSXGTE_OP_MVMVA, 1, mx, v, cv, lm));
+    if (!util_opcode_available(PSXGTE_OP_MVMVA) ||
+        psxgte_execute(&g->s, PSXGTE_CMD(PSXGTE_OP_MVMVA, 1, mx, v, cv, lm)) == PSXGTE_NOT_BUILT)
+        g->not_built++;
     g->commands++;
     g->statements++;
     textbuf_printf(g->t, "MVMVA sf=1 mx=%u v=%u cv=%u lm=%u\n", mx, v, cv, lm);
@@ -309,5 +314,6 @@ int scene_run(const scene *sc, textbuf *trace, raster_tri **tris, size_t *ntris,
     stats->drawn = n;
     stats->commands = g.commands;
     stats->statements = g.statements;
+    stats->not_built = g.not_built;
     return trace->failed ? -1 : 0;
 }

@@ -18,6 +18,7 @@
  * Returns 0, or -1 when out of memory. */
 typedef struct scene_stats {
     size_t triangles, back_faces, behind_eye, drawn, commands, statements;
+    size_t not_built; /* commands left out of the build (named on stderr) */
 } scene_stats;
 int scene_run(const scene *sc, textbuf *trace, raster_tri **tris, size_t *ntris,
               scene_stats *stats);
