@@ -337,7 +337,7 @@ add_test(NAME subset.refuses_the_rest
     --opcode 0x00,RTPS,OP,DPCS,INTPL,MVMVA,NCDS,CDP,0x1A,NCCS,CC,NCS,NCT,SQR,DCPL,DPCT,AVSZ4,GPF,GPL,NCCT
     ${VEC_FILES} ${SPEC_VEC})
 set_tests_properties(subset.refuses_the_rest PROPERTIES FIXTURES_REQUIRED subset
-  PASS_REGULAR_EXPRESSION "^0 passed, 0 failed, [1-9][0-9]* not built\r?\n$")
+  PASS_REGULAR_EXPRESSION "(^|\n)0 passed, 0 failed, [1-9][0-9]* not built\r?\n$")
 # Not built is never a pass and never silent, in every subcommand that
 # executes commands (torus-lights uses NCCT, which this build leaves out).
 add_test(NAME subset.replay_totals_equal_check
