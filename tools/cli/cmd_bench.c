@@ -23,6 +23,7 @@
 #endif
 
 #include "cli/commands.h"
+#include "common/platform.h"
 #include "common/util.h"
 #include "psxgte.h"
 #include "psxgte_bench_api.h"
@@ -585,9 +586,7 @@ static uint32_t state_sum(const psxgte_state *s)
 
 static double now_ns(void)
 {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
+    return (double)platform_now_ns();
 }
 
 /* ns per run of `word` (negative: the refresh alone) on one path. */
@@ -807,6 +806,26 @@ int cmd_bench(int argc, char **argv)
     if ((empty || side) && !against) {
         fprintf(stderr, "psxgte bench: --empty and --side need --against LIB\n");
         return EXIT_BAD_INPUT;
+    }
+    /* A time for a command the build left out would be the time of doing
+     * nothing: refuse before measuring, naming every such command. */
+    if (!side || !strcmp(side, "psxgte")) {
+        int missing = 0;
+        if (polygon && !have_command) {
+            static const unsigned poly_ops[] = {PSXGTE_OP_RTPT, PSXGTE_OP_NCLIP, PSXGTE_OP_AVSZ3,
+                                                PSXGTE_OP_NCDT};
+            for (size_t k = 0; k < sizeof poly_ops / sizeof poly_ops[0]; k++)
+                missing |= !util_opcode_available(poly_ops[k]);
+        } else if (have_command) {
+            missing = word >= 0 && !util_opcode_available((unsigned)word & 0x3Fu);
+        } else {
+            for (size_t c = 0; c < NUM_BENCH_CMDS; c++)
+                missing |= !util_opcode_available(bench_cmds[c].word & 0x3Fu);
+        }
+        if (missing) {
+            fprintf(stderr, "psxgte bench: not every command to measure is in this build\n");
+            return EXIT_BAD_INPUT;
+        }
     }
     if (against) {
         bench_side other, quiet = empty_side;

@@ -15,6 +15,8 @@
 #include <time.h>
 
 #include "cli/commands.h"
+#include "common/platform.h"
+#include "common/util.h"
 #include "formats/vec.h"
 #include "psxgte.h"
 #include "report_config.h"
@@ -66,11 +68,16 @@ static double absd(double x)
     return x < 0 ? -x : x;
 }
 
+/* Set when a measured command is not in this build (its rows say so). */
+static int report_not_built;
+
 /* Run one case in every tier and add each tier's differences from EXACT. */
 static void measure(stats st[PSXGTE_NUM_TIERS], const psxgte_state *s0, uint32_t cmd)
 {
     psxgte_state e = *s0;
-    if (psxgte_execute_tier(&e, cmd, PSXGTE_TIER_EXACT) == PSXGTE_NOT_BUILT) {
+    if (!util_opcode_available(cmd & 0x3Fu) ||
+        psxgte_execute_tier(&e, cmd, PSXGTE_TIER_EXACT) == PSXGTE_NOT_BUILT) {
+        report_not_built = 1;
         for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++)
             st[t].not_built = 1;
         return;
@@ -160,9 +167,7 @@ static void on_scene(const gen_case *c, void *ctx)
 
 static double now_ns(void)
 {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
+    return (double)platform_now_ns();
 }
 
 static int cmp_double(const void *a, const void *b)
@@ -295,7 +300,7 @@ static int out_open(out_file *o, const char *dir, const char *name)
 {
     snprintf(o->path, sizeof o->path, "%s/%s", dir, name);
     snprintf(o->tmp, sizeof o->tmp, "%s.tmp", o->path);
-    o->f = fopen(o->tmp, "w");
+    o->f = fopen(o->tmp, "wb");
     if (!o->f)
         fprintf(stderr, "psxgte report: cannot write %s: %s\n", o->tmp, strerror(errno));
     return o->f ? 0 : -1;
@@ -305,7 +310,7 @@ static int out_close(out_file *o)
 {
     int bad = ferror(o->f) != 0;
     bad |= fclose(o->f) != 0;
-    if (!bad && rename(o->tmp, o->path) == 0)
+    if (!bad && platform_replace(o->tmp, o->path) == 0)
         return 0;
     fprintf(stderr, "psxgte report: cannot write %s\n", o->path);
     remove(o->tmp);
@@ -601,7 +606,8 @@ static void report_usage(FILE *f)
             "  library and minimal-program sizes of the size variants\n"
             "  (-DPSXGTE_SIZE_VARIANTS=ON) with the compiler and flags.\n"
             "  Writes report.md, report.csv and report.svg into --out DIR (default '.',\n"
-            "  created if missing). Exit 0 written, 2 unusable input or output.\n",
+            "  created if missing). Exit 0 written, 1 written but a command is not in\n"
+            "  this build (PSXGTE_COMMANDS), 2 unusable input or output.\n",
             REPORT_SOURCE_DIR);
 }
 
@@ -699,7 +705,7 @@ int cmd_report(int argc, char **argv)
     double seconds = (now_ns() - t0) / 1e9;
 
     out_file md, csv, svg;
-    if (mkdir(out, 0777) != 0 && errno != EEXIST) {
+    if (platform_mkdir(out) != 0 && errno != EEXIST) {
         fprintf(stderr, "psxgte report: cannot create %s: %s\n", out, strerror(errno));
         return EXIT_BAD_INPUT;
     }
@@ -728,5 +734,5 @@ int cmd_report(int argc, char **argv)
     if (bad)
         return EXIT_BAD_INPUT;
     printf("wrote %s/report.md, report.csv, report.svg (%.1f s)\n", out, seconds);
-    return EXIT_PASS;
+    return report_not_built ? EXIT_MISMATCH : EXIT_PASS;
 }

@@ -7,10 +7,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "cli/commands.h"
+#include "common/platform.h"
 #include "formats/png.h"
 #include "render/raster.h"
 #include "psxgte.h"
@@ -23,10 +22,16 @@ static void scene_usage(FILE *f)
             "  Reads a scene (docs/scene-format.md), runs the GTE program a PS1\n"
             "  program would for it through the library, and writes the trace of\n"
             "  every register move and command (docs/trace-format.md) and/or a PNG\n"
-            "  of the lit mesh. --aspect 16:9 draws with the widescreen correction\n"
-            "  (psxgte_set_aspect_ratio; images only: a trace replays at 4:3).\n"
-            "  At least one output. Exit 0 written, 2 bad scene\n"
-            "  or output not writable (then no output file is changed).\n");
+            "  of the lit mesh. --aspect 16:9 draws with the widescreen correction
+"
+            "  (psxgte_set_aspect_ratio; images only: a trace replays at 4:3).
+"
+            "  At least one output. Exit 0 written, 2 bad scene, a command it
+"
+            "  needs left out of this build (PSXGTE_COMMANDS) or output not
+"
+            "  writable (then no output file is changed).
+");
 }
 
 typedef struct pending {
@@ -42,25 +47,12 @@ static int stage(pending *p, const void *data, size_t len)
         fprintf(stderr, "psxgte scene: %s: path too long\n", p->final);
         return -1;
     }
-    int fd = mkstemp(p->tmp);
-    if (fd < 0) {
+    FILE *f = platform_create_temp(p->tmp);
+    if (!f) {
         fprintf(stderr, "psxgte scene: %s: cannot create: %s\n", p->final, strerror(errno));
         return -1;
     }
     p->made = 1;
-    mode_t mask = umask(0);
-    umask(mask);
-    if (fchmod(fd, 0666 & ~mask)) { /* mkstemp makes 0600 */
-        close(fd);
-        fprintf(stderr, "psxgte scene: %s: %s\n", p->tmp, strerror(errno));
-        return -1;
-    }
-    FILE *f = fdopen(fd, "wb");
-    if (!f) {
-        close(fd);
-        fprintf(stderr, "psxgte scene: %s: %s\n", p->tmp, strerror(errno));
-        return -1;
-    }
     int bad = fwrite(data, 1, len, f) != len;
     bad |= fclose(f) != 0;
     if (bad) {
@@ -155,6 +147,11 @@ int cmd_scene(int argc, char **argv)
         fprintf(stderr, "psxgte scene: out of memory\n");
         goto done;
     }
+    if (st.not_built) { /* the picture and trace would lack their results */
+        fprintf(stderr, "psxgte scene: %s: %zu commands are not in this build; nothing written\n",
+                file, st.not_built);
+        goto done;
+    }
     if (image_path) {
         fb = malloc((size_t)sc.width * sc.height * 3);
         if (!fb) {
@@ -171,8 +168,8 @@ int cmd_scene(int argc, char **argv)
     pending pt = {trace_path, "", 0}, pi = {image_path, "", 0};
     int bad = (trace_path && stage(&pt, trace.p, trace.len)) ||
               (image_path && stage(&pi, png, pnglen));
-    if (!bad && ((trace_path && rename(pt.tmp, pt.final)) ||
-                 (image_path && rename(pi.tmp, pi.final)))) {
+    if (!bad && ((trace_path && platform_replace(pt.tmp, pt.final)) ||
+                 (image_path && platform_replace(pi.tmp, pi.final)))) {
         fprintf(stderr, "psxgte scene: cannot rename output into place: %s\n", strerror(errno));
         bad = 1;
     }
