@@ -352,7 +352,7 @@ add_test(NAME subset.replay_names_not_built
   COMMAND sh ${EXPECT_SH} 1 "^psxgte: NCCT is not built \\(PSXGTE_COMMANDS\\)$"
     ${PSXGTE_EMU_SH} ${subset_CLI} replay --quiet ${torus_trace})
 add_test(NAME subset.replay_counts_not_built
-  COMMAND sh ${EXPECT_SH} 1 "^1 passed, 0 failed, 1 not built$"
+  COMMAND sh ${EXPECT_SH} 1 "^0 passed, 0 failed, 2 not built$"
     ${PSXGTE_EMU_SH} ${subset_CLI} replay --quiet ${torus_trace})
 add_test(NAME subset.check_names_not_built
   COMMAND sh ${EXPECT_SH} 1 "^psxgte: NCCS is not built \\(PSXGTE_COMMANDS\\)$"
