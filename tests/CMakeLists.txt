@@ -402,10 +402,10 @@ add_test(NAME needs.cmake_given_twice
     ${PSXGTE_EMU_SH} $<TARGET_FILE:psxgte_cli> needs --cmake a.cmake --cmake b.cmake ${torus_trace})
 if(PSXGTE_SIZE_VARIANTS)
   add_test(NAME subset.code_left_out
-    COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:psxgte_size_scene>
-      -DFULL=$<TARGET_FILE:psxgte_size_all>
-      -DBUILT=rtpt,ncdt,avsz3,nclip
-      -DLEFT_OUT=rtps,avsz4,mvmva,sqr,op,ncs,nct,nccs,ncct,ncds,cc,cdp,dcpl,dpcs,dpct,intpl,gpf,gpl
+    COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:psxgte_size_rtps>
+      -DFULL=$<TARGET_FILE:psxgte_size_full>
+      -DBUILT=rtps
+      -DLEFT_OUT=rtpt,nclip,avsz3,avsz4,mvmva,sqr,op,ncs,nct,nccs,ncct,ncds,ncdt,cc,cdp,dcpl,dpcs,dpct,intpl,gpf,gpl
       -P ${CMAKE_CURRENT_SOURCE_DIR}/check_subset_lib.cmake)
 endif()
 
