@@ -21,7 +21,7 @@ enum { BATCH_NC = 0, BATCH_NCC = 1, BATCH_NCD = 2 };
 
 typedef struct psxgte_i_bconst {
     int colour;   /* BATCH_NC, BATCH_NCC (colour multiply) or BATCH_NCD (depth cue) */
-    int light1;   /* 1: LLM * V first (NC*), 0: start from IR1..3 (CC, CDP) */
+    int light1;   /* 1: LLM * V first (NC*), 0: start from IR1..3 (shapes IRC, IRD) */
     int passes;   /* 1 or 3 vectors per element */
     int flags;    /* compute FLAG */
     int sh;       /* 0 or 12 */
@@ -38,12 +38,12 @@ typedef struct psxgte_i_bconst {
 /* Shapes (index of the kernel tables). */
 enum {
     BATCH_SHAPE_NC1, BATCH_SHAPE_NC3, BATCH_SHAPE_NCC1, BATCH_SHAPE_NCC3,
-    BATCH_SHAPE_NCD1, BATCH_SHAPE_NCD3, BATCH_SHAPE_CC, BATCH_SHAPE_CDP, BATCH_SHAPES,
+    BATCH_SHAPE_NCD1, BATCH_SHAPE_NCD3, BATCH_SHAPE_IRC, BATCH_SHAPE_IRD, BATCH_SHAPES,
     BATCH_SHAPE_TRI /* the three-vertex projection of psxgte_triangle_batch */
 };
 
 /* blocks * BATCH_LANES elements from in (stride words each: 2 for the
- * single-vector shapes, 3 for CC and CDP, any for the triples; ir0 per
+ * single-vector shapes, 3 for IRC and IRD, any for the triples; ir0 per
  * element for the triples or NULL for k->ir0) to rgb (1 or 3 words each)
  * and flag (or NULL). */
 typedef void (*psxgte_i_block_fn)(const psxgte_i_bconst *k, const uint32_t *in, size_t stride,

@@ -1,7 +1,16 @@
 /*
  * Lighting block kernel, written once over a vector width: included by
- * batch_sse41.c (4 lanes), batch_avx2.c (8) and batch_avx512.c (16) after
- * they define VT, VW, the V* operations, KFN / KTARGET (target attributes) and KNAME.
+ * x86/batch_sse41.c (4 lanes), x86/batch_avx2.c (8) and x86/batch_avx512.c
+ * (16). An includer must first define (as macros or inline functions):
+ *   VT (lane vector type), VF (float lanes), VW (lanes), KFN (inline
+ *   function attributes), KTARGET (kernel attributes), KNAME(x) (a name
+ *   per ISA), KDIRT_SHIFT (optional);
+ *   VLOAD, VSTORE, VLOADH, VGATHER, VSET1, VSET1B, VZERO, VADD, VSUB,
+ *   VSLLI, VSRLI, VSRAI, VSRA, VSHLV, VMULLO, VMADD, VMAX, VMIN, VMINU,
+ *   VAND, VANDN, VOR, VXOR, VCMPEQ, VCMPGT, VBLEND16, VPACKS32, VPACKUS16,
+ *   VSHUFB, VUNPLO32, VUNPHI32, VUNPLO64, VUNPHI64, VDEINT2, VDEINT3,
+ *   VINT3, VCVTPS, VCVTTPS, VCASTSI, VDIVPS, VSETPS; shift counts are
+ *   __m128i on x86 (VSRA's second operand).
  * Lanes are elements; each channel has its own vector. The arithmetic is
  * the exact 32-bit lane form of simd_sse2.h (see there), with the limiters
  * as max/min and FLAG bits ORed per lane. batch.c only uses lanes when no
@@ -107,7 +116,7 @@ KFN void KNAME(block)(const psxgte_i_bconst *k, const KNAME(kc) *c, const uint32
     /* saturation per channel, over all passes: IR (dirt) and colour */
     VT dirt[3] = {VZERO, VZERO, VZERO}, cdirt[3] = {VZERO, VZERO, VZERO};
     /* unrolled: the passes are independent, and as one loop their values
-     * go through memory (measured: NCDT a fifth faster unrolled) */
+     * go through memory (measured: the three-normal depth cue a fifth faster unrolled) */
     KUNROLL3
     for (int pass = 0; pass < passes; pass++) {
         VT p12, ir3;
@@ -236,15 +245,15 @@ KFN void KNAME(consts)(const psxgte_i_bconst *k, KNAME(kc) *c)
     KSHAPE(ncc3##sfx, BATCH_NCC, 1, 3, flags, 0)                              \
     KSHAPE(ncd1##sfx, BATCH_NCD, 1, 1, flags, 2)                              \
     KSHAPE(ncd3##sfx, BATCH_NCD, 1, 3, flags, 0)                              \
-    KSHAPE(cc##sfx, BATCH_NCC, 0, 1, flags, 3)                                \
-    KSHAPE(cdp##sfx, BATCH_NCD, 0, 1, flags, 3)
+    KSHAPE(irc##sfx, BATCH_NCC, 0, 1, flags, 3)                                \
+    KSHAPE(ird##sfx, BATCH_NCD, 0, 1, flags, 3)
 KSHAPES(1, _f)
 KSHAPES(0, _n)
 
 /* Indexed by flags, then BATCH_SHAPE_*. */
 PSXGTE_INTERNAL const psxgte_i_block_fn KNAME(psxgte_i_batch_blocks)[2][BATCH_SHAPES] = {
     {KNAME(nc1_n), KNAME(nc3_n), KNAME(ncc1_n), KNAME(ncc3_n), KNAME(ncd1_n), KNAME(ncd3_n),
-     KNAME(cc_n), KNAME(cdp_n)},
+     KNAME(irc_n), KNAME(ird_n)},
     {KNAME(nc1_f), KNAME(nc3_f), KNAME(ncc1_f), KNAME(ncc3_f), KNAME(ncd1_f), KNAME(ncd3_f),
-     KNAME(cc_f), KNAME(cdp_f)},
+     KNAME(irc_f), KNAME(ird_f)},
 };

@@ -61,6 +61,10 @@ typedef struct psxgte_i_liveness {
 PSXGTE_INTERNAL extern const psxgte_i_liveness psxgte_i_live[64];
 PSXGTE_INTERNAL extern const uint64_t psxgte_i_field_reads[64];
 
+/* commands_gen.c: FLAG of a clean-lane mask of the three-channel helpers
+ * (x86/sse2_lanes.h vstore_flag; the rule is in src/gen/gen_commands.py). */
+PSXGTE_INTERNAL extern const uint32_t psxgte_i_lane_flag[256];
+
 /* commands_gen.c: lane-batch shape of each opcode (BATCH_SHAPE_* of
  * batch_impl.h), -1 for none and for a command not built. */
 PSXGTE_INTERNAL extern const int8_t psxgte_i_batch_shape[64];

@@ -99,15 +99,15 @@ def parse(path, regs):
         rows.append(row)
     seen = {}
     for r in rows:
-        for op in r["ops"]:
-            if op in seen or not 0 <= op < 64:
-                raise TableError("opcode 0x%02X of %s is out of range or taken" % (op, r["name"]))
-            seen[op] = r
+        for opc in r["ops"]:
+            if opc in seen or not 0 <= opc < 64:
+                raise TableError("opcode 0x%02X of %s is out of range or taken" % (opc, r["name"]))
+            seen[opc] = r
     return rows, fields, seen
 
 
-def word(op, sf, lm):
-    return op | sf << 19 | lm << 10
+def word(opc, sf, lm):
+    return opc | sf << 19 | lm << 10
 
 
 class Out:
@@ -165,6 +165,39 @@ def hexmask(m):
 def regnames(m, regs):
     inv = {v: k for k, v in regs.items()}
     return " ".join(inv[i] for i in range(64) if m >> i & 1)
+
+
+# FLAG bits of the three channels: IR1..3 saturated, colour R, G, B saturated.
+IR_BITS = (24, 23, 22)
+COLOUR_BITS = (21, 20, 19)
+# Bit 31 summarises bits 30..23 and 18..13: of the six above only IR1 and IR2.
+ERROR_MASK = 0x7F87E000
+
+
+def lane_flag(m):
+    """FLAG of a lane mask m: bits 0..2 set for IR1..3 clean, bits 4..6 for
+    R, G, B clean (bits 3 and 7 come from the unused lane and are ignored)."""
+    f = 0
+    for c in range(3):
+        if not m >> c & 1:
+            f |= 1 << IR_BITS[c]
+        if not m >> (4 + c) & 1:
+            f |= 1 << COLOUR_BITS[c]
+    if f & ERROR_MASK:
+        f |= 1 << 31
+    return f
+
+
+def lane_flag_table(o, regs):
+    o("/* FLAG from the clean-lane mask of the lane helpers (x86/sse2_lanes.h,")
+    o(" * vstore_flag): bits 0..2 = IR1..3 clean, bits 4..6 = R, G, B clean, 3 and 7")
+    o(" * ignored. Each dirty channel sets its saturation bit (IR: 24..22, colour:")
+    o(" * 21..19) and bit 31 follows the error summary (IR1 and IR2 only). */")
+    o("PSXGTE_INTERNAL const uint32_t psxgte_i_lane_flag[256] = {")
+    for k in range(0, 256, 6):
+        o("    " + " ".join("0x%08Xu," % lane_flag(m) for m in range(k, min(k + 6, 256))))
+    o("};")
+    o()
 
 
 def generate(rows, fields, byop, regs):
@@ -226,9 +259,9 @@ def generate(rows, fields, byop, regs):
 
     for r in rows:
         lc, cyc = r["lc"], r["cycles"]
-        op = r["ops"][0]
+        opc = r["ops"][0]
         o("/* ---- %s: opcode 0x%02X%s, %d cycles; exact_%s (exact_%s.h)%s */" % (
-            r["name"], op, "".join(", alias 0x%02X" % a for a in r["ops"][1:]), cyc, lc,
+            r["name"], opc, "".join(", alias 0x%02X" % a for a in r["ops"][1:]), cyc, lc,
             r["family"], "; fast: " + ", ".join(r["fast"]) if r["fast"] else ""))
         o("#if PSXGTE_HAVE_%s" % r["name"])
         x = []
@@ -251,7 +284,7 @@ def generate(rows, fields, byop, regs):
                     o("PSXGTE_I_NOINLINE static int %s(psxgte_state *s, uint32_t cmd)" % name)
                     o("{")
                     o("    (void)cmd;")
-                    run_body(o, r, "0x%07Xu" % word(op, sf, lm), MODES[tier])
+                    run_body(o, r, "0x%07Xu" % word(opc, sf, lm), MODES[tier])
                     o("    return %d;" % cyc)
                     o("}")
                     x.append(name)
@@ -351,8 +384,8 @@ def generate(rows, fields, byop, regs):
     def table(kind, specialised):
         pre = "x" if kind == "exec" else "d"
         for i in range(256):
-            block, op = i >> 6, i & 63
-            r = byop.get(op)
+            block, opc = i >> 6, i & 63
+            r = byop.get(opc)
             if r is None:
                 o("    {%s_unknown, %s_unknown_nf, %s_unknown, %s_unknown}, /* 0x%02X */" % (
                     pre, pre, pre, pre, i))
@@ -387,13 +420,13 @@ def generate(rows, fields, byop, regs):
 
     o("/* Cycle counts by opcode; PSXGTE_NOT_BUILT for a command left out. */")
     o("static const int8_t cycle_table[64] = {")
-    for op in range(64):
-        r = byop.get(op)
+    for opc in range(64):
+        r = byop.get(opc)
         if r is None:
-            o("    PSXGTE_UNKNOWN_CYCLES, /* 0x%02X */" % op)
+            o("    PSXGTE_UNKNOWN_CYCLES, /* 0x%02X */" % opc)
         else:
             o("#if PSXGTE_HAVE_%s" % r["name"])
-            o("    %d, /* 0x%02X %s */" % (r["cycles"], op, r["name"]))
+            o("    %d, /* 0x%02X %s */" % (r["cycles"], opc, r["name"]))
             o("#else")
             o("    PSXGTE_NOT_BUILT,")
             o("#endif")
@@ -402,9 +435,9 @@ def generate(rows, fields, byop, regs):
     o("/* Mnemonics by opcode (aliases have none). */")
     o("static const char *const name_table[64] = {")
     line = []
-    for op in range(64):
-        r = byop.get(op)
-        line.append('"%s"' % r["name"] if r and r["ops"][0] == op else "NULL")
+    for opc in range(64):
+        r = byop.get(opc)
+        line.append('"%s"' % r["name"] if r and r["ops"][0] == opc else "NULL")
     for k in range(0, 64, 8):
         o("    " + ", ".join(line[k:k + 8]) + ",")
     o("};")
@@ -412,13 +445,13 @@ def generate(rows, fields, byop, regs):
     o("/* Register liveness by opcode (bit n = register n): what can influence")
     o(" * the result, what can change. */")
     o("PSXGTE_INTERNAL const psxgte_i_liveness psxgte_i_live[64] = {")
-    for op in range(64):
-        r = byop.get(op)
+    for opc in range(64):
+        r = byop.get(opc)
         if r is None:
-            o("    {0, 0x%016XULL, 0}, /* 0x%02X: FLAG */" % (1 << regs["FLAG"], op))
+            o("    {0, 0x%016XULL, 0}, /* 0x%02X: FLAG */" % (1 << regs["FLAG"], opc))
             continue
         o("    /* 0x%02X %s reads %s%s; writes %s */" % (
-            op, r["name"], regnames(r["reads"], regs), " + mx/v/cv" if r["fields"] else "",
+            opc, r["name"], regnames(r["reads"], regs), " + mx/v/cv" if r["fields"] else "",
             regnames(r["writes"], regs)))
         o("    {%s, %s, %d}," % (hexmask(r["reads"]), hexmask(r["writes"]), 1 if r["fields"] else 0))
     o("};")
@@ -433,18 +466,19 @@ def generate(rows, fields, byop, regs):
     o()
     o("/* Lane-batch shape by opcode (BATCH_SHAPE_*), -1 for none or not built. */")
     o("PSXGTE_INTERNAL const int8_t psxgte_i_batch_shape[64] = {")
-    for op in range(64):
-        r = byop.get(op)
-        if r is None or not r["batch"] or r["ops"][0] != op:
-            o("    -1, /* 0x%02X */" % op)
+    for opc in range(64):
+        r = byop.get(opc)
+        if r is None or not r["batch"] or r["ops"][0] != opc:
+            o("    -1, /* 0x%02X */" % opc)
         else:
             o("#if PSXGTE_HAVE_%s" % r["name"])
-            o("    BATCH_SHAPE_%s, /* 0x%02X %s */" % (r["batch"], op, r["name"]))
+            o("    BATCH_SHAPE_%s, /* 0x%02X %s */" % (r["batch"], opc, r["name"]))
             o("#else")
             o("    -1,")
             o("#endif")
     o("};")
     o()
+    lane_flag_table(o, regs)
     o("""/* One indirect tail jump: the tier (validated when set), the opcode and
  * the sf and lm bits select the handler, which returns the cycle count. */
 int psxgte_execute(psxgte_state *s, uint32_t command)

@@ -14,6 +14,15 @@
  *    limiter packssdw + packuswb;
  *  - FLAG: every limiter ORs (limited ^ unlimited) into a dirt vector,
  *    turned into bits once per command.
+ *
+ * The helper set (what fast_geometry.h and fast_colour.h call; another
+ * architecture's set, e.g. arm/, provides the same roles): vctx and
+ * vctx_init (fields, dirt, full-path mark), vmat and vload_matrix[_z],
+ * vload_tr, vload_fc_bytes, vload_vector, vload_ir, vload_ir_packed,
+ * vpairs, vbytes, vmatvec, vshift_tr, vlimit_c, vcolour_times,
+ * vdepthcue[_a], vcolour, vcolour_code, vlane, vstore3, vstore_mac_ir,
+ * vpush, vpush_at, vneed_full, vstore_flag; the bodies also use the
+ * 128-bit integer vector type and a few plain lane operations.
  * SPDX-License-Identifier: MIT
  */
 #ifndef PSXGTE_SIMD_SSE2_H
@@ -209,7 +218,7 @@ PSXGTE_INLINE __m128i vdepthcue(__m128i fc, __m128i base, __m128i ir0x2, vctx *c
 }
 
 /* FC for a depth cue of colour bytes (base = byte << 16: 0 .. 255 << 16,
- * DPCS and DPCT): FC << 12 - base leaves 44 bits only below, for FC under
+ * the two colour-byte depth cues): FC << 12 - base leaves 44 bits only below, for FC under
  * -2^31 + 4096; there the exact tiers take the full path. */
 PSXGTE_INLINE __m128i vload_fc_bytes(const psxgte_state *s, vctx *c, unsigned mode)
 {
@@ -229,7 +238,8 @@ PSXGTE_INLINE uint32_t vcolour(__m128i mac, uint32_t rgbc, vctx *c)
     return ((uint32_t)_mm_cvtsi128_si32(b) & 0xFFFFFFu) | (rgbc & 0xFF000000u);
 }
 
-/* Colour word of MAC lanes whose lane 3 is CODE << 4 when sf = 1 (DPCS:
+/* Colour word of MAC lanes whose lane 3 is CODE << 4 when sf = 1 (the
+ * single colour-byte depth cue:
  * base lane 3 is CODE << 16 and the IR0 lane 3 is zero): then the packed
  * bytes are the whole word. */
 PSXGTE_INLINE uint32_t vcolour_code(__m128i mac, uint32_t rgbc, vctx *c)
@@ -293,61 +303,17 @@ PSXGTE_INLINE int vneed_full(const vctx *c)
 
 /* FLAG from the dirt: one mask, bits 0..2 = IR1..3 clean, bits 4..6 =
  * R, G, B clean (packs keeps non-zero lanes non-zero); bits 3 and 7 come
- * from the unused lane and are ignored by the table. */
+ * from the unused lane and are ignored. psxgte_i_lane_flag (internal.h)
+ * maps the mask to FLAG by the rule stated in src/gen/gen_commands.py. */
 PSXGTE_INLINE void vstore_flag(psxgte_state *s, const vctx *c, unsigned mode)
 {
-    static const uint32_t bits[256] = {
-        0x81F80000u, 0x80F80000u, 0x81780000u, 0x00780000u, 0x81B80000u, 0x80B80000u,
-        0x81380000u, 0x00380000u, 0x81F80000u, 0x80F80000u, 0x81780000u, 0x00780000u,
-        0x81B80000u, 0x80B80000u, 0x81380000u, 0x00380000u, 0x81D80000u, 0x80D80000u,
-        0x81580000u, 0x00580000u, 0x81980000u, 0x80980000u, 0x81180000u, 0x00180000u,
-        0x81D80000u, 0x80D80000u, 0x81580000u, 0x00580000u, 0x81980000u, 0x80980000u,
-        0x81180000u, 0x00180000u, 0x81E80000u, 0x80E80000u, 0x81680000u, 0x00680000u,
-        0x81A80000u, 0x80A80000u, 0x81280000u, 0x00280000u, 0x81E80000u, 0x80E80000u,
-        0x81680000u, 0x00680000u, 0x81A80000u, 0x80A80000u, 0x81280000u, 0x00280000u,
-        0x81C80000u, 0x80C80000u, 0x81480000u, 0x00480000u, 0x81880000u, 0x80880000u,
-        0x81080000u, 0x00080000u, 0x81C80000u, 0x80C80000u, 0x81480000u, 0x00480000u,
-        0x81880000u, 0x80880000u, 0x81080000u, 0x00080000u, 0x81F00000u, 0x80F00000u,
-        0x81700000u, 0x00700000u, 0x81B00000u, 0x80B00000u, 0x81300000u, 0x00300000u,
-        0x81F00000u, 0x80F00000u, 0x81700000u, 0x00700000u, 0x81B00000u, 0x80B00000u,
-        0x81300000u, 0x00300000u, 0x81D00000u, 0x80D00000u, 0x81500000u, 0x00500000u,
-        0x81900000u, 0x80900000u, 0x81100000u, 0x00100000u, 0x81D00000u, 0x80D00000u,
-        0x81500000u, 0x00500000u, 0x81900000u, 0x80900000u, 0x81100000u, 0x00100000u,
-        0x81E00000u, 0x80E00000u, 0x81600000u, 0x00600000u, 0x81A00000u, 0x80A00000u,
-        0x81200000u, 0x00200000u, 0x81E00000u, 0x80E00000u, 0x81600000u, 0x00600000u,
-        0x81A00000u, 0x80A00000u, 0x81200000u, 0x00200000u, 0x81C00000u, 0x80C00000u,
-        0x81400000u, 0x00400000u, 0x81800000u, 0x80800000u, 0x81000000u, 0x00000000u,
-        0x81C00000u, 0x80C00000u, 0x81400000u, 0x00400000u, 0x81800000u, 0x80800000u,
-        0x81000000u, 0x00000000u, 0x81F80000u, 0x80F80000u, 0x81780000u, 0x00780000u,
-        0x81B80000u, 0x80B80000u, 0x81380000u, 0x00380000u, 0x81F80000u, 0x80F80000u,
-        0x81780000u, 0x00780000u, 0x81B80000u, 0x80B80000u, 0x81380000u, 0x00380000u,
-        0x81D80000u, 0x80D80000u, 0x81580000u, 0x00580000u, 0x81980000u, 0x80980000u,
-        0x81180000u, 0x00180000u, 0x81D80000u, 0x80D80000u, 0x81580000u, 0x00580000u,
-        0x81980000u, 0x80980000u, 0x81180000u, 0x00180000u, 0x81E80000u, 0x80E80000u,
-        0x81680000u, 0x00680000u, 0x81A80000u, 0x80A80000u, 0x81280000u, 0x00280000u,
-        0x81E80000u, 0x80E80000u, 0x81680000u, 0x00680000u, 0x81A80000u, 0x80A80000u,
-        0x81280000u, 0x00280000u, 0x81C80000u, 0x80C80000u, 0x81480000u, 0x00480000u,
-        0x81880000u, 0x80880000u, 0x81080000u, 0x00080000u, 0x81C80000u, 0x80C80000u,
-        0x81480000u, 0x00480000u, 0x81880000u, 0x80880000u, 0x81080000u, 0x00080000u,
-        0x81F00000u, 0x80F00000u, 0x81700000u, 0x00700000u, 0x81B00000u, 0x80B00000u,
-        0x81300000u, 0x00300000u, 0x81F00000u, 0x80F00000u, 0x81700000u, 0x00700000u,
-        0x81B00000u, 0x80B00000u, 0x81300000u, 0x00300000u, 0x81D00000u, 0x80D00000u,
-        0x81500000u, 0x00500000u, 0x81900000u, 0x80900000u, 0x81100000u, 0x00100000u,
-        0x81D00000u, 0x80D00000u, 0x81500000u, 0x00500000u, 0x81900000u, 0x80900000u,
-        0x81100000u, 0x00100000u, 0x81E00000u, 0x80E00000u, 0x81600000u, 0x00600000u,
-        0x81A00000u, 0x80A00000u, 0x81200000u, 0x00200000u, 0x81E00000u, 0x80E00000u,
-        0x81600000u, 0x00600000u, 0x81A00000u, 0x80A00000u, 0x81200000u, 0x00200000u,
-        0x81C00000u, 0x80C00000u, 0x81400000u, 0x00400000u, 0x81800000u, 0x80800000u,
-        0x81000000u, 0x00000000u, 0x81C00000u, 0x80C00000u, 0x81400000u, 0x00400000u,
-        0x81800000u, 0x80800000u, 0x81000000u, 0x00000000u,
-    };
     if (!(mode & MODE_FLAGS))
         return;
     __m128i z = _mm_setzero_si128();
     __m128i clean = _mm_cmpeq_epi16(_mm_packs_epi32(c->dir, c->dcol), z);
     /* packing with zero leaves bits 8..15 of the mask clear: m < 256 */
     int m = _mm_movemask_epi8(_mm_packs_epi16(clean, z));
-    s->reg[PSXGTE_FLAG] = bits[m];
+    s->reg[PSXGTE_FLAG] = psxgte_i_lane_flag[m];
 }
 
 #endif
