@@ -22,16 +22,11 @@ static void scene_usage(FILE *f)
             "  Reads a scene (docs/scene-format.md), runs the GTE program a PS1\n"
             "  program would for it through the library, and writes the trace of\n"
             "  every register move and command (docs/trace-format.md) and/or a PNG\n"
-            "  of the lit mesh. --aspect 16:9 draws with the widescreen correction
-"
-            "  (psxgte_set_aspect_ratio; images only: a trace replays at 4:3).
-"
-            "  At least one output. Exit 0 written, 2 bad scene, a command it
-"
-            "  needs left out of this build (PSXGTE_COMMANDS) or output not
-"
-            "  writable (then no output file is changed).
-");
+            "  of the lit mesh. --aspect 16:9 draws with the widescreen correction\n"
+            "  (psxgte_set_aspect_ratio; images only: a trace replays at 4:3).\n"
+            "  At least one output. Exit 0 written, 2 bad scene, a command it\n"
+            "  needs left out of this build (PSXGTE_COMMANDS) or output not\n"
+            "  writable (then no output file is changed).\n");
 }
 
 typedef struct pending {
