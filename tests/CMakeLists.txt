@@ -220,12 +220,12 @@ add_test(NAME trace.needs_ncdt
           "-DOUT1=command variants:\n  NCDT sf=1 lm=1 +2\nregisters"
           "-DOUT2=FLAG read after a command set it: yes, 2 time"
           "-DOUT3=\n  IR1 +2 command\\(s\\): NCDT\n"
-          "-DOUT4=\ncommands: NCDT\nPSXGTE_COMMANDS=NCDT\n$"
+          "-DOUT4=\ncommands: NCDT\n-DPSXGTE_COMMANDS=NCDT\n$"
           "-DOUT5=registers the commands write: +IR1 IR2 IR3 RGB0 RGB1 RGB2 MAC1 MAC2 MAC3 IRGB ORGB FLAG\n"
           ${EXPECT_SCRIPT})
 add_test(NAME trace.needs_fifo
   COMMAND ${EXPECT} "-DARGS=needs|${TRACE_DATA}/fifo.trace"
-          "-DOUT1=\nPSXGTE_COMMANDS=AVSZ3;AVSZ4;NCDS;NCLIP;RTPS\n$"
+          "-DOUT1=\n-DPSXGTE_COMMANDS=AVSZ3,AVSZ4,NCDS,NCLIP,RTPS\n$"
           "-DOUT2=  NCLIP +2\n" "-DOUT3=  RTPS sf=1 lm=0 +3\n" ${EXPECT_SCRIPT})
 
 # Malformed input: exit 2, FILE:LINE:COL, nothing on standard output.
