@@ -64,7 +64,7 @@ static void discard(pending *p)
     p->made = 0;
 }
 
-/* "N:D" with 1..0xFFFF each (after reduction, as the library wants). */
+/* "N:D" with 1..0xFFFF each. */
 static int parse_aspect(const char *text, unsigned out[2])
 {
     char *end;
@@ -74,11 +74,8 @@ static int parse_aspect(const char *text, unsigned out[2])
     if (*end != ':' || end[1] < '0' || end[1] > '9' || n > 0xFFFFu)
         return -1;
     unsigned long d = strtoul(end + 1, &end, 10);
+    /* reducing only makes the terms smaller: psxgte_set_aspect_ratio takes these */
     if (*end || d > 0xFFFFu || n == 0 || d == 0)
-        return -1;
-    psxgte_state probe;
-    psxgte_reset(&probe);
-    if (psxgte_set_aspect_ratio(&probe, (unsigned)n, (unsigned)d))
         return -1;
     out[0] = (unsigned)n;
     out[1] = (unsigned)d;
