@@ -366,26 +366,26 @@ set(torus_trace ${CMAKE_CURRENT_SOURCE_DIR}/golden/scenes/torus-lights.trace)
 set(torus_scene ${PROJECT_SOURCE_DIR}/examples/scenes/torus-lights.scene)
 add_test(NAME subset.replay_names_not_built
   COMMAND sh ${EXPECT_SH} 1 "^psxgte: NCCT is not built \\(PSXGTE_COMMANDS\\)$"
-    ${PSXGTE_EMU_SH} ${subset_CLI} replay --quiet ${torus_trace})
+    ${PSXGTE_EMU} ${subset_CLI} replay --quiet ${torus_trace})
 add_test(NAME subset.replay_counts_not_built
   COMMAND sh ${EXPECT_SH} 1 "^0 passed, 0 failed, 2 not built$"
-    ${PSXGTE_EMU_SH} ${subset_CLI} replay --quiet ${torus_trace})
+    ${PSXGTE_EMU} ${subset_CLI} replay --quiet ${torus_trace})
 add_test(NAME subset.check_names_not_built
   COMMAND sh ${EXPECT_SH} 1 "^psxgte: NCCS is not built \\(PSXGTE_COMMANDS\\)$"
-    ${PSXGTE_EMU_SH} ${subset_CLI} check --quiet --opcode NCCS ${VEC_FILES})
+    ${PSXGTE_EMU} ${subset_CLI} check --quiet --opcode NCCS ${VEC_FILES})
 add_test(NAME subset.run_refuses
   COMMAND sh ${EXPECT_SH} 2 "^psxgte: NCCT is not built \\(PSXGTE_COMMANDS\\)$"
-    ${PSXGTE_EMU_SH} ${subset_CLI} run ${torus_trace})
+    ${PSXGTE_EMU} ${subset_CLI} run ${torus_trace})
 add_test(NAME subset.scene_refuses
   COMMAND sh ${EXPECT_SH} 2 "commands are not in this build; nothing written$"
-    ${PSXGTE_EMU_SH} ${subset_CLI} scene ${torus_scene}
+    ${PSXGTE_EMU} ${subset_CLI} scene ${torus_scene}
     --image ${CMAKE_CURRENT_BINARY_DIR}/subset-torus-never.png)
 add_test(NAME subset.bench_refuses
   COMMAND sh ${EXPECT_SH} 2 "^psxgte: NCCT is not built \\(PSXGTE_COMMANDS\\)$"
-    ${PSXGTE_EMU_SH} ${subset_CLI} bench --command NCCT --iterations 10)
+    ${PSXGTE_EMU} ${subset_CLI} bench --command NCCT --iterations 10)
 add_test(NAME subset.needs_limiters_not_known
   COMMAND sh ${EXPECT_SH} 0 "^limiters that fired \\(FLAG bits after each command\\): not known"
-    ${PSXGTE_EMU_SH} ${subset_CLI} needs ${torus_trace})
+    ${PSXGTE_EMU} ${subset_CLI} needs ${torus_trace})
 set_tests_properties(subset.replay_totals_equal_check subset.replay_names_not_built
   subset.replay_counts_not_built subset.check_names_not_built subset.run_refuses
   subset.scene_refuses subset.bench_refuses subset.needs_limiters_not_known
@@ -393,13 +393,13 @@ set_tests_properties(subset.replay_totals_equal_check subset.replay_names_not_bu
 # 'psxgte needs': a shell-pasteable option and a cmake -C file.
 add_test(NAME needs.option_pasteable
   COMMAND sh ${EXPECT_SH} 0 "^-DPSXGTE_COMMANDS=AVSZ3,MVMVA,NCCT,NCLIP,RTPT$"
-    ${PSXGTE_EMU_SH} $<TARGET_FILE:psxgte_cli> needs ${torus_trace})
+    ${PSXGTE_EMU} $<TARGET_FILE:psxgte_cli> needs ${torus_trace})
 add_test(NAME needs.cmake_needs_a_name
   COMMAND sh ${EXPECT_SH} 2 "^psxgte needs: --cmake needs a file name$"
-    ${PSXGTE_EMU_SH} $<TARGET_FILE:psxgte_cli> needs ${torus_trace} --cmake)
+    ${PSXGTE_EMU} $<TARGET_FILE:psxgte_cli> needs ${torus_trace} --cmake)
 add_test(NAME needs.cmake_given_twice
   COMMAND sh ${EXPECT_SH} 2 "^psxgte needs: --cmake given twice$"
-    ${PSXGTE_EMU_SH} $<TARGET_FILE:psxgte_cli> needs --cmake a.cmake --cmake b.cmake ${torus_trace})
+    ${PSXGTE_EMU} $<TARGET_FILE:psxgte_cli> needs --cmake a.cmake --cmake b.cmake ${torus_trace})
 if(PSXGTE_SIZE_VARIANTS)
   add_test(NAME subset.code_left_out
     COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:psxgte_size_rtps>
@@ -444,7 +444,9 @@ endif()
 # Figures of README and docs/ against what this build measures
 # (tools/figures.py; the callgrind figures are checked by .ci/run).
 find_program(PSXGTE_PYTHON3 python3)
-if(PSXGTE_PYTHON3)
+# The committed figures are those of a native build: a cross build (whose
+# programs run under an emulator) leaves these two out.
+if(PSXGTE_PYTHON3 AND NOT CMAKE_CROSSCOMPILING)
   add_test(NAME figures.cheap
     COMMAND ${PSXGTE_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/figures.py --check
       --psxgte $<TARGET_FILE:psxgte_cli> --only vectors,savestate,scenes,errors,peers,report)
@@ -453,10 +455,12 @@ if(PSXGTE_PYTHON3)
     COMMAND ${PSXGTE_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/figures.py --check
       --psxgte $<TARGET_FILE:psxgte_cli> --only sizes)
   set_tests_properties(figures.sizes PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+if(PSXGTE_PYTHON3)
   # The report's plot, checked as SVG and rendered to PNG (report.png here).
   add_test(NAME report.plot
     COMMAND ${PSXGTE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/report_plot.py
-      $<TARGET_FILE:psxgte_cli> ${CMAKE_CURRENT_BINARY_DIR}/report-plot)
+      $<TARGET_FILE:psxgte_cli> ${CMAKE_CURRENT_BINARY_DIR}/report-plot ${PSXGTE_EMU})
   set_tests_properties(report.plot PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 

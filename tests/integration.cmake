@@ -96,7 +96,7 @@ add_test(NAME example.savestate COMMAND psxgte_example_savestate)
 if(NOT WIN32)
   set(PSXGTE_BENCH_LIB psxgte_shared_check)
   add_subdirectory(${PROJECT_SOURCE_DIR}/examples/bench_against ${CMAKE_BINARY_DIR}/examples/bench_against)
-  set(bench_expect ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:psxgte_cli>)
+  set(bench_expect ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:psxgte_cli> "-DEMU=${PSXGTE_EMU_BAR}")
   set(against_row "[A-Z0-9]+ +0x[0-9A-F][0-9A-F][0-9A-F][0-9A-F][0-9A-F][0-9A-F][0-9A-F] +-?[0-9]+\\.[0-9]+ +-?[0-9]+\\.[0-9]+ +-?[0-9]+\\.[0-9]+\n")
   string(REPEAT "${against_row}" 23 against_rows)
   add_test(NAME bench.against

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The plot of psxgte report, checked as a picture.
 
-usage: report_plot.py PSXGTE OUTDIR
+usage: report_plot.py PSXGTE OUTDIR [EMULATOR ARGS...]
 
 Runs `psxgte report --out OUTDIR`, then checks report.svg: a logarithmic
 time axis, one label per plotted point and no two labels (or a label and
@@ -29,13 +29,14 @@ def fail(msg):
 
 
 def main():
-    if len(sys.argv) != 3:
+    if len(sys.argv) < 3:
         print(__doc__)
         return 2
     psxgte, out = sys.argv[1], sys.argv[2]
+    emulator = sys.argv[3:]  # a cross build's CMAKE_CROSSCOMPILING_EMULATOR
     vectors = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
                            "vectors")
-    p = subprocess.run([psxgte, "report", "--out", out, "--vectors", vectors],
+    p = subprocess.run(emulator + [psxgte, "report", "--out", out, "--vectors", vectors],
                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True)
     if p.returncode != 0:
         fail("psxgte report exit %d: %s" % (p.returncode, p.stderr))
