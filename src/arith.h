@@ -25,8 +25,9 @@
 #endif
 
 /* Full unrolling of the short fixed loops (three channels, three rows)
- * that -O3 does on its own: gcc -O2 keeps them as loops, which costs SQR,
- * GPF and GPL half again. Honoured by gcc and clang at every -O level. */
+ * that -O3 does on its own: gcc -O2 keeps them as loops, which costs the
+ * vector square and the general-purpose interpolations half again.
+ * Honoured by gcc and clang at every -O level. */
 #if defined(__GNUC__)
 #  define PSXGTE_UNROLL _Pragma("GCC unroll 16")
 #else

@@ -12,9 +12,10 @@
  *    Lanes are used only where they are exact for every input: sf = 0, or
  *    every LLM / LCM entry within +-0x5555 (then no sum of three s16
  *    products leaves 32 bits); otherwise the batch is single calls.
- *  - psxgte_triangle_batch also runs RTPT in lanes (batch_kernel_rtpt.h)
- *    when TR fits and the RT rows are small enough; RTPT passes the next
- *    triangle only SZ3 (its SZ0), which the lanes hand over.
+ *  - psxgte_triangle_batch also runs the three-vertex projection in lanes
+ *    (batch_kernel_triangle.h) when TR fits and the RT rows are small
+ *    enough; the projection passes the next triangle only SZ3 (its SZ0),
+ *    which the lanes hand over.
  * SPDX-License-Identifier: MIT
  */
 #include <stdlib.h>
@@ -315,7 +316,7 @@ int psxgte_light_batch(psxgte_state *s, uint32_t command, size_t n, const uint32
     return 0;
 }
 
-/* Geometry outputs of RTPT: SXY0..2, SZ1..3, FLAG. */
+/* Geometry outputs of the projection: SXY0..2, SZ1..3, FLAG. */
 static void read_geometry(const psxgte_state *s, uint32_t *g)
 {
     if (!g)
@@ -335,10 +336,11 @@ static void write_vertices(psxgte_state *s, const uint32_t *w)
     }
 }
 
-/* RTPT constants. Returns 1 when the lanes of batch_kernel_rtpt.h are
- * exact: TR fits (no 44-bit overflow) and every RT row has |R1| + |R2| +
- * |R3| <= 0xFFFF (its three products fit in 32 bits), at the hardware's 4:3. */
-static int prepare_rtpt(const psxgte_state *s, uint32_t cmd, psxgte_i_rconst *k)
+/* Projection constants. Returns 1 when the lanes of batch_kernel_triangle.h
+ * are exact: TR fits (no 44-bit overflow) and every RT row has |R1| + |R2|
+ * + |R3| <= 0xFFFF (its three products fit in 32 bits), at the hardware's
+ * 4:3. */
+static int prepare_projection(const psxgte_state *s, uint32_t cmd, psxgte_i_rconst *k)
 {
     const uint32_t *r = s->reg;
     k->sh = (int)PSXGTE_CMD_SF(cmd) * 12;
@@ -398,28 +400,28 @@ static uint32_t triangle_lanes(const psxgte_i_bconst *k, const psxgte_i_rconst *
     return pg[7 * (cnt - 1) + 5];
 }
 
-int psxgte_triangle_batch(psxgte_state *s, uint32_t rtpt, uint32_t colour, size_t n,
+int psxgte_triangle_batch(psxgte_state *s, uint32_t projection, uint32_t colour, size_t n,
                           const uint32_t *in, uint32_t *geometry, uint32_t *rgb, uint32_t *flag,
                           psxgte_batch_impl impl)
 {
     psxgte_i_bconst k;
     psxgte_i_rconst kr;
     if (!shape(colour, &k) || k.passes != 3 || !k.light1 ||
-        psxgte_i_batch_shape[rtpt & 0x3Fu] != BATCH_SHAPE_TRI || !rgb)
+        psxgte_i_batch_shape[projection & 0x3Fu] != BATCH_SHAPE_TRI || !rgb)
         return PSXGTE_BATCH_UNSUPPORTED;
     if (!psxgte_batch_impl_available(impl))
         return PSXGTE_BATCH_UNAVAILABLE;
     psxgte_tier tier = psxgte_get_tier(s);
-    psxgte_decoded dr = psxgte_decode(rtpt, tier), dc = psxgte_decode(colour, tier);
+    psxgte_decoded dr = psxgte_decode(projection, tier), dc = psxgte_decode(colour, tier);
     /* outputs over the inputs: the plain sequence, which defines the result */
     int apart = !overlaps(in, 12 * n, rgb, 3 * n) &&
                 (!geometry || !overlaps(in, 12 * n, geometry, 7 * n)) &&
                 (!flag || !overlaps(in, 12 * n, flag, n));
     const kernels *kern = apart && prepare(s, colour, &k) ? pick(impl) : NULL;
     block_table fn = kern ? kern->blocks : NULL;
-    if (fn && n >= 2 && prepare_rtpt(s, rtpt, &kr)) {
-        /* all but the last triangle in lanes; RTPT leaves the next
-         * triangle only SZ3 (its SZ0), the colour command nothing */
+    if (fn && n >= 2 && prepare_projection(s, projection, &kr)) {
+        /* all but the last triangle in lanes; the projection leaves the
+         * next triangle only SZ3 (its SZ0), the colour command nothing */
         size_t m = n - 1;
         s->reg[PSXGTE_SZ3] = triangle_lanes(&k, &kr, kern->triangles[k.flags][k.colour], m, in,
                                             geometry, rgb, flag);
@@ -435,8 +437,8 @@ int psxgte_triangle_batch(psxgte_state *s, uint32_t rtpt, uint32_t colour, size_
         psxgte_run_decoded(s, &dr);
         read_geometry(s, geometry ? geometry + 7 * e : NULL);
         if (!fn || e == n - 1) {
-            /* RTPT leaves the colour command nothing but IR0, so the
-             * pending colours can be done now, then this one in place */
+            /* the projection leaves the colour command nothing but IR0, so
+             * the pending colours can be done now, then this one in place */
             if (e > first)
                 lanes(&k, fn, e - first, in + 12 * first + 6, 12, ir0, rgb + 3 * first,
                       flag ? flag + first : NULL);

@@ -52,7 +52,7 @@ typedef void (*psxgte_i_block_fn)(const psxgte_i_bconst *k, const uint32_t *in, 
                                  const uint32_t *ir0, uint32_t *rgb, uint32_t *flag,
                                  size_t blocks);
 
-/* RTPT constants of a triangle batch (batch_kernel_rtpt.h). */
+/* Projection constants of a triangle batch (batch_kernel_triangle.h). */
 typedef struct psxgte_i_rconst {
     int sh;                  /* 0 or 12 */
     int32_t lo;              /* IR lower bound: 0 or -0x8000 */
@@ -65,7 +65,8 @@ typedef struct psxgte_i_rconst {
 } psxgte_i_rconst;
 
 /* blocks * BATCH_LANES triangles of 12 input words: geometry 7 words each
- * (SXY0..2, SZ1..3, FLAG after RTPT; or NULL), rgb 3, flag 1 (or NULL). */
+ * (SXY0..2, SZ1..3, FLAG after the projection; or NULL), rgb 3, flag 1
+ * (or NULL). */
 typedef void (*psxgte_i_tri_fn)(const psxgte_i_bconst *k, const psxgte_i_rconst *r,
                                const uint32_t *in, uint32_t *geometry, uint32_t *rgb,
                                uint32_t *flag, size_t blocks);

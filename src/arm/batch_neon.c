@@ -1,6 +1,6 @@
 /*
  * NEON lighting and triangle block kernels (4 lanes of 32 bits): the
- * templates batch_kernel.h and batch_kernel_rtpt.h instantiated with NEON
+ * templates batch_kernel.h and batch_kernel_triangle.h instantiated with NEON
  * operations, giving psxgte_i_batch_blocks_neon and psxgte_i_tri_blocks_neon
  * (batch_impl.h). Each operation below must mean exactly what the SSE4.1
  * form of batch_sse41.c means lane by lane (VMADD is pmaddwd, VPACKS32 /
@@ -162,7 +162,7 @@ typedef int32x4_t VSH;
 #define VSETPS vdupq_n_f32
 
 #include "../batch_kernel.h"
-#include "../batch_kernel_rtpt.h"
+#include "../batch_kernel_triangle.h"
 
 #else
 /* Never selected without NEON; present so the tables link. */

@@ -3,9 +3,9 @@
  * -mfpu=neon): one vector holds the three channels in lanes 0..2.
  *
  * Contract: the same functions, with the same meaning, as the SSE2 blocks
- * of x86/sse2_lanes.h, which the lane bodies of fast_colour.h (the NC
- * family, CC, CDP, DCPL, DPCS, DPCT, INTPL) and fast_geometry.h (MVMVA)
- * call; each body must equal the command's exact function (exact_colour.h,
+ * of x86/sse2_lanes.h, which the lane bodies of fast_colour.h (normal
+ * colour, colour x IR, depth cue and interpolation) and fast_geometry.h
+ * (the matrix-vector product) call; each body must equal the command's exact function (exact_colour.h,
  * exact_geometry.h) on every input, and takes that exact path whenever
  * vneed_full() says so. Selected by lanes.h where PSXGTE_I_NEON
  * (neon_target.h: little-endian, since the 16-bit loads below read the low
@@ -211,13 +211,13 @@ PSXGTE_INLINE vreg vbytes(uint32_t w)
     return vreinterpretq_s32_u32(vmovl_u16(vget_low_u16(vmovl_u8(vbytes8(w)))));
 }
 
-/* Colour bytes << 16 (the depth cue base of DPCS and DPCT). */
+/* Colour bytes << 16 (the base of a depth cue of colour bytes). */
 PSXGTE_INLINE vreg vbytes16(uint32_t w)
 {
     return vreinterpretq_s32_u32(vshll_n_u16(vget_low_u16(vshll_n_u8(vbytes8(w), 8)), 8));
 }
 
-/* v << 12 (the depth cue base of INTPL). */
+/* v << 12 (the base of IR interpolated towards the far colour). */
 PSXGTE_INLINE vreg vshl12(vreg v)
 {
     return vshlq_n_s32(v, 12);
@@ -252,9 +252,9 @@ PSXGTE_INLINE vreg vdepthcue(vreg fc, vreg base, vpack ir0, vctx *c, vreg *ir, v
     return vdepthcue_a(fc, base, 0, ir0, c, ir, packed);
 }
 
-/* FC for a depth cue of colour bytes (base = byte << 16: 0 .. 255 << 16,
- * DPCS and DPCT): FC << 12 - base leaves 44 bits only below, for FC under
- * -2^31 + 4096; there the exact tiers take the full path. */
+/* FC for a depth cue of colour bytes (base = byte << 16: 0 .. 255 << 16):
+ * FC << 12 - base leaves 44 bits only below, for FC under -2^31 + 4096;
+ * there the exact tiers take the full path. */
 PSXGTE_INLINE vreg vload_fc_bytes(const psxgte_state *s, vctx *c, unsigned mode)
 {
     vreg t = vreinterpretq_s32_u32(vld1q_u32(&s->reg[PSXGTE_RFC]));
@@ -274,8 +274,8 @@ PSXGTE_INLINE uint32_t vcolour(vreg mac, uint32_t rgbc, vctx *c)
     return (vget_lane_u32(vreinterpret_u32_u8(b), 0) & 0xFFFFFFu) | (rgbc & 0xFF000000u);
 }
 
-/* The SSE2 form takes CODE from a lane for DPCS; here the scalar insert
- * costs the same. */
+/* The SSE2 form takes CODE from a lane for the single colour-byte depth
+ * cue; here the scalar insert costs the same. */
 PSXGTE_INLINE uint32_t vcolour_code(vreg mac, uint32_t rgbc, vctx *c)
 {
     return vcolour(mac, rgbc, c);

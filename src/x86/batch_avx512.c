@@ -210,7 +210,7 @@ KFN VF VSETPS(float x)
 }
 
 #include "../batch_kernel.h"
-#include "../batch_kernel_rtpt.h"
+#include "../batch_kernel_triangle.h"
 
 #else
 /* Never selected without the CPU check; present so the tables link. */

@@ -202,13 +202,13 @@ PSXGTE_INLINE __m128i vbytes(uint32_t w)
     return _mm_unpacklo_epi16(_mm_unpacklo_epi8(_mm_cvtsi32_si128((int)w), z), z);
 }
 
-/* Colour bytes << 16 (the depth cue base of DPCS and DPCT). */
+/* Colour bytes << 16 (the base of a depth cue of colour bytes). */
 PSXGTE_INLINE __m128i vbytes16(uint32_t w)
 {
     return _mm_slli_epi32(vbytes(w), 16);
 }
 
-/* v << 12 (the depth cue base of INTPL). */
+/* v << 12 (the base of IR interpolated towards the far colour). */
 PSXGTE_INLINE __m128i vshl12(__m128i v)
 {
     return _mm_slli_epi32(v, 12);

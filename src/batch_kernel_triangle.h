@@ -1,7 +1,8 @@
 /*
- * Triangle block kernel: RTPT in lanes (one triangle per lane, its three
- * vertices as three passes), then the colour command of batch_kernel.h on
- * the triangle's normals with the IR0 RTPT left. Included after
+ * Triangle block kernel: the three-vertex perspective projection in lanes
+ * (one triangle per lane, its three vertices as three passes), then the
+ * colour command of batch_kernel.h on the triangle's normals with the IR0
+ * the projection left. Included after
  * batch_kernel.h by batch_sse41.c, batch_avx2.c, batch_avx512.c and
  * arm/batch_neon.c, which also define VCMPGT, VSRLI, VMULLO, VSHLV
  * (per-lane left shift), VMINU and the float operations VCVTPS, VCVTTPS,
@@ -15,7 +16,7 @@
  * SPDX-License-Identifier: MIT
  */
 
-/* Broadcast RTPT constants. */
+/* Broadcast projection constants. */
 typedef struct KNAME(rc) {
     VT rt12[3], rt3[3], tr[3], trs[3];
     VT h, ofxh, ofxl, ofyh, ofyl, dqa, dqbh, dqbl;
@@ -88,9 +89,9 @@ KFN VT KNAME(clampf)(VT x, int lo, int hi, int bits, VT *fl, int flags)
     return c;
 }
 
-/* RTPT of VW triangles: g[0..6][lane] = SXY0..2, SZ1..3, FLAG; ir0[lane]. */
-KFN void KNAME(rtpt_block)(const psxgte_i_rconst *k, const KNAME(rc) *c, const uint32_t *in,
-                          VT g[7], VT *ir0, int flags)
+/* The projection of VW triangles: g[0..6][lane] = SXY0..2, SZ1..3, FLAG; ir0[lane]. */
+KFN void KNAME(project_block)(const psxgte_i_rconst *k, const KNAME(rc) *c,
+                             const uint32_t *in, VT g[7], VT *ir0, int flags)
 {
     const uint32_t E = PSXGTE_FLAG_ERROR;
     VT lo = VSET1(k->lo);
@@ -177,7 +178,7 @@ KFN void KNAME(store7)(uint32_t *p, const VT g[7])
         for (size_t at = 0; at < blocks * BATCH_LANES; at += VW) {            \
             VT g[7], ir0;                                                     \
             uint32_t ir0w[VW];                                                \
-            KNAME(rtpt_block)(&rl, &rc, in + at * 12, g, &ir0, flags);        \
+            KNAME(project_block)(&rl, &rc, in + at * 12, g, &ir0, flags);     \
             VSTORE(ir0w, ir0);                                                \
             KNAME(block)(k, &c, in + at * 12 + 6, 12, ir0w, rgb + at * 3,     \
                          flag ? flag + at : NULL, colour, 1, 3, flags);       \
