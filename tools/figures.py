@@ -12,7 +12,7 @@ produced here from a command of the repository:
     vectors       psxgte check --quiet vectors/*.vec          (exact)
     savestate     PSXGTE_SAVESTATE_SIZE of include/psxgte.h    (exact)
     scenes        psxgte scene + psxgte needs per bundled scene (exact; the
-                  region is in cmake/PsxgteSceneSubsets.cmake)
+                  region is in examples/scenes/subsets.txt)
     errors        psxgte report: float / precise error table   (exact)
     sizes         psxgte report: library and program sizes     (exact, one compiler)
     peers         tools/peers.csv: the peer comparison         (exact)
@@ -49,7 +49,9 @@ import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 REGION = re.compile(r"(<!-- figures:([\w.-]+) -->)(.*?)(<!-- /figures -->)", re.S)
-CMAKE_REGION = re.compile(r"(# figures:([\w.-]+)\n)(.*?)(# /figures)", re.S)
+# the same region in a data file, between "# figures:NAME" and "# /figures" lines
+DATA_REGION = re.compile(r"(# figures:([\w.-]+)\n)(.*?)(# /figures)", re.S)
+SUBSETS = os.path.join(ROOT, "examples", "scenes", "subsets.txt")
 CHEAP = ["vectors", "savestate", "scenes", "errors", "sizes", "peers", "report"]
 CALLGRIND = ["ir.execute", "ir.decoded", "ir.goals", "ir.batch", "ir.batch.sse41",
              "ir.batch.light", "ir.batch.triangle"]
@@ -171,7 +173,7 @@ def gen_savestate(src):
 
 def gen_scenes(src):
     """The commands of each bundled scene, as psxgte needs reports them."""
-    names, lines = [], []
+    lines = []
     for scene in sorted(glob.glob(os.path.join(ROOT, "examples", "scenes", "*.scene"))):
         name = os.path.basename(scene)[:-len(".scene")]
         trace = os.path.join(src.tmp.name, name + ".trace")
@@ -182,9 +184,8 @@ def gen_scenes(src):
         m = re.search(r"PSXGTE_COMMANDS=[\"']?([A-Z0-9_,;]+)", p.stdout)
         if p.returncode != 0 or not m:
             raise Failed("psxgte needs %s failed (exit %d): %s" % (trace, p.returncode, p.stderr))
-        names.append(name)
-        lines.append("set(PSXGTE_SCENE_SUBSET_%s %s)" % (name, " ".join(re.split("[,;]", m.group(1)))))
-    return "\n".join(["set(PSXGTE_SCENE_SUBSETS %s)" % " ".join(names)] + lines) + "\n"
+        lines.append("%s %s" % (name, " ".join(re.split("[,;]", m.group(1)))))
+    return "\n".join(lines) + "\n"
 
 
 def gen_errors(src):
@@ -446,7 +447,7 @@ def markdown_files():
     files = [os.path.join(ROOT, "README.md")]
     files += sorted(glob.glob(os.path.join(ROOT, "docs", "*.md")))
     files = [f for f in files if f != os.path.join(ROOT, "docs", "report.md")]
-    return files + [os.path.join(ROOT, "cmake", "PsxgteSceneSubsets.cmake")]
+    return files + [SUBSETS]
 
 
 def main():
@@ -489,7 +490,7 @@ def main():
                 if name not in selected:
                     return m.group(0)
                 new = GENERATORS[name](src)
-                if path.endswith(".cmake"):
+                if path == SUBSETS:
                     pass
                 elif body.startswith("\n"):
                     new = "\n" + new + "\n"
@@ -506,7 +507,7 @@ def main():
                     return m.group(0)
                 return m.group(1) + new + m.group(4)
 
-            new_text = (CMAKE_REGION if path.endswith(".cmake") else REGION).sub(replace, text)
+            new_text = (DATA_REGION if path == SUBSETS else REGION).sub(replace, text)
             if not a.check and new_text != text:
                 with open(path + ".tmp", "w") as f:
                     f.write(new_text)
