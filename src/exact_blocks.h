@@ -11,12 +11,9 @@
 #include "hooks.h"
 #include "internal.h"
 
-/* Matrix base registers: RT, LLM, LCM. */
-#define MAT_RT 32u
-#define MAT_LLM 40u
-#define MAT_LCM 48u
-
-/* Written out: as a loop, gcc vectorises it into more work than it saves. */
+/* The matrix whose first register is base (PSXGTE_RT11RT12, PSXGTE_L11L12
+ * or PSXGTE_LR1LR2). Written out: as a loop, gcc vectorises it into more
+ * work than it saves. */
 PSXGTE_INLINE void load_matrix(const psxgte_state *s, unsigned base, int32_t m[9])
 {
     const uint32_t *w = &s->reg[base];
@@ -156,10 +153,10 @@ PSXGTE_INLINE void light(psxgte_state *s, unsigned k, unsigned sh, int lm, uint3
 {
     int32_t m[9], v[3];
     int64_t bk[3];
-    load_matrix(s, MAT_LLM, m);
+    load_matrix(s, PSXGTE_L11L12, m);
     load_vector(s, k, v);
     matvec(s, m, v, NULL, sh, lm, fl);
-    load_matrix(s, MAT_LCM, m);
+    load_matrix(s, PSXGTE_LR1LR2, m);
     load_ir(s, v);
     load_translation(s, PSXGTE_RBK, bk);
     matvec(s, m, v, bk, sh, lm, fl);

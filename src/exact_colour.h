@@ -104,7 +104,7 @@ PSXGTE_INLINE void light_colour(psxgte_state *s, unsigned sh, int lm, uint32_t *
 {
     int32_t m[9], v[3];
     int64_t bk[3];
-    load_matrix(s, MAT_LCM, m);
+    load_matrix(s, PSXGTE_LR1LR2, m);
     load_ir(s, v);
     load_translation(s, PSXGTE_RBK, bk);
     matvec(s, m, v, bk, sh, lm, fl);

@@ -119,7 +119,7 @@ PSXGTE_INLINE void exact_rtps(psxgte_state *s, uint32_t cmd, unsigned mode)
     uint32_t fl = 0;
     int32_t rt[9];
     int64_t tr[3];
-    load_matrix(s, MAT_RT, rt);
+    load_matrix(s, PSXGTE_RT11RT12, rt);
     load_translation(s, PSXGTE_TRX, tr);
     rtp_vertex(s, rt, tr, 0, cmd_sh(cmd), (int)PSXGTE_CMD_LM(cmd), 1, &fl);
     store_flag(s, fl, mode);
@@ -133,7 +133,7 @@ PSXGTE_INLINE void exact_rtpt(psxgte_state *s, uint32_t cmd, unsigned mode)
     int64_t tr[3];
     unsigned sh = cmd_sh(cmd);
     int lm = (int)PSXGTE_CMD_LM(cmd);
-    load_matrix(s, MAT_RT, rt);
+    load_matrix(s, PSXGTE_RT11RT12, rt);
     load_translation(s, PSXGTE_TRX, tr);
     rtp_vertex(s, rt, tr, 0, sh, lm, 0, &fl);
     rtp_vertex(s, rt, tr, 1, sh, lm, 0, &fl);
@@ -204,7 +204,7 @@ PSXGTE_INLINE void exact_mvmva(psxgte_state *s, uint32_t cmd, unsigned mode)
         m[3] = m[4] = m[5] = rt13;
         m[6] = m[7] = m[8] = rt22;
     } else {
-        load_matrix(s, MAT_RT + 8u * mx, m);
+        load_matrix(s, PSXGTE_RT11RT12 + 8u * mx, m);
     }
     if (vs == PSXGTE_V_IR)
         load_ir(s, v);

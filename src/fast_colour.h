@@ -71,8 +71,8 @@ typedef struct lightset {
 PSXGTE_INLINE void load_lightset(const psxgte_state *s, lightset *ls, int need_llm, int need_fc)
 {
     if (need_llm)
-        load_matrix(s, MAT_LLM, ls->llm);
-    load_matrix(s, MAT_LCM, ls->lcm);
+        load_matrix(s, PSXGTE_L11L12, ls->llm);
+    load_matrix(s, PSXGTE_LR1LR2, ls->lcm);
     load_translation(s, PSXGTE_RBK, ls->bk);
     if (need_fc)
         load_translation(s, PSXGTE_RFC, ls->fc);
@@ -354,7 +354,7 @@ PSXGTE_INLINE int nc_family_lanes(psxgte_state *s, uint32_t cmd, unsigned mode, 
     (void)p;
     vreg macs[3];
     uint32_t cols[3];
-    vmat llm = vload_matrix(s, MAT_LLM), lcm = vload_matrix(s, MAT_LCM);
+    vmat llm = vload_matrix(s, PSXGTE_L11L12), lcm = vload_matrix(s, PSXGTE_LR1LR2);
     vreg bk = vload_tr(s, PSXGTE_RBK, &c, mode);
     vreg fc = kind == NC_DEPTH ? vload_tr(s, PSXGTE_RFC, &c, mode) : vzero();
     vpack ir0 = vir0(s); /* unused (and not loaded) unless kind is NC_DEPTH */
@@ -425,7 +425,7 @@ PSXGTE_INLINE int lanes_cc(psxgte_state *s, uint32_t cmd, unsigned mode)
     vreg mac, ir;
     vpack p;
     (void)p;
-    vmat lcm = vload_matrix_z(s, MAT_LCM, 1);
+    vmat lcm = vload_matrix_z(s, PSXGTE_LR1LR2, 1);
     vreg bk = vload_tr(s, PSXGTE_RBK, &c, mode);
     uint32_t rgbc = s->reg[PSXGTE_RGBC];
     (void)vlight_colour(s, &lcm, bk, &c, &ir, &p);
@@ -446,7 +446,7 @@ PSXGTE_INLINE int lanes_cdp(psxgte_state *s, uint32_t cmd, unsigned mode)
     vreg mac, ir;
     vpack p;
     (void)p;
-    vmat lcm = vload_matrix_z(s, MAT_LCM, 1);
+    vmat lcm = vload_matrix_z(s, PSXGTE_LR1LR2, 1);
     vreg bk = vload_tr(s, PSXGTE_RBK, &c, mode);
     vreg fc = vload_tr(s, PSXGTE_RFC, &c, mode);
     uint32_t rgbc = s->reg[PSXGTE_RGBC];

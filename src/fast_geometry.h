@@ -85,7 +85,7 @@ PSXGTE_INLINE int fast_rtps(psxgte_state *s, uint32_t cmd, unsigned mode)
     int32_t rt[9];
     int64_t tr[3];
     rtp_out o;
-    load_matrix(s, MAT_RT, rt);
+    load_matrix(s, PSXGTE_RT11RT12, rt);
     load_translation(s, PSXGTE_TRX, tr);
     frtp_vertex(s, rt, tr, 0, cmd_sh(cmd), PSXGTE_CMD_LM(cmd) ? 0 : -0x8000, &o, &fl);
     frtp_store(s, &o);
@@ -115,7 +115,7 @@ PSXGTE_INLINE int fast_rtpt(psxgte_state *s, uint32_t cmd, unsigned mode)
     unsigned sh = cmd_sh(cmd);
     int32_t lo = PSXGTE_CMD_LM(cmd) ? 0 : -0x8000;
     rtp_out o;
-    load_matrix(s, MAT_RT, rt);
+    load_matrix(s, PSXGTE_RT11RT12, rt);
     load_translation(s, PSXGTE_TRX, tr);
     s->reg[PSXGTE_SZ0] = s->reg[PSXGTE_SZ3];
     /* written out: the loop would keep o in memory */
@@ -151,7 +151,7 @@ PSXGTE_INLINE int fast_mvmva(psxgte_state *s, uint32_t cmd, unsigned mode, unsig
         !tr_fits(s, cv == PSXGTE_CV_TR ? PSXGTE_TRX : PSXGTE_RBK)) {
         return 0;
     }
-    load_matrix(s, MAT_RT + 8u * mx, m);
+    load_matrix(s, PSXGTE_RT11RT12 + 8u * mx, m);
     if (vs == PSXGTE_V_IR)
         fload_ir(s, v);
     else
@@ -175,7 +175,7 @@ PSXGTE_INLINE int lanes_mvmva(psxgte_state *s, uint32_t cmd, unsigned mode, unsi
         return 0;
     vctx c;
     vctx_init(&c, cmd);
-    vmat m = vload_matrix(s, MAT_RT + 8u * mx);
+    vmat m = vload_matrix(s, PSXGTE_RT11RT12 + 8u * mx);
     vpack xy, z, p;
     vreg mac;
     if (vs == PSXGTE_V_IR) {

@@ -14,14 +14,16 @@
 
 #include "internal.h"
 
-#define MAGIC0 0x50u /* 'P' 'G' 'T' 'E' */
-#define MAGIC1 0x47u
-#define MAGIC2 0x54u
-#define MAGIC3 0x45u
-#define HEADER_SIZE 12u
-/* Version 1 (psxgte 0.1.0) had no aspect ratio: 8 bytes fewer. It still
- * loads, with the hardware's 4:3 projection. */
-#define V1_SIZE (PSXGTE_SAVESTATE_SIZE - 8u)
+enum {
+    MAGIC0 = 0x50, /* 'P' 'G' 'T' 'E' */
+    MAGIC1 = 0x47,
+    MAGIC2 = 0x54,
+    MAGIC3 = 0x45,
+    HEADER_SIZE = 12,
+    /* Version 1 (psxgte 0.1.0) had no aspect ratio: 8 bytes fewer. It
+     * still loads, with the hardware's 4:3 projection. */
+    V1_SIZE = PSXGTE_SAVESTATE_SIZE - 8u
+};
 
 typedef struct stream {
     uint8_t *out;      /* saving: destination; NULL when loading */
