@@ -458,6 +458,23 @@ if(PSXGTE_PYTHON3)
     COMMAND ${PSXGTE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/report_plot.py
       $<TARGET_FILE:psxgte_cli> ${CMAKE_CURRENT_BINARY_DIR}/report-plot)
   set_tests_properties(report.plot PROPERTIES SKIP_RETURN_CODE 77)
+
+  # Structure rules of src/ and cmake/ (tests/check_structure.py): no command
+  # mnemonic in more than 5 files, the #define and ## budgets, intrinsics
+  # headers only in their architecture's folder.
+  set(structure ${CMAKE_CURRENT_SOURCE_DIR}/check_structure.py)
+  add_test(NAME structure.mnemonics
+    COMMAND ${PSXGTE_PYTHON3} ${structure} --root ${PROJECT_SOURCE_DIR})
+  # The same tree against a limit of 4 must fail, naming the commands that
+  # are at their five files.
+  add_test(NAME structure.mnemonics.limit_4_fails
+    COMMAND ${CMAKE_COMMAND} -DPROG=${PSXGTE_PYTHON3}
+      "-DARGS=${structure}|--root|${PROJECT_SOURCE_DIR}|--mnemonic-limit|4" -DRC=1
+      "-DOUT1=\nRTPT is named in 5 files \\(limit 4\\): src/commands.tbl, "
+      "-DOUT2=\nNCDS is named in 5 files \\(limit 4\\): "
+      "-DOUT3=\nstructure: [0-9]+ broken\n$" ${EXPECT_SCRIPT})
+  # Every rule broken once on made-up trees, each noticed.
+  add_test(NAME structure.self_test COMMAND ${PSXGTE_PYTHON3} ${structure} --self-test)
 endif()
 
 # ---------------------------------------------------------------- fuzz targets as plain tests
