@@ -4,9 +4,10 @@
 # seventh columns). psxgte_write_config(DIR COMMANDS...) (mnemonics, ';' or
 # ',' separated, case-insensitive, ALL for every command) writes
 # DIR/psxgte_config.h with one PSXGTE_HAVE_<NAME> macro (0 or 1) per
-# command, and one PSXGTE_I_SHAPE_<SHAPE> per batch shape (1 when a command
-# of that shape is built: the batch kernels of the others are left out).
-# An unknown mnemonic is a configure error.
+# command, one PSXGTE_I_SHAPE_<SHAPE> per batch shape (1 when a command of
+# that shape is built: the batch kernels of the others are left out) and
+# PSXGTE_I_LIGHT_SHAPES, how many shapes of colour commands are built (0:
+# no lighting kernel at all). An unknown mnemonic is a configure error.
 # SPDX-License-Identifier: MIT
 
 set(PSXGTE_COMMAND_TABLE ${CMAKE_CURRENT_LIST_DIR}/../src/commands.tbl)
@@ -14,14 +15,19 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PSXGTE_COMMAND_
 file(STRINGS ${PSXGTE_COMMAND_TABLE} psxgte_rows REGEX "^[A-Z][A-Z0-9]* ")
 set(PSXGTE_ALL_COMMANDS)
 set(PSXGTE_ALL_SHAPES)
+set(PSXGTE_LIGHT_SHAPES)
 foreach(row ${psxgte_rows})
   string(REGEX REPLACE "[ \t]+" ";" cols "${row}")
   list(GET cols 0 name)
+  list(GET cols 3 family)
   list(GET cols 6 shape)
   list(APPEND PSXGTE_ALL_COMMANDS ${name})
   set(PSXGTE_SHAPE_OF_${name} ${shape})
   if(NOT shape STREQUAL "-")
     list(APPEND PSXGTE_ALL_SHAPES ${shape})
+    if(family STREQUAL "colour")
+      list(APPEND PSXGTE_LIGHT_SHAPES ${shape})
+    endif()
   endif()
 endforeach()
 list(REMOVE_DUPLICATES PSXGTE_ALL_SHAPES)
@@ -63,14 +69,20 @@ function(psxgte_write_config dir)
     endif()
     string(APPEND body "#define PSXGTE_HAVE_${c} ${v}\n")
   endforeach()
+  set(light 0)
   foreach(sh ${PSXGTE_ALL_SHAPES})
     list(FIND shapes "${sh}" idx)
     if(idx LESS 0)
       string(APPEND body "#define PSXGTE_I_SHAPE_${sh} 0\n")
     else()
       string(APPEND body "#define PSXGTE_I_SHAPE_${sh} 1\n")
+      list(FIND PSXGTE_LIGHT_SHAPES "${sh}" idx)
+      if(idx GREATER -1)
+        math(EXPR light "${light} + 1")
+      endif()
     endif()
   endforeach()
+  string(APPEND body "#define PSXGTE_I_LIGHT_SHAPES ${light}\n")
   string(REPLACE ";" " " built_str "${built}")
   string(APPEND body "#define PSXGTE_COMMANDS_BUILT \"${built_str}\"\n#endif\n")
   # Rewrite only on change, so an unchanged configuration rebuilds nothing.

@@ -308,6 +308,11 @@ PSXGTE_API int psxgte_command_cycles(uint32_t command);
 #define PSXGTE_NOT_BUILT (-2)
 /* 1 if opcode (0..63) runs in this build (unknown opcodes always do). */
 PSXGTE_API int psxgte_opcode_built(unsigned opcode);
+/* 1 if the tier is in this build. The FLOAT tier can be left out (CMake
+ * option PSXGTE_FLOAT_TIER=OFF): then every command, unknown opcodes too,
+ * executed in it changes nothing and returns PSXGTE_NOT_BUILT, as a
+ * left-out command does. 0 for values out of range. */
+PSXGTE_API int psxgte_tier_built(psxgte_tier tier);
 /* The mnemonics built in, space separated ("RTPS RTPT ..."). */
 PSXGTE_API const char *psxgte_commands_built(void);
 
@@ -482,8 +487,12 @@ typedef enum psxgte_batch_impl {
 } psxgte_batch_impl;
 #define PSXGTE_BATCH_UNSUPPORTED (-1) /* command or arguments not handled; nothing done */
 #define PSXGTE_BATCH_UNAVAILABLE (-2) /* impl not available on this CPU; nothing done */
+/* the command is left out of the build (PSXGTE_COMMANDS), or the lighting
+ * and triangle batches are (CMake option PSXGTE_BATCH=OFF); nothing done */
+#define PSXGTE_BATCH_NOT_BUILT (-3)
 
-/* 1 if impl can run on this CPU and build. */
+/* 1 if impl can run on this CPU and build (the SIMD ones: not without
+ * PSXGTE_BATCH, nor when no lighting command is built). */
 PSXGTE_API int psxgte_batch_impl_available(psxgte_batch_impl impl);
 
 /* Returns 0, or one of the negative codes above. rgb must not be NULL. */

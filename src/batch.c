@@ -71,7 +71,7 @@ int psxgte_batch_impl_available(psxgte_batch_impl impl)
         return (f & PSXGTE_I_CPU_AVX2) != 0;
     case PSXGTE_BATCH_AVX512:
         return (f & PSXGTE_I_CPU_AVX512) != 0;
-#if PSXGTE_I_NEON
+#if PSXGTE_I_NEON && !defined(PSXGTE_NO_BATCH) && PSXGTE_I_LIGHT_SHAPES
     case PSXGTE_BATCH_NEON:
         return 1; /* chosen at compile time (arm/neon_target.h) */
 #endif
@@ -136,8 +136,12 @@ static void matrix_rows(const uint32_t *r, unsigned base, uint32_t m12[3], uint3
     m3[2] = r[base + 4] & 0xFFFFu;
 }
 
-/* Shape of a supported command (the batch column of src/commands.tbl);
- * 0 for the others and for commands not built. */
+/* 0 and the stages of its shape in *k for a lighting command with lanes
+ * (the batch column of src/commands.tbl); PSXGTE_BATCH_NOT_BUILT for one
+ * that PSXGTE_COMMANDS left out and for every command when the batches are
+ * (PSXGTE_NO_BATCH), PSXGTE_BATCH_UNSUPPORTED for the others. Without a
+ * lighting shape in the build it never returns 0, so the compiler drops
+ * the lanes and what they call. */
 static int shape(uint32_t cmd, psxgte_i_bconst *k)
 {
     /* colour stage and passes of each lighting shape, by BATCH_SHAPE_* */
@@ -148,13 +152,18 @@ static int shape(uint32_t cmd, psxgte_i_bconst *k)
         {BATCH_NCD, 1, 1}, {BATCH_NCD, 1, 3}, {BATCH_NCC, 0, 1}, {BATCH_NCD, 0, 1},
     };
     int sh = psxgte_i_batch_shape[cmd & 0x3Fu];
-    if (sh < 0 || sh >= BATCH_SHAPES)
-        return 0;
+#if defined(PSXGTE_NO_BATCH)
+    sh = BATCH_SHAPE_NOT_BUILT;
+#endif
+    if (sh == BATCH_SHAPE_NOT_BUILT)
+        return PSXGTE_BATCH_NOT_BUILT;
+    if (sh < 0 || sh >= BATCH_SHAPES || !PSXGTE_I_LIGHT_SHAPES)
+        return PSXGTE_BATCH_UNSUPPORTED;
     k->shape = sh;
     k->colour = shapes[sh].colour;
     k->light1 = shapes[sh].light1;
     k->passes = shapes[sh].passes;
-    return 1;
+    return 0;
 }
 
 /* Every entry of the matrix at base within +-0x5555. */
@@ -282,7 +291,10 @@ int psxgte_light_batch(psxgte_state *s, uint32_t command, size_t n, const uint32
                        uint32_t *rgb, uint32_t *flag, psxgte_batch_impl impl)
 {
     psxgte_i_bconst k;
-    if (!shape(command, &k) || !rgb)
+    int rc = shape(command, &k);
+    if (rc)
+        return rc;
+    if (!rgb)
         return PSXGTE_BATCH_UNSUPPORTED;
     if (!psxgte_batch_impl_available(impl))
         return PSXGTE_BATCH_UNAVAILABLE;
@@ -406,8 +418,14 @@ int psxgte_triangle_batch(psxgte_state *s, uint32_t projection, uint32_t colour,
 {
     psxgte_i_bconst k;
     psxgte_i_rconst kr;
-    if (!shape(colour, &k) || k.passes != 3 || !k.light1 ||
-        psxgte_i_batch_shape[projection & 0x3Fu] != BATCH_SHAPE_TRI || !rgb)
+    int rc = shape(colour, &k), proj = psxgte_i_batch_shape[projection & 0x3Fu];
+    if (!rc && (k.passes != 3 || !k.light1))
+        rc = PSXGTE_BATCH_UNSUPPORTED;
+    if (!rc && proj != BATCH_SHAPE_TRI)
+        rc = proj == BATCH_SHAPE_NOT_BUILT ? PSXGTE_BATCH_NOT_BUILT : PSXGTE_BATCH_UNSUPPORTED;
+    if (rc)
+        return rc;
+    if (!rgb)
         return PSXGTE_BATCH_UNSUPPORTED;
     if (!psxgte_batch_impl_available(impl))
         return PSXGTE_BATCH_UNAVAILABLE;

@@ -37,8 +37,11 @@ typedef struct psxgte_i_bconst {
     int shape;               /* BATCH_SHAPE_* */
 } psxgte_i_bconst;
 
-/* Shapes (index of the kernel tables). */
+/* Shapes (index of the kernel tables); psxgte_i_batch_shape also holds the
+ * two negative ones. */
 enum {
+    BATCH_SHAPE_NOT_BUILT = -2, /* a command with a shape, left out of the build */
+    BATCH_SHAPE_NONE = -1,      /* no batch shape */
     BATCH_SHAPE_NC1, BATCH_SHAPE_NC3, BATCH_SHAPE_NCC1, BATCH_SHAPE_NCC3,
     BATCH_SHAPE_NCD1, BATCH_SHAPE_NCD3, BATCH_SHAPE_IRC, BATCH_SHAPE_IRD, BATCH_SHAPES,
     BATCH_SHAPE_TRI /* the three-vertex projection of psxgte_triangle_batch */
@@ -81,7 +84,9 @@ PSXGTE_INTERNAL extern const psxgte_i_block_fn psxgte_i_batch_blocks_sse41[2][BA
 PSXGTE_INTERNAL extern const psxgte_i_block_fn psxgte_i_batch_blocks_avx2[2][BATCH_SHAPES];
 PSXGTE_INTERNAL extern const psxgte_i_block_fn psxgte_i_batch_blocks_avx512[2][BATCH_SHAPES];
 
-/* arm/batch_neon.c (tables of NULL unless PSXGTE_I_NEON) */
+/* arm/batch_neon.c (tables of NULL unless PSXGTE_I_NEON). In every table
+ * only the kernels of the shapes built are present (PSXGTE_I_SHAPE_* of
+ * psxgte_config.h), the others NULL: shape() in batch.c selects no other. */
 PSXGTE_INTERNAL extern const psxgte_i_tri_fn psxgte_i_tri_blocks_neon[2][3];
 PSXGTE_INTERNAL extern const psxgte_i_block_fn psxgte_i_batch_blocks_neon[2][BATCH_SHAPES];
 

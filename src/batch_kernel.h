@@ -221,7 +221,8 @@ KFN void KNAME(consts)(const psxgte_i_bconst *k, KNAME(kc) *c)
 /* blocks * BATCH_LANES elements; the constants are broadcast once. */
 /* cstride: the stride every caller uses for the shape (0: given at run
  * time). The local copy of *k cannot alias the outputs, so its fields stay
- * in registers across blocks. */
+ * in registers across blocks. One kernel per flags value: name_f computes
+ * FLAG, name_n does not. */
 #define KSHAPE(name, colour, light1, passes, flags, cstride)                  \
     KTARGET static void KNAME(name)(const psxgte_i_bconst *kp, const uint32_t *in, size_t stride, \
                                     const uint32_t *ir0, uint32_t *rgb, uint32_t *flag, \
@@ -239,22 +240,83 @@ KFN void KNAME(consts)(const psxgte_i_bconst *k, KNAME(kc) *c)
                          rgb + at * (passes), flag ? flag + at : NULL, colour, light1, passes, \
                          flags);                                              \
     }
-#define KSHAPES(flags, sfx)                                                   \
-    KSHAPE(nc1##sfx, BATCH_NC, 1, 1, flags, 2)                                \
-    KSHAPE(nc3##sfx, BATCH_NC, 1, 3, flags, 0)                                \
-    KSHAPE(ncc1##sfx, BATCH_NCC, 1, 1, flags, 2)                              \
-    KSHAPE(ncc3##sfx, BATCH_NCC, 1, 3, flags, 0)                              \
-    KSHAPE(ncd1##sfx, BATCH_NCD, 1, 1, flags, 2)                              \
-    KSHAPE(ncd3##sfx, BATCH_NCD, 1, 3, flags, 0)                              \
-    KSHAPE(irc##sfx, BATCH_NCC, 0, 1, flags, 3)                                \
-    KSHAPE(ird##sfx, BATCH_NCD, 0, 1, flags, 3)
-KSHAPES(1, _f)
-KSHAPES(0, _n)
+/* Only the shapes of the commands built (PSXGTE_I_SHAPE_*, psxgte_config.h):
+ * batch.c never asks for another one. */
+#if PSXGTE_I_SHAPE_NC1
+KSHAPE(nc1_f, BATCH_NC, 1, 1, 1, 2)
+#endif
+#if PSXGTE_I_SHAPE_NC3
+KSHAPE(nc3_f, BATCH_NC, 1, 3, 1, 0)
+#endif
+#if PSXGTE_I_SHAPE_NCC1
+KSHAPE(ncc1_f, BATCH_NCC, 1, 1, 1, 2)
+#endif
+#if PSXGTE_I_SHAPE_NCC3
+KSHAPE(ncc3_f, BATCH_NCC, 1, 3, 1, 0)
+#endif
+#if PSXGTE_I_SHAPE_NCD1
+KSHAPE(ncd1_f, BATCH_NCD, 1, 1, 1, 2)
+#endif
+#if PSXGTE_I_SHAPE_NCD3
+KSHAPE(ncd3_f, BATCH_NCD, 1, 3, 1, 0)
+#endif
+#if PSXGTE_I_SHAPE_IRC
+KSHAPE(irc_f, BATCH_NCC, 0, 1, 1, 3)
+#endif
+#if PSXGTE_I_SHAPE_IRD
+KSHAPE(ird_f, BATCH_NCD, 0, 1, 1, 3)
+#endif
+#if PSXGTE_I_SHAPE_NC1
+KSHAPE(nc1_n, BATCH_NC, 1, 1, 0, 2)
+#endif
+#if PSXGTE_I_SHAPE_NC3
+KSHAPE(nc3_n, BATCH_NC, 1, 3, 0, 0)
+#endif
+#if PSXGTE_I_SHAPE_NCC1
+KSHAPE(ncc1_n, BATCH_NCC, 1, 1, 0, 2)
+#endif
+#if PSXGTE_I_SHAPE_NCC3
+KSHAPE(ncc3_n, BATCH_NCC, 1, 3, 0, 0)
+#endif
+#if PSXGTE_I_SHAPE_NCD1
+KSHAPE(ncd1_n, BATCH_NCD, 1, 1, 0, 2)
+#endif
+#if PSXGTE_I_SHAPE_NCD3
+KSHAPE(ncd3_n, BATCH_NCD, 1, 3, 0, 0)
+#endif
+#if PSXGTE_I_SHAPE_IRC
+KSHAPE(irc_n, BATCH_NCC, 0, 1, 0, 3)
+#endif
+#if PSXGTE_I_SHAPE_IRD
+KSHAPE(ird_n, BATCH_NCD, 0, 1, 0, 3)
+#endif
 
-/* Indexed by flags, then BATCH_SHAPE_*. */
+/* Indexed by flags, then BATCH_SHAPE_*; NULL for the shapes left out. The
+ * includer compiles this file only when PSXGTE_I_LIGHT_SHAPES is not 0, so
+ * the list is never empty. */
 PSXGTE_INTERNAL const psxgte_i_block_fn KNAME(psxgte_i_batch_blocks)[2][BATCH_SHAPES] = {
-    {KNAME(nc1_n), KNAME(nc3_n), KNAME(ncc1_n), KNAME(ncc3_n), KNAME(ncd1_n), KNAME(ncd3_n),
-     KNAME(irc_n), KNAME(ird_n)},
-    {KNAME(nc1_f), KNAME(nc3_f), KNAME(ncc1_f), KNAME(ncc3_f), KNAME(ncd1_f), KNAME(ncd3_f),
-     KNAME(irc_f), KNAME(ird_f)},
+#if PSXGTE_I_SHAPE_NC1
+    [0][BATCH_SHAPE_NC1] = KNAME(nc1_n), [1][BATCH_SHAPE_NC1] = KNAME(nc1_f),
+#endif
+#if PSXGTE_I_SHAPE_NC3
+    [0][BATCH_SHAPE_NC3] = KNAME(nc3_n), [1][BATCH_SHAPE_NC3] = KNAME(nc3_f),
+#endif
+#if PSXGTE_I_SHAPE_NCC1
+    [0][BATCH_SHAPE_NCC1] = KNAME(ncc1_n), [1][BATCH_SHAPE_NCC1] = KNAME(ncc1_f),
+#endif
+#if PSXGTE_I_SHAPE_NCC3
+    [0][BATCH_SHAPE_NCC3] = KNAME(ncc3_n), [1][BATCH_SHAPE_NCC3] = KNAME(ncc3_f),
+#endif
+#if PSXGTE_I_SHAPE_NCD1
+    [0][BATCH_SHAPE_NCD1] = KNAME(ncd1_n), [1][BATCH_SHAPE_NCD1] = KNAME(ncd1_f),
+#endif
+#if PSXGTE_I_SHAPE_NCD3
+    [0][BATCH_SHAPE_NCD3] = KNAME(ncd3_n), [1][BATCH_SHAPE_NCD3] = KNAME(ncd3_f),
+#endif
+#if PSXGTE_I_SHAPE_IRC
+    [0][BATCH_SHAPE_IRC] = KNAME(irc_n), [1][BATCH_SHAPE_IRC] = KNAME(irc_f),
+#endif
+#if PSXGTE_I_SHAPE_IRD
+    [0][BATCH_SHAPE_IRD] = KNAME(ird_n), [1][BATCH_SHAPE_IRD] = KNAME(ird_f),
+#endif
 };

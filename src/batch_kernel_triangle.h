@@ -186,15 +186,41 @@ KFN void KNAME(store7)(uint32_t *p, const VT g[7])
                 KNAME(store7)(geometry + at * 7, g);                          \
         }                                                                     \
     }
+/* A triangle kernel for each lighting shape of three normals that is built,
+ * when the projection is (batch.c asks for no other). */
+#if PSXGTE_I_SHAPE_TRI && PSXGTE_I_SHAPE_NC3
 KTRI(tri_nc_f, BATCH_NC, 1)
+#endif
+#if PSXGTE_I_SHAPE_TRI && PSXGTE_I_SHAPE_NCC3
 KTRI(tri_ncc_f, BATCH_NCC, 1)
+#endif
+#if PSXGTE_I_SHAPE_TRI && PSXGTE_I_SHAPE_NCD3
 KTRI(tri_ncd_f, BATCH_NCD, 1)
+#endif
+#if PSXGTE_I_SHAPE_TRI && PSXGTE_I_SHAPE_NC3
 KTRI(tri_nc_n, BATCH_NC, 0)
+#endif
+#if PSXGTE_I_SHAPE_TRI && PSXGTE_I_SHAPE_NCC3
 KTRI(tri_ncc_n, BATCH_NCC, 0)
+#endif
+#if PSXGTE_I_SHAPE_TRI && PSXGTE_I_SHAPE_NCD3
 KTRI(tri_ncd_n, BATCH_NCD, 0)
+#endif
 
-/* Indexed by flags, then BATCH_NC / BATCH_NCC / BATCH_NCD. */
+/* Indexed by flags, then BATCH_NC / BATCH_NCC / BATCH_NCD; NULL for the
+ * kernels left out (all of them without the projection). */
+#if PSXGTE_I_SHAPE_TRI && (PSXGTE_I_SHAPE_NC3 || PSXGTE_I_SHAPE_NCC3 || PSXGTE_I_SHAPE_NCD3)
 PSXGTE_INTERNAL const psxgte_i_tri_fn KNAME(psxgte_i_tri_blocks)[2][3] = {
-    {KNAME(tri_nc_n), KNAME(tri_ncc_n), KNAME(tri_ncd_n)},
-    {KNAME(tri_nc_f), KNAME(tri_ncc_f), KNAME(tri_ncd_f)},
+#if PSXGTE_I_SHAPE_NC3
+    [0][BATCH_NC] = KNAME(tri_nc_n), [1][BATCH_NC] = KNAME(tri_nc_f),
+#endif
+#if PSXGTE_I_SHAPE_NCC3
+    [0][BATCH_NCC] = KNAME(tri_ncc_n), [1][BATCH_NCC] = KNAME(tri_ncc_f),
+#endif
+#if PSXGTE_I_SHAPE_NCD3
+    [0][BATCH_NCD] = KNAME(tri_ncd_n), [1][BATCH_NCD] = KNAME(tri_ncd_f),
+#endif
 };
+#else
+PSXGTE_INTERNAL const psxgte_i_tri_fn KNAME(psxgte_i_tri_blocks)[2][3];
+#endif

@@ -38,6 +38,17 @@ int psxgte_i_not_built(psxgte_state *s, uint32_t cmd)
     return PSXGTE_NOT_BUILT;
 }
 
+/* The float tier of an opcode without a command: the exact tier's
+ * behaviour, unless the float tier is left out (PSXGTE_NO_FLOAT_TIER). */
+static int x_unknown_fl(psxgte_state *s, uint32_t cmd)
+{
+#if defined(PSXGTE_NO_FLOAT_TIER)
+    return psxgte_i_not_built(s, cmd);
+#else
+    return x_unknown(s, cmd);
+#endif
+}
+
 /* psxgte_decoded.run returns nothing: each handler of the decode table
  * is a tail jump to the psxgte_execute handler of the same index. */
 static void d_unknown(psxgte_state *s, uint32_t cmd)
@@ -47,6 +58,10 @@ static void d_unknown(psxgte_state *s, uint32_t cmd)
 static void d_unknown_nf(psxgte_state *s, uint32_t cmd)
 {
     (void)x_unknown_nf(s, cmd);
+}
+static void d_unknown_fl(psxgte_state *s, uint32_t cmd)
+{
+    (void)x_unknown_fl(s, cmd);
 }
 PSXGTE_INTERNAL void psxgte_i_not_built_d(psxgte_state *s, uint32_t cmd);
 void psxgte_i_not_built_d(psxgte_state *s, uint32_t cmd)
@@ -144,8 +159,12 @@ static int x_rtps_pr(psxgte_state *s, uint32_t cmd)
 PSXGTE_INTERNAL void psxgte_i_float_rtps(psxgte_state *s, uint32_t cmd);
 static int x_rtps_fl(psxgte_state *s, uint32_t cmd)
 {
+#if defined(PSXGTE_NO_FLOAT_TIER)
+    return psxgte_i_not_built(s, cmd);
+#else
     psxgte_i_float_rtps(s, cmd & 0x1FFFFFFu);
     return 15;
+#endif
 }
 #if PSXGTE_I_SPECIALISED
 static void d_rtps_s00(psxgte_state *s, uint32_t cmd)
@@ -289,8 +308,12 @@ static int x_rtpt_pr(psxgte_state *s, uint32_t cmd)
 PSXGTE_INTERNAL void psxgte_i_float_rtpt(psxgte_state *s, uint32_t cmd);
 static int x_rtpt_fl(psxgte_state *s, uint32_t cmd)
 {
+#if defined(PSXGTE_NO_FLOAT_TIER)
+    return psxgte_i_not_built(s, cmd);
+#else
     psxgte_i_float_rtpt(s, cmd & 0x1FFFFFFu);
     return 23;
+#endif
 }
 #if PSXGTE_I_SPECIALISED
 static void d_rtpt_s00(psxgte_state *s, uint32_t cmd)
@@ -419,8 +442,12 @@ static int x_nclip_pr(psxgte_state *s, uint32_t cmd)
 PSXGTE_INTERNAL void psxgte_i_float_nclip(psxgte_state *s, uint32_t cmd);
 static int x_nclip_fl(psxgte_state *s, uint32_t cmd)
 {
+#if defined(PSXGTE_NO_FLOAT_TIER)
+    return psxgte_i_not_built(s, cmd);
+#else
     psxgte_i_float_nclip(s, cmd & 0x1FFFFFFu);
     return 8;
+#endif
 }
 #if PSXGTE_I_SPECIALISED
 static void d_nclip_s00(psxgte_state *s, uint32_t cmd)
@@ -549,8 +576,12 @@ static int x_avsz3_pr(psxgte_state *s, uint32_t cmd)
 PSXGTE_INTERNAL void psxgte_i_float_avsz3(psxgte_state *s, uint32_t cmd);
 static int x_avsz3_fl(psxgte_state *s, uint32_t cmd)
 {
+#if defined(PSXGTE_NO_FLOAT_TIER)
+    return psxgte_i_not_built(s, cmd);
+#else
     psxgte_i_float_avsz3(s, cmd & 0x1FFFFFFu);
     return 5;
+#endif
 }
 #if PSXGTE_I_SPECIALISED
 static void d_avsz3_s00(psxgte_state *s, uint32_t cmd)
@@ -679,8 +710,12 @@ static int x_avsz4_pr(psxgte_state *s, uint32_t cmd)
 PSXGTE_INTERNAL void psxgte_i_float_avsz4(psxgte_state *s, uint32_t cmd);
 static int x_avsz4_fl(psxgte_state *s, uint32_t cmd)
 {
+#if defined(PSXGTE_NO_FLOAT_TIER)
+    return psxgte_i_not_built(s, cmd);
+#else
     psxgte_i_float_avsz4(s, cmd & 0x1FFFFFFu);
     return 6;
+#endif
 }
 #if PSXGTE_I_SPECIALISED
 static void d_avsz4_s00(psxgte_state *s, uint32_t cmd)
@@ -2078,8 +2113,12 @@ static int x_mvmva_pr(psxgte_state *s, uint32_t cmd)
 PSXGTE_INTERNAL void psxgte_i_float_mvmva(psxgte_state *s, uint32_t cmd);
 static int x_mvmva_fl(psxgte_state *s, uint32_t cmd)
 {
+#if defined(PSXGTE_NO_FLOAT_TIER)
+    return psxgte_i_not_built(s, cmd);
+#else
     psxgte_i_float_mvmva(s, cmd & 0x1FFFFFFu);
     return 8;
+#endif
 }
 static void d_mvmva_000(psxgte_state *s, uint32_t cmd)
 {
@@ -2725,8 +2764,12 @@ static int x_sqr_pr(psxgte_state *s, uint32_t cmd)
 PSXGTE_INTERNAL void psxgte_i_float_sqr(psxgte_state *s, uint32_t cmd);
 static int x_sqr_fl(psxgte_state *s, uint32_t cmd)
 {
+#if defined(PSXGTE_NO_FLOAT_TIER)
+    return psxgte_i_not_built(s, cmd);
+#else
     psxgte_i_float_sqr(s, cmd & 0x1FFFFFFu);
     return 5;
+#endif
 }
 #if PSXGTE_I_SPECIALISED
 static void d_sqr_s00(psxgte_state *s, uint32_t cmd)
@@ -2855,8 +2898,12 @@ static int x_op_pr(psxgte_state *s, uint32_t cmd)
 PSXGTE_INTERNAL void psxgte_i_float_op(psxgte_state *s, uint32_t cmd);
 static int x_op_fl(psxgte_state *s, uint32_t cmd)
 {
+#if defined(PSXGTE_NO_FLOAT_TIER)
+    return psxgte_i_not_built(s, cmd);
+#else
     psxgte_i_float_op(s, cmd & 0x1FFFFFFu);
     return 6;
+#endif
 }
 #if PSXGTE_I_SPECIALISED
 static void d_op_s00(psxgte_state *s, uint32_t cmd)
@@ -3044,8 +3091,12 @@ static int x_ncs_pr(psxgte_state *s, uint32_t cmd)
 PSXGTE_INTERNAL void psxgte_i_float_ncs(psxgte_state *s, uint32_t cmd);
 static int x_ncs_fl(psxgte_state *s, uint32_t cmd)
 {
+#if defined(PSXGTE_NO_FLOAT_TIER)
+    return psxgte_i_not_built(s, cmd);
+#else
     psxgte_i_float_ncs(s, cmd & 0x1FFFFFFu);
     return 14;
+#endif
 }
 #if PSXGTE_I_SPECIALISED
 static void d_ncs_s00(psxgte_state *s, uint32_t cmd)
@@ -3233,8 +3284,12 @@ static int x_nct_pr(psxgte_state *s, uint32_t cmd)
 PSXGTE_INTERNAL void psxgte_i_float_nct(psxgte_state *s, uint32_t cmd);
 static int x_nct_fl(psxgte_state *s, uint32_t cmd)
 {
+#if defined(PSXGTE_NO_FLOAT_TIER)
+    return psxgte_i_not_built(s, cmd);
+#else
     psxgte_i_float_nct(s, cmd & 0x1FFFFFFu);
     return 30;
+#endif
 }
 #if PSXGTE_I_SPECIALISED
 static void d_nct_s00(psxgte_state *s, uint32_t cmd)
@@ -3422,8 +3477,12 @@ static int x_nccs_pr(psxgte_state *s, uint32_t cmd)
 PSXGTE_INTERNAL void psxgte_i_float_nccs(psxgte_state *s, uint32_t cmd);
 static int x_nccs_fl(psxgte_state *s, uint32_t cmd)
 {
+#if defined(PSXGTE_NO_FLOAT_TIER)
+    return psxgte_i_not_built(s, cmd);
+#else
     psxgte_i_float_nccs(s, cmd & 0x1FFFFFFu);
     return 17;
+#endif
 }
 #if PSXGTE_I_SPECIALISED
 static void d_nccs_s00(psxgte_state *s, uint32_t cmd)
@@ -3611,8 +3670,12 @@ static int x_ncct_pr(psxgte_state *s, uint32_t cmd)
 PSXGTE_INTERNAL void psxgte_i_float_ncct(psxgte_state *s, uint32_t cmd);
 static int x_ncct_fl(psxgte_state *s, uint32_t cmd)
 {
+#if defined(PSXGTE_NO_FLOAT_TIER)
+    return psxgte_i_not_built(s, cmd);
+#else
     psxgte_i_float_ncct(s, cmd & 0x1FFFFFFu);
     return 39;
+#endif
 }
 #if PSXGTE_I_SPECIALISED
 static void d_ncct_s00(psxgte_state *s, uint32_t cmd)
@@ -3800,8 +3863,12 @@ static int x_ncds_pr(psxgte_state *s, uint32_t cmd)
 PSXGTE_INTERNAL void psxgte_i_float_ncds(psxgte_state *s, uint32_t cmd);
 static int x_ncds_fl(psxgte_state *s, uint32_t cmd)
 {
+#if defined(PSXGTE_NO_FLOAT_TIER)
+    return psxgte_i_not_built(s, cmd);
+#else
     psxgte_i_float_ncds(s, cmd & 0x1FFFFFFu);
     return 19;
+#endif
 }
 #if PSXGTE_I_SPECIALISED
 static void d_ncds_s00(psxgte_state *s, uint32_t cmd)
@@ -3989,8 +4056,12 @@ static int x_ncdt_pr(psxgte_state *s, uint32_t cmd)
 PSXGTE_INTERNAL void psxgte_i_float_ncdt(psxgte_state *s, uint32_t cmd);
 static int x_ncdt_fl(psxgte_state *s, uint32_t cmd)
 {
+#if defined(PSXGTE_NO_FLOAT_TIER)
+    return psxgte_i_not_built(s, cmd);
+#else
     psxgte_i_float_ncdt(s, cmd & 0x1FFFFFFu);
     return 44;
+#endif
 }
 #if PSXGTE_I_SPECIALISED
 static void d_ncdt_s00(psxgte_state *s, uint32_t cmd)
@@ -4178,8 +4249,12 @@ static int x_cc_pr(psxgte_state *s, uint32_t cmd)
 PSXGTE_INTERNAL void psxgte_i_float_cc(psxgte_state *s, uint32_t cmd);
 static int x_cc_fl(psxgte_state *s, uint32_t cmd)
 {
+#if defined(PSXGTE_NO_FLOAT_TIER)
+    return psxgte_i_not_built(s, cmd);
+#else
     psxgte_i_float_cc(s, cmd & 0x1FFFFFFu);
     return 11;
+#endif
 }
 #if PSXGTE_I_SPECIALISED
 static void d_cc_s00(psxgte_state *s, uint32_t cmd)
@@ -4367,8 +4442,12 @@ static int x_cdp_pr(psxgte_state *s, uint32_t cmd)
 PSXGTE_INTERNAL void psxgte_i_float_cdp(psxgte_state *s, uint32_t cmd);
 static int x_cdp_fl(psxgte_state *s, uint32_t cmd)
 {
+#if defined(PSXGTE_NO_FLOAT_TIER)
+    return psxgte_i_not_built(s, cmd);
+#else
     psxgte_i_float_cdp(s, cmd & 0x1FFFFFFu);
     return 13;
+#endif
 }
 #if PSXGTE_I_SPECIALISED
 static void d_cdp_s00(psxgte_state *s, uint32_t cmd)
@@ -4556,8 +4635,12 @@ static int x_dcpl_pr(psxgte_state *s, uint32_t cmd)
 PSXGTE_INTERNAL void psxgte_i_float_dcpl(psxgte_state *s, uint32_t cmd);
 static int x_dcpl_fl(psxgte_state *s, uint32_t cmd)
 {
+#if defined(PSXGTE_NO_FLOAT_TIER)
+    return psxgte_i_not_built(s, cmd);
+#else
     psxgte_i_float_dcpl(s, cmd & 0x1FFFFFFu);
     return 8;
+#endif
 }
 #if PSXGTE_I_SPECIALISED
 static void d_dcpl_s00(psxgte_state *s, uint32_t cmd)
@@ -4745,8 +4828,12 @@ static int x_dpcs_pr(psxgte_state *s, uint32_t cmd)
 PSXGTE_INTERNAL void psxgte_i_float_dpcs(psxgte_state *s, uint32_t cmd);
 static int x_dpcs_fl(psxgte_state *s, uint32_t cmd)
 {
+#if defined(PSXGTE_NO_FLOAT_TIER)
+    return psxgte_i_not_built(s, cmd);
+#else
     psxgte_i_float_dpcs(s, cmd & 0x1FFFFFFu);
     return 8;
+#endif
 }
 #if PSXGTE_I_SPECIALISED
 static void d_dpcs_s00(psxgte_state *s, uint32_t cmd)
@@ -4934,8 +5021,12 @@ static int x_dpct_pr(psxgte_state *s, uint32_t cmd)
 PSXGTE_INTERNAL void psxgte_i_float_dpct(psxgte_state *s, uint32_t cmd);
 static int x_dpct_fl(psxgte_state *s, uint32_t cmd)
 {
+#if defined(PSXGTE_NO_FLOAT_TIER)
+    return psxgte_i_not_built(s, cmd);
+#else
     psxgte_i_float_dpct(s, cmd & 0x1FFFFFFu);
     return 17;
+#endif
 }
 #if PSXGTE_I_SPECIALISED
 static void d_dpct_s00(psxgte_state *s, uint32_t cmd)
@@ -5123,8 +5214,12 @@ static int x_intpl_pr(psxgte_state *s, uint32_t cmd)
 PSXGTE_INTERNAL void psxgte_i_float_intpl(psxgte_state *s, uint32_t cmd);
 static int x_intpl_fl(psxgte_state *s, uint32_t cmd)
 {
+#if defined(PSXGTE_NO_FLOAT_TIER)
+    return psxgte_i_not_built(s, cmd);
+#else
     psxgte_i_float_intpl(s, cmd & 0x1FFFFFFu);
     return 8;
+#endif
 }
 #if PSXGTE_I_SPECIALISED
 static void d_intpl_s00(psxgte_state *s, uint32_t cmd)
@@ -5268,8 +5363,12 @@ static int x_gpf_pr(psxgte_state *s, uint32_t cmd)
 PSXGTE_INTERNAL void psxgte_i_float_gpf(psxgte_state *s, uint32_t cmd);
 static int x_gpf_fl(psxgte_state *s, uint32_t cmd)
 {
+#if defined(PSXGTE_NO_FLOAT_TIER)
+    return psxgte_i_not_built(s, cmd);
+#else
     psxgte_i_float_gpf(s, cmd & 0x1FFFFFFu);
     return 5;
+#endif
 }
 #if PSXGTE_I_SPECIALISED
 static void d_gpf_s00(psxgte_state *s, uint32_t cmd)
@@ -5413,8 +5512,12 @@ static int x_gpl_pr(psxgte_state *s, uint32_t cmd)
 PSXGTE_INTERNAL void psxgte_i_float_gpl(psxgte_state *s, uint32_t cmd);
 static int x_gpl_fl(psxgte_state *s, uint32_t cmd)
 {
+#if defined(PSXGTE_NO_FLOAT_TIER)
+    return psxgte_i_not_built(s, cmd);
+#else
     psxgte_i_float_gpl(s, cmd & 0x1FFFFFFu);
     return 5;
+#endif
 }
 #if PSXGTE_I_SPECIALISED
 static void d_gpl_s00(psxgte_state *s, uint32_t cmd)
@@ -5482,28 +5585,28 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x02 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x03 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x04 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x05 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x02 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x03 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x04 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x05 */
 #if PSXGTE_HAVE_NCLIP
     {x_nclip_s00, x_nclip_s00_nf, x_nclip_pr, x_nclip_fl}, /* 0x06: NCLIP sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x07 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x08 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x09 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x0A */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x0B */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x07 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x08 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x09 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0A */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0B */
 #if PSXGTE_HAVE_OP
     {x_op_s00, x_op_s00_nf, x_op_pr, x_op_fl}, /* 0x0C: OP sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x0D */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x0E */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x0F */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0D */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0E */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0F */
 #if PSXGTE_HAVE_DPCS
     {x_dpcs_s00, x_dpcs_s00_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x10: DPCS sf=0 lm=0 */
 #else
@@ -5529,15 +5632,15 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x15 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x15 */
 #if PSXGTE_HAVE_NCDT
     {x_ncdt_s00, x_ncdt_s00_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x16: NCDT sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x17 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x18 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x19 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x17 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x18 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x19 */
 #if PSXGTE_HAVE_DCPL
     {x_dcpl_s00, x_dcpl_s00_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x1A: DCPL sf=0 lm=0 */
 #else
@@ -5553,25 +5656,25 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x1D */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x1D */
 #if PSXGTE_HAVE_NCS
     {x_ncs_s00, x_ncs_s00_nf, x_ncs_pr, x_ncs_fl}, /* 0x1E: NCS sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x1F */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x1F */
 #if PSXGTE_HAVE_NCT
     {x_nct_s00, x_nct_s00_nf, x_nct_pr, x_nct_fl}, /* 0x20: NCT sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x21 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x22 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x23 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x24 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x25 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x26 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x27 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x21 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x22 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x23 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x24 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x25 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x26 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x27 */
 #if PSXGTE_HAVE_SQR
     {x_sqr_s00, x_sqr_s00_nf, x_sqr_pr, x_sqr_fl}, /* 0x28: SQR sf=0 lm=0 */
 #else
@@ -5587,8 +5690,8 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x2B */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x2C */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2B */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2C */
 #if PSXGTE_HAVE_AVSZ3
     {x_avsz3_s00, x_avsz3_s00_nf, x_avsz3_pr, x_avsz3_fl}, /* 0x2D: AVSZ3 sf=0 lm=0 */
 #else
@@ -5599,24 +5702,24 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x2F */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2F */
 #if PSXGTE_HAVE_RTPT
     {x_rtpt_s00, x_rtpt_s00_nf, x_rtpt_pr, x_rtpt_fl}, /* 0x30: RTPT sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x31 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x32 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x33 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x34 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x35 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x36 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x37 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x38 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x39 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x3A */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x3B */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x3C */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x31 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x32 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x33 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x34 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x35 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x36 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x37 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x38 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x39 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3A */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3B */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3C */
 #if PSXGTE_HAVE_GPF
     {x_gpf_s00, x_gpf_s00_nf, x_gpf_pr, x_gpf_fl}, /* 0x3D: GPF sf=0 lm=0 */
 #else
@@ -5642,28 +5745,28 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x42 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x43 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x44 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x45 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x42 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x43 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x44 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x45 */
 #if PSXGTE_HAVE_NCLIP
     {x_nclip_s01, x_nclip_s01_nf, x_nclip_pr, x_nclip_fl}, /* 0x46: NCLIP sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x47 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x48 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x49 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x4A */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x4B */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x47 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x48 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x49 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x4A */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x4B */
 #if PSXGTE_HAVE_OP
     {x_op_s01, x_op_s01_nf, x_op_pr, x_op_fl}, /* 0x4C: OP sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x4D */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x4E */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x4F */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x4D */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x4E */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x4F */
 #if PSXGTE_HAVE_DPCS
     {x_dpcs_s01, x_dpcs_s01_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x50: DPCS sf=0 lm=1 */
 #else
@@ -5689,15 +5792,15 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x55 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x55 */
 #if PSXGTE_HAVE_NCDT
     {x_ncdt_s01, x_ncdt_s01_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x56: NCDT sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x57 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x58 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x59 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x57 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x58 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x59 */
 #if PSXGTE_HAVE_DCPL
     {x_dcpl_s01, x_dcpl_s01_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x5A: DCPL sf=0 lm=1 */
 #else
@@ -5713,25 +5816,25 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x5D */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x5D */
 #if PSXGTE_HAVE_NCS
     {x_ncs_s01, x_ncs_s01_nf, x_ncs_pr, x_ncs_fl}, /* 0x5E: NCS sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x5F */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x5F */
 #if PSXGTE_HAVE_NCT
     {x_nct_s01, x_nct_s01_nf, x_nct_pr, x_nct_fl}, /* 0x60: NCT sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x61 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x62 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x63 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x64 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x65 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x66 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x67 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x61 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x62 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x63 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x64 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x65 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x66 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x67 */
 #if PSXGTE_HAVE_SQR
     {x_sqr_s01, x_sqr_s01_nf, x_sqr_pr, x_sqr_fl}, /* 0x68: SQR sf=0 lm=1 */
 #else
@@ -5747,8 +5850,8 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x6B */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x6C */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x6B */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x6C */
 #if PSXGTE_HAVE_AVSZ3
     {x_avsz3_s01, x_avsz3_s01_nf, x_avsz3_pr, x_avsz3_fl}, /* 0x6D: AVSZ3 sf=0 lm=1 */
 #else
@@ -5759,24 +5862,24 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x6F */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x6F */
 #if PSXGTE_HAVE_RTPT
     {x_rtpt_s01, x_rtpt_s01_nf, x_rtpt_pr, x_rtpt_fl}, /* 0x70: RTPT sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x71 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x72 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x73 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x74 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x75 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x76 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x77 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x78 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x79 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x7A */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x7B */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x7C */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x71 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x72 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x73 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x74 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x75 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x76 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x77 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x78 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x79 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x7A */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x7B */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x7C */
 #if PSXGTE_HAVE_GPF
     {x_gpf_s01, x_gpf_s01_nf, x_gpf_pr, x_gpf_fl}, /* 0x7D: GPF sf=0 lm=1 */
 #else
@@ -5802,28 +5905,28 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x82 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x83 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x84 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x85 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x82 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x83 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x84 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x85 */
 #if PSXGTE_HAVE_NCLIP
     {x_nclip_s10, x_nclip_s10_nf, x_nclip_pr, x_nclip_fl}, /* 0x86: NCLIP sf=1 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x87 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x88 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x89 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x8A */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x8B */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x87 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x88 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x89 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8A */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8B */
 #if PSXGTE_HAVE_OP
     {x_op_s10, x_op_s10_nf, x_op_pr, x_op_fl}, /* 0x8C: OP sf=1 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x8D */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x8E */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x8F */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8D */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8E */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8F */
 #if PSXGTE_HAVE_DPCS
     {x_dpcs_s10, x_dpcs_s10_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x90: DPCS sf=1 lm=0 */
 #else
@@ -5849,15 +5952,15 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x95 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x95 */
 #if PSXGTE_HAVE_NCDT
     {x_ncdt_s10, x_ncdt_s10_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x96: NCDT sf=1 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x97 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x98 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x99 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x97 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x98 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x99 */
 #if PSXGTE_HAVE_DCPL
     {x_dcpl_s10, x_dcpl_s10_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x9A: DCPL sf=1 lm=0 */
 #else
@@ -5873,25 +5976,25 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x9D */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9D */
 #if PSXGTE_HAVE_NCS
     {x_ncs_s10, x_ncs_s10_nf, x_ncs_pr, x_ncs_fl}, /* 0x9E: NCS sf=1 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x9F */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9F */
 #if PSXGTE_HAVE_NCT
     {x_nct_s10, x_nct_s10_nf, x_nct_pr, x_nct_fl}, /* 0xA0: NCT sf=1 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xA1 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xA2 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xA3 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xA4 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xA5 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xA6 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xA7 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA1 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA2 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA3 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA4 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA5 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA6 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA7 */
 #if PSXGTE_HAVE_SQR
     {x_sqr_s10, x_sqr_s10_nf, x_sqr_pr, x_sqr_fl}, /* 0xA8: SQR sf=1 lm=0 */
 #else
@@ -5907,8 +6010,8 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xAB */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xAC */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xAB */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xAC */
 #if PSXGTE_HAVE_AVSZ3
     {x_avsz3_s10, x_avsz3_s10_nf, x_avsz3_pr, x_avsz3_fl}, /* 0xAD: AVSZ3 sf=1 lm=0 */
 #else
@@ -5919,24 +6022,24 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xAF */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xAF */
 #if PSXGTE_HAVE_RTPT
     {x_rtpt_s10, x_rtpt_s10_nf, x_rtpt_pr, x_rtpt_fl}, /* 0xB0: RTPT sf=1 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xB1 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xB2 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xB3 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xB4 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xB5 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xB6 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xB7 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xB8 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xB9 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xBA */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xBB */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xBC */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB1 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB2 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB3 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB4 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB5 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB6 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB7 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB8 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB9 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xBA */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xBB */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xBC */
 #if PSXGTE_HAVE_GPF
     {x_gpf_s10, x_gpf_s10_nf, x_gpf_pr, x_gpf_fl}, /* 0xBD: GPF sf=1 lm=0 */
 #else
@@ -5962,28 +6065,28 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xC2 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xC3 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xC4 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xC5 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC2 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC3 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC4 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC5 */
 #if PSXGTE_HAVE_NCLIP
     {x_nclip_s11, x_nclip_s11_nf, x_nclip_pr, x_nclip_fl}, /* 0xC6: NCLIP sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xC7 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xC8 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xC9 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xCA */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xCB */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC7 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC8 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC9 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCA */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCB */
 #if PSXGTE_HAVE_OP
     {x_op_s11, x_op_s11_nf, x_op_pr, x_op_fl}, /* 0xCC: OP sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xCD */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xCE */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xCF */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCD */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCE */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCF */
 #if PSXGTE_HAVE_DPCS
     {x_dpcs_s11, x_dpcs_s11_nf, x_dpcs_pr, x_dpcs_fl}, /* 0xD0: DPCS sf=1 lm=1 */
 #else
@@ -6009,15 +6112,15 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xD5 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD5 */
 #if PSXGTE_HAVE_NCDT
     {x_ncdt_s11, x_ncdt_s11_nf, x_ncdt_pr, x_ncdt_fl}, /* 0xD6: NCDT sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xD7 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xD8 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xD9 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD7 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD8 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD9 */
 #if PSXGTE_HAVE_DCPL
     {x_dcpl_s11, x_dcpl_s11_nf, x_dcpl_pr, x_dcpl_fl}, /* 0xDA: DCPL sf=1 lm=1 */
 #else
@@ -6033,25 +6136,25 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xDD */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDD */
 #if PSXGTE_HAVE_NCS
     {x_ncs_s11, x_ncs_s11_nf, x_ncs_pr, x_ncs_fl}, /* 0xDE: NCS sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xDF */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDF */
 #if PSXGTE_HAVE_NCT
     {x_nct_s11, x_nct_s11_nf, x_nct_pr, x_nct_fl}, /* 0xE0: NCT sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xE1 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xE2 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xE3 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xE4 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xE5 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xE6 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xE7 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE1 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE2 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE3 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE4 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE5 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE6 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE7 */
 #if PSXGTE_HAVE_SQR
     {x_sqr_s11, x_sqr_s11_nf, x_sqr_pr, x_sqr_fl}, /* 0xE8: SQR sf=1 lm=1 */
 #else
@@ -6067,8 +6170,8 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xEB */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xEC */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xEB */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xEC */
 #if PSXGTE_HAVE_AVSZ3
     {x_avsz3_s11, x_avsz3_s11_nf, x_avsz3_pr, x_avsz3_fl}, /* 0xED: AVSZ3 sf=1 lm=1 */
 #else
@@ -6079,24 +6182,24 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xEF */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xEF */
 #if PSXGTE_HAVE_RTPT
     {x_rtpt_s11, x_rtpt_s11_nf, x_rtpt_pr, x_rtpt_fl}, /* 0xF0: RTPT sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xF1 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xF2 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xF3 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xF4 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xF5 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xF6 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xF7 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xF8 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xF9 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xFA */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xFB */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xFC */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF1 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF2 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF3 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF4 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF5 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF6 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF7 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF8 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF9 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xFA */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xFB */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xFC */
 #if PSXGTE_HAVE_GPF
     {x_gpf_s11, x_gpf_s11_nf, x_gpf_pr, x_gpf_fl}, /* 0xFD: GPF sf=1 lm=1 */
 #else
@@ -6123,28 +6226,28 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x02 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x03 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x04 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x05 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x02 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x03 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x04 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x05 */
 #if PSXGTE_HAVE_NCLIP
     {x_nclip, x_nclip_nf, x_nclip_pr, x_nclip_fl}, /* 0x06: NCLIP sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x07 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x08 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x09 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x0A */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x0B */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x07 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x08 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x09 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0A */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0B */
 #if PSXGTE_HAVE_OP
     {x_op, x_op_nf, x_op_pr, x_op_fl}, /* 0x0C: OP sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x0D */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x0E */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x0F */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0D */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0E */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0F */
 #if PSXGTE_HAVE_DPCS
     {x_dpcs, x_dpcs_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x10: DPCS sf=0 lm=0 */
 #else
@@ -6170,15 +6273,15 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x15 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x15 */
 #if PSXGTE_HAVE_NCDT
     {x_ncdt, x_ncdt_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x16: NCDT sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x17 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x18 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x19 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x17 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x18 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x19 */
 #if PSXGTE_HAVE_DCPL
     {x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x1A: DCPL sf=0 lm=0 */
 #else
@@ -6194,25 +6297,25 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x1D */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x1D */
 #if PSXGTE_HAVE_NCS
     {x_ncs, x_ncs_nf, x_ncs_pr, x_ncs_fl}, /* 0x1E: NCS sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x1F */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x1F */
 #if PSXGTE_HAVE_NCT
     {x_nct, x_nct_nf, x_nct_pr, x_nct_fl}, /* 0x20: NCT sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x21 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x22 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x23 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x24 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x25 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x26 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x27 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x21 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x22 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x23 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x24 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x25 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x26 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x27 */
 #if PSXGTE_HAVE_SQR
     {x_sqr, x_sqr_nf, x_sqr_pr, x_sqr_fl}, /* 0x28: SQR sf=0 lm=0 */
 #else
@@ -6228,8 +6331,8 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x2B */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x2C */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2B */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2C */
 #if PSXGTE_HAVE_AVSZ3
     {x_avsz3, x_avsz3_nf, x_avsz3_pr, x_avsz3_fl}, /* 0x2D: AVSZ3 sf=0 lm=0 */
 #else
@@ -6240,24 +6343,24 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x2F */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2F */
 #if PSXGTE_HAVE_RTPT
     {x_rtpt, x_rtpt_nf, x_rtpt_pr, x_rtpt_fl}, /* 0x30: RTPT sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x31 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x32 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x33 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x34 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x35 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x36 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x37 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x38 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x39 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x3A */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x3B */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x3C */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x31 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x32 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x33 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x34 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x35 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x36 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x37 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x38 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x39 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3A */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3B */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3C */
 #if PSXGTE_HAVE_GPF
     {x_gpf, x_gpf_nf, x_gpf_pr, x_gpf_fl}, /* 0x3D: GPF sf=0 lm=0 */
 #else
@@ -6283,28 +6386,28 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x42 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x43 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x44 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x45 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x42 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x43 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x44 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x45 */
 #if PSXGTE_HAVE_NCLIP
     {x_nclip, x_nclip_nf, x_nclip_pr, x_nclip_fl}, /* 0x46: NCLIP sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x47 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x48 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x49 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x4A */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x4B */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x47 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x48 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x49 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x4A */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x4B */
 #if PSXGTE_HAVE_OP
     {x_op, x_op_nf, x_op_pr, x_op_fl}, /* 0x4C: OP sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x4D */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x4E */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x4F */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x4D */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x4E */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x4F */
 #if PSXGTE_HAVE_DPCS
     {x_dpcs, x_dpcs_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x50: DPCS sf=0 lm=1 */
 #else
@@ -6330,15 +6433,15 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x55 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x55 */
 #if PSXGTE_HAVE_NCDT
     {x_ncdt, x_ncdt_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x56: NCDT sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x57 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x58 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x59 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x57 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x58 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x59 */
 #if PSXGTE_HAVE_DCPL
     {x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x5A: DCPL sf=0 lm=1 */
 #else
@@ -6354,25 +6457,25 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x5D */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x5D */
 #if PSXGTE_HAVE_NCS
     {x_ncs, x_ncs_nf, x_ncs_pr, x_ncs_fl}, /* 0x5E: NCS sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x5F */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x5F */
 #if PSXGTE_HAVE_NCT
     {x_nct, x_nct_nf, x_nct_pr, x_nct_fl}, /* 0x60: NCT sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x61 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x62 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x63 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x64 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x65 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x66 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x67 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x61 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x62 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x63 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x64 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x65 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x66 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x67 */
 #if PSXGTE_HAVE_SQR
     {x_sqr, x_sqr_nf, x_sqr_pr, x_sqr_fl}, /* 0x68: SQR sf=0 lm=1 */
 #else
@@ -6388,8 +6491,8 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x6B */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x6C */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x6B */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x6C */
 #if PSXGTE_HAVE_AVSZ3
     {x_avsz3, x_avsz3_nf, x_avsz3_pr, x_avsz3_fl}, /* 0x6D: AVSZ3 sf=0 lm=1 */
 #else
@@ -6400,24 +6503,24 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x6F */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x6F */
 #if PSXGTE_HAVE_RTPT
     {x_rtpt, x_rtpt_nf, x_rtpt_pr, x_rtpt_fl}, /* 0x70: RTPT sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x71 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x72 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x73 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x74 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x75 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x76 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x77 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x78 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x79 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x7A */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x7B */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x7C */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x71 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x72 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x73 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x74 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x75 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x76 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x77 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x78 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x79 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x7A */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x7B */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x7C */
 #if PSXGTE_HAVE_GPF
     {x_gpf, x_gpf_nf, x_gpf_pr, x_gpf_fl}, /* 0x7D: GPF sf=0 lm=1 */
 #else
@@ -6443,28 +6546,28 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x82 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x83 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x84 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x85 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x82 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x83 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x84 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x85 */
 #if PSXGTE_HAVE_NCLIP
     {x_nclip, x_nclip_nf, x_nclip_pr, x_nclip_fl}, /* 0x86: NCLIP sf=1 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x87 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x88 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x89 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x8A */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x8B */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x87 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x88 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x89 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8A */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8B */
 #if PSXGTE_HAVE_OP
     {x_op, x_op_nf, x_op_pr, x_op_fl}, /* 0x8C: OP sf=1 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x8D */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x8E */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x8F */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8D */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8E */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8F */
 #if PSXGTE_HAVE_DPCS
     {x_dpcs, x_dpcs_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x90: DPCS sf=1 lm=0 */
 #else
@@ -6490,15 +6593,15 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x95 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x95 */
 #if PSXGTE_HAVE_NCDT
     {x_ncdt, x_ncdt_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x96: NCDT sf=1 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x97 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x98 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x99 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x97 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x98 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x99 */
 #if PSXGTE_HAVE_DCPL
     {x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x9A: DCPL sf=1 lm=0 */
 #else
@@ -6514,25 +6617,25 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x9D */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9D */
 #if PSXGTE_HAVE_NCS
     {x_ncs, x_ncs_nf, x_ncs_pr, x_ncs_fl}, /* 0x9E: NCS sf=1 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0x9F */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9F */
 #if PSXGTE_HAVE_NCT
     {x_nct, x_nct_nf, x_nct_pr, x_nct_fl}, /* 0xA0: NCT sf=1 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xA1 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xA2 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xA3 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xA4 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xA5 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xA6 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xA7 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA1 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA2 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA3 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA4 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA5 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA6 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA7 */
 #if PSXGTE_HAVE_SQR
     {x_sqr, x_sqr_nf, x_sqr_pr, x_sqr_fl}, /* 0xA8: SQR sf=1 lm=0 */
 #else
@@ -6548,8 +6651,8 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xAB */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xAC */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xAB */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xAC */
 #if PSXGTE_HAVE_AVSZ3
     {x_avsz3, x_avsz3_nf, x_avsz3_pr, x_avsz3_fl}, /* 0xAD: AVSZ3 sf=1 lm=0 */
 #else
@@ -6560,24 +6663,24 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xAF */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xAF */
 #if PSXGTE_HAVE_RTPT
     {x_rtpt, x_rtpt_nf, x_rtpt_pr, x_rtpt_fl}, /* 0xB0: RTPT sf=1 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xB1 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xB2 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xB3 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xB4 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xB5 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xB6 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xB7 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xB8 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xB9 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xBA */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xBB */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xBC */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB1 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB2 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB3 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB4 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB5 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB6 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB7 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB8 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB9 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xBA */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xBB */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xBC */
 #if PSXGTE_HAVE_GPF
     {x_gpf, x_gpf_nf, x_gpf_pr, x_gpf_fl}, /* 0xBD: GPF sf=1 lm=0 */
 #else
@@ -6603,28 +6706,28 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xC2 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xC3 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xC4 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xC5 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC2 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC3 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC4 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC5 */
 #if PSXGTE_HAVE_NCLIP
     {x_nclip, x_nclip_nf, x_nclip_pr, x_nclip_fl}, /* 0xC6: NCLIP sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xC7 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xC8 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xC9 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xCA */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xCB */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC7 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC8 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC9 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCA */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCB */
 #if PSXGTE_HAVE_OP
     {x_op, x_op_nf, x_op_pr, x_op_fl}, /* 0xCC: OP sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xCD */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xCE */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xCF */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCD */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCE */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCF */
 #if PSXGTE_HAVE_DPCS
     {x_dpcs, x_dpcs_nf, x_dpcs_pr, x_dpcs_fl}, /* 0xD0: DPCS sf=1 lm=1 */
 #else
@@ -6650,15 +6753,15 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xD5 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD5 */
 #if PSXGTE_HAVE_NCDT
     {x_ncdt, x_ncdt_nf, x_ncdt_pr, x_ncdt_fl}, /* 0xD6: NCDT sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xD7 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xD8 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xD9 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD7 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD8 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD9 */
 #if PSXGTE_HAVE_DCPL
     {x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl}, /* 0xDA: DCPL sf=1 lm=1 */
 #else
@@ -6674,25 +6777,25 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xDD */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDD */
 #if PSXGTE_HAVE_NCS
     {x_ncs, x_ncs_nf, x_ncs_pr, x_ncs_fl}, /* 0xDE: NCS sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xDF */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDF */
 #if PSXGTE_HAVE_NCT
     {x_nct, x_nct_nf, x_nct_pr, x_nct_fl}, /* 0xE0: NCT sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xE1 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xE2 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xE3 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xE4 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xE5 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xE6 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xE7 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE1 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE2 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE3 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE4 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE5 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE6 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE7 */
 #if PSXGTE_HAVE_SQR
     {x_sqr, x_sqr_nf, x_sqr_pr, x_sqr_fl}, /* 0xE8: SQR sf=1 lm=1 */
 #else
@@ -6708,8 +6811,8 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xEB */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xEC */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xEB */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xEC */
 #if PSXGTE_HAVE_AVSZ3
     {x_avsz3, x_avsz3_nf, x_avsz3_pr, x_avsz3_fl}, /* 0xED: AVSZ3 sf=1 lm=1 */
 #else
@@ -6720,24 +6823,24 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xEF */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xEF */
 #if PSXGTE_HAVE_RTPT
     {x_rtpt, x_rtpt_nf, x_rtpt_pr, x_rtpt_fl}, /* 0xF0: RTPT sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xF1 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xF2 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xF3 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xF4 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xF5 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xF6 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xF7 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xF8 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xF9 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xFA */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xFB */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown}, /* 0xFC */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF1 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF2 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF3 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF4 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF5 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF6 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF7 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF8 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF9 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xFA */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xFB */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xFC */
 #if PSXGTE_HAVE_GPF
     {x_gpf, x_gpf_nf, x_gpf_pr, x_gpf_fl}, /* 0xFD: GPF sf=1 lm=1 */
 #else
@@ -6769,28 +6872,28 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x02 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x03 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x04 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x05 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x02 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x03 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x04 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x05 */
 #if PSXGTE_HAVE_NCLIP
     {d_nclip_s00, d_nclip_s00_nf, d_nclip_pr, d_nclip_fl}, /* 0x06: NCLIP sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x07 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x08 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x09 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x0A */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x0B */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x07 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x08 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x09 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x0A */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x0B */
 #if PSXGTE_HAVE_OP
     {d_op_s00, d_op_s00_nf, d_op_pr, d_op_fl}, /* 0x0C: OP sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x0D */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x0E */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x0F */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x0D */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x0E */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x0F */
 #if PSXGTE_HAVE_DPCS
     {d_dpcs_s00, d_dpcs_s00_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x10: DPCS sf=0 lm=0 */
 #else
@@ -6816,15 +6919,15 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x15 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x15 */
 #if PSXGTE_HAVE_NCDT
     {d_ncdt_s00, d_ncdt_s00_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x16: NCDT sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x17 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x18 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x19 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x17 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x18 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x19 */
 #if PSXGTE_HAVE_DCPL
     {d_dcpl_s00, d_dcpl_s00_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x1A: DCPL sf=0 lm=0 */
 #else
@@ -6840,25 +6943,25 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x1D */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x1D */
 #if PSXGTE_HAVE_NCS
     {d_ncs_s00, d_ncs_s00_nf, d_ncs_pr, d_ncs_fl}, /* 0x1E: NCS sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x1F */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x1F */
 #if PSXGTE_HAVE_NCT
     {d_nct_s00, d_nct_s00_nf, d_nct_pr, d_nct_fl}, /* 0x20: NCT sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x21 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x22 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x23 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x24 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x25 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x26 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x27 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x21 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x22 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x23 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x24 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x25 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x26 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x27 */
 #if PSXGTE_HAVE_SQR
     {d_sqr_s00, d_sqr_s00_nf, d_sqr_pr, d_sqr_fl}, /* 0x28: SQR sf=0 lm=0 */
 #else
@@ -6874,8 +6977,8 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x2B */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x2C */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x2B */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x2C */
 #if PSXGTE_HAVE_AVSZ3
     {d_avsz3_s00, d_avsz3_s00_nf, d_avsz3_pr, d_avsz3_fl}, /* 0x2D: AVSZ3 sf=0 lm=0 */
 #else
@@ -6886,24 +6989,24 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x2F */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x2F */
 #if PSXGTE_HAVE_RTPT
     {d_rtpt_s00, d_rtpt_s00_nf, d_rtpt_pr, d_rtpt_fl}, /* 0x30: RTPT sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x31 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x32 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x33 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x34 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x35 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x36 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x37 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x38 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x39 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x3A */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x3B */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x3C */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x31 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x32 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x33 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x34 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x35 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x36 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x37 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x38 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x39 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x3A */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x3B */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x3C */
 #if PSXGTE_HAVE_GPF
     {d_gpf_s00, d_gpf_s00_nf, d_gpf_pr, d_gpf_fl}, /* 0x3D: GPF sf=0 lm=0 */
 #else
@@ -6929,28 +7032,28 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x42 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x43 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x44 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x45 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x42 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x43 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x44 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x45 */
 #if PSXGTE_HAVE_NCLIP
     {d_nclip_s01, d_nclip_s01_nf, d_nclip_pr, d_nclip_fl}, /* 0x46: NCLIP sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x47 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x48 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x49 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x4A */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x4B */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x47 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x48 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x49 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x4A */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x4B */
 #if PSXGTE_HAVE_OP
     {d_op_s01, d_op_s01_nf, d_op_pr, d_op_fl}, /* 0x4C: OP sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x4D */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x4E */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x4F */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x4D */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x4E */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x4F */
 #if PSXGTE_HAVE_DPCS
     {d_dpcs_s01, d_dpcs_s01_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x50: DPCS sf=0 lm=1 */
 #else
@@ -6976,15 +7079,15 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x55 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x55 */
 #if PSXGTE_HAVE_NCDT
     {d_ncdt_s01, d_ncdt_s01_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x56: NCDT sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x57 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x58 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x59 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x57 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x58 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x59 */
 #if PSXGTE_HAVE_DCPL
     {d_dcpl_s01, d_dcpl_s01_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x5A: DCPL sf=0 lm=1 */
 #else
@@ -7000,25 +7103,25 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x5D */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x5D */
 #if PSXGTE_HAVE_NCS
     {d_ncs_s01, d_ncs_s01_nf, d_ncs_pr, d_ncs_fl}, /* 0x5E: NCS sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x5F */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x5F */
 #if PSXGTE_HAVE_NCT
     {d_nct_s01, d_nct_s01_nf, d_nct_pr, d_nct_fl}, /* 0x60: NCT sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x61 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x62 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x63 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x64 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x65 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x66 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x67 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x61 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x62 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x63 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x64 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x65 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x66 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x67 */
 #if PSXGTE_HAVE_SQR
     {d_sqr_s01, d_sqr_s01_nf, d_sqr_pr, d_sqr_fl}, /* 0x68: SQR sf=0 lm=1 */
 #else
@@ -7034,8 +7137,8 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x6B */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x6C */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x6B */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x6C */
 #if PSXGTE_HAVE_AVSZ3
     {d_avsz3_s01, d_avsz3_s01_nf, d_avsz3_pr, d_avsz3_fl}, /* 0x6D: AVSZ3 sf=0 lm=1 */
 #else
@@ -7046,24 +7149,24 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x6F */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x6F */
 #if PSXGTE_HAVE_RTPT
     {d_rtpt_s01, d_rtpt_s01_nf, d_rtpt_pr, d_rtpt_fl}, /* 0x70: RTPT sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x71 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x72 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x73 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x74 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x75 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x76 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x77 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x78 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x79 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x7A */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x7B */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x7C */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x71 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x72 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x73 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x74 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x75 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x76 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x77 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x78 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x79 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x7A */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x7B */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x7C */
 #if PSXGTE_HAVE_GPF
     {d_gpf_s01, d_gpf_s01_nf, d_gpf_pr, d_gpf_fl}, /* 0x7D: GPF sf=0 lm=1 */
 #else
@@ -7089,28 +7192,28 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x82 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x83 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x84 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x85 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x82 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x83 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x84 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x85 */
 #if PSXGTE_HAVE_NCLIP
     {d_nclip_s10, d_nclip_s10_nf, d_nclip_pr, d_nclip_fl}, /* 0x86: NCLIP sf=1 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x87 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x88 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x89 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x8A */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x8B */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x87 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x88 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x89 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x8A */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x8B */
 #if PSXGTE_HAVE_OP
     {d_op_s10, d_op_s10_nf, d_op_pr, d_op_fl}, /* 0x8C: OP sf=1 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x8D */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x8E */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x8F */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x8D */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x8E */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x8F */
 #if PSXGTE_HAVE_DPCS
     {d_dpcs_s10, d_dpcs_s10_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x90: DPCS sf=1 lm=0 */
 #else
@@ -7136,15 +7239,15 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x95 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x95 */
 #if PSXGTE_HAVE_NCDT
     {d_ncdt_s10, d_ncdt_s10_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x96: NCDT sf=1 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x97 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x98 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x99 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x97 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x98 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x99 */
 #if PSXGTE_HAVE_DCPL
     {d_dcpl_s10, d_dcpl_s10_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x9A: DCPL sf=1 lm=0 */
 #else
@@ -7160,25 +7263,25 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x9D */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x9D */
 #if PSXGTE_HAVE_NCS
     {d_ncs_s10, d_ncs_s10_nf, d_ncs_pr, d_ncs_fl}, /* 0x9E: NCS sf=1 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x9F */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x9F */
 #if PSXGTE_HAVE_NCT
     {d_nct_s10, d_nct_s10_nf, d_nct_pr, d_nct_fl}, /* 0xA0: NCT sf=1 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xA1 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xA2 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xA3 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xA4 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xA5 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xA6 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xA7 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA1 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA2 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA3 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA4 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA5 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA6 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA7 */
 #if PSXGTE_HAVE_SQR
     {d_sqr_s10, d_sqr_s10_nf, d_sqr_pr, d_sqr_fl}, /* 0xA8: SQR sf=1 lm=0 */
 #else
@@ -7194,8 +7297,8 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xAB */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xAC */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xAB */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xAC */
 #if PSXGTE_HAVE_AVSZ3
     {d_avsz3_s10, d_avsz3_s10_nf, d_avsz3_pr, d_avsz3_fl}, /* 0xAD: AVSZ3 sf=1 lm=0 */
 #else
@@ -7206,24 +7309,24 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xAF */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xAF */
 #if PSXGTE_HAVE_RTPT
     {d_rtpt_s10, d_rtpt_s10_nf, d_rtpt_pr, d_rtpt_fl}, /* 0xB0: RTPT sf=1 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xB1 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xB2 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xB3 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xB4 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xB5 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xB6 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xB7 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xB8 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xB9 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xBA */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xBB */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xBC */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB1 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB2 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB3 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB4 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB5 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB6 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB7 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB8 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB9 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xBA */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xBB */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xBC */
 #if PSXGTE_HAVE_GPF
     {d_gpf_s10, d_gpf_s10_nf, d_gpf_pr, d_gpf_fl}, /* 0xBD: GPF sf=1 lm=0 */
 #else
@@ -7249,28 +7352,28 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xC2 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xC3 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xC4 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xC5 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC2 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC3 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC4 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC5 */
 #if PSXGTE_HAVE_NCLIP
     {d_nclip_s11, d_nclip_s11_nf, d_nclip_pr, d_nclip_fl}, /* 0xC6: NCLIP sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xC7 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xC8 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xC9 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xCA */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xCB */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC7 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC8 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC9 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xCA */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xCB */
 #if PSXGTE_HAVE_OP
     {d_op_s11, d_op_s11_nf, d_op_pr, d_op_fl}, /* 0xCC: OP sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xCD */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xCE */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xCF */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xCD */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xCE */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xCF */
 #if PSXGTE_HAVE_DPCS
     {d_dpcs_s11, d_dpcs_s11_nf, d_dpcs_pr, d_dpcs_fl}, /* 0xD0: DPCS sf=1 lm=1 */
 #else
@@ -7296,15 +7399,15 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xD5 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD5 */
 #if PSXGTE_HAVE_NCDT
     {d_ncdt_s11, d_ncdt_s11_nf, d_ncdt_pr, d_ncdt_fl}, /* 0xD6: NCDT sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xD7 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xD8 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xD9 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD7 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD8 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD9 */
 #if PSXGTE_HAVE_DCPL
     {d_dcpl_s11, d_dcpl_s11_nf, d_dcpl_pr, d_dcpl_fl}, /* 0xDA: DCPL sf=1 lm=1 */
 #else
@@ -7320,25 +7423,25 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xDD */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xDD */
 #if PSXGTE_HAVE_NCS
     {d_ncs_s11, d_ncs_s11_nf, d_ncs_pr, d_ncs_fl}, /* 0xDE: NCS sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xDF */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xDF */
 #if PSXGTE_HAVE_NCT
     {d_nct_s11, d_nct_s11_nf, d_nct_pr, d_nct_fl}, /* 0xE0: NCT sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xE1 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xE2 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xE3 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xE4 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xE5 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xE6 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xE7 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE1 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE2 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE3 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE4 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE5 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE6 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE7 */
 #if PSXGTE_HAVE_SQR
     {d_sqr_s11, d_sqr_s11_nf, d_sqr_pr, d_sqr_fl}, /* 0xE8: SQR sf=1 lm=1 */
 #else
@@ -7354,8 +7457,8 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xEB */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xEC */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xEB */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xEC */
 #if PSXGTE_HAVE_AVSZ3
     {d_avsz3_s11, d_avsz3_s11_nf, d_avsz3_pr, d_avsz3_fl}, /* 0xED: AVSZ3 sf=1 lm=1 */
 #else
@@ -7366,24 +7469,24 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xEF */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xEF */
 #if PSXGTE_HAVE_RTPT
     {d_rtpt_s11, d_rtpt_s11_nf, d_rtpt_pr, d_rtpt_fl}, /* 0xF0: RTPT sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xF1 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xF2 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xF3 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xF4 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xF5 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xF6 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xF7 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xF8 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xF9 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xFA */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xFB */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xFC */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF1 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF2 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF3 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF4 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF5 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF6 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF7 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF8 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF9 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xFA */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xFB */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xFC */
 #if PSXGTE_HAVE_GPF
     {d_gpf_s11, d_gpf_s11_nf, d_gpf_pr, d_gpf_fl}, /* 0xFD: GPF sf=1 lm=1 */
 #else
@@ -7410,28 +7513,28 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x02 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x03 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x04 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x05 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x02 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x03 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x04 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x05 */
 #if PSXGTE_HAVE_NCLIP
     {d_nclip, d_nclip_nf, d_nclip_pr, d_nclip_fl}, /* 0x06: NCLIP sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x07 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x08 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x09 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x0A */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x0B */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x07 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x08 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x09 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x0A */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x0B */
 #if PSXGTE_HAVE_OP
     {d_op, d_op_nf, d_op_pr, d_op_fl}, /* 0x0C: OP sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x0D */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x0E */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x0F */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x0D */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x0E */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x0F */
 #if PSXGTE_HAVE_DPCS
     {d_dpcs, d_dpcs_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x10: DPCS sf=0 lm=0 */
 #else
@@ -7457,15 +7560,15 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x15 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x15 */
 #if PSXGTE_HAVE_NCDT
     {d_ncdt, d_ncdt_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x16: NCDT sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x17 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x18 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x19 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x17 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x18 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x19 */
 #if PSXGTE_HAVE_DCPL
     {d_dcpl, d_dcpl_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x1A: DCPL sf=0 lm=0 */
 #else
@@ -7481,25 +7584,25 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x1D */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x1D */
 #if PSXGTE_HAVE_NCS
     {d_ncs, d_ncs_nf, d_ncs_pr, d_ncs_fl}, /* 0x1E: NCS sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x1F */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x1F */
 #if PSXGTE_HAVE_NCT
     {d_nct, d_nct_nf, d_nct_pr, d_nct_fl}, /* 0x20: NCT sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x21 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x22 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x23 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x24 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x25 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x26 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x27 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x21 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x22 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x23 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x24 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x25 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x26 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x27 */
 #if PSXGTE_HAVE_SQR
     {d_sqr, d_sqr_nf, d_sqr_pr, d_sqr_fl}, /* 0x28: SQR sf=0 lm=0 */
 #else
@@ -7515,8 +7618,8 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x2B */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x2C */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x2B */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x2C */
 #if PSXGTE_HAVE_AVSZ3
     {d_avsz3, d_avsz3_nf, d_avsz3_pr, d_avsz3_fl}, /* 0x2D: AVSZ3 sf=0 lm=0 */
 #else
@@ -7527,24 +7630,24 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x2F */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x2F */
 #if PSXGTE_HAVE_RTPT
     {d_rtpt, d_rtpt_nf, d_rtpt_pr, d_rtpt_fl}, /* 0x30: RTPT sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x31 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x32 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x33 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x34 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x35 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x36 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x37 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x38 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x39 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x3A */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x3B */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x3C */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x31 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x32 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x33 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x34 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x35 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x36 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x37 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x38 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x39 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x3A */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x3B */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x3C */
 #if PSXGTE_HAVE_GPF
     {d_gpf, d_gpf_nf, d_gpf_pr, d_gpf_fl}, /* 0x3D: GPF sf=0 lm=0 */
 #else
@@ -7570,28 +7673,28 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x42 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x43 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x44 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x45 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x42 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x43 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x44 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x45 */
 #if PSXGTE_HAVE_NCLIP
     {d_nclip, d_nclip_nf, d_nclip_pr, d_nclip_fl}, /* 0x46: NCLIP sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x47 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x48 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x49 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x4A */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x4B */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x47 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x48 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x49 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x4A */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x4B */
 #if PSXGTE_HAVE_OP
     {d_op, d_op_nf, d_op_pr, d_op_fl}, /* 0x4C: OP sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x4D */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x4E */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x4F */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x4D */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x4E */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x4F */
 #if PSXGTE_HAVE_DPCS
     {d_dpcs, d_dpcs_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x50: DPCS sf=0 lm=1 */
 #else
@@ -7617,15 +7720,15 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x55 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x55 */
 #if PSXGTE_HAVE_NCDT
     {d_ncdt, d_ncdt_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x56: NCDT sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x57 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x58 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x59 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x57 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x58 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x59 */
 #if PSXGTE_HAVE_DCPL
     {d_dcpl, d_dcpl_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x5A: DCPL sf=0 lm=1 */
 #else
@@ -7641,25 +7744,25 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x5D */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x5D */
 #if PSXGTE_HAVE_NCS
     {d_ncs, d_ncs_nf, d_ncs_pr, d_ncs_fl}, /* 0x5E: NCS sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x5F */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x5F */
 #if PSXGTE_HAVE_NCT
     {d_nct, d_nct_nf, d_nct_pr, d_nct_fl}, /* 0x60: NCT sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x61 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x62 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x63 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x64 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x65 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x66 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x67 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x61 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x62 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x63 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x64 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x65 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x66 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x67 */
 #if PSXGTE_HAVE_SQR
     {d_sqr, d_sqr_nf, d_sqr_pr, d_sqr_fl}, /* 0x68: SQR sf=0 lm=1 */
 #else
@@ -7675,8 +7778,8 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x6B */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x6C */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x6B */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x6C */
 #if PSXGTE_HAVE_AVSZ3
     {d_avsz3, d_avsz3_nf, d_avsz3_pr, d_avsz3_fl}, /* 0x6D: AVSZ3 sf=0 lm=1 */
 #else
@@ -7687,24 +7790,24 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x6F */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x6F */
 #if PSXGTE_HAVE_RTPT
     {d_rtpt, d_rtpt_nf, d_rtpt_pr, d_rtpt_fl}, /* 0x70: RTPT sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x71 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x72 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x73 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x74 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x75 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x76 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x77 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x78 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x79 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x7A */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x7B */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x7C */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x71 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x72 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x73 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x74 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x75 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x76 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x77 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x78 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x79 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x7A */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x7B */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x7C */
 #if PSXGTE_HAVE_GPF
     {d_gpf, d_gpf_nf, d_gpf_pr, d_gpf_fl}, /* 0x7D: GPF sf=0 lm=1 */
 #else
@@ -7730,28 +7833,28 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x82 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x83 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x84 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x85 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x82 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x83 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x84 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x85 */
 #if PSXGTE_HAVE_NCLIP
     {d_nclip, d_nclip_nf, d_nclip_pr, d_nclip_fl}, /* 0x86: NCLIP sf=1 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x87 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x88 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x89 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x8A */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x8B */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x87 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x88 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x89 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x8A */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x8B */
 #if PSXGTE_HAVE_OP
     {d_op, d_op_nf, d_op_pr, d_op_fl}, /* 0x8C: OP sf=1 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x8D */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x8E */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x8F */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x8D */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x8E */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x8F */
 #if PSXGTE_HAVE_DPCS
     {d_dpcs, d_dpcs_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x90: DPCS sf=1 lm=0 */
 #else
@@ -7777,15 +7880,15 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x95 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x95 */
 #if PSXGTE_HAVE_NCDT
     {d_ncdt, d_ncdt_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x96: NCDT sf=1 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x97 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x98 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x99 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x97 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x98 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x99 */
 #if PSXGTE_HAVE_DCPL
     {d_dcpl, d_dcpl_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x9A: DCPL sf=1 lm=0 */
 #else
@@ -7801,25 +7904,25 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x9D */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x9D */
 #if PSXGTE_HAVE_NCS
     {d_ncs, d_ncs_nf, d_ncs_pr, d_ncs_fl}, /* 0x9E: NCS sf=1 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0x9F */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x9F */
 #if PSXGTE_HAVE_NCT
     {d_nct, d_nct_nf, d_nct_pr, d_nct_fl}, /* 0xA0: NCT sf=1 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xA1 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xA2 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xA3 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xA4 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xA5 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xA6 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xA7 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA1 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA2 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA3 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA4 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA5 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA6 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA7 */
 #if PSXGTE_HAVE_SQR
     {d_sqr, d_sqr_nf, d_sqr_pr, d_sqr_fl}, /* 0xA8: SQR sf=1 lm=0 */
 #else
@@ -7835,8 +7938,8 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xAB */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xAC */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xAB */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xAC */
 #if PSXGTE_HAVE_AVSZ3
     {d_avsz3, d_avsz3_nf, d_avsz3_pr, d_avsz3_fl}, /* 0xAD: AVSZ3 sf=1 lm=0 */
 #else
@@ -7847,24 +7950,24 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xAF */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xAF */
 #if PSXGTE_HAVE_RTPT
     {d_rtpt, d_rtpt_nf, d_rtpt_pr, d_rtpt_fl}, /* 0xB0: RTPT sf=1 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xB1 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xB2 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xB3 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xB4 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xB5 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xB6 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xB7 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xB8 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xB9 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xBA */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xBB */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xBC */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB1 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB2 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB3 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB4 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB5 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB6 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB7 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB8 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB9 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xBA */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xBB */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xBC */
 #if PSXGTE_HAVE_GPF
     {d_gpf, d_gpf_nf, d_gpf_pr, d_gpf_fl}, /* 0xBD: GPF sf=1 lm=0 */
 #else
@@ -7890,28 +7993,28 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xC2 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xC3 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xC4 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xC5 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC2 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC3 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC4 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC5 */
 #if PSXGTE_HAVE_NCLIP
     {d_nclip, d_nclip_nf, d_nclip_pr, d_nclip_fl}, /* 0xC6: NCLIP sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xC7 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xC8 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xC9 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xCA */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xCB */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC7 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC8 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC9 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xCA */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xCB */
 #if PSXGTE_HAVE_OP
     {d_op, d_op_nf, d_op_pr, d_op_fl}, /* 0xCC: OP sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xCD */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xCE */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xCF */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xCD */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xCE */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xCF */
 #if PSXGTE_HAVE_DPCS
     {d_dpcs, d_dpcs_nf, d_dpcs_pr, d_dpcs_fl}, /* 0xD0: DPCS sf=1 lm=1 */
 #else
@@ -7937,15 +8040,15 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xD5 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD5 */
 #if PSXGTE_HAVE_NCDT
     {d_ncdt, d_ncdt_nf, d_ncdt_pr, d_ncdt_fl}, /* 0xD6: NCDT sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xD7 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xD8 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xD9 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD7 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD8 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD9 */
 #if PSXGTE_HAVE_DCPL
     {d_dcpl, d_dcpl_nf, d_dcpl_pr, d_dcpl_fl}, /* 0xDA: DCPL sf=1 lm=1 */
 #else
@@ -7961,25 +8064,25 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xDD */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xDD */
 #if PSXGTE_HAVE_NCS
     {d_ncs, d_ncs_nf, d_ncs_pr, d_ncs_fl}, /* 0xDE: NCS sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xDF */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xDF */
 #if PSXGTE_HAVE_NCT
     {d_nct, d_nct_nf, d_nct_pr, d_nct_fl}, /* 0xE0: NCT sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xE1 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xE2 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xE3 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xE4 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xE5 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xE6 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xE7 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE1 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE2 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE3 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE4 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE5 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE6 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE7 */
 #if PSXGTE_HAVE_SQR
     {d_sqr, d_sqr_nf, d_sqr_pr, d_sqr_fl}, /* 0xE8: SQR sf=1 lm=1 */
 #else
@@ -7995,8 +8098,8 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xEB */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xEC */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xEB */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xEC */
 #if PSXGTE_HAVE_AVSZ3
     {d_avsz3, d_avsz3_nf, d_avsz3_pr, d_avsz3_fl}, /* 0xED: AVSZ3 sf=1 lm=1 */
 #else
@@ -8007,24 +8110,24 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xEF */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xEF */
 #if PSXGTE_HAVE_RTPT
     {d_rtpt, d_rtpt_nf, d_rtpt_pr, d_rtpt_fl}, /* 0xF0: RTPT sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xF1 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xF2 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xF3 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xF4 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xF5 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xF6 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xF7 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xF8 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xF9 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xFA */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xFB */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown}, /* 0xFC */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF1 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF2 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF3 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF4 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF5 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF6 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF7 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF8 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF9 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xFA */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xFB */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xFC */
 #if PSXGTE_HAVE_GPF
     {d_gpf, d_gpf_nf, d_gpf_pr, d_gpf_fl}, /* 0xFD: GPF sf=1 lm=1 */
 #else
@@ -8380,110 +8483,112 @@ PSXGTE_INTERNAL const uint64_t psxgte_i_field_reads[64] = {
     0x0000000600000F40ULL, /* mx=3 v=3 cv=3 */
 };
 
-/* Lane-batch shape by opcode (BATCH_SHAPE_*), -1 for none or not built. */
+/* Lane-batch shape by opcode (BATCH_SHAPE_*): BATCH_SHAPE_NONE for none,
+ * BATCH_SHAPE_NOT_BUILT for a command with a shape that is left out. */
 PSXGTE_INTERNAL const int8_t psxgte_i_batch_shape[64] = {
-    -1, /* 0x00 */
-    -1, /* 0x01 */
-    -1, /* 0x02 */
-    -1, /* 0x03 */
-    -1, /* 0x04 */
-    -1, /* 0x05 */
-    -1, /* 0x06 */
-    -1, /* 0x07 */
-    -1, /* 0x08 */
-    -1, /* 0x09 */
-    -1, /* 0x0A */
-    -1, /* 0x0B */
-    -1, /* 0x0C */
-    -1, /* 0x0D */
-    -1, /* 0x0E */
-    -1, /* 0x0F */
-    -1, /* 0x10 */
-    -1, /* 0x11 */
-    -1, /* 0x12 */
+    BATCH_SHAPE_NONE, /* 0x00 */
+    BATCH_SHAPE_NONE, /* 0x01 */
+    BATCH_SHAPE_NONE, /* 0x02 */
+    BATCH_SHAPE_NONE, /* 0x03 */
+    BATCH_SHAPE_NONE, /* 0x04 */
+    BATCH_SHAPE_NONE, /* 0x05 */
+    BATCH_SHAPE_NONE, /* 0x06 */
+    BATCH_SHAPE_NONE, /* 0x07 */
+    BATCH_SHAPE_NONE, /* 0x08 */
+    BATCH_SHAPE_NONE, /* 0x09 */
+    BATCH_SHAPE_NONE, /* 0x0A */
+    BATCH_SHAPE_NONE, /* 0x0B */
+    BATCH_SHAPE_NONE, /* 0x0C */
+    BATCH_SHAPE_NONE, /* 0x0D */
+    BATCH_SHAPE_NONE, /* 0x0E */
+    BATCH_SHAPE_NONE, /* 0x0F */
+    BATCH_SHAPE_NONE, /* 0x10 */
+    BATCH_SHAPE_NONE, /* 0x11 */
+    BATCH_SHAPE_NONE, /* 0x12 */
 #if PSXGTE_HAVE_NCDS
     BATCH_SHAPE_NCD1, /* 0x13 NCDS */
 #else
-    -1,
+    BATCH_SHAPE_NOT_BUILT,
 #endif
 #if PSXGTE_HAVE_CDP
     BATCH_SHAPE_IRD, /* 0x14 CDP */
 #else
-    -1,
+    BATCH_SHAPE_NOT_BUILT,
 #endif
-    -1, /* 0x15 */
+    BATCH_SHAPE_NONE, /* 0x15 */
 #if PSXGTE_HAVE_NCDT
     BATCH_SHAPE_NCD3, /* 0x16 NCDT */
 #else
-    -1,
+    BATCH_SHAPE_NOT_BUILT,
 #endif
-    -1, /* 0x17 */
-    -1, /* 0x18 */
-    -1, /* 0x19 */
-    -1, /* 0x1A */
+    BATCH_SHAPE_NONE, /* 0x17 */
+    BATCH_SHAPE_NONE, /* 0x18 */
+    BATCH_SHAPE_NONE, /* 0x19 */
+    BATCH_SHAPE_NONE, /* 0x1A */
 #if PSXGTE_HAVE_NCCS
     BATCH_SHAPE_NCC1, /* 0x1B NCCS */
 #else
-    -1,
+    BATCH_SHAPE_NOT_BUILT,
 #endif
 #if PSXGTE_HAVE_CC
     BATCH_SHAPE_IRC, /* 0x1C CC */
 #else
-    -1,
+    BATCH_SHAPE_NOT_BUILT,
 #endif
-    -1, /* 0x1D */
+    BATCH_SHAPE_NONE, /* 0x1D */
 #if PSXGTE_HAVE_NCS
     BATCH_SHAPE_NC1, /* 0x1E NCS */
 #else
-    -1,
+    BATCH_SHAPE_NOT_BUILT,
 #endif
-    -1, /* 0x1F */
+    BATCH_SHAPE_NONE, /* 0x1F */
 #if PSXGTE_HAVE_NCT
     BATCH_SHAPE_NC3, /* 0x20 NCT */
 #else
-    -1,
+    BATCH_SHAPE_NOT_BUILT,
 #endif
-    -1, /* 0x21 */
-    -1, /* 0x22 */
-    -1, /* 0x23 */
-    -1, /* 0x24 */
-    -1, /* 0x25 */
-    -1, /* 0x26 */
-    -1, /* 0x27 */
-    -1, /* 0x28 */
-    -1, /* 0x29 */
-    -1, /* 0x2A */
-    -1, /* 0x2B */
-    -1, /* 0x2C */
-    -1, /* 0x2D */
-    -1, /* 0x2E */
-    -1, /* 0x2F */
+    BATCH_SHAPE_NONE, /* 0x21 */
+    BATCH_SHAPE_NONE, /* 0x22 */
+    BATCH_SHAPE_NONE, /* 0x23 */
+    BATCH_SHAPE_NONE, /* 0x24 */
+    BATCH_SHAPE_NONE, /* 0x25 */
+    BATCH_SHAPE_NONE, /* 0x26 */
+    BATCH_SHAPE_NONE, /* 0x27 */
+    BATCH_SHAPE_NONE, /* 0x28 */
+    BATCH_SHAPE_NONE, /* 0x29 */
+    BATCH_SHAPE_NONE, /* 0x2A */
+    BATCH_SHAPE_NONE, /* 0x2B */
+    BATCH_SHAPE_NONE, /* 0x2C */
+    BATCH_SHAPE_NONE, /* 0x2D */
+    BATCH_SHAPE_NONE, /* 0x2E */
+    BATCH_SHAPE_NONE, /* 0x2F */
 #if PSXGTE_HAVE_RTPT
     BATCH_SHAPE_TRI, /* 0x30 RTPT */
 #else
-    -1,
+    BATCH_SHAPE_NOT_BUILT,
 #endif
-    -1, /* 0x31 */
-    -1, /* 0x32 */
-    -1, /* 0x33 */
-    -1, /* 0x34 */
-    -1, /* 0x35 */
-    -1, /* 0x36 */
-    -1, /* 0x37 */
-    -1, /* 0x38 */
-    -1, /* 0x39 */
-    -1, /* 0x3A */
-    -1, /* 0x3B */
-    -1, /* 0x3C */
-    -1, /* 0x3D */
-    -1, /* 0x3E */
+    BATCH_SHAPE_NONE, /* 0x31 */
+    BATCH_SHAPE_NONE, /* 0x32 */
+    BATCH_SHAPE_NONE, /* 0x33 */
+    BATCH_SHAPE_NONE, /* 0x34 */
+    BATCH_SHAPE_NONE, /* 0x35 */
+    BATCH_SHAPE_NONE, /* 0x36 */
+    BATCH_SHAPE_NONE, /* 0x37 */
+    BATCH_SHAPE_NONE, /* 0x38 */
+    BATCH_SHAPE_NONE, /* 0x39 */
+    BATCH_SHAPE_NONE, /* 0x3A */
+    BATCH_SHAPE_NONE, /* 0x3B */
+    BATCH_SHAPE_NONE, /* 0x3C */
+    BATCH_SHAPE_NONE, /* 0x3D */
+    BATCH_SHAPE_NONE, /* 0x3E */
 #if PSXGTE_HAVE_NCCT
     BATCH_SHAPE_NCC3, /* 0x3F NCCT */
 #else
-    -1,
+    BATCH_SHAPE_NOT_BUILT,
 #endif
 };
 
+#if PSXGTE_I_LANES && !PSXGTE_I_NEON && (PSXGTE_HAVE_MVMVA || PSXGTE_HAVE_NCS || PSXGTE_HAVE_NCT || PSXGTE_HAVE_NCCS || PSXGTE_HAVE_NCCT || PSXGTE_HAVE_NCDS || PSXGTE_HAVE_NCDT || PSXGTE_HAVE_CC || PSXGTE_HAVE_CDP || PSXGTE_HAVE_DCPL || PSXGTE_HAVE_DPCS || PSXGTE_HAVE_DPCT || PSXGTE_HAVE_INTPL)
 /* FLAG from the clean-lane mask of the lane helpers (x86/sse2_lanes.h,
  * vstore_flag): bits 0..2 = IR1..3 clean, bits 4..6 = R, G, B clean, 3 and 7
  * ignored. Each dirty channel sets its saturation bit (IR: 24..22, colour:
@@ -8533,6 +8638,7 @@ PSXGTE_INTERNAL const uint32_t psxgte_i_lane_flag[256] = {
     0x81000000u, 0x00000000u, 0x81C00000u, 0x80C00000u, 0x81400000u, 0x00400000u,
     0x81800000u, 0x80800000u, 0x81000000u, 0x00000000u,
 };
+#endif
 
 /* One indirect tail jump: the tier (validated when set), the opcode and
  * the sf and lm bits select the handler, which returns the cycle count. */
@@ -8561,6 +8667,10 @@ psxgte_decoded psxgte_decode(uint32_t command, psxgte_tier tier)
 #endif
     d.command = command;
     d.cycles = cycle_table[command & 0x3Fu];
+#if defined(PSXGTE_NO_FLOAT_TIER)
+    if (t == PSXGTE_TIER_FLOAT)
+        d.cycles = PSXGTE_NOT_BUILT;
+#endif
     return d;
 }
 

@@ -64,6 +64,17 @@ const char *psxgte_commands_built(void)
     return PSXGTE_COMMANDS_BUILT;
 }
 
+int psxgte_tier_built(psxgte_tier tier)
+{
+    if ((unsigned)tier >= PSXGTE_NUM_TIERS)
+        return 0;
+#if defined(PSXGTE_NO_FLOAT_TIER)
+    return tier != PSXGTE_TIER_FLOAT;
+#else
+    return 1;
+#endif
+}
+
 int psxgte_cop2(psxgte_state *s, uint32_t instruction, uint32_t *gpr)
 {
     if ((instruction >> 26) != 0x12u)

@@ -525,8 +525,10 @@ FL_FN void fl_gpf(psxgte_state *s, uint32_t cmd) { fl_gp(s, cmd, 0); }
 FL_FN void fl_gpl(psxgte_state *s, uint32_t cmd) { fl_gp(s, cmd, 1); }
 
 /* Entry points (commands_gen.c), only for the commands built
- * (PSXGTE_COMMANDS): the static bodies of the others are unused and
+ * (PSXGTE_COMMANDS), and none when the tier is left out
+ * (PSXGTE_NO_FLOAT_TIER): the static bodies of the others are unused and
  * dropped by the compiler. */
+#if !defined(PSXGTE_NO_FLOAT_TIER)
 #if PSXGTE_HAVE_RTPS
 PSXGTE_INTERNAL void psxgte_i_float_rtps(psxgte_state *s, uint32_t cmd)
 {
@@ -658,4 +660,5 @@ PSXGTE_INTERNAL void psxgte_i_float_gpl(psxgte_state *s, uint32_t cmd)
 {
     fl_gpl(s, cmd);
 }
+#endif
 #endif

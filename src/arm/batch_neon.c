@@ -14,7 +14,7 @@
  */
 #include "../batch_impl.h"
 
-#if PSXGTE_I_NEON
+#if PSXGTE_I_NEON && !defined(PSXGTE_NO_BATCH) && PSXGTE_I_LIGHT_SHAPES
 #include <arm_neon.h>
 
 /* Baseline on AArch64 (and a build-wide -mfpu=neon on ARMv7): no target
@@ -165,7 +165,8 @@ typedef int32x4_t VSH;
 #include "../batch_kernel_triangle.h"
 
 #else
-/* Never selected without NEON; present so the tables link. */
+/* No kernels (no NEON, batches left out, or no lighting command built):
+ * empty tables, which batch.c never selects. */
 PSXGTE_INTERNAL const psxgte_i_block_fn psxgte_i_batch_blocks_neon[2][BATCH_SHAPES];
 PSXGTE_INTERNAL const psxgte_i_tri_fn psxgte_i_tri_blocks_neon[2][3];
 #endif

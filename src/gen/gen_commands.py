@@ -197,7 +197,6 @@ def lane_flag_table(o, regs):
     for k in range(0, 256, 6):
         o("    " + " ".join("0x%08Xu," % lane_flag(m) for m in range(k, min(k + 6, 256))))
     o("};")
-    o()
 
 
 def generate(rows, fields, byop, regs):
@@ -242,9 +241,20 @@ def generate(rows, fields, byop, regs):
     o("    return PSXGTE_NOT_BUILT;")
     o("}")
     o()
+    o("/* The float tier of an opcode without a command: the exact tier's")
+    o(" * behaviour, unless the float tier is left out (PSXGTE_NO_FLOAT_TIER). */")
+    o("static int x_unknown_fl(psxgte_state *s, uint32_t cmd)")
+    o("{")
+    o("#if defined(PSXGTE_NO_FLOAT_TIER)")
+    o("    return psxgte_i_not_built(s, cmd);")
+    o("#else")
+    o("    return x_unknown(s, cmd);")
+    o("#endif")
+    o("}")
+    o()
     o("/* psxgte_decoded.run returns nothing: each handler of the decode table")
     o(" * is a tail jump to the psxgte_execute handler of the same index. */")
-    for h in ("x_unknown", "x_unknown_nf"):
+    for h in ("x_unknown", "x_unknown_nf", "x_unknown_fl"):
         o("static void d%s(psxgte_state *s, uint32_t cmd)" % h[1:])
         o("{")
         o("    (void)%s(s, cmd);" % h)
@@ -337,8 +347,12 @@ def generate(rows, fields, byop, regs):
         o("PSXGTE_INTERNAL void psxgte_i_float_%s(psxgte_state *s, uint32_t cmd);" % lc)
         o("static int x_%s_fl(psxgte_state *s, uint32_t cmd)" % lc)
         o("{")
+        o("#if defined(PSXGTE_NO_FLOAT_TIER)")
+        o("    return psxgte_i_not_built(s, cmd);")
+        o("#else")
         o("    psxgte_i_float_%s(s, cmd & 0x1FFFFFFu);" % lc)
         o("    return %d;" % cyc)
+        o("#endif")
         o("}")
         # decoded thunks of every psxgte_execute handler of this command
         names = []
@@ -387,7 +401,7 @@ def generate(rows, fields, byop, regs):
             block, opc = i >> 6, i & 63
             r = byop.get(opc)
             if r is None:
-                o("    {%s_unknown, %s_unknown_nf, %s_unknown, %s_unknown}, /* 0x%02X */" % (
+                o("    {%s_unknown, %s_unknown_nf, %s_unknown, %s_unknown_fl}, /* 0x%02X */" % (
                     pre, pre, pre, pre, i))
                 continue
             hs = [pre + h[1:] for h in handler_names(r, block, specialised)]
@@ -464,21 +478,27 @@ def generate(rows, fields, byop, regs):
         o("    %s, /* mx=%d v=%d cv=%d */" % (hexmask(m), mx, vs, cv))
     o("};")
     o()
-    o("/* Lane-batch shape by opcode (BATCH_SHAPE_*), -1 for none or not built. */")
+    o("/* Lane-batch shape by opcode (BATCH_SHAPE_*): BATCH_SHAPE_NONE for none,")
+    o(" * BATCH_SHAPE_NOT_BUILT for a command with a shape that is left out. */")
     o("PSXGTE_INTERNAL const int8_t psxgte_i_batch_shape[64] = {")
     for opc in range(64):
         r = byop.get(opc)
         if r is None or not r["batch"] or r["ops"][0] != opc:
-            o("    -1, /* 0x%02X */" % opc)
+            o("    BATCH_SHAPE_NONE, /* 0x%02X */" % opc)
         else:
             o("#if PSXGTE_HAVE_%s" % r["name"])
             o("    BATCH_SHAPE_%s, /* 0x%02X %s */" % (r["batch"], opc, r["name"]))
             o("#else")
-            o("    -1,")
+            o("    BATCH_SHAPE_NOT_BUILT,")
             o("#endif")
     o("};")
     o()
+    # only the x86 lane helpers read it, and only for the commands with lanes
+    lanes = " || ".join("PSXGTE_HAVE_%s" % r["name"] for r in rows if "lanes" in r["fast"])
+    o("#if PSXGTE_I_LANES && !PSXGTE_I_NEON && (%s)" % lanes)
     lane_flag_table(o, regs)
+    o("#endif")
+    o()
     o("""/* One indirect tail jump: the tier (validated when set), the opcode and
  * the sf and lm bits select the handler, which returns the cycle count. */
 int psxgte_execute(psxgte_state *s, uint32_t command)
@@ -508,6 +528,10 @@ psxgte_decoded psxgte_decode(uint32_t command, psxgte_tier tier)
             o("#endif")
     o("""    d.command = command;
     d.cycles = cycle_table[command & 0x3Fu];
+#if defined(PSXGTE_NO_FLOAT_TIER)
+    if (t == PSXGTE_TIER_FLOAT)
+        d.cycles = PSXGTE_NOT_BUILT;
+#endif
     return d;
 }
 

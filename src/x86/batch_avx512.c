@@ -8,7 +8,8 @@
  */
 #include "../batch_impl.h"
 
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__)) && !defined(PSXGTE_NO_SIMD)
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__)) && !defined(PSXGTE_NO_SIMD) && \
+    !defined(PSXGTE_NO_BATCH) && PSXGTE_I_LIGHT_SHAPES
 #include <immintrin.h>
 
 #define KTARGET __attribute__((target("avx512f,avx512bw,avx512dq")))
@@ -213,7 +214,8 @@ KFN VF VSETPS(float x)
 #include "../batch_kernel_triangle.h"
 
 #else
-/* Never selected without the CPU check; present so the tables link. */
+/* No kernels (no SIMD, batches left out, or no lighting command built):
+ * empty tables, which psxgte_i_cpu_features never lets batch.c select. */
 PSXGTE_INTERNAL const psxgte_i_block_fn psxgte_i_batch_blocks_avx512[2][BATCH_SHAPES];
 PSXGTE_INTERNAL const psxgte_i_tri_fn psxgte_i_tri_blocks_avx512[2][3];
 #endif

@@ -1,12 +1,15 @@
 /*
  * Run-time CPU feature detection for the x86 batch kernels: the one place
  * that asks the CPU what it has. Other architectures report no features
- * (their kernels, if any, are chosen at compile time).
+ * (their kernels, if any, are chosen at compile time), nor do builds without
+ * x86 kernels (PSXGTE_NO_SIMD, PSXGTE_NO_BATCH, no lighting command built),
+ * so psxgte_batch_impl_available names no instruction set there.
  * SPDX-License-Identifier: MIT
  */
 #include "../batch_impl.h"
 
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__)) && !defined(PSXGTE_NO_SIMD)
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__)) && !defined(PSXGTE_NO_SIMD) && \
+    !defined(PSXGTE_NO_BATCH) && PSXGTE_I_LIGHT_SHAPES
 unsigned psxgte_i_cpu_features(void)
 {
     unsigned f = 0;
