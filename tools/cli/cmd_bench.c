@@ -197,6 +197,18 @@ static void run_batch(bench_setup *b, uint32_t word, unsigned long n)
     }
 }
 
+/* 1 if this build has the lighting and triangle batches (CMake option
+ * PSXGTE_BATCH); without them they refuse every word as not built, even
+ * an opcode without a command, which otherwise is merely unsupported. */
+static int batches_built(void)
+{
+    psxgte_state s;
+    uint32_t rgb = 0;
+    psxgte_reset(&s);
+    return psxgte_light_batch(&s, 0x02u, 0, &rgb, &rgb, NULL, PSXGTE_BATCH_SCALAR) !=
+           PSXGTE_BATCH_NOT_BUILT;
+}
+
 static void run_none(bench_setup *b, unsigned long n)
 {
     psxgte_state *s = &b->state;
@@ -822,6 +834,17 @@ int cmd_bench(int argc, char **argv)
             for (size_t c = 0; c < NUM_BENCH_CMDS; c++)
                 missing |= !util_opcode_available(bench_cmds[c].word & 0x3Fu);
         }
+        /* the batch path (a column of the whole table too) without the
+         * batches would time what stands in for them; RTPT's triangles
+         * are lit by NCDT */
+        if ((path == PATH_BATCH || !(have_command || polygon)) && !batches_built()) {
+            fprintf(stderr, "psxgte: the lighting and triangle batches are not built "
+                            "(PSXGTE_BATCH)\n");
+            missing = 1;
+        }
+        if (path == PATH_BATCH && have_command && word >= 0 &&
+            ((unsigned)word & 0x3Fu) == PSXGTE_OP_RTPT)
+            missing |= !util_opcode_available(PSXGTE_OP_NCDT);
         if (missing) {
             fprintf(stderr, "psxgte bench: not every command to measure is in this build\n");
             return EXIT_BAD_INPUT;

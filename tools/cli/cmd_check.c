@@ -58,6 +58,7 @@ static int run_case(const char *file, const vec_case *c, psxgte_tier tier, int q
     psxgte_reset(&s);
     vec_apply_writes(c, &s);
     if (c->has_command && (!util_opcode_available(c->command & 0x3Fu) ||
+                           !util_tier_available(tier) ||
                            psxgte_execute_tier(&s, c->command, tier) == PSXGTE_NOT_BUILT)) {
         if (!quiet)
             case_header("NOT BUILT", file, c);

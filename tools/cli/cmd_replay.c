@@ -104,7 +104,7 @@ static int execute(trace_reader *r, FILE *out, tally *t, psxgte_tier tier)
         }
         case TRACE_COMMAND:
             t->commands++;
-            if (!util_opcode_available(st.command & 0x3Fu) ||
+            if (!util_opcode_available(st.command & 0x3Fu) || !util_tier_available(tier) ||
                 psxgte_execute(&s, st.command) == PSXGTE_NOT_BUILT) {
                 section_missing = 1;
                 t->missing++;

@@ -477,7 +477,8 @@ static void write_sizes(FILE *f)
     fprintf(f, "\nBytes of the allocated sections (code, read-only data, data): of the "
                "static library's objects, and of the minimal program (examples/minimal: "
                "reset, one command word, one register read) linked against it. Every "
-               "configuration carries the four tiers.\n");
+               "configuration carries the four tiers but those with PSXGTE_NO_FLOAT_TIER, "
+               "and the batches but those with PSXGTE_NO_BATCH.\n");
     fprintf(f, "<!-- /report -->\n");
 }
 
@@ -689,6 +690,11 @@ int cmd_report(int argc, char **argv)
             report_usage(stderr);
             return EXIT_BAD_INPUT;
         }
+    }
+    /* every figure is a tier against another: all four must be built */
+    if (!util_tier_available(PSXGTE_TIER_FLOAT)) {
+        fprintf(stderr, "psxgte report: nothing written\n");
+        return EXIT_BAD_INPUT;
     }
     double t0 = now_ns();
     long hw = load_vectors(vdir);

@@ -179,6 +179,20 @@ int util_opcode_available(unsigned opcode)
     return 0;
 }
 
+int util_tier_available(psxgte_tier tier)
+{
+    static unsigned char named[PSXGTE_NUM_TIERS];
+    if (psxgte_tier_built(tier))
+        return 1;
+    if ((unsigned)tier < PSXGTE_NUM_TIERS && !named[tier]) {
+        named[tier] = 1;
+        fflush(stdout);
+        fprintf(stderr, "psxgte: the %s tier is not built (PSXGTE_FLOAT_TIER)\n",
+                util_tier_name((int)tier));
+    }
+    return 0;
+}
+
 int util_parse_opcode(const char *s)
 {
     for (unsigned op = 0; op < 64; op++) {

@@ -42,6 +42,9 @@ int util_tier_option(const char *cmd, int argc, char **argv, int *i, psxgte_tier
  * stderr ("psxgte: NCCT is not built (PSXGTE_COMMANDS)"), once per opcode
  * per process, so no result is ever reported for a command that never ran. */
 int util_opcode_available(unsigned opcode);
+/* The same for a tier (only the float tier can be left out: CMake option
+ * PSXGTE_FLOAT_TIER): "psxgte: the float tier is not built (...)", once. */
+int util_tier_available(psxgte_tier tier);
 /* Opcode from a mnemonic ("NCDS") or a number ("0x13", "19"); -1 if neither. */
 int util_parse_opcode(const char *s);
 
