@@ -400,13 +400,79 @@ add_test(NAME needs.cmake_needs_a_name
 add_test(NAME needs.cmake_given_twice
   COMMAND sh ${EXPECT_SH} 2 "^psxgte needs: --cmake given twice$"
     ${PSXGTE_EMU} $<TARGET_FILE:psxgte_cli> needs --cmake a.cmake --cmake b.cmake ${torus_trace})
+# From a bundled scene to its library, as a user goes: the full build's
+# scene writes a trace and a PNG, needs --cmake the cache file, a subset
+# build is configured from that file alone (the CLI only), and its scene
+# writes the same PNG, its replay of the trace passes, and a command the
+# scene does not use is not built (tests/scene_to_library.cmake).
+string(REPLACE ";" "|" vec_bar "${VEC_FILES}")
+add_test(NAME subset.scene_to_library
+  COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:psxgte_cli> "-DEMU=${PSXGTE_EMU_BAR}"
+    -DSRC=${PROJECT_SOURCE_DIR} -DDIR=${CMAKE_CURRENT_BINARY_DIR}/scene-to-library
+    -DSCENE=${PROJECT_SOURCE_DIR}/examples/scenes/fog-sphere.scene -DUNUSED=NCCS
+    "-DVEC=${vec_bar}" -DGENERATOR=${CMAKE_GENERATOR} -DMAKE=${CMAKE_MAKE_PROGRAM}
+    -DTOOLCHAIN=${PSXGTE_TOOLCHAIN} -DBUILD_TYPE=${CMAKE_BUILD_TYPE} -DCC=${CMAKE_C_COMPILER}
+    "-DCFLAGS=${CMAKE_C_FLAGS}" "-DLDFLAGS=${CMAKE_EXE_LINKER_FLAGS}" -DWERROR=${PSXGTE_WERROR}
+    -DEXE_SUFFIX=${CMAKE_EXECUTABLE_SUFFIX} -P ${CMAKE_CURRENT_SOURCE_DIR}/scene_to_library.cmake)
+# a whole configure and build of the CLI, like the subset build above
+set_tests_properties(subset.scene_to_library PROPERTIES TIMEOUT 900)
+
 if(PSXGTE_SIZE_VARIANTS)
-  add_test(NAME subset.code_left_out
-    COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:psxgte_size_rtps>
-      -DFULL=$<TARGET_FILE:psxgte_size_full>
-      -DBUILT=rtps
-      -DLEFT_OUT=rtpt,nclip,avsz3,avsz4,mvmva,sqr,op,ncs,nct,nccs,ncct,ncds,ncdt,cc,cdp,dcpl,dpcs,dpct,intpl,gpf,gpl
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_subset_lib.cmake)
+  # Every size variant against the full one: the code of its left-out
+  # commands, batch shapes and features is not in it (check_subset_lib.cmake).
+  set(check_lib ${CMAKE_CURRENT_SOURCE_DIR}/check_subset_lib.cmake)
+  string(TOLOWER "${PSXGTE_ALL_COMMANDS}" all_lower)
+  string(REPLACE ";" "," all_csv "${all_lower}")
+  foreach(v ${PSXGTE_VARIANT_NAMES})
+    if(v STREQUAL "full")
+      continue()
+    endif()
+    set(built)
+    set(shapes)
+    foreach(c ${PSXGTE_VARIANT_COMMANDS_${v}})
+      if(c STREQUAL "ALL")
+        set(built ${PSXGTE_ALL_COMMANDS})
+        break()
+      endif()
+      list(APPEND built ${c})
+    endforeach()
+    set(left_out ${PSXGTE_ALL_COMMANDS})
+    foreach(c ${built})
+      list(REMOVE_ITEM left_out ${c})
+      if(NOT PSXGTE_SHAPE_OF_${c} STREQUAL "-")
+        list(APPEND shapes ${PSXGTE_SHAPE_OF_${c}})
+      endif()
+    endforeach()
+    foreach(l built left_out shapes)
+      string(TOLOWER "${${l}}" ${l})
+      string(REPLACE ";" "," ${l} "${${l}}")
+    endforeach()
+    string(REPLACE ";" "," defs "${PSXGTE_VARIANT_DEFS_${v}}")
+    add_test(NAME subset.code_left_out.${v}
+      COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:psxgte_size_${v}>
+        -DFULL=$<TARGET_FILE:psxgte_size_full> -DBUILT=${built} -DLEFT_OUT=${left_out}
+        -DSHAPES=${shapes} -DDEFS=${defs} -P ${check_lib})
+  endforeach()
+  # ... and the check notices code that should not be there: the full
+  # library claimed to leave out every command, every batch kernel, the
+  # float tier (cmake wraps the message: any blank may be a line break).
+  set(full_lib $<TARGET_FILE:psxgte_size_full>)
+  add_test(NAME subset.code_left_out.detects_commands
+    COMMAND ${CMAKE_COMMAND} -DLIB=${full_lib} -DLEFT_OUT=${all_csv} -P ${check_lib})
+  add_test(NAME subset.code_left_out.detects_float_tier
+    COMMAND ${CMAKE_COMMAND} -DLIB=${full_lib} -DBUILT=${all_csv}
+      -DSHAPES=tri,nc1,nc3,ncc1,ncc3,ncd1,ncd3,irc,ird -DDEFS=PSXGTE_NO_FLOAT_TIER -P ${check_lib})
+  set_tests_properties(subset.code_left_out.detects_commands PROPERTIES
+    PASS_REGULAR_EXPRESSION "left-out[ \n]+command[ \n]+rtps[ \n]+was[ \n]+compiled[ \n]+in")
+  set_tests_properties(subset.code_left_out.detects_float_tier PROPERTIES
+    PASS_REGULAR_EXPRESSION "float[ \n]+tier[ \n]+is[ \n]+left[ \n]+out,[ \n]+but[ \n]+psxgte_i_float_[a-z0-9]+[ \n]+was")
+  # the targets whose full library has SIMD batch kernels (x86, ARM NEON)
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i[3-6]86|aarch64|arm64|ARM64)$")
+    add_test(NAME subset.code_left_out.detects_kernels
+      COMMAND ${CMAKE_COMMAND} -DLIB=${full_lib} -DBUILT=${all_csv} -DSHAPES= -P ${check_lib})
+    set_tests_properties(subset.code_left_out.detects_kernels PROPERTIES
+      PASS_REGULAR_EXPRESSION "batch[ \n]+kernel[ \n]+[a-z0-9_]+[ \n]+of[ \n]+a[ \n]+shape[ \n]+left[ \n]+out")
+  endif()
 endif()
 
 # ---------------------------------------------------------------- portable
@@ -440,6 +506,41 @@ if(CMAKE_BUILD_TYPE STREQUAL "Debug")
 else()
   add_test(NAME batch.single_calls COMMAND test_batch --rounds 300 ${VEC_FILES})
 endif()
+
+# Libraries of this source tree that leave parts out, for the tests of what
+# a left-out part reports: NAME from COMMANDS with the compile DEFS (those
+# of the options: PSXGTE_NO_FLOAT_TIER, PSXGTE_NO_BATCH), plus NAME_tools,
+# the vector reader against it.
+function(psxgte_test_library name)
+  cmake_parse_arguments(L "" "" "DEFS;COMMANDS" ${ARGN})
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/config-${name})
+  psxgte_write_config(${dir} ${L_COMMANDS})
+  add_library(${name} STATIC ${PSXGTE_SOURCES})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${dir})
+  set_target_properties(${name} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF
+    C_VISIBILITY_PRESET hidden)
+  target_compile_options(${name} PRIVATE ${PSXGTE_WARNINGS})
+  target_compile_definitions(${name} PRIVATE PSXGTE_BUILDING ${L_DEFS})
+  add_library(${name}_tools STATIC ${PROJECT_SOURCE_DIR}/tools/common/util.c
+    ${PROJECT_SOURCE_DIR}/tools/formats/vec.c)
+  target_include_directories(${name}_tools PUBLIC ${PROJECT_SOURCE_DIR}/tools)
+  target_link_libraries(${name}_tools PUBLIC ${name})
+  set_target_properties(${name}_tools PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+  target_compile_definitions(${name}_tools PRIVATE _POSIX_C_SOURCE=200809L)
+endfunction()
+# The batches of a subset: its lighting commands (shapes NCD1, NCD3, IRC
+# and the triangles of RTPT with NCDT) against single calls, the others
+# PSXGTE_BATCH_NOT_BUILT.
+psxgte_test_library(psxgte_batch_subset COMMANDS RTPT NCDS NCDT CC)
+psxgte_c_test(test_batch_subset SOURCES test_batch.c LIBS psxgte_batch_subset_tools)
+add_test(NAME batch.subset COMMAND test_batch_subset --rounds 20 --commands "RTPT NCDS NCDT CC"
+  ${VEC_FILES})
+# The float tier and the batches left out (-DPSXGTE_FLOAT_TIER=OFF
+# -DPSXGTE_BATCH=OFF): every call to them says not built, changes nothing.
+psxgte_test_library(psxgte_lean COMMANDS RTPT SQR NCDT DEFS PSXGTE_NO_FLOAT_TIER PSXGTE_NO_BATCH)
+psxgte_c_test(test_left_out SOURCES test_left_out.c LIBS psxgte_lean_tools
+  DEFS "PSXGTE_EXPECTED_COMMANDS=\"RTPT SQR NCDT\"")
+add_test(NAME api.float_and_batch_left_out COMMAND test_left_out)
 
 # Figures of README and docs/ against what this build measures
 # (tools/figures.py; the callgrind figures are checked by .ci/run).

@@ -3,8 +3,11 @@
  * (writes, psxgte_execute, reads): every output word and the whole final
  * state, for every implementation this CPU has (scalar, SSE4.1, AVX2, AVX-512, NEON, auto),
  * all four tiers, every supported command with all sf / lm combinations, on
- * random states and on every vector state.
- * usage: test_batch [--rounds N] [FILE.vec...]
+ * random states and on every vector state. Linked against a library that
+ * leaves commands out (--commands says which it must have: the value of
+ * psxgte_commands_built), a batch of a left-out command, or a triangle
+ * batch with one, must return PSXGTE_BATCH_NOT_BUILT and change nothing.
+ * usage: test_batch [--rounds N] [--commands "RTPT NCDT ..."] [FILE.vec...]
  * SPDX-License-Identifier: MIT
  */
 #include "test_util.h"
@@ -39,9 +42,33 @@ static void check_batch(int ok, const char *what, uint32_t cmd, size_t n, unsign
           impl_names[impl]);
 }
 
+static unsigned long not_built;
+
+/* A batch of a left-out command: PSXGTE_BATCH_NOT_BUILT, nothing changed. */
+static void check_not_built(const psxgte_state *base, uint32_t rtpt, uint32_t cmd, size_t n,
+                            const uint32_t *in)
+{
+    uint32_t rgb[MAXN * 3], g[MAXN * 7], flag[MAXN];
+    for (unsigned impl = 0; impl <= PSXGTE_BATCH_NEON; impl++) {
+        psxgte_state b = *base;
+        int rc = rtpt ? psxgte_triangle_batch(&b, rtpt, cmd, n, in, g, rgb, flag,
+                                              (psxgte_batch_impl)impl)
+                      : psxgte_light_batch(&b, cmd, n, in, rgb, flag, (psxgte_batch_impl)impl);
+        not_built++;
+        CHECK(rc == PSXGTE_BATCH_NOT_BUILT && test_same_state(&b, base),
+              "%s of a left-out command: cmd=0x%07X rtpt=0x%07X impl=%s rc=%d",
+              rtpt ? "triangle batch" : "light batch", (unsigned)cmd, (unsigned)rtpt,
+              impl_names[impl], rc);
+    }
+}
+
 static void check_light(const psxgte_state *base, uint32_t cmd, size_t n, const uint32_t *in)
 {
     unsigned op = cmd & 0x3F;
+    if (!psxgte_opcode_built(op)) {
+        check_not_built(base, 0, cmd, n, in);
+        return;
+    }
     unsigned words = op == PSXGTE_OP_CC || op == PSXGTE_OP_CDP ? 3 : is_triple(op) ? 6 : 2;
     unsigned outs = is_triple(op) ? 3 : 1;
     uint32_t want_rgb[MAXN * 3], want_flag[MAXN], rgb[MAXN * 3], flag[MAXN];
@@ -96,6 +123,10 @@ static void check_triangles(const psxgte_state *base, uint32_t rtpt, uint32_t co
     enum { TN = 0x10000 / 3 + 1 };
     static uint32_t want_g[TN * 7], want_rgb[TN * 3], want_flag[TN];
     static uint32_t g[TN * 7], rgb[TN * 3], flag[TN];
+    if (!psxgte_opcode_built(rtpt & 0x3Fu) || !psxgte_opcode_built(colour & 0x3Fu)) {
+        check_not_built(base, rtpt, colour, n < MAXN ? n : MAXN, in);
+        return;
+    }
     for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++) {
         psxgte_state a = *base;
         psxgte_set_tier(&a, (psxgte_tier)t);
@@ -239,11 +270,23 @@ static void divide_sweep(void)
 int main(int argc, char **argv)
 {
     unsigned long rounds = 300;
+    const char *commands = NULL;
     int first = 1;
-    if (argc > 2 && !strcmp(argv[1], "--rounds")) {
-        rounds = strtoul(argv[2], NULL, 10);
-        first = 3;
+    for (;;) {
+        if (argc > first + 1 && !strcmp(argv[first], "--rounds"))
+            rounds = strtoul(argv[first + 1], NULL, 10);
+        else if (argc > first + 1 && !strcmp(argv[first], "--commands"))
+            commands = argv[first + 1];
+        else
+            break;
+        first += 2;
     }
+    /* the library linked is the one meant: every command, or that list */
+    int all = 1;
+    for (unsigned op = 0; op < 64; op++)
+        all &= !psxgte_opcode_name(op) || psxgte_opcode_built(op);
+    CHECK(commands ? !strcmp(psxgte_commands_built(), commands) : all, "commands built: %s",
+          psxgte_commands_built());
     test_rng r = {0x4241544348455331ull};
     /* unsupported commands do nothing */
     psxgte_state z, z2;
@@ -282,7 +325,7 @@ int main(int argc, char **argv)
                         in);
     }
     divide_sweep();
-    printf("%lu batches (", batches);
+    printf("%lu batches, %lu of left-out commands (", batches, not_built);
     for (unsigned impl = 1; impl <= PSXGTE_BATCH_NEON; impl++)
         printf("%s%s: %s", impl > 1 ? ", " : "", impl_names[impl],
                psxgte_batch_impl_available((psxgte_batch_impl)impl) ? "yes" : "not available here");
