@@ -136,12 +136,11 @@ static void matrix_rows(const uint32_t *r, unsigned base, uint32_t m12[3], uint3
     m3[2] = r[base + 4] & 0xFFFFu;
 }
 
-/* 0 and the stages of its shape in *k for a lighting command with lanes
- * (the batch column of src/commands.tbl); PSXGTE_BATCH_NOT_BUILT for one
- * that PSXGTE_COMMANDS left out and for every command when the batches are
- * (PSXGTE_NO_BATCH), PSXGTE_BATCH_UNSUPPORTED for the others. Without a
- * lighting shape in the build it never returns 0, so the compiler drops
- * the lanes and what they call. */
+/* Shape of a lighting command with lanes in this build (the batch column
+ * of src/commands.tbl) into *k: 1, or 0 for the others (refusal() says
+ * why). Without the batches (PSXGTE_NO_BATCH) or a lighting shape in the
+ * build it is always 0, so the compiler drops the lanes and what they
+ * call. */
 static int shape(uint32_t cmd, psxgte_i_bconst *k)
 {
     /* colour stage and passes of each lighting shape, by BATCH_SHAPE_* */
@@ -153,17 +152,33 @@ static int shape(uint32_t cmd, psxgte_i_bconst *k)
     };
     int sh = psxgte_i_batch_shape[cmd & 0x3Fu];
 #if defined(PSXGTE_NO_BATCH)
-    sh = BATCH_SHAPE_NOT_BUILT;
+    sh = BATCH_SHAPE_NONE;
 #endif
-    if (sh == BATCH_SHAPE_NOT_BUILT)
-        return PSXGTE_BATCH_NOT_BUILT;
     if (sh < 0 || sh >= BATCH_SHAPES || !PSXGTE_I_LIGHT_SHAPES)
-        return PSXGTE_BATCH_UNSUPPORTED;
+        return 0;
     k->shape = sh;
     k->colour = shapes[sh].colour;
     k->light1 = shapes[sh].light1;
     k->passes = shapes[sh].passes;
-    return 0;
+    return 1;
+}
+
+/* Why a batch of these commands does not run: PSXGTE_BATCH_NOT_BUILT for
+ * every word without the batches (PSXGTE_NO_BATCH), and for a command with
+ * a batch shape that PSXGTE_COMMANDS left out; PSXGTE_BATCH_UNSUPPORTED
+ * otherwise. */
+static int refusal(uint32_t cmd, uint32_t cmd2)
+{
+#if defined(PSXGTE_NO_BATCH)
+    (void)cmd;
+    (void)cmd2;
+    return PSXGTE_BATCH_NOT_BUILT;
+#else
+    return psxgte_i_batch_shape[cmd & 0x3Fu] == BATCH_SHAPE_NOT_BUILT ||
+                   psxgte_i_batch_shape[cmd2 & 0x3Fu] == BATCH_SHAPE_NOT_BUILT
+               ? PSXGTE_BATCH_NOT_BUILT
+               : PSXGTE_BATCH_UNSUPPORTED;
+#endif
 }
 
 /* Every entry of the matrix at base within +-0x5555. */
@@ -291,11 +306,8 @@ int psxgte_light_batch(psxgte_state *s, uint32_t command, size_t n, const uint32
                        uint32_t *rgb, uint32_t *flag, psxgte_batch_impl impl)
 {
     psxgte_i_bconst k;
-    int rc = shape(command, &k);
-    if (rc)
-        return rc;
-    if (!rgb)
-        return PSXGTE_BATCH_UNSUPPORTED;
+    if (!shape(command, &k) || !rgb)
+        return refusal(command, command);
     if (!psxgte_batch_impl_available(impl))
         return PSXGTE_BATCH_UNAVAILABLE;
     psxgte_decoded d = psxgte_decode(command, psxgte_get_tier(s));
@@ -418,15 +430,9 @@ int psxgte_triangle_batch(psxgte_state *s, uint32_t projection, uint32_t colour,
 {
     psxgte_i_bconst k;
     psxgte_i_rconst kr;
-    int rc = shape(colour, &k), proj = psxgte_i_batch_shape[projection & 0x3Fu];
-    if (!rc && (k.passes != 3 || !k.light1))
-        rc = PSXGTE_BATCH_UNSUPPORTED;
-    if (!rc && proj != BATCH_SHAPE_TRI)
-        rc = proj == BATCH_SHAPE_NOT_BUILT ? PSXGTE_BATCH_NOT_BUILT : PSXGTE_BATCH_UNSUPPORTED;
-    if (rc)
-        return rc;
-    if (!rgb)
-        return PSXGTE_BATCH_UNSUPPORTED;
+    if (!shape(colour, &k) || k.passes != 3 || !k.light1 ||
+        psxgte_i_batch_shape[projection & 0x3Fu] != BATCH_SHAPE_TRI || !rgb)
+        return refusal(projection, colour);
     if (!psxgte_batch_impl_available(impl))
         return PSXGTE_BATCH_UNAVAILABLE;
     psxgte_tier tier = psxgte_get_tier(s);

@@ -37,11 +37,14 @@ typedef struct psxgte_i_bconst {
     int shape;               /* BATCH_SHAPE_* */
 } psxgte_i_bconst;
 
-/* Shapes (index of the kernel tables); psxgte_i_batch_shape also holds the
- * two negative ones. */
+/* What psxgte_i_batch_shape holds for an opcode without a shape. */
 enum {
     BATCH_SHAPE_NOT_BUILT = -2, /* a command with a shape, left out of the build */
-    BATCH_SHAPE_NONE = -1,      /* no batch shape */
+    BATCH_SHAPE_NONE = -1       /* no batch shape */
+};
+
+/* Shapes (index of the kernel tables). */
+enum {
     BATCH_SHAPE_NC1, BATCH_SHAPE_NC3, BATCH_SHAPE_NCC1, BATCH_SHAPE_NCC3,
     BATCH_SHAPE_NCD1, BATCH_SHAPE_NCD3, BATCH_SHAPE_IRC, BATCH_SHAPE_IRD, BATCH_SHAPES,
     BATCH_SHAPE_TRI /* the three-vertex projection of psxgte_triangle_batch */
