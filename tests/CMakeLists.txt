@@ -455,7 +455,8 @@ if(PSXGTE_SIZE_VARIANTS)
   endforeach()
   # ... and the check notices code that should not be there: the full
   # library claimed to leave out every command, every batch kernel, the
-  # float tier (cmake wraps the message: any blank may be a line break).
+  # float tier, the no-SIMD one the batches (cmake wraps the message: any
+  # blank may be a line break).
   set(full_lib $<TARGET_FILE:psxgte_size_full>)
   add_test(NAME subset.code_left_out.detects_commands
     COMMAND ${CMAKE_COMMAND} -DLIB=${full_lib} -DLEFT_OUT=${all_csv} -P ${check_lib})
@@ -464,6 +465,12 @@ if(PSXGTE_SIZE_VARIANTS)
       -DSHAPES=tri,nc1,nc3,ncc1,ncc3,ncd1,ncd3,irc,ird -DDEFS=PSXGTE_NO_FLOAT_TIER -P ${check_lib})
   set_tests_properties(subset.code_left_out.detects_commands PROPERTIES
     PASS_REGULAR_EXPRESSION "left-out[ \n]+command[ \n]+rtps[ \n]+was[ \n]+compiled[ \n]+in")
+  # the no-SIMD variant has the lane drivers of batch.c but no kernels
+  add_test(NAME subset.code_left_out.detects_lane_drivers
+    COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:psxgte_size_no-simd> -DBUILT=${all_csv}
+      -DSHAPES= -P ${check_lib})
+  set_tests_properties(subset.code_left_out.detects_lane_drivers PROPERTIES
+    PASS_REGULAR_EXPRESSION "lighting[ \n]+batches[ \n]+are[ \n]+not[ \n]+built,[ \n]+but")
   set_tests_properties(subset.code_left_out.detects_float_tier PROPERTIES
     PASS_REGULAR_EXPRESSION "float[ \n]+tier[ \n]+is[ \n]+left[ \n]+out,[ \n]+but[ \n]+psxgte_i_float_[a-z0-9]+[ \n]+was")
   # the targets whose full library has SIMD batch kernels (x86, ARM NEON)

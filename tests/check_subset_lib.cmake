@@ -7,7 +7,8 @@
 # none with PSXGTE_NO_SIMD or PSXGTE_NO_BATCH in DEFS), no float-tier code
 # with PSXGTE_NO_FLOAT_TIER in DEFS, and the library is smaller than FULL
 # when FULL is given. A kernel or lane driver must be present only where
-# FULL has it (a target without SIMD kernels has none in either).
+# FULL has it (a target without SIMD kernels has none in either); one is
+# never allowed where it is left out.
 # SPDX-License-Identifier: MIT
 # The handlers src/commands_gen.c emits per command: x_NAME_* (psxgte_execute),
 # d_NAME_* (decode-once), cold_NAME (the fallback to the exact function) and
@@ -15,9 +16,9 @@
 # and STEM_n_ISA_k (FLAG computed or not; ISA sse41, avx2, avx512, neon),
 # STEM the lower-case lighting shape (nc1, ncd3, irc, ...) or, for the
 # triangles of the projection shape TRI and a three-normal shape, tri_nc,
-# tri_ncc, tri_ncd. batch.c's lane drivers are triangle_lanes and
-# prepare_projection.
-set(name_regex "^((x|d|cold)_[a-z0-9]+|psxgte_i_float_[a-z0-9]+|[a-z0-9_]+_[fn]_[a-z0-9]+_k|triangle_lanes|prepare_projection)")
+# tri_ncc, tri_ncd. batch.c's lane drivers (static functions the compiler
+# keeps out of line) are lanes, prepare and write_inputs.
+set(name_regex "^((x|d|cold)_[a-z0-9]+|psxgte_i_float_[a-z0-9]+|[a-z0-9_]+_[fn]_[a-z0-9]+_k|lanes|prepare|write_inputs)")
 function(symbols out path)
   file(STRINGS "${path}" names REGEX "${name_regex}")
   string(REPLACE ";" " " all " ${names} ")
@@ -110,14 +111,16 @@ foreach(s ${light_stems} tri_nc tri_ncc tri_ncd)
   endif()
 endforeach()
 # batch.c's lane drivers go with the batches of the lighting commands
-if(no_batch OR NOT light_built)
-  foreach(f triangle_lanes prepare_projection)
+foreach(f lanes prepare write_inputs)
+  if(no_batch OR NOT light_built)
     if(all MATCHES " ${f}[ .]")
-      message(FATAL_ERROR "${LIB}: no batch kernel is built, but batch.c's ${f} was compiled in")
+      message(FATAL_ERROR "${LIB}: the lighting batches are not built, but batch.c's ${f} was "
+                          "compiled in")
     endif()
-  endforeach()
-endif()
-list(LENGTH kept nkept)
+  elseif(full_all MATCHES " ${f}[ .]" AND NOT all MATCHES " ${f}[ .]")
+    message(FATAL_ERROR "${LIB}: the lighting batches are built, but batch.c's ${f} is missing")
+  endif()
+endforeach()
 
 if(FULL)
   file(SIZE "${LIB}" size)
