@@ -29,12 +29,24 @@ endforeach()
 add_test(NAME vectors.all COMMAND psxgte_cli check --quiet ${VEC_FILES})
 set_tests_properties(vectors.all PROPERTIES PASS_REGULAR_EXPRESSION "^1327 passed, 0 failed")
 
-# Malformed input: exit 2 with FILE:LINE: and no report.
+# Malformed input: exit 2 with FILE:LINE:COL: (the column of the offending
+# token, 1-based, in bytes) and no report.
 set(EXPECT_SH ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
 set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/bad)
-foreach(bad truncated badhex reg64 opcode overlong empty binary garbage opcode26 nocases)
-  add_test(NAME check.bad.${bad}
-    COMMAND sh ${EXPECT_SH} 2 "^${BAD}/${bad}\\.vec:[0-9]+: " ${CLI} check ${BAD}/${bad}.vec)
+foreach(bad
+    "truncated.vec:3:1: file ends inside case 't' \\(missing its 'r' line\\)"
+    "badhex.vec:2:5: value '0000000g' is not hex"
+    "reg64.vec:2:3: register '64' is not a number 0\\.\\.63"
+    "opcode.vec:1:8: opcode 'NCDX' is neither 'none' nor a 25-bit hex command word"
+    "overlong.vec:2:5: value '000000001' has more than 8 hex digits"
+    "empty.vec:1:1: no cases in file"
+    "binary.vec:2:5: binary data \\(NUL byte\\) in a text file"
+    "garbage.vec:1:99: binary data \\(NUL byte\\) in a text file"
+    "opcode26.vec:1:8: opcode '02000000' is neither 'none' nor a 25-bit hex command word"
+    "nocases.vec:2:1: no cases in file")
+  string(REGEX MATCH "^[^.]+" stem "${bad}")
+  add_test(NAME check.bad.${stem}
+    COMMAND sh ${EXPECT_SH} 2 "^${BAD}/${bad}$" ${CLI} check ${BAD}/${stem}.vec)
 endforeach()
 add_test(NAME check.bad.missing_file
   COMMAND sh ${EXPECT_SH} 2 "^${BAD}/no-such\\.vec:0: cannot open" ${CLI} check ${BAD}/no-such.vec)
@@ -44,7 +56,7 @@ add_test(NAME check.bad.unknown_filter
   COMMAND sh ${EXPECT_SH} 2 "unknown opcode 'FOO'" ${CLI} check --opcode FOO ${VEC_DIR}/psx-hardware-tests.vec)
 # A bad file among good ones: nothing is reported for the good ones either.
 add_test(NAME check.bad.no_partial_report
-  COMMAND sh ${EXPECT_SH} 2 "^${BAD}/badhex\\.vec:2: value '0000000g' is not hex$" ${CLI} check ${VEC_DIR}/psx-hardware-tests.vec ${BAD}/badhex.vec)
+  COMMAND sh ${EXPECT_SH} 2 "^${BAD}/badhex\\.vec:2:5: value '0000000g' is not hex$" ${CLI} check ${VEC_DIR}/psx-hardware-tests.vec ${BAD}/badhex.vec)
 
 # Filters and failure reports.
 add_test(NAME check.filter.ncds

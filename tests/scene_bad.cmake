@@ -1,10 +1,10 @@
-# A bad scene must exit 2 with the "FILE:LINE: message" its first line
-# announces ("# expect: NAME:LINE: message"), and leave existing output
+# A bad scene must exit 2 with the "FILE:LINE:COL: message" its first line
+# announces ("# expect: NAME:LINE:COL: message"), and leave existing output
 # files untouched and create none.
 #   cmake -DPSXGTE=... [-DEMU=emulator] -DSCENE=bad.scene -DOUT=dir/stem -P scene_bad.cmake
 file(STRINGS ${SCENE} first LIMIT_COUNT 1)
 if(NOT first MATCHES "^# expect: (.+)$")
-  message(FATAL_ERROR "${SCENE}: first line is not '# expect: NAME:LINE: message'")
+  message(FATAL_ERROR "${SCENE}: first line is not '# expect: NAME:LINE:COL: message'")
 endif()
 set(expect "${CMAKE_MATCH_1}")
 file(REMOVE ${OUT}.png)
@@ -18,8 +18,8 @@ string(FIND "${err}" "/${expect}" at)
 if(at LESS 0)
   message(FATAL_ERROR "stderr lacks '${expect}': ${err}")
 endif()
-if(NOT err MATCHES "^[^\n]*:[0-9]+: ")
-  message(FATAL_ERROR "stderr does not start with FILE:LINE: ${err}")
+if(NOT err MATCHES "^[^\n]*:[0-9]+:[0-9]+: ")
+  message(FATAL_ERROR "stderr does not start with FILE:LINE:COL: ${err}")
 endif()
 file(READ ${OUT}.trace kept)
 if(NOT kept STREQUAL "keep\n")

@@ -326,10 +326,11 @@ int util_parse_mnemonic(const char *s, size_t len)
     return table_find(&ops, s, len);
 }
 
-int util_parse_vec_pair(const char *tok, size_t len, unsigned *reg, uint32_t *value, char *err,
-                        size_t errlen)
+int util_parse_vec_pair(const char *tok, size_t len, unsigned *reg, uint32_t *value, size_t *at,
+                        char *err, size_t errlen)
 {
     const char *colon = memchr(tok, ':', len);
+    *at = 0;
     if (!colon) {
         snprintf(err, errlen, "expected REG:VALUE, got '%.*s'", (int)(len > 40 ? 40 : len), tok);
         return -1;
@@ -341,6 +342,7 @@ int util_parse_vec_pair(const char *tok, size_t len, unsigned *reg, uint32_t *va
                  (int)(rlen > 20 ? 20 : rlen), tok);
         return -1;
     }
+    *at = rlen + 1;
     int h = util_parse_hex32(colon + 1, vlen, value);
     if (h == UTIL_HEX_OVERLONG) {
         snprintf(err, errlen, "value '%.*s' has more than 8 hex digits",

@@ -57,9 +57,10 @@ int util_parse_reg(const char *s, size_t len);
 /* Documented mnemonic (case-insensitive) to opcode, or -1. */
 int util_parse_mnemonic(const char *s, size_t len);
 /* One .vec "REG:VALUE" pair (REG decimal 0..63, VALUE 1..8 hex digits).
- * Returns 0, or -1 with a message in err. */
-int util_parse_vec_pair(const char *tok, size_t len, unsigned *reg, uint32_t *value, char *err,
-                        size_t errlen);
+ * Returns 0, or -1 with a message in err and in *at the offset in tok of
+ * the part that is wrong (0: the register or the whole pair). */
+int util_parse_vec_pair(const char *tok, size_t len, unsigned *reg, uint32_t *value, size_t *at,
+                        char *err, size_t errlen);
 /* Fast path of util_parse_vec_pair for a token starting at s: scans up
  * to the next space, tab, CR or end. Returns the token's end, or NULL when
  * the token is not a valid pair (util_parse_vec_pair then says why). */

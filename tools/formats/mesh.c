@@ -245,8 +245,11 @@ static int obj_index(const char *s, size_t len, size_t count, int32_t *out)
     return 0;
 }
 
-static int obj_corner(const mesh *m, const char *tok, mesh_corner *c, char *what, size_t wlen)
+/* A face corner; on error, what says why and *at is where in tok. */
+static int obj_corner(const mesh *m, const char *tok, mesh_corner *c, char *what, size_t wlen,
+                      const char **at)
 {
+    *at = tok;
     const char *s1 = strchr(tok, '/');
     size_t plen = s1 ? (size_t)(s1 - tok) : strlen(tok);
     int r = obj_index(tok, plen, m->npos, &c->pos);
@@ -271,6 +274,7 @@ static int obj_corner(const mesh *m, const char *tok, mesh_corner *c, char *what
         return 0;
     r = obj_index(n, strlen(n), m->nnrm, &c->nrm);
     if (r) {
+        *at = n;
         snprintf(what, wlen, r == -2 ? "face normal index '%.20s' out of range (%zu normals)"
                                      : "bad face normal index '%.20s'",
                  n, m->nnrm);
@@ -293,7 +297,15 @@ int mesh_load_obj(mesh *m, const char *path, char *err, size_t errlen)
 int mesh_parse_obj(mesh *m, const char *path, char *text, size_t len, char *err, size_t errlen)
 {
     if (strlen(text) != len) {
-        snprintf(err, errlen, "%s:1: file contains a NUL byte", path);
+        long line = 1, col = 1;
+        for (const char *q = text; *q; q++) {
+            col++;
+            if (*q == '\n') {
+                line++;
+                col = 1;
+            }
+        }
+        snprintf(err, errlen, "%s:%ld:%ld: file contains a NUL byte", path, line, col);
         return -1;
     }
     char what[160];
@@ -305,13 +317,19 @@ int mesh_parse_obj(mesh *m, const char *path, char *text, size_t len, char *err,
         if (nl)
             *nl = '\0';
         line++;
+        const char *start = p, *at = p; /* the line, and where in it an error is */
         char *tok[SCENE_MAX_TOKENS];
         int nt = scene_tokens(p, tok);
         p = nl ? nl + 1 : p + strlen(p);
         what[0] = '\0';
         if (nt == 0)
             continue;
+        at = tok[0];
         if (nt > SCENE_MAX_TOKENS) {
+            at = tok[SCENE_MAX_TOKENS - 1];
+            at += strlen(at) + 1;
+            while (*at == ' ' || *at == '\t' || *at == '\r')
+                at++;
             snprintf(what, sizeof what, "too many fields (faces have 3 or 4 corners)");
         } else if (!strcmp(tok[0], "v") || !strcmp(tok[0], "vn")) {
             int isn = tok[0][1] == 'n';
@@ -322,12 +340,16 @@ int mesh_parse_obj(mesh *m, const char *path, char *text, size_t len, char *err,
                                                 : "'v' takes x y z, x y z w or x y z r g b");
             } else {
                 for (int k = 0; k < 3 && !what[0]; k++)
-                    if (!scene_parse_double(tok[1 + k], &v[k]) || fabs(v[k]) > 1e6)
+                    if (!scene_parse_double(tok[1 + k], &v[k]) || fabs(v[k]) > 1e6) {
                         snprintf(what, sizeof what, "bad number '%.20s'", tok[1 + k]);
+                        at = tok[1 + k];
+                    }
                 for (int k = 4; k < nt && !what[0]; k++) {
                     double ignored;
-                    if (!scene_parse_double(tok[k], &ignored))
+                    if (!scene_parse_double(tok[k], &ignored)) {
                         snprintf(what, sizeof what, "bad number '%.20s'", tok[k]);
+                        at = tok[k];
+                    }
                 }
             }
             if (!what[0]) {
@@ -342,7 +364,7 @@ int mesh_parse_obj(mesh *m, const char *path, char *text, size_t len, char *err,
             if (nt != 4 && nt != 5)
                 snprintf(what, sizeof what, "face has %d corners (3 or 4 supported)", nt - 1);
             for (int k = 0; k + 1 < nt && !what[0]; k++)
-                obj_corner(m, tok[k + 1], &c[k], what, sizeof what);
+                obj_corner(m, tok[k + 1], &c[k], what, sizeof what, &at);
             if (!what[0] && (add_tri(m, c[0], c[1], c[2]) ||
                              (nt == 5 && add_tri(m, c[0], c[2], c[3]))))
                 snprintf(what, sizeof what, "too many triangles (at most %d)", SCENE_MAX_TRIANGLES);
@@ -354,12 +376,12 @@ int mesh_parse_obj(mesh *m, const char *path, char *text, size_t len, char *err,
             snprintf(what, sizeof what, "unsupported OBJ statement '%.20s'", tok[0]);
         }
         if (what[0]) {
-            snprintf(err, errlen, "%s:%ld: %s", path, line, what);
+            snprintf(err, errlen, "%s:%ld:%ld: %s", path, line, (long)(at - start) + 1, what);
             rc = -1;
         }
     }
     if (!rc && m->ntri == 0) {
-        snprintf(err, errlen, "%s:%ld: no faces", path, line);
+        snprintf(err, errlen, "%s:%ld:1: no faces", path, line);
         rc = -1;
     }
     return rc;

@@ -26,8 +26,8 @@ typedef struct mesh {
     size_t ntri, captri;
 } mesh;
 
-/* Mesh builders. Each returns 0, or -1 with err set
- * (as "FILE:LINE: ..." using file and line for generator errors). */
+/* Mesh builders. Each returns 0, or -1 (out of memory or too big; the OBJ
+ * reader: with "FILE:LINE:COL: what is wrong" in err). */
 int mesh_cube(mesh *m, double half);
 int mesh_sphere(mesh *m, double radius, int segments, int rings);
 int mesh_torus(mesh *m, double major, double minor, int segments, int sides);

@@ -1,6 +1,6 @@
 /*
  * Scene file reader (docs/scene-format.md). Every problem is reported as
- * "FILE:LINE: what is wrong"; nothing is assumed about the input's sanity.
+ * "FILE:LINE:COL: what is wrong"; nothing is assumed about the input's sanity.
  * SPDX-License-Identifier: MIT
  */
 #include "formats/scene.h"
@@ -43,27 +43,56 @@ int scene_depth_cue(int32_t h, int32_t near_z, int32_t far_z, int32_t *dqa, int3
 
 /* ------------------------------------------------------------ reader */
 
+/* A place in the scene file: line and 1-based byte column. */
+typedef struct spot {
+    long line, col;
+} spot;
+
 typedef struct reader {
     const char *path;
     long line;
+    const char *start; /* first byte of the current line */
     char *err;
     size_t errlen;
     int failed;
 } reader;
 
-static int fail(reader *r, const char *fmt, ...) PLATFORM_PRINTF(2, 3);
-static int fail(reader *r, const char *fmt, ...)
+static int vfail_at(reader *r, spot where, const char *fmt, va_list ap)
 {
     if (r->failed)
         return -1;
-    int n = snprintf(r->err, r->errlen, "%s:%ld: ", r->path, r->line);
-    if (n >= 0 && (size_t)n < r->errlen) {
-        va_list ap;
-        va_start(ap, fmt);
+    int n = snprintf(r->err, r->errlen, "%s:%ld:%ld: ", r->path, where.line, where.col);
+    if (n >= 0 && (size_t)n < r->errlen)
         vsnprintf(r->err + n, r->errlen - (size_t)n, fmt, ap);
-        va_end(ap);
-    }
     r->failed = 1;
+    return -1;
+}
+
+/* An error at a place recorded earlier (the checks that need the whole file). */
+static int fail_at(reader *r, spot where, const char *fmt, ...) PLATFORM_PRINTF(3, 4);
+static int fail_at(reader *r, spot where, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vfail_at(r, where, fmt, ap);
+    va_end(ap);
+    return -1;
+}
+
+static spot spot_of(const reader *r, const char *tok)
+{
+    spot where = {r->line, tok ? (long)(tok - r->start) + 1 : 1};
+    return where;
+}
+
+/* An error at token tok of the current line. */
+static int fail(reader *r, const char *tok, const char *fmt, ...) PLATFORM_PRINTF(3, 4);
+static int fail(reader *r, const char *tok, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vfail_at(r, spot_of(r, tok), fmt, ap);
+    va_end(ap);
     return -1;
 }
 
@@ -71,9 +100,9 @@ static int num(reader *r, const char *tok, double min, double max, double *out)
 {
     double v;
     if (!scene_parse_double(tok, &v))
-        return fail(r, "bad number '%.32s'", tok);
+        return fail(r, tok, "bad number '%.32s'", tok);
     if (v < min || v > max)
-        return fail(r, "%.32s is out of range (%g to %g)", tok, min, max);
+        return fail(r, tok, "%.32s is out of range (%g to %g)", tok, min, max);
     *out = v;
     return 0;
 }
@@ -83,20 +112,23 @@ static int integer(reader *r, const char *tok, long min, long max, long *out)
     if (!scene_parse_int(tok, min, max, out)) {
         double ignored;
         if (scene_parse_double(tok, &ignored) || scene_parse_int(tok, LONG_MIN, LONG_MAX, out))
-            return fail(r, "%.32s is not an integer from %ld to %ld", tok, min, max);
-        return fail(r, "bad number '%.32s'", tok);
+            return fail(r, tok, "%.32s is not an integer from %ld to %ld", tok, min, max);
+        return fail(r, tok, "bad number '%.32s'", tok);
     }
     return 0;
 }
 
-static int nargs(reader *r, const char *key, int have, int want)
+/* A wrong number of values is blamed on the key at the start of the line. */
+static int nargs(reader *r, char **tok, const char *key, int have, int want)
 {
     if (have != want)
-        return fail(r, "'%s' takes %d value%s, %d given", key, want, want == 1 ? "" : "s", have);
+        return fail(r, tok[0], "'%s' takes %d value%s, %d given", key, want, want == 1 ? "" : "s",
+                    have);
     return 0;
 }
 
-/* Keys that may appear once; their first line, for duplicate reports. */
+/* Keys that may appear once; where each was given, for duplicate reports
+ * and for the checks that need the whole file (line 0: not given). */
 enum {
     K_IMAGE, K_SCREEN, K_H, K_MESH, K_SCALE, K_ROTATE, K_TRANSLATE, K_BACK, K_FAR,
     K_FOG, K_COLOUR, K_PER, K_MATERIAL, K_EXPONENT, K_SHADING, K_BACKGROUND, K_COUNT
@@ -135,38 +167,40 @@ static char *relative_path(const char *scene_path, const char *file)
 static int parse_mesh(reader *r, scene *sc, char **tok, int nt)
 {
     const char *kind = nt > 1 ? tok[1] : "";
+    const char *at = nt > 1 ? tok[1] : tok[0];
     double a = 0, b = 0;
     long s1 = 0, s2 = 0;
     if (!strcmp(kind, "cube")) {
-        if (nargs(r, "mesh cube", nt - 2, 1) || num(r, tok[2], 1e-6, 1e6, &a))
+        if (nargs(r, tok, "mesh cube", nt - 2, 1) || num(r, tok[2], 1e-6, 1e6, &a))
             return -1;
         if (mesh_cube(&sc->m, a))
-            return fail(r, "out of memory");
+            return fail(r, at, "out of memory");
     } else if (!strcmp(kind, "sphere")) {
-        if (nargs(r, "mesh sphere", nt - 2, 3) || num(r, tok[2], 1e-6, 1e6, &a) ||
+        if (nargs(r, tok, "mesh sphere", nt - 2, 3) || num(r, tok[2], 1e-6, 1e6, &a) ||
             integer(r, tok[3], 3, 128, &s1) || integer(r, tok[4], 2, 128, &s2))
             return -1;
         if (mesh_sphere(&sc->m, a, (int)s1, (int)s2))
-            return fail(r, "out of memory");
+            return fail(r, at, "out of memory");
     } else if (!strcmp(kind, "torus")) {
-        if (nargs(r, "mesh torus", nt - 2, 4) || num(r, tok[2], 1e-6, 1e6, &a) ||
+        if (nargs(r, tok, "mesh torus", nt - 2, 4) || num(r, tok[2], 1e-6, 1e6, &a) ||
             num(r, tok[3], 1e-6, 1e6, &b) || integer(r, tok[4], 3, 128, &s1) ||
             integer(r, tok[5], 3, 128, &s2))
             return -1;
         if (!(b < a))
-            return fail(r, "torus tube radius %g must be smaller than its ring radius %g", b, a);
+            return fail(r, tok[3], "torus tube radius %g must be smaller than its ring radius %g",
+                        b, a);
         if (mesh_torus(&sc->m, a, b, (int)s1, (int)s2))
-            return fail(r, "out of memory");
+            return fail(r, at, "out of memory");
     } else if (!strcmp(kind, "obj")) {
-        if (nargs(r, "mesh obj", nt - 2, 1))
+        if (nargs(r, tok, "mesh obj", nt - 2, 1))
             return -1;
         char *path = relative_path(r->path, tok[2]);
         if (!path)
-            return fail(r, "out of memory");
+            return fail(r, tok[2], "out of memory");
         char why[SCENE_ERR];
         FILE *f = fopen(path, "rb");
         if (!f) {
-            fail(r, "cannot open mesh file '%s': %s", path, strerror(errno));
+            fail(r, tok[2], "cannot open mesh file '%s': %s", path, strerror(errno));
             free(path);
             return -1;
         }
@@ -179,7 +213,7 @@ static int parse_mesh(reader *r, scene *sc, char **tok, int nt)
             return -1;
         }
     } else {
-        return fail(r, "unknown mesh '%.32s' (cube, sphere, torus or obj)", kind);
+        return fail(r, at, "unknown mesh '%.32s' (cube, sphere, torus or obj)", kind);
     }
     return 0;
 }
@@ -195,8 +229,7 @@ static int parse_colour3(reader *r, char **tok, int first, uint8_t out[3])
     return 0;
 }
 
-static int parse_line(reader *r, scene *sc, char **tok, int nt, long seen[K_COUNT],
-                      long *fog_line, long *exponent_line, long *shading_line, int *bg_set)
+static int parse_line(reader *r, scene *sc, char **tok, int nt, spot seen[K_COUNT])
 {
     const char *key = tok[0];
     int k;
@@ -204,50 +237,49 @@ static int parse_line(reader *r, scene *sc, char **tok, int nt, long seen[K_COUN
         if (!strcmp(key, once_keys[k]))
             break;
     if (k < K_COUNT) {
-        if (seen[k])
-            return fail(r, "duplicate '%s' (first on line %ld)", key, seen[k]);
-        seen[k] = r->line;
+        if (seen[k].line)
+            return fail(r, key, "duplicate '%s' (first on line %ld)", key, seen[k].line);
+        seen[k] = spot_of(r, key);
     }
     int n = nt - 1;
     long a = 0, b = 0;
     double d = 0;
     switch (k) {
     case K_IMAGE:
-        if (nargs(r, key, n, 2) || integer(r, tok[1], 1, 1024, &a) ||
+        if (nargs(r, tok, key, n, 2) || integer(r, tok[1], 1, 1024, &a) ||
             integer(r, tok[2], 1, 1024, &b))
             return -1;
         sc->width = (unsigned)a;
         sc->height = (unsigned)b;
         return 0;
     case K_SCREEN:
-        if (nargs(r, key, n, 2) || integer(r, tok[1], -32768, 32767, &a) ||
+        if (nargs(r, tok, key, n, 2) || integer(r, tok[1], -32768, 32767, &a) ||
             integer(r, tok[2], -32768, 32767, &b))
             return -1;
         sc->screen_x = (int32_t)a;
         sc->screen_y = (int32_t)b;
         return 0;
     case K_H:
-        if (nargs(r, key, n, 1) || integer(r, tok[1], 1, 32767, &a))
+        if (nargs(r, tok, key, n, 1) || integer(r, tok[1], 1, 32767, &a))
             return -1;
         sc->h = (int32_t)a;
         return 0;
     case K_MESH:
         return parse_mesh(r, sc, tok, nt);
     case K_SCALE:
-        if (nargs(r, key, n, 1) || num(r, tok[1], 1e-6, 1e6, &d))
+        if (nargs(r, tok, key, n, 1) || num(r, tok[1], 1e-6, 1e6, &d))
             return -1;
         sc->scale = d;
-        sc->scale_line = r->line;
         return 0;
     case K_ROTATE:
-        if (nargs(r, key, n, 3))
+        if (nargs(r, tok, key, n, 3))
             return -1;
         for (int i = 0; i < 3; i++)
             if (num(r, tok[1 + i], -1e6, 1e6, &sc->rotate[i]))
                 return -1;
         return 0;
     case K_TRANSLATE:
-        if (nargs(r, key, n, 3))
+        if (nargs(r, tok, key, n, 3))
             return -1;
         for (int i = 0; i < 3; i++) {
             if (integer(r, tok[1 + i], -1000000000L, 1000000000L, &a))
@@ -256,7 +288,7 @@ static int parse_line(reader *r, scene *sc, char **tok, int nt, long seen[K_COUN
         }
         return 0;
     case K_BACK:
-        if (nargs(r, key, n, 3))
+        if (nargs(r, tok, key, n, 3))
             return -1;
         for (int i = 0; i < 3; i++)
             if (num(r, tok[1 + i], 0, 16, &sc->back[i]))
@@ -264,31 +296,31 @@ static int parse_line(reader *r, scene *sc, char **tok, int nt, long seen[K_COUN
         return 0;
     case K_FAR: {
         uint8_t c[3];
-        if (nargs(r, key, n, 3) || parse_colour3(r, tok, 1, c))
+        if (nargs(r, tok, key, n, 3) || parse_colour3(r, tok, 1, c))
             return -1;
         for (int i = 0; i < 3; i++)
             sc->far[i] = c[i];
         return 0;
     }
     case K_FOG:
-        *fog_line = r->line;
         if (n == 1 && !strcmp(tok[1], "off")) {
             sc->fog = 0;
             return 0;
         }
         if (n != 2)
-            return fail(r, "'fog' takes NEAR FAR or 'off'");
+            return fail(r, key, "'fog' takes NEAR FAR or 'off'");
         if (integer(r, tok[1], 1, 65535, &a) || integer(r, tok[2], 1, 65535, &b))
             return -1;
         if (b <= a)
-            return fail(r, "fog far %ld must be beyond fog near %ld", b, a);
+            return fail(r, tok[2], "fog far %ld must be beyond fog near %ld", b, a);
         sc->fog = 1;
         sc->fog_near = (int32_t)a;
         sc->fog_far = (int32_t)b;
         return 0;
     case K_COLOUR:
         if (n < 3 || n % 3 || n / 3 > SCENE_MAX_COLOURS)
-            return fail(r, "'colour' takes 1 to %d colours of 3 values (R G B), %d values given",
+            return fail(r, key,
+                        "'colour' takes 1 to %d colours of 3 values (R G B), %d values given",
                         SCENE_MAX_COLOURS, n);
         sc->ncolours = n / 3;
         for (int i = 0; i < sc->ncolours; i++)
@@ -296,14 +328,14 @@ static int parse_line(reader *r, scene *sc, char **tok, int nt, long seen[K_COUN
                 return -1;
         return 0;
     case K_PER:
-        if (nargs(r, key, n, 1))
+        if (nargs(r, tok, key, n, 1))
             return -1;
         if (strcmp(tok[1], "face") && strcmp(tok[1], "vertex"))
-            return fail(r, "colour-per is 'face' or 'vertex', not '%.32s'", tok[1]);
+            return fail(r, tok[1], "colour-per is 'face' or 'vertex', not '%.32s'", tok[1]);
         sc->colour_per_vertex = !strcmp(tok[1], "vertex");
         return 0;
     case K_MATERIAL:
-        if (nargs(r, key, n, 1))
+        if (nargs(r, tok, key, n, 1))
             return -1;
         if (!strcmp(tok[1], "depth-cue"))
             sc->material = MATERIAL_DEPTH_CUE;
@@ -312,41 +344,38 @@ static int parse_line(reader *r, scene *sc, char **tok, int nt, long seen[K_COUN
         else if (!strcmp(tok[1], "precomputed"))
             sc->material = MATERIAL_PRECOMPUTED;
         else
-            return fail(r, "material is depth-cue, colour-only or precomputed, not '%.32s'",
-                        tok[1]);
+            return fail(r, tok[1],
+                        "material is depth-cue, colour-only or precomputed, not '%.32s'", tok[1]);
         return 0;
     case K_EXPONENT:
-        *exponent_line = r->line;
-        if (nargs(r, key, n, 1) || integer(r, tok[1], 1, 16, &a))
+        if (nargs(r, tok, key, n, 1) || integer(r, tok[1], 1, 16, &a))
             return -1;
         sc->exponent = (int)a;
         return 0;
     case K_SHADING:
-        *shading_line = r->line;
-        if (nargs(r, key, n, 1))
+        if (nargs(r, tok, key, n, 1))
             return -1;
         if (strcmp(tok[1], "flat") && strcmp(tok[1], "gouraud"))
-            return fail(r, "shading is 'flat' or 'gouraud', not '%.32s'", tok[1]);
+            return fail(r, tok[1], "shading is 'flat' or 'gouraud', not '%.32s'", tok[1]);
         sc->gouraud = !strcmp(tok[1], "gouraud");
         return 0;
     case K_BACKGROUND:
-        *bg_set = 1;
-        return nargs(r, key, n, 3) || parse_colour3(r, tok, 1, sc->background) ? -1 : 0;
+        return nargs(r, tok, key, n, 3) || parse_colour3(r, tok, 1, sc->background) ? -1 : 0;
     default:
         break;
     }
     if (!strcmp(key, "light")) {
         double v[6];
         if (sc->nlights == SCENE_MAX_LIGHTS)
-            return fail(r, "more than %d lights", SCENE_MAX_LIGHTS);
-        if (nargs(r, key, n, 6))
+            return fail(r, key, "more than %d lights", SCENE_MAX_LIGHTS);
+        if (nargs(r, tok, key, n, 6))
             return -1;
         for (int i = 0; i < 6; i++)
             if (num(r, tok[1 + i], i < 3 ? -1e6 : 0, i < 3 ? 1e6 : 32767.0 / 4096, &v[i]))
                 return -1;
         double len = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
         if (!(len > 0))
-            return fail(r, "light direction is zero");
+            return fail(r, tok[1], "light direction is zero");
         for (int i = 0; i < 3; i++) {
             sc->light_dir[sc->nlights][i] = v[i] / len;
             sc->light_col[sc->nlights][i] = v[3 + i];
@@ -354,58 +383,48 @@ static int parse_line(reader *r, scene *sc, char **tok, int nt, long seen[K_COUN
         sc->nlights++;
         return 0;
     }
-    return fail(r, "unknown key '%.32s'", key);
+    return fail(r, key, "unknown key '%.32s'", key);
 }
 
-/* Checks that need the whole file. */
-static int finish(reader *r, scene *sc, const long seen[K_COUNT], long fog_line,
-                  long exponent_line, long shading_line, int bg_set)
+/* Checks that need the whole file, blamed on the key that decides them. */
+static int finish(reader *r, scene *sc, const spot seen[K_COUNT])
 {
-    if (!seen[K_MESH]) {
-        r->line = r->line ? r->line : 1;
-        return fail(r, "no 'mesh' given");
+    if (!seen[K_MESH].line) {
+        spot last = {r->line ? r->line : 1, 1};
+        return fail_at(r, last, "no 'mesh' given");
     }
-    if (sc->fog && sc->material == MATERIAL_COLOUR_ONLY) {
-        r->line = fog_line;
-        return fail(r, "the colour-only material has no depth cue: use 'fog off'");
-    }
-    if (exponent_line && sc->material != MATERIAL_PRECOMPUTED) {
-        r->line = exponent_line;
-        return fail(r, "'exponent' applies only to the precomputed material");
-    }
+    if (sc->fog && sc->material == MATERIAL_COLOUR_ONLY)
+        return fail_at(r, seen[K_FOG], "the colour-only material has no depth cue: use 'fog off'");
+    if (seen[K_EXPONENT].line && sc->material != MATERIAL_PRECOMPUTED)
+        return fail_at(r, seen[K_EXPONENT], "'exponent' applies only to the precomputed material");
     if (sc->fog) {
         int32_t dqa, dqb;
-        if (scene_depth_cue(sc->h, sc->fog_near, sc->fog_far, &dqa, &dqb)) {
-            r->line = fog_line;
-            return fail(r, "fog %d..%d at h %d gives a DQA outside -32768..-1 or a DQB "
-                        "outside 32 bits (widen the range or move it farther away)",
-                        (int)sc->fog_near, (int)sc->fog_far, (int)sc->h);
-        }
+        if (scene_depth_cue(sc->h, sc->fog_near, sc->fog_far, &dqa, &dqb))
+            return fail_at(r, seen[K_FOG],
+                           "fog %d..%d at h %d gives a DQA outside -32768..-1 or a DQB "
+                           "outside 32 bits (widen the range or move it farther away)",
+                           (int)sc->fog_near, (int)sc->fog_far, (int)sc->h);
     }
     const mesh *m = &sc->m;
     for (size_t i = 0; i < m->npos; i++)
         for (int k = 0; k < 3; k++)
-            if (fabs(m->pos[i][k] * sc->scale) > 32767.0) {
-                r->line = sc->scale_line ? sc->scale_line : seen[K_MESH];
-                return fail(r, "vertex %zu scaled by %g leaves the 16-bit range of VX/VY/VZ",
-                            i + 1, sc->scale);
-            }
+            if (fabs(m->pos[i][k] * sc->scale) > 32767.0)
+                return fail_at(r, seen[K_SCALE].line ? seen[K_SCALE] : seen[K_MESH],
+                               "vertex %zu scaled by %g leaves the 16-bit range of VX/VY/VZ",
+                               i + 1, sc->scale);
     if (sc->gouraud)
         for (size_t t = 0; t < m->ntri; t++)
             for (int c = 0; c < 3; c++)
-                if (m->tri[t][c].nrm < 0) {
-                    r->line = shading_line ? shading_line : seen[K_MESH];
-                    return fail(r, "gouraud shading needs vertex normals; mesh triangle %zu "
-                                "has a corner without one", t + 1);
-                }
-    if (!bg_set)
+                if (m->tri[t][c].nrm < 0)
+                    return fail_at(r, seen[K_SHADING].line ? seen[K_SHADING] : seen[K_MESH],
+                                   "gouraud shading needs vertex normals; mesh triangle %zu "
+                                   "has a corner without one", t + 1);
+    if (!seen[K_BACKGROUND].line)
         for (int i = 0; i < 3; i++)
             sc->background[i] = (uint8_t)(sc->fog ? sc->far[i] : 0);
     mesh_face_normals(&sc->m);
-    if (!sc->m.face) {
-        r->line = seen[K_MESH];
-        return fail(r, "out of memory");
-    }
+    if (!sc->m.face)
+        return fail_at(r, seen[K_MESH], "out of memory");
     return 0;
 }
 
@@ -422,6 +441,20 @@ int scene_load(const char *path, scene *sc, char *err, size_t errlen)
     return rc;
 }
 
+/* Where the first NUL byte of text is. */
+static spot nul_spot(const char *text)
+{
+    spot where = {1, 1};
+    for (const char *q = text; *q; q++) {
+        where.col++;
+        if (*q == '\n') {
+            where.line++;
+            where.col = 1;
+        }
+    }
+    return where;
+}
+
 int scene_parse(const char *path, char *text, size_t len, scene *sc, char *err, size_t errlen)
 {
     memset(sc, 0, sizeof *sc);
@@ -434,38 +467,40 @@ int scene_parse(const char *path, char *text, size_t len, scene *sc, char *err, 
     sc->exponent = 1;
     base_name(path, sc->name, sizeof sc->name);
 
-    reader r = {path, 0, err, errlen, 0};
-    long seen[K_COUNT] = {0};
-    long fog_line = 0, exponent_line = 0, shading_line = 0;
-    int bg_set = 0, screen_default = 1;
-    if (strlen(text) != len) {
-        r.line = 1;
-        fail(&r, "file contains a NUL byte");
-    }
+    reader r = {path, 0, text, err, errlen, 0};
+    spot seen[K_COUNT];
+    memset(seen, 0, sizeof seen);
+    if (strlen(text) != len)
+        fail_at(&r, nul_spot(text), "file contains a NUL byte");
     char *p = text;
     while (*p && !r.failed) {
         char *nl = strchr(p, '\n');
         if (nl)
             *nl = '\0';
         r.line++;
+        r.start = p;
         char *tok[SCENE_MAX_TOKENS];
         int nt = scene_tokens(p, tok);
         p = nl ? nl + 1 : p + strlen(p);
         if (nt == 0)
             continue;
         if (nt > SCENE_MAX_TOKENS) {
-            fail(&r, "too many values on one line");
+            /* the first value past the limit: after the last token kept */
+            const char *extra = tok[SCENE_MAX_TOKENS - 1];
+            extra += strlen(extra) + 1;
+            while (*extra == ' ' || *extra == '\t' || *extra == '\r')
+                extra++;
+            fail(&r, extra, "too many values on one line (at most %d)", SCENE_MAX_TOKENS - 1);
             break;
         }
-        parse_line(&r, sc, tok, nt, seen, &fog_line, &exponent_line, &shading_line, &bg_set);
+        parse_line(&r, sc, tok, nt, seen);
     }
     if (!r.failed) {
-        screen_default = !seen[K_SCREEN];
-        if (screen_default) {
+        if (!seen[K_SCREEN].line) {
             sc->screen_x = (int32_t)(sc->width / 2);
             sc->screen_y = (int32_t)(sc->height / 2);
         }
-        finish(&r, sc, seen, fog_line, exponent_line, shading_line, bg_set);
+        finish(&r, sc, seen);
     }
     if (r.failed) {
         scene_free(sc);

@@ -26,7 +26,6 @@ typedef struct scene {
     int32_t h;
     mesh m;
     double scale;
-    long scale_line;       /* line to blame for vertices out of range */
     double rotate[3];      /* degrees about x, y, z */
     int32_t translate[3];
     int nlights;
@@ -48,7 +47,7 @@ typedef struct scene {
 } scene;
 
 /* Parse a scene file (and the OBJ file it names). On error returns -1 with
- * "FILE:LINE: what is wrong" in err. scene_free releases a parsed scene. */
+ * "FILE:LINE:COL: what is wrong" in err. scene_free releases a parsed scene. */
 int scene_load(const char *path, scene *sc, char *err, size_t errlen);
 /* The same for a scene already in memory (text[len] must be NUL; text is
  * modified); path names it in messages and anchors a relative OBJ path. */

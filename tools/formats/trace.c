@@ -329,8 +329,9 @@ static int parse_vec_line(trace_reader *r, const char *line, size_t len, trace_s
             const char *t;
             size_t tlen2 = util_next_token(&p, end, &t);
             char why[160];
-            if (util_parse_vec_pair(t, tlen2, &reg, &value, why, sizeof why))
-                return fail(r, (size_t)(t - line) + 1, "%s", why);
+            size_t at;
+            if (util_parse_vec_pair(t, tlen2, &reg, &value, &at, why, sizeof why))
+                return fail(r, (size_t)(t - line) + at + 1, "%s", why);
             e = p;
         }
         r->pairs[n].reg = reg;

@@ -10,19 +10,24 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "common/platform.h"
 #include "common/util.h"
 
 typedef struct parser {
     const char *name;
     long line;
+    const char *start; /* first byte of the current line, for columns */
     char *err;
     size_t errlen;
 } parser;
 
-static int fail(parser *p, const char *fmt, ...)
+/* "NAME:LINE:COL: message", COL the 1-based byte column of at in the line. */
+static int fail(parser *p, const char *at, const char *fmt, ...) PLATFORM_PRINTF(3, 4);
+static int fail(parser *p, const char *at, const char *fmt, ...)
 {
     va_list ap;
-    int n = snprintf(p->err, p->errlen, "%s:%ld: ", p->name, p->line);
+    long col = at ? (long)(at - p->start) + 1 : 1;
+    int n = snprintf(p->err, p->errlen, "%s:%ld:%ld: ", p->name, p->line, col);
     va_start(ap, fmt);
     if (n >= 0 && (size_t)n < p->errlen)
         vsnprintf(p->err + n, p->errlen - (size_t)n, fmt, ap);
@@ -44,13 +49,14 @@ static int parse_pairs(parser *p, const char *s, const char *end, vec_pair **out
         unsigned reg;
         uint32_t value;
         char why[160];
-        if (util_parse_vec_pair(tok, len, &reg, &value, why, sizeof why))
-            return fail(p, "%s", why);
+        size_t at;
+        if (util_parse_vec_pair(tok, len, &reg, &value, &at, why, sizeof why))
+            return fail(p, tok + at, "%s", why);
         if (*n == cap) {
             cap = cap ? cap * 2 : 16;
             vec_pair *grown = realloc(*out, cap * sizeof **out);
             if (!grown)
-                return fail(p, "out of memory");
+                return fail(p, tok, "out of memory");
             *out = grown;
         }
         (*out)[*n].reg = (uint8_t)reg;
@@ -78,7 +84,7 @@ void vec_free(vec_file *f)
 int vec_parse(const char *name, const char *buf, size_t len, vec_file *out, char *err,
               size_t errlen)
 {
-    parser p = {name, 0, err, errlen};
+    parser p = {name, 0, buf, err, errlen};
     const char *end = buf + len;
     size_t cap = 0;
     /* 0: expect case, 1: expect w, 2: expect r */
@@ -91,14 +97,18 @@ int vec_parse(const char *name, const char *buf, size_t len, vec_file *out, char
         const char *z = memchr(buf, '\0', len);
         p.line = 1;
         for (const char *q = buf; q < z; q++)
-            p.line += *q == '\n';
-        fail(&p, "binary data (NUL byte) in a text file");
+            if (*q == '\n') {
+                p.line++;
+                p.start = q + 1;
+            }
+        fail(&p, z, "binary data (NUL byte) in a text file");
         goto error;
     }
     for (const char *s = buf; s < end;) {
         const char *nl = memchr(s, '\n', (size_t)(end - s));
         const char *eol = nl ? nl : end;
         p.line++;
+        p.start = s;
         const char *pos = s, *tok;
         size_t tlen = util_next_token(&pos, eol, &tok);
         s = nl ? nl + 1 : end;
@@ -106,7 +116,7 @@ int vec_parse(const char *name, const char *buf, size_t len, vec_file *out, char
             continue;
         if (want == 0) {
             if (tlen != 4 || memcmp(tok, "case", 4) != 0) {
-                fail(&p, "expected 'case NAME OPCODE', got '%.*s'", (int)(tlen > 20 ? 20 : tlen),
+                fail(&p, tok, "expected 'case NAME OPCODE', got '%.*s'", (int)(tlen > 20 ? 20 : tlen),
                      tok);
                 goto error;
             }
@@ -114,18 +124,18 @@ int vec_parse(const char *name, const char *buf, size_t len, vec_file *out, char
             size_t nlen = util_next_token(&pos, eol, &nm);
             size_t olen = util_next_token(&pos, eol, &op);
             if (nlen == 0 || olen == 0) {
-                fail(&p, "'case' needs a name and an opcode");
+                fail(&p, op, "'case' needs a name and an opcode");
                 goto error;
             }
             if (util_next_token(&pos, eol, &extra) != 0) {
-                fail(&p, "unexpected text after the opcode");
+                fail(&p, extra, "unexpected text after the opcode");
                 goto error;
             }
             if (out->ncases == cap) {
                 cap = cap ? cap * 2 : 64;
                 vec_case *grown = realloc(out->cases, cap * sizeof *grown);
                 if (!grown) {
-                    fail(&p, "out of memory");
+                    fail(&p, tok, "out of memory");
                     goto error;
                 }
                 out->cases = grown;
@@ -135,7 +145,7 @@ int vec_parse(const char *name, const char *buf, size_t len, vec_file *out, char
             cur->line = p.line;
             cur->name = util_strndup(nm, nlen);
             if (!cur->name) {
-                fail(&p, "out of memory");
+                fail(&p, nm, "out of memory");
                 goto error;
             }
             if (olen == 4 && memcmp(op, "none", 4) == 0) {
@@ -143,7 +153,7 @@ int vec_parse(const char *name, const char *buf, size_t len, vec_file *out, char
             } else {
                 int r = util_parse_hex32(op, olen, &cur->command);
                 if (r != UTIL_HEX_OK || cur->command > 0x1FFFFFFu) {
-                    fail(&p, "opcode '%.*s' is neither 'none' nor a 25-bit hex command word",
+                    fail(&p, op, "opcode '%.*s' is neither 'none' nor a 25-bit hex command word",
                          (int)(olen > 20 ? 20 : olen), op);
                     goto error;
                 }
@@ -153,7 +163,7 @@ int vec_parse(const char *name, const char *buf, size_t len, vec_file *out, char
         } else {
             char expect = want == 1 ? 'w' : 'r';
             if (tlen != 1 || tok[0] != expect) {
-                fail(&p, "expected the '%c' line of case '%s', got '%.*s'", expect, cur->name,
+                fail(&p, tok, "expected the '%c' line of case '%s', got '%.*s'", expect, cur->name,
                      (int)(tlen > 20 ? 20 : tlen), tok);
                 goto error;
             }
@@ -166,13 +176,13 @@ int vec_parse(const char *name, const char *buf, size_t len, vec_file *out, char
     }
     if (want != 0) {
         p.line++;
-        fail(&p, "file ends inside case '%s' (missing its '%c' line)", cur->name,
+        fail(&p, NULL, "file ends inside case '%s' (missing its '%c' line)", cur->name,
              want == 1 ? 'w' : 'r');
         goto error;
     }
     if (out->ncases == 0) {
         p.line = p.line ? p.line : 1;
-        fail(&p, "no cases in file");
+        fail(&p, NULL, "no cases in file");
         goto error;
     }
     return 0;
