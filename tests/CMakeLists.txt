@@ -48,8 +48,6 @@ foreach(bad
   add_test(NAME check.bad.${stem}
     COMMAND sh ${EXPECT_SH} 2 "^${BAD}/${bad}$" ${CLI} check ${BAD}/${stem}.vec)
 endforeach()
-add_test(NAME check.bad.missing_file
-  COMMAND sh ${EXPECT_SH} 2 "^${BAD}/no-such\\.vec:0: cannot open" ${CLI} check ${BAD}/no-such.vec)
 add_test(NAME check.bad.unknown_option
   COMMAND sh ${EXPECT_SH} 2 "unknown option" ${CLI} check --bogus ${VEC_DIR}/psx-hardware-tests.vec)
 add_test(NAME check.bad.unknown_filter
@@ -261,6 +259,52 @@ add_test(NAME trace.bad.long_line
   COMMAND ${EXPECT} "-DARGS=replay|${CMAKE_CURRENT_BINARY_DIR}/long_line.trace" -DRC=2
           -DLONG_LINE=${CMAKE_CURRENT_BINARY_DIR}/long_line.trace
           "-DERR1=long_line\\.trace:1:65537: line longer than 65536 bytes" "-DNOT1=."
+          ${EXPECT_SCRIPT})
+
+# An input that cannot be read, for every subcommand that reads files: a
+# missing one is "FILE: cannot open: REASON" (strerror), a directory "FILE:
+# is a directory"; exit 2, nothing on standard output, no output file.
+set(missing_input ${CMAKE_CURRENT_BINARY_DIR}/no-such-input)
+set(dir_input ${CMAKE_CURRENT_SOURCE_DIR}/bad)
+set(never_out ${CMAKE_CURRENT_BINARY_DIR}/never-written.out)
+foreach(case missing dir)
+  if(case STREQUAL "missing")
+    set(in ${missing_input})
+    set(why "no-such-input: cannot open: No such file or directory")
+  else()
+    set(in ${dir_input})
+    set(why "bad: is a directory")
+  endif()
+  foreach(sub "check|${in}" "replay|${in}" "run|${in}" "needs|${in}"
+              "scene|${in}|--image|${never_out}" "import|${in}|-o|${never_out}")
+    string(REGEX MATCH "^[a-z]+" name "${sub}")
+    add_test(NAME input.${case}.${name}
+      COMMAND ${EXPECT} "-DARGS=${sub}" -DRC=2 "-DERR1=^[^\n]*/${why}\n$" "-DNOT1=."
+              -DNO_FILE=${never_out} ${EXPECT_SCRIPT})
+  endforeach()
+endforeach()
+# report --vectors takes a directory: a missing one, a file, and a
+# directory where a vector file should be.
+add_test(NAME input.missing.report
+  COMMAND ${EXPECT} "-DARGS=report|--vectors|${missing_input}|--out|${CMAKE_CURRENT_BINARY_DIR}/never-report"
+          -DRC=2 "-DERR1=^[^\n]*/no-such-input: cannot open: No such file or directory\n$" "-DNOT1=."
+          ${EXPECT_SCRIPT})
+add_test(NAME input.file.report
+  COMMAND ${EXPECT} "-DARGS=report|--vectors|${CMAKE_CURRENT_SOURCE_DIR}/bad/badhex.vec|--out|${CMAKE_CURRENT_BINARY_DIR}/never-report"
+          -DRC=2 "-DERR1=^[^\n]*/badhex\\.vec: is not a directory\n$" "-DNOT1=." ${EXPECT_SCRIPT})
+add_test(NAME input.dir.report_vector
+  COMMAND ${EXPECT} "-DARGS=report|--vectors|${CMAKE_CURRENT_SOURCE_DIR}/data/vecdir|--out|${CMAKE_CURRENT_BINARY_DIR}/never-report"
+          -DRC=2 "-DERR1=^[^\n]*/vecdir/sub\\.vec: is a directory\n$" "-DNOT1=." ${EXPECT_SCRIPT})
+# The OBJ file a scene names: blamed on the line and column naming it.
+add_test(NAME input.missing.mesh
+  COMMAND ${EXPECT} "-DARGS=scene|${CMAKE_CURRENT_SOURCE_DIR}/scenes/bad/missing-mesh.scene|--image|${never_out}"
+          -DRC=2 -DNO_FILE=${never_out}
+          "-DERR1=^[^\n]*/missing-mesh\\.scene:2:10: [^\n]*/no-such-file\\.obj: cannot open: No such file or directory\n$"
+          ${EXPECT_SCRIPT})
+add_test(NAME input.dir.mesh
+  COMMAND ${EXPECT} "-DARGS=scene|${CMAKE_CURRENT_SOURCE_DIR}/scenes/mesh-directory.scene|--image|${never_out}"
+          -DRC=2 -DNO_FILE=${never_out}
+          "-DERR1=^[^\n]*/mesh-directory\\.scene:3:10: [^\n]*/bad: is a directory\n$"
           ${EXPECT_SCRIPT})
 
 # import, then replay: the round trip passes.

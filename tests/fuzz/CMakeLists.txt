@@ -6,6 +6,7 @@ endif()
 set(FUZZ_SAN -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
 set(FUZZ_TOOLS
   ${PROJECT_SOURCE_DIR}/tools/common/util.c
+  ${PROJECT_SOURCE_DIR}/tools/common/platform.c
   ${PROJECT_SOURCE_DIR}/tools/formats/vec.c
   ${PROJECT_SOURCE_DIR}/tools/formats/lines.c
   ${PROJECT_SOURCE_DIR}/tools/formats/trace.c

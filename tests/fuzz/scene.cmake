@@ -11,7 +11,8 @@ add_executable(fuzz_scene
   ${PSXGTE_FUZZ_SCENE_SRC}/render/scene_gte.c
   ${PSXGTE_FUZZ_SCENE_SRC}/render/raster.c
   ${PSXGTE_FUZZ_SCENE_SRC}/common/textbuf.c
-  ${PSXGTE_FUZZ_SCENE_SRC}/common/util.c)
+  ${PSXGTE_FUZZ_SCENE_SRC}/common/util.c
+  ${PSXGTE_FUZZ_SCENE_SRC}/common/platform.c)
 target_include_directories(fuzz_scene PRIVATE ${PSXGTE_FUZZ_SCENE_SRC})
 target_compile_definitions(fuzz_scene PRIVATE _POSIX_C_SOURCE=200809L)
 target_compile_options(fuzz_scene PRIVATE -g -O1 -ffp-contract=off -fsanitize=fuzzer,address,undefined

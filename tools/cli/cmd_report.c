@@ -620,10 +620,16 @@ static int by_name(const void *a, const void *b)
  * the number of cases or -1. */
 static long load_vectors(const char *dir)
 {
-    DIR *d = opendir(dir);
+    DIR *d = platform_is_directory(dir) ? opendir(dir) : NULL;
     if (!d) {
-        fprintf(stderr, "psxgte report: cannot open vector directory %s: %s\n", dir,
-                strerror(errno));
+        /* the reason opendir gives for a file differs between systems */
+        FILE *f = platform_is_directory(dir) ? NULL : fopen(dir, "rb");
+        if (f) {
+            fclose(f);
+            fprintf(stderr, "%s: is not a directory\n", dir);
+        } else {
+            fprintf(stderr, "%s: cannot open: %s\n", dir, strerror(errno));
+        }
         return -1;
     }
     char *names[256];

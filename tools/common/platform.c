@@ -11,6 +11,8 @@
 #  include <direct.h>
 #  include <fcntl.h>
 #  include <io.h>
+#  include <sys/stat.h>
+#  include <sys/types.h>
 #  include <windows.h>
 #else
 #  include <sys/stat.h>
@@ -73,6 +75,17 @@ void platform_binary_stdout(void)
     _setmode(_fileno(stdout), _O_BINARY);
 }
 
+void platform_binary_stdin(void)
+{
+    _setmode(_fileno(stdin), _O_BINARY);
+}
+
+int platform_is_directory(const char *path)
+{
+    struct _stat st;
+    return _stat(path, &st) == 0 && (st.st_mode & _S_IFDIR) != 0;
+}
+
 #else
 
 uint64_t platform_now_ns(void)
@@ -114,6 +127,16 @@ int platform_replace(const char *from, const char *to)
 
 void platform_binary_stdout(void)
 {
+}
+
+void platform_binary_stdin(void)
+{
+}
+
+int platform_is_directory(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
 }
 
 #endif

@@ -37,5 +37,10 @@ int platform_replace(const char *from, const char *to);
 
 /* Standard output without newline translation, for byte streams. */
 void platform_binary_stdout(void);
+/* Standard input likewise: the readers see the bytes of the file. */
+void platform_binary_stdin(void);
+
+/* 1 if path names an existing directory, else 0. */
+int platform_is_directory(const char *path);
 
 #endif

@@ -9,6 +9,7 @@
 #include <string.h>
 #include <strings.h>
 
+#include "common/platform.h"
 #include "psxgte.h"
 
 /* 1 + value for a hex digit, 17 for a token end, 0 for anything else. */
@@ -86,19 +87,42 @@ char *util_strndup(const char *s, size_t len)
     return p;
 }
 
+const char *util_input_name(const char *path)
+{
+    return strcmp(path, "-") ? path : "<stdin>";
+}
+
+FILE *util_open_input(const char *path, char *err, size_t errlen)
+{
+    if (!strcmp(path, "-")) {
+        platform_binary_stdin();
+        return stdin;
+    }
+    /* before fopen: POSIX opens a directory for reading, and only the
+     * first read fails */
+    if (platform_is_directory(path)) {
+        snprintf(err, errlen, "%s: is a directory", path);
+        return NULL;
+    }
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+    return f;
+}
+
 int util_read_file(const char *path, char **buf, size_t *len, char *err, size_t errlen)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        snprintf(err, errlen, "%s:0: cannot open: %s", path, strerror(errno));
+    FILE *f = util_open_input(path, err, errlen);
+    if (!f)
         return -1;
-    }
+    const char *name = util_input_name(path);
     size_t cap = 1 << 16, n = 0;
     char *b = malloc(cap);
     for (;;) {
         if (!b) {
-            fclose(f);
-            snprintf(err, errlen, "%s:0: out of memory", path);
+            if (f != stdin)
+                fclose(f);
+            snprintf(err, errlen, "%s: out of memory", name);
             return -1;
         }
         n += fread(b + n, 1, cap - n - 1, f);
@@ -111,10 +135,12 @@ int util_read_file(const char *path, char **buf, size_t *len, char *err, size_t 
         b = g;
     }
     int bad = ferror(f);
-    fclose(f);
+    int e = errno;
+    if (f != stdin)
+        fclose(f);
     if (bad) {
         free(b);
-        snprintf(err, errlen, "%s:0: read error", path);
+        snprintf(err, errlen, "%s: read error: %s", name, strerror(e));
         return -1;
     }
     b[n] = '\0';

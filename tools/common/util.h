@@ -24,7 +24,15 @@ int util_parse_hex32(const char *s, size_t len, uint32_t *out);
 /* Decimal digits only, value <= max; returns 1 on success. */
 int util_parse_dec(const char *s, size_t len, unsigned long max, unsigned long *out);
 char *util_strndup(const char *s, size_t len);
-/* Whole file into a malloc'd buffer (NUL-terminated, len excludes it). */
+/* How messages name an input: "<stdin>" for "-", else the path itself. */
+const char *util_input_name(const char *path);
+/* Open an input file for reading, in binary mode ("-": standard input).
+ * NULL when it cannot be read, with "PATH: cannot open: REASON" (strerror)
+ * or "PATH: is a directory" in err. Every reader opens its files here. */
+FILE *util_open_input(const char *path, char *err, size_t errlen);
+/* Whole file ("-": standard input) into a malloc'd buffer (NUL-terminated,
+ * len excludes it); -1 with "PATH: ..." in err (util_open_input's
+ * messages, or a read error). */
 int util_read_file(const char *path, char **buf, size_t *len, char *err, size_t errlen);
 /* Names of the FLAG bits set in mask, space separated, into out. */
 void util_flag_names(uint32_t mask, char *out, size_t outlen);

@@ -9,6 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "common/util.h"
+
 #define BUF_SIZE (2 * LINES_MAX + 2)
 
 static void init(line_reader *lr, const char *name)
@@ -19,21 +21,14 @@ static void init(line_reader *lr, const char *name)
 
 int lines_open_file(line_reader *lr, const char *path)
 {
-    init(lr, path);
-    if (!strcmp(path, "-")) {
-        lr->f = stdin;
-        lr->name = "<stdin>";
-    } else {
-        lr->f = fopen(path, "rb");
-        if (!lr->f) {
-            snprintf(lr->err, sizeof lr->err, "%s:0:0: cannot open: %s", path, strerror(errno));
-            return -1;
-        }
-        lr->own = 1;
-    }
+    init(lr, util_input_name(path));
+    lr->f = util_open_input(path, lr->err, sizeof lr->err);
+    if (!lr->f)
+        return -1;
+    lr->own = lr->f != stdin;
     lr->buf = malloc(BUF_SIZE);
     if (!lr->buf) {
-        snprintf(lr->err, sizeof lr->err, "%s:0:0: out of memory", lr->name);
+        snprintf(lr->err, sizeof lr->err, "%s: out of memory", lr->name);
         lines_close(lr);
         return -1;
     }
@@ -105,8 +100,8 @@ int lines_next(line_reader *lr, const char **line, size_t *len)
         lr->end += got;
         if (got == 0) {
             if (ferror(lr->f)) {
-                snprintf(lr->err, sizeof lr->err, "%s:%ld:0: read error", lr->name,
-                         lr->line + 1);
+                snprintf(lr->err, sizeof lr->err, "%s: read error: %s", lr->name,
+                         strerror(errno));
                 return -1;
             }
             lr->eof = 1;

@@ -26,13 +26,15 @@ typedef struct line_reader {
     char err[256];
 } line_reader;
 
-/* Open a file ("-" is standard input). Returns 0, or -1 with err set. */
+/* Open a file ("-" is standard input, named "<stdin>"). Returns 0, or -1
+ * with err set (util_open_input's "PATH: cannot open: REASON" or "PATH: is
+ * a directory"). */
 int lines_open_file(line_reader *lr, const char *path);
 /* Read from a buffer the caller keeps alive; never fails. */
 void lines_open_mem(line_reader *lr, const char *name, const char *data, size_t len);
 /* Next line (without the newline; a trailing CR is kept) in line and len, valid
  * until the next call. Returns 1, 0 at the end, -1 on error (err set:
- * "NAME:LINE:COL: ..."). */
+ * "NAME:LINE:COL: ..." for a line too long, "NAME: read error: ..."). */
 int lines_next(line_reader *lr, const char **line, size_t *len);
 void lines_close(line_reader *lr);
 

@@ -5,7 +5,6 @@
  */
 #include "formats/scene.h"
 
-#include <errno.h>
 #include <limits.h>
 #include <math.h>
 #include <stdarg.h>
@@ -150,11 +149,16 @@ static void base_name(const char *path, char *out, size_t outlen)
             *p = '?';
 }
 
-/* The OBJ path is relative to the directory of the scene file. */
+/* The OBJ path is relative to the directory of the scene file (a file
+ * named "-" is a file, not standard input). */
 static char *relative_path(const char *scene_path, const char *file)
 {
     const char *slash = strrchr(scene_path, '/');
     size_t dir = (file[0] == '/' || !slash) ? 0 : (size_t)(slash - scene_path) + 1;
+    if (dir == 0 && !strcmp(file, "-")) {
+        scene_path = "./";
+        dir = 2;
+    }
     size_t n = strlen(file);
     char *p = malloc(dir + n + 1);
     if (p) {
@@ -198,13 +202,15 @@ static int parse_mesh(reader *r, scene *sc, char **tok, int nt)
         if (!path)
             return fail(r, tok[2], "out of memory");
         char why[SCENE_ERR];
-        FILE *f = fopen(path, "rb");
+        /* a file that cannot be opened is blamed on the line naming it */
+        FILE *f = util_open_input(path, why, sizeof why);
         if (!f) {
-            fail(r, tok[2], "cannot open mesh file '%s': %s", path, strerror(errno));
+            fail(r, tok[2], "%s", why);
             free(path);
             return -1;
         }
-        fclose(f);
+        if (f != stdin)
+            fclose(f);
         int rc = mesh_load_obj(&sc->m, path, why, sizeof why);
         free(path);
         if (rc) {
@@ -436,7 +442,7 @@ int scene_load(const char *path, scene *sc, char *err, size_t errlen)
     size_t len;
     if (util_read_file(path, &text, &len, err, errlen))
         return -1;
-    int rc = scene_parse(path, text, len, sc, err, errlen);
+    int rc = scene_parse(util_input_name(path), text, len, sc, err, errlen);
     free(text);
     return rc;
 }

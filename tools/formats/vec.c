@@ -197,7 +197,7 @@ int vec_load(const char *path, vec_file *out, char *err, size_t errlen)
     size_t len;
     if (util_read_file(path, &buf, &len, err, errlen))
         return -1;
-    int r = vec_parse(path, buf, len, out, err, errlen);
+    int r = vec_parse(util_input_name(path), buf, len, out, err, errlen);
     free(buf);
     return r;
 }
