@@ -307,6 +307,43 @@ add_test(NAME input.dir.mesh
           "-DERR1=^[^\n]*/mesh-directory\\.scene:3:10: [^\n]*/bad: is a directory\n$"
           ${EXPECT_SCRIPT})
 
+# A UTF-8 byte-order mark at the start of every text input is skipped
+# (columns count from the byte after it): .vec, trace, scene and OBJ, both
+# import formats (still told apart by what follows the mark), and standard
+# input.
+set(BOM ${TRACE_DATA}/bom)
+add_test(NAME bom.check
+  COMMAND ${EXPECT} "-DARGS=check|${BOM}/bom.vec" "-DOUT1=^1 passed, 0 failed\n$" ${EXPECT_SCRIPT})
+add_test(NAME bom.check_stdin
+  COMMAND sh ${EXPECT_SH} 0 "^1 passed, 0 failed$" sh -c "${PSXGTE_EMU_SH} $<TARGET_FILE:psxgte_cli> check - < ${BOM}/bom.vec")
+add_test(NAME bom.replay
+  COMMAND ${EXPECT} "-DARGS=replay|${BOM}/bom.trace" "-DOUT1=^8 passed, 0 failed\n$" ${EXPECT_SCRIPT})
+add_test(NAME bom.replay_stdin
+  COMMAND sh ${EXPECT_SH} 0 "^8 passed, 0 failed$" sh -c "${PSXGTE_EMU_SH} $<TARGET_FILE:psxgte_cli> replay - < ${BOM}/bom.trace")
+add_test(NAME bom.replay_vec
+  COMMAND ${EXPECT} "-DARGS=replay|${BOM}/bom.vec" "-DOUT1=^1 passed, 0 failed\n$" ${EXPECT_SCRIPT})
+add_test(NAME bom.column
+  COMMAND ${EXPECT} "-DARGS=replay|${BOM}/bom-error.trace" -DRC=2
+          "-DERR1=^[^\n]*/bom-error\\.trace:1:7: bad value \\(0xHEX or decimal\\): '0x1g'\n$" ${EXPECT_SCRIPT})
+add_test(NAME bom.run
+  COMMAND ${EXPECT} "-DARGS=run|${BOM}/bom.trace|--reg|OTZ" "-DOUT1=^OTZ +" ${EXPECT_SCRIPT})
+add_test(NAME bom.needs
+  COMMAND ${EXPECT} "-DARGS=needs|${BOM}/bom.trace" "-DOUT1=\n-DPSXGTE_COMMANDS=AVSZ3,AVSZ4,NCDS,NCLIP,RTPS\n$"
+          ${EXPECT_SCRIPT})
+add_test(NAME bom.import_pcsx
+  COMMAND ${EXPECT} "-DARGS=import|${BOM}/bom-pcsx.log|-o|${CMAKE_CURRENT_BINARY_DIR}/bom-pcsx.trace"
+          "-DTHEN_ARGS=replay|${CMAKE_CURRENT_BINARY_DIR}/bom-pcsx.trace"
+          "-DOUT1=^5 passed, 0 failed\n$" ${EXPECT_SCRIPT})
+add_test(NAME bom.import_avocado
+  COMMAND ${EXPECT} "-DARGS=import|${BOM}/bom-avocado.log|-o|${CMAKE_CURRENT_BINARY_DIR}/bom-avocado.trace"
+          "-DTHEN_ARGS=replay|${CMAKE_CURRENT_BINARY_DIR}/bom-avocado.trace"
+          "-DOUT1=^4 passed, 0 failed\n$" ${EXPECT_SCRIPT})
+add_test(NAME bom.import_stdin
+  COMMAND sh ${EXPECT_SH} 0 "^section 1_RTPS$" sh -c "${PSXGTE_EMU_SH} $<TARGET_FILE:psxgte_cli> import - -o - < ${BOM}/bom-pcsx.log")
+add_test(NAME bom.scene_and_obj
+  COMMAND ${EXPECT} "-DARGS=scene|${BOM}/bom.scene|--image|${CMAKE_CURRENT_BINARY_DIR}/bom.png"
+          "-DOUT1=bom\\.scene: 1 triangles: 1 drawn, " ${EXPECT_SCRIPT})
+
 # import, then replay: the round trip passes.
 add_test(NAME trace.import.avocado
   COMMAND ${EXPECT} "-DARGS=import|avocado|${TRACE_DATA}/avocado-sample.log|-o|${CMAKE_CURRENT_BINARY_DIR}/avocado.trace"

@@ -87,6 +87,11 @@ char *util_strndup(const char *s, size_t len)
     return p;
 }
 
+size_t util_bom_length(const char *s, size_t len)
+{
+    return len >= 3 && !memcmp(s, "\xEF\xBB\xBF", 3) ? 3 : 0;
+}
+
 const char *util_input_name(const char *path)
 {
     return strcmp(path, "-") ? path : "<stdin>";

@@ -24,6 +24,10 @@ int util_parse_hex32(const char *s, size_t len, uint32_t *out);
 /* Decimal digits only, value <= max; returns 1 on success. */
 int util_parse_dec(const char *s, size_t len, unsigned long max, unsigned long *out);
 char *util_strndup(const char *s, size_t len);
+/* 3 if s starts with a UTF-8 byte-order mark (EF BB BF), else 0: every
+ * text reader skips one at the start of its input, and counts columns
+ * from the byte after it. */
+size_t util_bom_length(const char *s, size_t len);
 /* How messages name an input: "<stdin>" for "-", else the path itself. */
 const char *util_input_name(const char *path);
 /* Open an input file for reading, in binary mode ("-": standard input).

@@ -49,6 +49,16 @@ static int too_long(line_reader *lr)
     return -1;
 }
 
+/* A byte-order mark before the first line is not part of it. */
+static void skip_bom(const line_reader *lr, const char **line, size_t *len)
+{
+    if (lr->line == 1) {
+        size_t bom = util_bom_length(*line, *len);
+        *line += bom;
+        *len -= bom;
+    }
+}
+
 static int next_mem(line_reader *lr, const char **line, size_t *len)
 {
     if (lr->mempos >= lr->memlen)
@@ -64,6 +74,7 @@ static int next_mem(line_reader *lr, const char **line, size_t *len)
     lr->mempos += n + (nl != NULL);
     *line = s;
     *len = n;
+    skip_bom(lr, line, len);
     return 1;
 }
 
@@ -84,6 +95,7 @@ int lines_next(line_reader *lr, const char **line, size_t *len)
             lr->start += n + (nl != NULL);
             *line = s;
             *len = n;
+            skip_bom(lr, line, len);
             return 1;
         }
         if (lr->eof)

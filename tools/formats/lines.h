@@ -32,7 +32,8 @@ typedef struct line_reader {
 int lines_open_file(line_reader *lr, const char *path);
 /* Read from a buffer the caller keeps alive; never fails. */
 void lines_open_mem(line_reader *lr, const char *name, const char *data, size_t len);
-/* Next line (without the newline; a trailing CR is kept) in line and len, valid
+/* Next line (without the newline; a trailing CR is kept, a UTF-8 byte-order
+ * mark before the first line is dropped) in line and len, valid
  * until the next call. Returns 1, 0 at the end, -1 on error (err set:
  * "NAME:LINE:COL: ..." for a line too long, "NAME: read error: ..."). */
 int lines_next(line_reader *lr, const char **line, size_t *len);

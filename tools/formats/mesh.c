@@ -296,6 +296,9 @@ int mesh_load_obj(mesh *m, const char *path, char *err, size_t errlen)
 
 int mesh_parse_obj(mesh *m, const char *path, char *text, size_t len, char *err, size_t errlen)
 {
+    size_t bom = util_bom_length(text, len);
+    text += bom;
+    len -= bom;
     if (strlen(text) != len) {
         long line = 1, col = 1;
         for (const char *q = text; *q; q++) {

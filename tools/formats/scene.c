@@ -473,6 +473,9 @@ int scene_parse(const char *path, char *text, size_t len, scene *sc, char *err, 
     sc->exponent = 1;
     base_name(path, sc->name, sizeof sc->name);
 
+    size_t bom = util_bom_length(text, len);
+    text += bom;
+    len -= bom;
     reader r = {path, 0, text, err, errlen, 0};
     spot seen[K_COUNT];
     memset(seen, 0, sizeof seen);

@@ -84,6 +84,9 @@ void vec_free(vec_file *f)
 int vec_parse(const char *name, const char *buf, size_t len, vec_file *out, char *err,
               size_t errlen)
 {
+    size_t bom = util_bom_length(buf, len);
+    buf += bom;
+    len -= bom;
     parser p = {name, 0, buf, err, errlen};
     const char *end = buf + len;
     size_t cap = 0;
