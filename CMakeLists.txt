@@ -132,6 +132,7 @@ if(PSXGTE_BUILD_TOOLS OR PSXGTE_BUILD_TESTS)
   # beside formats): each layer includes only the ones before it.
   add_library(psxgte_tools STATIC
     tools/common/util.c
+    tools/common/options.c
     tools/common/textbuf.c
     tools/common/platform.c
     tools/formats/vec.c

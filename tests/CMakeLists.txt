@@ -184,6 +184,8 @@ add_test(NAME scene.aspect_trace
           --trace ${CMAKE_CURRENT_BINARY_DIR}/never.trace --aspect 21:9)
 
 # ---------------------------------------------------------------- traces
+set(torus_trace ${CMAKE_CURRENT_SOURCE_DIR}/golden/scenes/torus-lights.trace)
+set(torus_scene ${PROJECT_SOURCE_DIR}/examples/scenes/torus-lights.scene)
 set(TRACE_DATA ${PROJECT_SOURCE_DIR}/tests/data)
 set(EXPECT ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:psxgte_cli> "-DEMU=${PSXGTE_EMU_BAR}")
 set(EXPECT_SCRIPT -P ${PROJECT_SOURCE_DIR}/tests/expect.cmake)
@@ -344,6 +346,68 @@ add_test(NAME bom.scene_and_obj
   COMMAND ${EXPECT} "-DARGS=scene|${BOM}/bom.scene|--image|${CMAKE_CURRENT_BINARY_DIR}/bom.png"
           "-DOUT1=bom\\.scene: 1 triangles: 1 drawn, " ${EXPECT_SCRIPT})
 
+# Options, parsed from one table per subcommand (tools/common/options.c):
+# a value missing (at the end, before another option, or empty after '=')
+# or an option given twice is named, for every subcommand; a flag takes no
+# value; extra arguments are named. Exit 2, nothing on standard output, no
+# output file.
+set(hw_vec ${VEC_DIR}/psx-hardware-tests.vec)
+set(opt_out ${CMAKE_CURRENT_BINARY_DIR}/option-never.out)
+function(psxgte_option_test name args message)
+  add_test(NAME option.${name}
+    COMMAND ${EXPECT} "-DARGS=${args}" -DRC=2 "-DERR1=^${message}\n$" "-DNOT1=."
+            -DNO_FILE=${opt_out} ${EXPECT_SCRIPT})
+endfunction()
+psxgte_option_test(scene_image_missing "scene|${torus_scene}|--trace|${opt_out}|--image"
+  "psxgte scene: --image needs a file name")
+psxgte_option_test(scene_image_before_option "scene|${torus_scene}|--image|--trace|${opt_out}"
+  "psxgte scene: --image needs a file name")
+psxgte_option_test(scene_trace_empty "scene|${torus_scene}|--image|${opt_out}|--trace="
+  "psxgte scene: --trace needs a file name")
+psxgte_option_test(scene_aspect_missing "scene|${torus_scene}|--image|${opt_out}|--aspect"
+  "psxgte scene: --aspect needs a ratio N:D")
+psxgte_option_test(scene_image_twice "scene|${torus_scene}|--image|${opt_out}|--image|${opt_out}"
+  "psxgte scene: --image given twice")
+psxgte_option_test(scene_two_files "scene|${torus_scene}|${torus_scene}|--image|${opt_out}"
+  "psxgte scene: unexpected argument '[^']*torus-lights\\.scene'")
+psxgte_option_test(check_opcode_missing "check|${hw_vec}|--opcode" "psxgte check: --opcode needs a list of opcodes \\(mnemonics or 0xHEX\\)")
+psxgte_option_test(check_tier_missing "check|--tier|--quiet|${hw_vec}"
+  "psxgte check: --tier needs exact, noflags, precise or float")
+psxgte_option_test(check_tier_twice "check|--tier|exact|--tier=noflags|${hw_vec}"
+  "psxgte check: --tier given twice")
+psxgte_option_test(check_quiet_twice "check|-q|--quiet|${hw_vec}" "psxgte check: --quiet given twice")
+psxgte_option_test(check_quiet_value "check|--quiet=yes|${hw_vec}" "psxgte check: --quiet takes no value")
+psxgte_option_test(check_tier_bad "check|--tier|fast|${hw_vec}"
+  "psxgte check: --tier must be exact, noflags, precise or float, not 'fast'")
+psxgte_option_test(replay_tier_missing "replay|${hw_vec}|--tier" "psxgte replay: --tier needs exact, noflags, precise or float")
+psxgte_option_test(replay_stream_twice "replay|--stream|${hw_vec}|--stream" "psxgte replay: --stream given twice")
+psxgte_option_test(run_reg_missing "run|${TRACE_DATA}/fifo.trace|--reg" "psxgte run: --reg needs a register name")
+psxgte_option_test(run_two_traces "run|${TRACE_DATA}/fifo.trace|${TRACE_DATA}/fifo.trace"
+  "psxgte run: unexpected argument '[^']*fifo\\.trace'")
+psxgte_option_test(needs_cmake_empty "needs|--cmake=|${TRACE_DATA}/fifo.trace" "psxgte needs: --cmake needs a file name")
+psxgte_option_test(import_output_missing "import|${TRACE_DATA}/pcsx-sample.log|-o" "psxgte import: -o needs a file name")
+psxgte_option_test(import_output_twice "import|${TRACE_DATA}/pcsx-sample.log|-o|${opt_out}|--output|${opt_out}"
+  "psxgte import: --output given twice")
+psxgte_option_test(import_three_args "import|pcsx|${TRACE_DATA}/pcsx-sample.log|extra|-o|${opt_out}"
+  "psxgte import: unexpected argument 'extra'")
+psxgte_option_test(report_out_missing "report|--out" "psxgte report: --out needs a directory name")
+psxgte_option_test(report_vectors_twice "report|--vectors|${VEC_DIR}|--vectors|${VEC_DIR}"
+  "psxgte report: --vectors given twice")
+psxgte_option_test(report_argument "report|${VEC_DIR}" "psxgte report: unexpected argument '[^']*vectors'")
+psxgte_option_test(bench_iterations_missing "bench|--command|NCDS|--iterations" "psxgte bench: --iterations needs a number")
+psxgte_option_test(bench_command_twice "bench|--command|NCDS|--command|NCDT|--iterations|10"
+  "psxgte bench: --command given twice")
+psxgte_option_test(bench_format_bad "bench|--format|xml" "psxgte bench: --format must be table, csv or json, not 'xml'")
+# Options after the files, "--" before them, and '-' as standard input.
+add_test(NAME option.after_files
+  COMMAND ${EXPECT} "-DARGS=check|${hw_vec}|--quiet" "-DOUT1=^23 passed, 0 failed\n$" ${EXPECT_SCRIPT})
+add_test(NAME option.double_dash
+  COMMAND ${EXPECT} "-DARGS=check|--quiet|--|${hw_vec}" "-DOUT1=^23 passed, 0 failed\n$" ${EXPECT_SCRIPT})
+add_test(NAME option.check_stdin
+  COMMAND sh ${EXPECT_SH} 0 "^23 passed, 0 failed$" sh -c "${PSXGTE_EMU_SH} $<TARGET_FILE:psxgte_cli> check - < ${hw_vec}")
+add_test(NAME option.scene_stdin
+  COMMAND sh ${EXPECT_SH} 0 "^<stdin>: 1600 triangles: " sh -c "${PSXGTE_EMU_SH} $<TARGET_FILE:psxgte_cli> scene - --image ${CMAKE_CURRENT_BINARY_DIR}/stdin-torus.png < ${torus_scene}")
+
 # import, then replay: the round trip passes.
 add_test(NAME trace.import.avocado
   COMMAND ${EXPECT} "-DARGS=import|avocado|${TRACE_DATA}/avocado-sample.log|-o|${CMAKE_CURRENT_BINARY_DIR}/avocado.trace"
@@ -455,8 +519,6 @@ add_test(NAME subset.replay_totals_equal_check
 add_test(NAME full.replay_totals_equal_check
   COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:psxgte_cli> "-DEMU=${PSXGTE_EMU}"
     "-DFILES=${VEC_FILES}" -DEXPECT_EXIT=0 -P ${CMAKE_CURRENT_SOURCE_DIR}/same_totals.cmake)
-set(torus_trace ${CMAKE_CURRENT_SOURCE_DIR}/golden/scenes/torus-lights.trace)
-set(torus_scene ${PROJECT_SOURCE_DIR}/examples/scenes/torus-lights.scene)
 add_test(NAME subset.replay_names_not_built
   COMMAND sh ${EXPECT_SH} 1 "^psxgte: NCCT is not built \\(PSXGTE_COMMANDS\\)$"
     ${PSXGTE_EMU_SH} ${subset_CLI} replay --quiet ${torus_trace})

@@ -23,6 +23,7 @@
 #endif
 
 #include "cli/commands.h"
+#include "common/options.h"
 #include "common/platform.h"
 #include "common/util.h"
 #include "psxgte.h"
@@ -693,109 +694,109 @@ static long parse_command(const char *s)
     return -2;
 }
 
-int cmd_bench(int argc, char **argv)
+enum {
+    BENCH_FORMAT, BENCH_COMMAND, BENCH_TIER, BENCH_PATH, BENCH_IMPL, BENCH_WORKLOAD,
+    BENCH_MOVES, BENCH_AGAINST, BENCH_EMPTY, BENCH_SIDE, BENCH_ITERATIONS, BENCH_REPEATS
+};
+static const opt_spec bench_options[] = {
+    [BENCH_FORMAT] = {"--format", NULL, "table, csv or json", 0},
+    [BENCH_COMMAND] = {"--command", NULL, "a command (mnemonic, 0xHEX word or none)", 0},
+    [BENCH_TIER] = {"--tier", NULL, "exact, noflags or precise", 0},
+    [BENCH_PATH] = {"--path", NULL, "execute, decoded or batch", 0},
+    [BENCH_IMPL] = {"--impl", NULL, "auto, scalar, sse4.1, avx2 or avx512", 0},
+    [BENCH_WORKLOAD] = {"--workload", NULL, "polygon", 0},
+    [BENCH_MOVES] = {"--moves", NULL, "call or inline", 0},
+    [BENCH_AGAINST] = {"--against", NULL, "a library file name", 0},
+    [BENCH_EMPTY] = {"--empty", NULL, "a library file name", 0},
+    [BENCH_SIDE] = {"--side", NULL, "psxgte, other or empty", 0},
+    [BENCH_ITERATIONS] = {"--iterations", NULL, "a number", 0},
+    [BENCH_REPEATS] = {"--repeats", NULL, "a number", 0},
+    {NULL, NULL, NULL, 0},
+};
+static const opt_command bench_command = {"bench", bench_options, 0, 0, bench_usage};
+
+static int bench(const opt_parsed *opts)
 {
+    static const char *const formats[] = {"table", "csv", "json"};
+    static const char *const impls[] = {"auto", "scalar", "sse4.1", "avx2", "avx512"};
+    static const char *const workloads[] = {"polygon"};
+    static const char *const move_kinds[] = {"call", "inline"};
+    static const char *const sides[] = {"psxgte", "other", "empty"};
     const char *format = "table";
     long word = -2;
     int have_command = 0, path = PATH_EXECUTE, polygon = 0, moves = MOVES_CALL;
     const char *against = NULL, *empty = NULL, *side = NULL;
     psxgte_tier tier = PSXGTE_TIER_EXACT;
     unsigned long iterations = 0, repeats = 7;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        const char *v = i + 1 < argc ? argv[i + 1] : NULL;
-        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-            bench_usage(stdout);
-            return EXIT_PASS;
-        }
-        if (!v) {
-            fprintf(stderr, "psxgte bench: %s needs a value\n", a);
-            return EXIT_BAD_INPUT;
-        }
-        i++;
-        if (!strcmp(a, "--format")) {
-            if (strcmp(v, "table") && strcmp(v, "csv") && strcmp(v, "json")) {
-                fprintf(stderr, "psxgte bench: --format must be table, csv or json\n");
+    for (int u = 0; u < opts->nuses; u++) {
+        const char *v = opts->uses[u].value;
+        int k = 0;
+        switch (opts->uses[u].option) {
+        case BENCH_FORMAT:
+            if ((k = opt_choice("bench", "--format", v, formats, 3)) < 0)
                 return EXIT_BAD_INPUT;
-            }
-            format = v;
-        } else if (!strcmp(a, "--command")) {
+            format = formats[k];
+            break;
+        case BENCH_COMMAND:
             word = parse_command(v);
             if (word == -2) {
                 fprintf(stderr, "psxgte bench: unknown command '%s'\n", v);
                 return EXIT_BAD_INPUT;
             }
             have_command = 1;
-        } else if (!strcmp(a, "--tier")) {
-            unsigned t = 0;
-            while (t < 3 && strcmp(v, tier_names[t]))
-                t++;
-            if (t == 3) {
-                fprintf(stderr, "psxgte bench: --tier must be exact, noflags or precise\n");
+            break;
+        case BENCH_TIER:
+            if ((k = opt_choice("bench", "--tier", v, tier_names, 3)) < 0)
+                return EXIT_BAD_INPUT;
+            tier = (psxgte_tier)k;
+            break;
+        case BENCH_PATH:
+            if ((k = opt_choice("bench", "--path", v, path_names, 3)) < 0)
+                return EXIT_BAD_INPUT;
+            path = k;
+            break;
+        case BENCH_IMPL:
+            if ((k = opt_choice("bench", "--impl", v, impls, 5)) < 0)
+                return EXIT_BAD_INPUT;
+            if (!psxgte_batch_impl_available((psxgte_batch_impl)k)) {
+                fprintf(stderr, "psxgte bench: --impl %s is not available on this CPU\n", v);
                 return EXIT_BAD_INPUT;
             }
-            tier = (psxgte_tier)t;
-        } else if (!strcmp(a, "--path")) {
-            if (!strcmp(v, "execute"))
-                path = PATH_EXECUTE;
-            else if (!strcmp(v, "decoded"))
-                path = PATH_DECODED;
-            else if (!strcmp(v, "batch"))
-                path = PATH_BATCH;
-            else {
-                fprintf(stderr, "psxgte bench: --path must be execute, decoded or batch\n");
+            bench_impl = (psxgte_batch_impl)k;
+            break;
+        case BENCH_WORKLOAD:
+            if (opt_choice("bench", "--workload", v, workloads, 1) < 0)
                 return EXIT_BAD_INPUT;
-            }
-        } else if (!strcmp(a, "--impl")) {
-            static const char *const impls[] = {"auto", "scalar", "sse4.1", "avx2", "avx512"};
-            unsigned m = 0;
-            while (m < 5 && strcmp(v, impls[m]))
-                m++;
-            if (m == 5 || !psxgte_batch_impl_available((psxgte_batch_impl)m)) {
-                fprintf(stderr, "psxgte bench: --impl must be auto, scalar, sse4.1, avx2 or "
-                                "avx512 (and available on this CPU)\n");
-                return EXIT_BAD_INPUT;
-            }
-            bench_impl = (psxgte_batch_impl)m;
-        } else if (!strcmp(a, "--workload")) {
-            if (strcmp(v, "polygon")) {
-                fprintf(stderr, "psxgte bench: --workload must be polygon\n");
-                return EXIT_BAD_INPUT;
-            }
             polygon = 1;
-        } else if (!strcmp(a, "--moves")) {
-            if (!strcmp(v, "call"))
-                moves = MOVES_CALL;
-            else if (!strcmp(v, "inline"))
-                moves = MOVES_INLINE;
-            else {
-                fprintf(stderr, "psxgte bench: --moves must be call or inline\n");
+            break;
+        case BENCH_MOVES:
+            if ((k = opt_choice("bench", "--moves", v, move_kinds, 2)) < 0)
                 return EXIT_BAD_INPUT;
-            }
-        } else if (!strcmp(a, "--against")) {
+            moves = k == 0 ? MOVES_CALL : MOVES_INLINE;
+            break;
+        case BENCH_AGAINST:
             against = v;
-        } else if (!strcmp(a, "--empty")) {
+            break;
+        case BENCH_EMPTY:
             empty = v;
-        } else if (!strcmp(a, "--side")) {
-            if (strcmp(v, "psxgte") && strcmp(v, "other") && strcmp(v, "empty")) {
-                fprintf(stderr, "psxgte bench: --side must be psxgte, other or empty\n");
+            break;
+        case BENCH_SIDE:
+            if ((k = opt_choice("bench", "--side", v, sides, 3)) < 0)
                 return EXIT_BAD_INPUT;
-            }
-            side = v;
-        } else if (!strcmp(a, "--iterations")) {
+            side = sides[k];
+            break;
+        case BENCH_ITERATIONS:
             if (!parse_ulong(v, &iterations) || iterations == 0) {
                 fprintf(stderr, "psxgte bench: --iterations must be a positive number\n");
                 return EXIT_BAD_INPUT;
             }
-        } else if (!strcmp(a, "--repeats")) {
+            break;
+        case BENCH_REPEATS:
             if (!parse_ulong(v, &repeats) || repeats == 0 || repeats > 1000) {
                 fprintf(stderr, "psxgte bench: --repeats must be 1..1000\n");
                 return EXIT_BAD_INPUT;
             }
-        } else {
-            fprintf(stderr, "psxgte bench: unknown option '%s'\n", a);
-            bench_usage(stderr);
-            return EXIT_BAD_INPUT;
+            break;
         }
     }
 
@@ -959,4 +960,15 @@ int cmd_bench(int argc, char **argv)
                (unsigned)sum);
     free(t);
     return EXIT_PASS;
+}
+
+int cmd_bench(int argc, char **argv)
+{
+    opt_parsed opts;
+    int got = opt_parse(&bench_command, argc, argv, &opts);
+    int rc = got == OPT_HELP ? EXIT_PASS : EXIT_BAD_INPUT;
+    if (got == OPT_OK)
+        rc = bench(&opts);
+    opt_free(&opts);
+    return rc;
 }

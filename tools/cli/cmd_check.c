@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cli/commands.h"
+#include "common/options.h"
 #include "common/util.h"
 #include "formats/vec.h"
 #include "psxgte.h"
@@ -17,7 +18,8 @@ static void check_usage(FILE *f)
     fprintf(f,
             "usage: psxgte check [--opcode OP[,OP...]]... [--tier T] [--quiet] FILE.vec...\n"
             "  Replays each case from the power-on state: writes in order, the\n"
-            "  command (if any), then compares every listed read.\n"
+            "  command (if any), then compares every listed read. '-' reads\n"
+            "  standard input.\n"
             "  --opcode OP  only cases whose command has this opcode (mnemonic or\n"
             "               number; 'none' selects register-only cases); repeatable\n"
             "  --tier T     exact (default), noflags (FLAG reads are not compared),\n"
@@ -98,68 +100,68 @@ static int run_case(const char *file, const vec_case *c, psxgte_tier tier, int q
     return ok ? CASE_PASS : CASE_FAIL;
 }
 
-int cmd_check(int argc, char **argv)
+enum { CHECK_OPCODE, CHECK_TIER, CHECK_QUIET };
+static const opt_spec check_options[] = {
+    [CHECK_OPCODE] = {"--opcode", NULL, "a list of opcodes (mnemonics or 0xHEX)", 1},
+    [CHECK_TIER] = {"--tier", NULL, "exact, noflags, precise or float", 0},
+    [CHECK_QUIET] = {"--quiet", "-q", NULL, 0},
+    {NULL, NULL, NULL, 0},
+};
+static const opt_command check_command = {"check", check_options, 1, -1, check_usage};
+
+/* The --opcode lists into want (opcodes 0..63, 64: register-only cases);
+ * 0 if no --opcode was given, 1 if one was, -1 after printing an error. */
+static int opcode_filter(const opt_parsed *opts, unsigned char want[65])
 {
-    int quiet = 0, filtered = 0;
-    psxgte_tier tier = PSXGTE_TIER_EXACT;
-    unsigned char want[65] = {0}; /* 64 = register-only cases */
-    int first_file = argc;
-    for (int i = 1, got; i < argc; i++) {
-        const char *a = argv[i];
-        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-            check_usage(stdout);
-            return EXIT_PASS;
-        } else if (!strcmp(a, "--quiet") || !strcmp(a, "-q") || !strcmp(a, "--summary")) {
-            quiet = 1;
-        } else if (!strcmp(a, "--opcode") || !strncmp(a, "--opcode=", 9)) {
-            const char *list = a[8] == '=' ? a + 9 : (i + 1 < argc ? argv[++i] : NULL);
-            if (!list) {
-                fprintf(stderr, "psxgte check: --opcode needs a value\n");
-                return EXIT_BAD_INPUT;
+    int filtered = 0;
+    for (int u = 0; u < opts->nuses; u++) {
+        if (opts->uses[u].option != CHECK_OPCODE)
+            continue;
+        const char *list = opts->uses[u].value;
+        char *copy = util_strndup(list, strlen(list));
+        if (!copy)
+            return -1;
+        for (char *tok = strtok(copy, ","); tok; tok = strtok(NULL, ",")) {
+            int op = !strcmp(tok, "none") ? 64 : util_parse_opcode(tok);
+            if (op < 0) {
+                fprintf(stderr, "psxgte check: unknown opcode '%s'\n", tok);
+                free(copy);
+                return -1;
             }
-            char *copy = util_strndup(list, strlen(list));
-            if (!copy)
-                return EXIT_BAD_INPUT;
-            for (char *tok = strtok(copy, ","); tok; tok = strtok(NULL, ",")) {
-                int op = !strcmp(tok, "none") ? 64 : util_parse_opcode(tok);
-                if (op < 0) {
-                    fprintf(stderr, "psxgte check: unknown opcode '%s'\n", tok);
-                    free(copy);
-                    return EXIT_BAD_INPUT;
-                }
-                want[op] = 1;
-            }
-            free(copy);
-            filtered = 1;
-        } else if ((got = util_tier_option("check", argc, argv, &i, &tier)) != 0) {
-            if (got < 0)
-                return EXIT_BAD_INPUT;
-        } else if (!strcmp(a, "--")) {
-            first_file = i + 1;
-            break;
-        } else if (a[0] == '-' && a[1]) {
-            fprintf(stderr, "psxgte check: unknown option '%s'\n", a);
-            check_usage(stderr);
-            return EXIT_BAD_INPUT;
-        } else {
-            first_file = i;
-            break;
+            want[op] = 1;
         }
+        free(copy);
+        filtered = 1;
     }
-    if (first_file >= argc) {
-        check_usage(stderr);
+    return filtered;
+}
+
+static int check(const opt_parsed *opts)
+{
+    int quiet = opt_value(opts, CHECK_QUIET) != NULL;
+    psxgte_tier tier = PSXGTE_TIER_EXACT;
+    const char *tier_name = opt_value(opts, CHECK_TIER);
+    if (tier_name) {
+        int t = opt_choice("check", "--tier", tier_name, util_tier_names, PSXGTE_NUM_TIERS);
+        if (t < 0)
+            return EXIT_BAD_INPUT;
+        tier = (psxgte_tier)t;
+    }
+    unsigned char want[65] = {0};
+    int filtered = opcode_filter(opts, want);
+    if (filtered < 0)
         return EXIT_BAD_INPUT;
-    }
 
     /* Read every file before running anything, so malformed input gives
      * exit 2 and no partial report. */
-    int nfiles = argc - first_file;
+    char **names = opts->args;
+    int nfiles = opts->nargs;
     vec_file *files = calloc((size_t)nfiles, sizeof *files);
     if (!files)
         return EXIT_BAD_INPUT;
     char err[512];
     for (int f = 0; f < nfiles; f++) {
-        if (vec_load(argv[first_file + f], &files[f], err, sizeof err)) {
+        if (vec_load(names[f], &files[f], err, sizeof err)) {
             fprintf(stderr, "%s\n", err);
             for (int g = 0; g < f; g++)
                 vec_free(&files[g]);
@@ -173,7 +175,7 @@ int cmd_check(int argc, char **argv)
             const vec_case *c = &files[f].cases[k];
             if (filtered && !want[c->has_command ? (c->command & 0x3F) : 64])
                 continue;
-            int r = run_case(argv[first_file + f], c, tier, quiet);
+            int r = run_case(util_input_name(names[f]), c, tier, quiet);
             if (r == CASE_PASS)
                 passed++;
             else if (r == CASE_NOT_BUILT)
@@ -189,4 +191,15 @@ int cmd_check(int argc, char **argv)
     else
         printf("%lu passed, %lu failed\n", passed, failed);
     return failed || not_built ? EXIT_MISMATCH : EXIT_PASS;
+}
+
+int cmd_check(int argc, char **argv)
+{
+    opt_parsed opts;
+    int got = opt_parse(&check_command, argc, argv, &opts);
+    int rc = got == OPT_HELP ? EXIT_PASS : EXIT_BAD_INPUT;
+    if (got == OPT_OK)
+        rc = check(&opts);
+    opt_free(&opts);
+    return rc;
 }

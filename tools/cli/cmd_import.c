@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "cli/commands.h"
+#include "common/options.h"
 #include "common/platform.h"
 #include "formats/import.h"
 #include "formats/lines.h"
@@ -27,44 +28,28 @@ static void import_usage(FILE *f)
             "  malformed log or an output error (then no OUT is created).\n");
 }
 
-int cmd_import(int argc, char **argv)
+enum { IMPORT_OUTPUT };
+static const opt_spec import_options[] = {
+    [IMPORT_OUTPUT] = {"--output", "-o", "a file name", 0},
+    {NULL, NULL, NULL, 0},
+};
+static const opt_command import_command = {"import", import_options, 1, 2, import_usage};
+
+static int import(const opt_parsed *opts)
 {
-    const char *pos[2] = {NULL, NULL}, *out = NULL;
-    int npos = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-            import_usage(stdout);
-            return EXIT_PASS;
-        } else if (!strcmp(a, "-o") || !strcmp(a, "--output")) {
-            if (i + 1 >= argc) {
-                fprintf(stderr, "psxgte import: -o needs a file name\n");
-                return EXIT_BAD_INPUT;
-            }
-            out = argv[++i];
-        } else if (a[0] == '-' && a[1]) {
-            fprintf(stderr, "psxgte import: unknown option '%s'\n", a);
-            import_usage(stderr);
-            return EXIT_BAD_INPUT;
-        } else if (npos < 2) {
-            pos[npos++] = a;
-        } else {
-            fprintf(stderr, "psxgte import: too many arguments\n");
-            return EXIT_BAD_INPUT;
-        }
-    }
+    const char *out = opt_value(opts, IMPORT_OUTPUT);
     int fmt = IMPORT_AUTO;
-    const char *log = pos[0];
-    if (npos == 2) {
-        fmt = import_parse_format(pos[0]);
+    const char *log = opts->args[0];
+    if (opts->nargs == 2) {
+        fmt = import_parse_format(opts->args[0]);
         if (fmt < 0) {
             fprintf(stderr, "psxgte import: unknown format '%s' (pcsx, avocado, auto)\n",
-                    pos[0]);
+                    opts->args[0]);
             return EXIT_BAD_INPUT;
         }
-        log = pos[1];
+        log = opts->args[1];
     }
-    if (!log || !out) {
+    if (!out) {
         import_usage(stderr);
         return EXIT_BAD_INPUT;
     }
@@ -120,4 +105,15 @@ int cmd_import(int argc, char **argv)
         free(tmp);
     }
     return bad ? EXIT_BAD_INPUT : EXIT_PASS;
+}
+
+int cmd_import(int argc, char **argv)
+{
+    opt_parsed opts;
+    int got = opt_parse(&import_command, argc, argv, &opts);
+    int rc = got == OPT_HELP ? EXIT_PASS : EXIT_BAD_INPUT;
+    if (got == OPT_OK)
+        rc = import(&opts);
+    opt_free(&opts);
+    return rc;
 }

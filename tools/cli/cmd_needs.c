@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "cli/commands.h"
+#include "common/options.h"
 #include "common/platform.h"
 #include "common/util.h"
 #include "formats/trace.h"
@@ -191,61 +192,28 @@ static int write_cmake(const char *path, const char *list)
     return 0;
 }
 
-int cmd_needs(int argc, char **argv)
+enum { NEEDS_CMAKE };
+static const opt_spec needs_options[] = {
+    [NEEDS_CMAKE] = {"--cmake", NULL, "a file name", 0},
+    {NULL, NULL, NULL, 0},
+};
+static const opt_command needs_command = {"needs", needs_options, 1, -1, needs_usage};
+
+static int report_needs(const opt_parsed *opts)
 {
-    /* options may come before or after the traces; after "--" all are traces */
-    int nfiles = 0, options = 1;
-    const char *cmake_file = NULL;
-    char **files = malloc((size_t)argc * sizeof *files);
-    if (!files) {
-        fprintf(stderr, "psxgte needs: out of memory\n");
-        return EXIT_BAD_INPUT;
-    }
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        if (!options || !(a[0] == '-' && a[1])) {
-            files[nfiles++] = argv[i];
-        } else if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-            free(files);
-            needs_usage(stdout);
-            return EXIT_PASS;
-        } else if (!strcmp(a, "--cmake")) {
-            const char *why = cmake_file ? "--cmake given twice"
-                              : (i + 1 >= argc || !argv[i + 1][0]) ? "--cmake needs a file name"
-                                                                  : NULL;
-            if (why) {
-                fprintf(stderr, "psxgte needs: %s\n", why);
-                free(files);
-                return EXIT_BAD_INPUT;
-            }
-            cmake_file = argv[++i];
-        } else if (!strcmp(a, "--")) {
-            options = 0;
-        } else {
-            fprintf(stderr, "psxgte needs: unknown option '%s'\n", a);
-            needs_usage(stderr);
-            free(files);
-            return EXIT_BAD_INPUT;
-        }
-    }
-    if (!nfiles) {
-        free(files);
-        needs_usage(stderr);
-        return EXIT_BAD_INPUT;
-    }
+    const char *cmake_file = opt_value(opts, NEEDS_CMAKE);
+    char **files = opts->args;
+    int nfiles = opts->nargs;
     needs *n = calloc(1, sizeof *n);
     if (!n) {
-        free(files);
         fprintf(stderr, "psxgte needs: out of memory\n");
         return EXIT_BAD_INPUT;
     }
     for (int f = 0; f < nfiles; f++)
         if (scan(n, files[f])) {
             free(n);
-            free(files);
             return EXIT_BAD_INPUT;
         }
-    free(files);
 
     printf("%lu statements, %lu sections, %lu commands\n", n->statements, n->sections,
            n->commands);
@@ -344,4 +312,15 @@ int cmd_needs(int argc, char **argv)
     if (cmake_file && write_cmake(cmake_file, list))
         return EXIT_BAD_INPUT;
     return EXIT_PASS;
+}
+
+int cmd_needs(int argc, char **argv)
+{
+    opt_parsed opts;
+    int got = opt_parse(&needs_command, argc, argv, &opts);
+    int rc = got == OPT_HELP ? EXIT_PASS : EXIT_BAD_INPUT;
+    if (got == OPT_OK)
+        rc = report_needs(&opts);
+    opt_free(&opts);
+    return rc;
 }

@@ -9,6 +9,7 @@
 #include <time.h>
 
 #include "cli/commands.h"
+#include "common/options.h"
 #include "common/platform.h"
 #include "common/util.h"
 #include "formats/trace.h"
@@ -218,43 +219,31 @@ static int bench(char **files, int nfiles)
     return EXIT_PASS;
 }
 
-int cmd_replay(int argc, char **argv)
+enum { REPLAY_QUIET, REPLAY_STREAM, REPLAY_TIER, REPLAY_BENCH };
+static const opt_spec replay_options[] = {
+    [REPLAY_QUIET] = {"--quiet", "-q", NULL, 0},
+    [REPLAY_STREAM] = {"--stream", NULL, NULL, 0},
+    [REPLAY_TIER] = {"--tier", NULL, "exact, noflags, precise or float", 0},
+    [REPLAY_BENCH] = {"--bench", NULL, NULL, 0},
+    {NULL, NULL, NULL, 0},
+};
+static const opt_command replay_command = {"replay", replay_options, 1, -1, replay_usage};
+
+static int replay(const opt_parsed *opts)
 {
-    int quiet = 0, stream = 0, do_bench = 0, first = argc;
+    int quiet = opt_value(opts, REPLAY_QUIET) != NULL;
+    int stream = opt_value(opts, REPLAY_STREAM) != NULL;
     psxgte_tier tier = PSXGTE_TIER_EXACT;
-    for (int i = 1, got; i < argc; i++) {
-        const char *a = argv[i];
-        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-            replay_usage(stdout);
-            return EXIT_PASS;
-        } else if (!strcmp(a, "--quiet") || !strcmp(a, "-q")) {
-            quiet = 1;
-        } else if (!strcmp(a, "--stream")) {
-            stream = 1;
-        } else if (!strcmp(a, "--bench")) {
-            do_bench = 1;
-        } else if ((got = util_tier_option("replay", argc, argv, &i, &tier)) != 0) {
-            if (got < 0)
-                return EXIT_BAD_INPUT;
-        } else if (!strcmp(a, "--")) {
-            first = i + 1;
-            break;
-        } else if (a[0] == '-' && a[1]) {
-            fprintf(stderr, "psxgte replay: unknown option '%s'\n", a);
-            replay_usage(stderr);
+    const char *tier_name = opt_value(opts, REPLAY_TIER);
+    if (tier_name) {
+        int t = opt_choice("replay", "--tier", tier_name, util_tier_names, PSXGTE_NUM_TIERS);
+        if (t < 0)
             return EXIT_BAD_INPUT;
-        } else {
-            first = i;
-            break;
-        }
+        tier = (psxgte_tier)t;
     }
-    if (first >= argc) {
-        replay_usage(stderr);
-        return EXIT_BAD_INPUT;
-    }
-    char **files = argv + first;
-    int nfiles = argc - first;
-    if (do_bench)
+    char **files = opts->args;
+    int nfiles = opts->nargs;
+    if (opt_value(opts, REPLAY_BENCH))
         return bench(files, nfiles);
 
     /* One pass over the input. The report is held in a temporary file and
@@ -294,4 +283,15 @@ int cmd_replay(int argc, char **argv)
     else
         printf("%lu passed, %lu failed\n", t.passed, t.failed);
     return t.failed || t.missing ? EXIT_MISMATCH : EXIT_PASS;
+}
+
+int cmd_replay(int argc, char **argv)
+{
+    opt_parsed opts;
+    int got = opt_parse(&replay_command, argc, argv, &opts);
+    int rc = got == OPT_HELP ? EXIT_PASS : EXIT_BAD_INPUT;
+    if (got == OPT_OK)
+        rc = replay(&opts);
+    opt_free(&opts);
+    return rc;
 }

@@ -15,6 +15,7 @@
 #include <time.h>
 
 #include "cli/commands.h"
+#include "common/options.h"
 #include "common/platform.h"
 #include "common/util.h"
 #include "formats/vec.h"
@@ -677,25 +678,21 @@ static long load_vectors(const char *dir)
     return bad ? -1 : cases;
 }
 
-int cmd_report(int argc, char **argv)
+enum { REPORT_OUT, REPORT_VECTORS };
+static const opt_spec report_options[] = {
+    [REPORT_OUT] = {"--out", NULL, "a directory name", 0},
+    [REPORT_VECTORS] = {"--vectors", NULL, "a directory name", 0},
+    {NULL, NULL, NULL, 0},
+};
+static const opt_command report_command = {"report", report_options, 0, 0, report_usage};
+
+static int report(const opt_parsed *opts)
 {
-    const char *out = ".", *vdir = REPORT_SOURCE_DIR "/vectors";
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-            report_usage(stdout);
-            return EXIT_PASS;
-        } else if ((!strcmp(a, "--out") || !strcmp(a, "--vectors")) && i + 1 < argc) {
-            if (!strcmp(a, "--out"))
-                out = argv[++i];
-            else
-                vdir = argv[++i];
-        } else {
-            fprintf(stderr, "psxgte report: unexpected argument '%s'\n", a);
-            report_usage(stderr);
-            return EXIT_BAD_INPUT;
-        }
-    }
+    const char *out = opt_value(opts, REPORT_OUT), *vdir = opt_value(opts, REPORT_VECTORS);
+    if (!out)
+        out = ".";
+    if (!vdir)
+        vdir = REPORT_SOURCE_DIR "/vectors";
     double t0 = now_ns();
     long hw = load_vectors(vdir);
     if (hw < 0)
@@ -741,4 +738,15 @@ int cmd_report(int argc, char **argv)
         return EXIT_BAD_INPUT;
     printf("wrote %s/report.md, report.csv, report.svg (%.1f s)\n", out, seconds);
     return report_not_built ? EXIT_MISMATCH : EXIT_PASS;
+}
+
+int cmd_report(int argc, char **argv)
+{
+    opt_parsed opts;
+    int got = opt_parse(&report_command, argc, argv, &opts);
+    int rc = got == OPT_HELP ? EXIT_PASS : EXIT_BAD_INPUT;
+    if (got == OPT_OK)
+        rc = report(&opts);
+    opt_free(&opts);
+    return rc;
 }

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "cli/commands.h"
+#include "common/options.h"
 #include "common/util.h"
 #include "formats/trace.h"
 #include "psxgte.h"
@@ -76,49 +77,33 @@ static void decode(unsigned reg, uint32_t v, char *out, size_t n)
     }
 }
 
-int cmd_run(int argc, char **argv)
+enum { RUN_REG };
+static const opt_spec run_options[] = {
+    [RUN_REG] = {"--reg", NULL, "a register name", 1},
+    {NULL, NULL, NULL, 0},
+};
+static const opt_command run_command = {"run", run_options, 1, 1, run_usage};
+
+static int run(const opt_parsed *opts)
 {
     unsigned char want[64] = {0};
     int any = 0;
-    const char *file = NULL;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-            run_usage(stdout);
-            return EXIT_PASS;
-        } else if (!strcmp(a, "--reg") || !strncmp(a, "--reg=", 6)) {
-            const char *list = a[5] == '=' ? a + 6 : (i + 1 < argc ? argv[++i] : NULL);
-            if (!list) {
-                fprintf(stderr, "psxgte run: --reg needs a register name\n");
+    for (int u = 0; u < opts->nuses; u++) {
+        const char *list = opts->uses[u].value;
+        for (const char *p = list; *p;) {
+            const char *comma = strchr(p, ',');
+            size_t len = comma ? (size_t)(comma - p) : strlen(p);
+            int reg = util_parse_reg(p, len);
+            if (reg < 0) {
+                fprintf(stderr, "psxgte run: unknown register '%.*s'\n", (int)len, p);
                 return EXIT_BAD_INPUT;
             }
-            for (const char *p = list; *p;) {
-                const char *comma = strchr(p, ',');
-                size_t len = comma ? (size_t)(comma - p) : strlen(p);
-                int reg = util_parse_reg(p, len);
-                if (reg < 0) {
-                    fprintf(stderr, "psxgte run: unknown register '%.*s'\n", (int)len, p);
-                    return EXIT_BAD_INPUT;
-                }
-                want[reg] = 1;
-                any = 1;
-                p += len + (comma != NULL);
-            }
-        } else if (a[0] == '-' && a[1]) {
-            fprintf(stderr, "psxgte run: unknown option '%s'\n", a);
-            run_usage(stderr);
-            return EXIT_BAD_INPUT;
-        } else if (file) {
-            fprintf(stderr, "psxgte run: only one TRACE\n");
-            return EXIT_BAD_INPUT;
-        } else {
-            file = a;
+            want[reg] = 1;
+            any = 1;
+            p += len + (comma != NULL);
         }
     }
-    if (!file) {
-        run_usage(stderr);
-        return EXIT_BAD_INPUT;
-    }
+    const char *file = opts->args[0];
     trace_reader r;
     if (trace_open_file(&r, file)) {
         fprintf(stderr, "%s\n", trace_error(&r));
@@ -154,4 +139,15 @@ int cmd_run(int argc, char **argv)
         printf("%-8s %08x  %s\n", psxgte_reg_name(reg), v, text);
     }
     return EXIT_PASS;
+}
+
+int cmd_run(int argc, char **argv)
+{
+    opt_parsed opts;
+    int got = opt_parse(&run_command, argc, argv, &opts);
+    int rc = got == OPT_HELP ? EXIT_PASS : EXIT_BAD_INPUT;
+    if (got == OPT_OK)
+        rc = run(&opts);
+    opt_free(&opts);
+    return rc;
 }

@@ -9,7 +9,9 @@
 #include <string.h>
 
 #include "cli/commands.h"
+#include "common/options.h"
 #include "common/platform.h"
+#include "common/util.h"
 #include "formats/png.h"
 #include "render/raster.h"
 #include "psxgte.h"
@@ -82,28 +84,22 @@ static int parse_aspect(const char *text, unsigned out[2])
     return 0;
 }
 
-int cmd_scene(int argc, char **argv)
+enum { SCENE_TRACE, SCENE_IMAGE, SCENE_ASPECT };
+static const opt_spec scene_options[] = {
+    [SCENE_TRACE] = {"--trace", NULL, "a file name", 0},
+    [SCENE_IMAGE] = {"--image", NULL, "a file name", 0},
+    [SCENE_ASPECT] = {"--aspect", NULL, "a ratio N:D", 0},
+    {NULL, NULL, NULL, 0},
+};
+static const opt_command scene_command = {"scene", scene_options, 1, 1, scene_usage};
+
+static int run_scene(const opt_parsed *opts)
 {
-    const char *file = NULL, *trace_path = NULL, *image_path = NULL, *aspect = NULL;
-    for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
-            scene_usage(stdout);
-            return EXIT_PASS;
-        } else if (!strcmp(argv[i], "--trace") && i + 1 < argc && !trace_path) {
-            trace_path = argv[++i];
-        } else if (!strcmp(argv[i], "--image") && i + 1 < argc && !image_path) {
-            image_path = argv[++i];
-        } else if (!strcmp(argv[i], "--aspect") && i + 1 < argc && !aspect) {
-            aspect = argv[++i];
-        } else if (argv[i][0] != '-' && !file) {
-            file = argv[i];
-        } else {
-            fprintf(stderr, "psxgte scene: unexpected argument '%s'\n", argv[i]);
-            scene_usage(stderr);
-            return EXIT_BAD_INPUT;
-        }
-    }
-    if (!file || (!trace_path && !image_path)) {
+    const char *path = opts->args[0], *file = util_input_name(path);
+    const char *trace_path = opt_value(opts, SCENE_TRACE);
+    const char *image_path = opt_value(opts, SCENE_IMAGE);
+    const char *aspect = opt_value(opts, SCENE_ASPECT);
+    if (!trace_path && !image_path) {
         scene_usage(stderr);
         return EXIT_BAD_INPUT;
     }
@@ -122,7 +118,7 @@ int cmd_scene(int argc, char **argv)
 
     scene sc;
     char err[SCENE_ERR];
-    if (scene_load(file, &sc, err, sizeof err)) {
+    if (scene_load(path, &sc, err, sizeof err)) {
         fprintf(stderr, "%s\n", err);
         return EXIT_BAD_INPUT;
     }
@@ -181,5 +177,16 @@ done:
     free(tris);
     textbuf_free(&trace);
     scene_free(&sc);
+    return rc;
+}
+
+int cmd_scene(int argc, char **argv)
+{
+    opt_parsed opts;
+    int got = opt_parse(&scene_command, argc, argv, &opts);
+    int rc = got == OPT_HELP ? EXIT_PASS : EXIT_BAD_INPUT;
+    if (got == OPT_OK)
+        rc = run_scene(&opts);
+    opt_free(&opts);
     return rc;
 }

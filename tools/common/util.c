@@ -431,33 +431,17 @@ const char *util_scan_vec_pair(const char *s, const char *end, unsigned *reg, ui
     return s;
 }
 
-static const char *const tier_names[PSXGTE_NUM_TIERS] = {"exact", "noflags", "precise",
-                                                          "float"};
+const char *const util_tier_names[PSXGTE_NUM_TIERS] = {"exact", "noflags", "precise", "float"};
 
 int util_parse_tier(const char *name)
 {
     for (int t = 0; name && t < PSXGTE_NUM_TIERS; t++)
-        if (!strcmp(name, tier_names[t]))
+        if (!strcmp(name, util_tier_names[t]))
             return t;
     return -1;
 }
 
-int util_tier_option(const char *cmd, int argc, char **argv, int *i, psxgte_tier *tier)
-{
-    const char *a = argv[*i];
-    if (strcmp(a, "--tier") && strncmp(a, "--tier=", 7))
-        return 0;
-    const char *name = a[6] == '=' ? a + 7 : (*i + 1 < argc ? argv[++*i] : NULL);
-    int found = util_parse_tier(name);
-    if (found < 0) {
-        fprintf(stderr, "psxgte %s: --tier needs exact, noflags, precise or float\n", cmd);
-        return -1;
-    }
-    *tier = (psxgte_tier)found;
-    return 1;
-}
-
 const char *util_tier_name(int tier)
 {
-    return tier >= 0 && tier < PSXGTE_NUM_TIERS ? tier_names[tier] : NULL;
+    return tier >= 0 && tier < PSXGTE_NUM_TIERS ? util_tier_names[tier] : NULL;
 }

@@ -42,14 +42,12 @@ int util_read_file(const char *path, char **buf, size_t *len, char *err, size_t 
 void util_flag_names(uint32_t mask, char *out, size_t outlen);
 /* Print one register mismatch line, FLAG decoded by bit name. */
 void util_print_mismatch(FILE *f, unsigned reg, uint32_t expected, uint32_t actual);
-/* Tier from its command-line name (exact, noflags, precise, float); -1 if
- * none. util_tier_name is the reverse. */
+/* The tiers' command-line names, in psxgte_tier order (exact, noflags,
+ * precise, float). util_parse_tier: the tier of a name, or -1;
+ * util_tier_name is the reverse. */
+extern const char *const util_tier_names[PSXGTE_NUM_TIERS];
 int util_parse_tier(const char *name);
 const char *util_tier_name(int tier);
-/* The --tier NAME / --tier=NAME option at argv[*i] of `psxgte CMD`: 0 if
- * argv[*i] is another argument; 1 with *tier set (and *i past the name);
- * -1 after printing what is wrong. */
-int util_tier_option(const char *cmd, int argc, char **argv, int *i, psxgte_tier *tier);
 /* Whether opcode (0..63) runs in this build; when it does not, names it on
  * stderr ("psxgte: NCCT is not built (PSXGTE_COMMANDS)"), once per opcode
  * per process, so no result is ever reported for a command that never ran. */
