@@ -398,6 +398,25 @@ psxgte_option_test(bench_iterations_missing "bench|--command|NCDS|--iterations" 
 psxgte_option_test(bench_command_twice "bench|--command|NCDS|--command|NCDT|--iterations|10"
   "psxgte bench: --command given twice")
 psxgte_option_test(bench_format_bad "bench|--format|xml" "psxgte bench: --format must be table, csv or json, not 'xml'")
+# Numbers out of range are refused with the option and its range named
+# (every numeric option goes through one checked parser, util_parse_number).
+psxgte_option_test(number_iterations_huge "bench|--command|NCDS|--iterations|99999999999999999999"
+  "psxgte bench: --iterations 99999999999999999999 is out of range \\(1\\.\\.1000000000\\)")
+psxgte_option_test(number_iterations_zero "bench|--command|NCDS|--iterations|0"
+  "psxgte bench: --iterations 0 is out of range \\(1\\.\\.1000000000\\)")
+psxgte_option_test(number_iterations_text "bench|--command|NCDS|--iterations=12abc"
+  "psxgte bench: --iterations needs a number from 1 to 1000000000, not '12abc'")
+psxgte_option_test(number_iterations_negative "bench|--command|NCDS|--iterations=-5"
+  "psxgte bench: --iterations needs a number from 1 to 1000000000, not '-5'")
+psxgte_option_test(number_repeats_over "bench|--repeats|1001"
+  "psxgte bench: --repeats 1001 is out of range \\(1\\.\\.1000\\)")
+psxgte_option_test(number_command_wide "bench|--command|0x2000000|--iterations|1"
+  "psxgte bench: --command 0x2000000 is out of range \\(0x0\\.\\.0x1ffffff: 25 bits\\)")
+psxgte_option_test(number_aspect_huge "scene|${torus_scene}|--image|${opt_out}|--aspect|99999999999999999999:1"
+  "psxgte scene: --aspect takes N:D with 1\\.\\.65535 each \\(e\\.g\\. 16:9\\), not '99999999999999999999:1'")
+add_test(NAME option.number_iterations_one
+  COMMAND ${EXPECT} "-DARGS=bench|--command|none|--iterations|1|--tier|exact"
+          "-DOUT1=^checksum [0-9a-f]+\n$" ${EXPECT_SCRIPT})
 # Options after the files, "--" before them, and '-' as standard input.
 add_test(NAME option.after_files
   COMMAND ${EXPECT} "-DARGS=check|${hw_vec}|--quiet" "-DOUT1=^23 passed, 0 failed\n$" ${EXPECT_SCRIPT})

@@ -631,9 +631,9 @@ static void bench_usage(FILE *f)
             "                    --iterations N\n"
             "  Without --command: for every command (as the PS1 SDK issues it), tier\n"
             "  and path, ns per command (median of R repeats of N commands, default\n"
-            "  7 x 200000, with min and max) and millions of commands per second, on\n"
-            "  a fixed realistic state cycling through 8 input sets. The input refresh\n"
-            "  is timed alone first and subtracted.\n"
+            "  7 x 200000; R 1..1000, N 1..1000000000), with min and max, and millions\n"
+            "  of commands per second, on a fixed realistic state cycling through 8\n"
+            "  input sets. The input refresh is timed alone first and subtracted.\n"
             "  With --command: run exactly N of that command after the fixed setup\n"
             "  and print nothing but a checksum, for instruction counts:\n"
             "    valgrind --tool=callgrind psxgte bench --command NCDS --iterations N\n"
@@ -668,17 +668,7 @@ static void bench_usage(FILE *f)
             "  --against LIB prints them side by side).\n");
 }
 
-static int parse_ulong(const char *s, unsigned long *out)
-{
-    char *end;
-    unsigned long v = strtoul(s, &end, 10);
-    if (!*s || *end || s[0] == '-')
-        return 0;
-    *out = v;
-    return 1;
-}
-
-/* Mnemonic, hex word or 'none' (-1); -2 if none of these. */
+/* Mnemonic, hex word or 'none' (-1); -2 after saying what is wrong. */
 static long parse_command(const char *s)
 {
     if (!strcmp(s, "none"))
@@ -686,13 +676,23 @@ static long parse_command(const char *s)
     for (size_t i = 0; i < NUM_BENCH_CMDS; i++)
         if (!strcasecmp(bench_cmds[i].name, s))
             return (long)bench_cmds[i].word;
-    if (s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) {
-        uint32_t w;
-        if (util_parse_hex32(s + 2, strlen(s + 2), &w) == UTIL_HEX_OK && w <= 0x1FFFFFFu)
-            return (long)w;
-    }
+    uint64_t w;
+    int r = s[0] == '0' && (s[1] == 'x' || s[1] == 'X')
+                ? util_parse_number(s + 2, 16, 0, 0x1FFFFFFu, &w) : UTIL_NUMBER_BAD;
+    if (r == UTIL_NUMBER_OK)
+        return (long)w;
+    if (r == UTIL_NUMBER_RANGE)
+        fprintf(stderr, "psxgte bench: --command %s is out of range (0x0..0x1ffffff: 25 bits)\n",
+                s);
+    else
+        fprintf(stderr, "psxgte bench: unknown command '%s'\n", s);
     return -2;
 }
+
+/* Bounds of the counts: each fits an unsigned long on every target, and a
+ * billion commands of one kind take seconds, not forever. */
+#define MAX_ITERATIONS 1000000000u
+#define MAX_REPEATS 1000u
 
 enum {
     BENCH_FORMAT, BENCH_COMMAND, BENCH_TIER, BENCH_PATH, BENCH_IMPL, BENCH_WORKLOAD,
@@ -731,6 +731,7 @@ static int bench(const opt_parsed *opts)
     for (int u = 0; u < opts->nuses; u++) {
         const char *v = opts->uses[u].value;
         int k = 0;
+        uint64_t number;
         switch (opts->uses[u].option) {
         case BENCH_FORMAT:
             if ((k = opt_choice("bench", "--format", v, formats, 3)) < 0)
@@ -739,10 +740,8 @@ static int bench(const opt_parsed *opts)
             break;
         case BENCH_COMMAND:
             word = parse_command(v);
-            if (word == -2) {
-                fprintf(stderr, "psxgte bench: unknown command '%s'\n", v);
+            if (word == -2)
                 return EXIT_BAD_INPUT;
-            }
             have_command = 1;
             break;
         case BENCH_TIER:
@@ -786,16 +785,14 @@ static int bench(const opt_parsed *opts)
             side = sides[k];
             break;
         case BENCH_ITERATIONS:
-            if (!parse_ulong(v, &iterations) || iterations == 0) {
-                fprintf(stderr, "psxgte bench: --iterations must be a positive number\n");
+            if (opt_number("bench", "--iterations", v, 1, MAX_ITERATIONS, &number))
                 return EXIT_BAD_INPUT;
-            }
+            iterations = (unsigned long)number;
             break;
         case BENCH_REPEATS:
-            if (!parse_ulong(v, &repeats) || repeats == 0 || repeats > 1000) {
-                fprintf(stderr, "psxgte bench: --repeats must be 1..1000\n");
+            if (opt_number("bench", "--repeats", v, 1, MAX_REPEATS, &number))
                 return EXIT_BAD_INPUT;
-            }
+            repeats = (unsigned long)number;
             break;
         }
     }

@@ -69,18 +69,19 @@ static void discard(pending *p)
 /* "N:D" with 1..0xFFFF each. */
 static int parse_aspect(const char *text, unsigned out[2])
 {
-    char *end;
-    if (text[0] < '0' || text[0] > '9')
+    const char *colon = strchr(text, ':');
+    if (!colon || (size_t)(colon - text) >= 16)
         return -1;
-    unsigned long n = strtoul(text, &end, 10);
-    if (*end != ':' || end[1] < '0' || end[1] > '9' || n > 0xFFFFu)
-        return -1;
-    unsigned long d = strtoul(end + 1, &end, 10);
+    char n[16];
+    memcpy(n, text, (size_t)(colon - text));
+    n[colon - text] = '\0';
+    uint64_t terms[2];
     /* reducing only makes the terms smaller: psxgte_set_aspect_ratio takes these */
-    if (*end || d > 0xFFFFu || n == 0 || d == 0)
+    if (util_parse_number(n, 10, 1, 0xFFFFu, &terms[0]) != UTIL_NUMBER_OK ||
+        util_parse_number(colon + 1, 10, 1, 0xFFFFu, &terms[1]) != UTIL_NUMBER_OK)
         return -1;
-    out[0] = (unsigned)n;
-    out[1] = (unsigned)d;
+    out[0] = (unsigned)terms[0];
+    out[1] = (unsigned)terms[1];
     return 0;
 }
 

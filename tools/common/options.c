@@ -7,6 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "common/util.h"
+
 /* The option argv spells, and where an inline "=VALUE" starts (or NULL). */
 static int find(const opt_spec *spec, const char *arg, const char **inline_value)
 {
@@ -123,4 +125,17 @@ int opt_choice(const char *cmd, const char *opt, const char *value, const char *
         fprintf(stderr, "%s%s", choices[k], k + 2 < n ? ", " : k + 1 < n ? " or " : "");
     fprintf(stderr, ", not '%s'\n", value);
     return -1;
+}
+
+int opt_number(const char *cmd, const char *opt, const char *value, uint64_t min, uint64_t max,
+               uint64_t *out)
+{
+    int r = util_parse_number(value, 10, min, max, out);
+    if (r == UTIL_NUMBER_RANGE)
+        fprintf(stderr, "psxgte %s: %s %s is out of range (%llu..%llu)\n", cmd, opt, value,
+                (unsigned long long)min, (unsigned long long)max);
+    else if (r != UTIL_NUMBER_OK)
+        fprintf(stderr, "psxgte %s: %s needs a number from %llu to %llu, not '%s'\n", cmd, opt,
+                (unsigned long long)min, (unsigned long long)max, value);
+    return r == UTIL_NUMBER_OK ? 0 : -1;
 }

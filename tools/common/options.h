@@ -61,5 +61,11 @@ const char *opt_value(const opt_parsed *p, int option);
 /* value is one of the n choices: returns its index. */
 int opt_choice(const char *cmd, const char *opt, const char *value, const char *const *choices,
                int n);
+/* value is a decimal number in [min, max] (util_parse_number): 0 with *out
+ * set; else "OPT 99999999999999999999 is out of range (MIN..MAX)" or "OPT
+ * needs a number from MIN to MAX, not 'x'". Every numeric option goes
+ * through here. */
+int opt_number(const char *cmd, const char *opt, const char *value, uint64_t min, uint64_t max,
+               uint64_t *out);
 
 #endif

@@ -77,6 +77,25 @@ int util_parse_dec(const char *s, size_t len, unsigned long max, unsigned long *
     return 1;
 }
 
+int util_parse_number(const char *s, int base, uint64_t min, uint64_t max, uint64_t *out)
+{
+    /* strtoull alone would take spaces, a sign (negating) and a 0x */
+    for (const char *p = s; *p; p++)
+        if (base == 16 ? hex_digit(*p) < 0 : (*p < '0' || *p > '9'))
+            return UTIL_NUMBER_BAD;
+    if (!*s)
+        return UTIL_NUMBER_BAD;
+    char *end;
+    errno = 0;
+    unsigned long long v = strtoull(s, &end, base);
+    if (*end)
+        return UTIL_NUMBER_BAD;
+    if (errno == ERANGE || v < min || v > max)
+        return UTIL_NUMBER_RANGE;
+    *out = (uint64_t)v;
+    return UTIL_NUMBER_OK;
+}
+
 char *util_strndup(const char *s, size_t len)
 {
     char *p = malloc(len + 1);

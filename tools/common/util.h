@@ -23,6 +23,12 @@ size_t util_next_token(const char **pos, const char *end, const char **tok);
 int util_parse_hex32(const char *s, size_t len, uint32_t *out);
 /* Decimal digits only, value <= max; returns 1 on success. */
 int util_parse_dec(const char *s, size_t len, unsigned long max, unsigned long *out);
+/* A whole number in [min, max], every character a digit of base (10, or
+ * 16 without the 0x), through strtoull with its errno and end checks:
+ * UTIL_NUMBER_OK with *out set, UTIL_NUMBER_BAD (empty, a sign, any other
+ * character) or UTIL_NUMBER_RANGE (outside [min, max], however long). */
+enum { UTIL_NUMBER_OK = 0, UTIL_NUMBER_BAD = 1, UTIL_NUMBER_RANGE = 2 };
+int util_parse_number(const char *s, int base, uint64_t min, uint64_t max, uint64_t *out);
 char *util_strndup(const char *s, size_t len);
 /* 3 if s starts with a UTF-8 byte-order mark (EF BB BF), else 0: every
  * text reader skips one at the start of its input, and counts columns
