@@ -51,7 +51,7 @@ endforeach()
 add_test(NAME check.bad.unknown_option
   COMMAND sh ${EXPECT_SH} 2 "unknown option" ${CLI} check --bogus ${VEC_DIR}/psx-hardware-tests.vec)
 add_test(NAME check.bad.unknown_filter
-  COMMAND sh ${EXPECT_SH} 2 "unknown opcode 'FOO'" ${CLI} check --opcode FOO ${VEC_DIR}/psx-hardware-tests.vec)
+  COMMAND sh ${EXPECT_SH} 2 "^psxgte check: unknown opcode 'FOO' \\(a mnemonic, 0x00\\.\\.0x3f or none\\)$" ${CLI} check --opcode FOO ${VEC_DIR}/psx-hardware-tests.vec)
 # A bad file among good ones: nothing is reported for the good ones either.
 add_test(NAME check.bad.no_partial_report
   COMMAND sh ${EXPECT_SH} 2 "^${BAD}/badhex\\.vec:2:5: value '0000000g' is not hex$" ${CLI} check ${VEC_DIR}/psx-hardware-tests.vec ${BAD}/badhex.vec)
@@ -417,6 +417,19 @@ psxgte_option_test(number_aspect_huge "scene|${torus_scene}|--image|${opt_out}|-
 add_test(NAME option.number_iterations_one
   COMMAND ${EXPECT} "-DARGS=bench|--command|none|--iterations|1|--tier|exact"
           "-DOUT1=^checksum [0-9a-f]+\n$" ${EXPECT_SCRIPT})
+# check --opcode: mnemonics in any case and 0xHEX select the same cases;
+# decimal is refused (13 could mean 0x13 or 0x0d), as is 0xHEX above 0x3f;
+# a filter that selects no case is an error, not a pass with nothing checked.
+set(ps1_vec ${VEC_DIR}/ps1-tests-gte.vec)
+add_test(NAME option.opcode_hex
+  COMMAND ${EXPECT} "-DARGS=check|--quiet|--opcode|0x13|${ps1_vec}" "-DOUT1=^50 passed, 0 failed\n$"
+          "-DSAME_ARGS=check|--quiet|--opcode|ncds|${ps1_vec}" ${EXPECT_SCRIPT})
+psxgte_option_test(opcode_decimal "check|--opcode|13|${hw_vec}"
+  "psxgte check: --opcode '13' is a decimal number: write opcodes as 0xHEX or mnemonics \\(decimal 13 is 0x0d\\)")
+psxgte_option_test(opcode_hex_range "check|--opcode|RTPS,0x40|${hw_vec}"
+  "psxgte check: --opcode 0x40 is out of range \\(0x00\\.\\.0x3f\\)")
+psxgte_option_test(opcode_selects_nothing "check|--opcode|0x00|--opcode|none|${hw_vec}"
+  "psxgte check: --opcode 0x00,none selects no case")
 # Options after the files, "--" before them, and '-' as standard input.
 add_test(NAME option.after_files
   COMMAND ${EXPECT} "-DARGS=check|${hw_vec}|--quiet" "-DOUT1=^23 passed, 0 failed\n$" ${EXPECT_SCRIPT})

@@ -20,8 +20,10 @@ static void check_usage(FILE *f)
             "  Replays each case from the power-on state: writes in order, the\n"
             "  command (if any), then compares every listed read. '-' reads\n"
             "  standard input.\n"
-            "  --opcode OP  only cases whose command has this opcode (mnemonic or\n"
-            "               number; 'none' selects register-only cases); repeatable\n"
+            "  --opcode OP  only cases whose command has this opcode: a mnemonic (any\n"
+            "               case) or 0xHEX (decimal is refused: 13 could mean 0x13 or\n"
+            "               0x0d); 'none' selects register-only cases; repeatable. A\n"
+            "               filter that selects no case is an error (exit 2)\n"
             "  --tier T     exact (default), noflags (FLAG reads are not compared),\n"
             "               precise (also: each pushed colour's precise value must\n"
             "               round back to its byte) or float (not exact)\n"
@@ -123,8 +125,20 @@ static int opcode_filter(const opt_parsed *opts, unsigned char want[65])
             return -1;
         for (char *tok = strtok(copy, ","); tok; tok = strtok(NULL, ",")) {
             int op = !strcmp(tok, "none") ? 64 : util_parse_opcode(tok);
+            if (op == UTIL_OPCODE_DECIMAL) {
+                unsigned long long d = strtoull(tok, NULL, 10);
+                fprintf(stderr, "psxgte check: --opcode '%s' is a decimal number: write opcodes "
+                                "as 0xHEX or mnemonics", tok);
+                if (d <= 63)
+                    fprintf(stderr, " (decimal %llu is 0x%02llx)", d, d);
+                fprintf(stderr, "\n");
+            } else if (op == UTIL_OPCODE_RANGE) {
+                fprintf(stderr, "psxgte check: --opcode %s is out of range (0x00..0x3f)\n", tok);
+            } else if (op < 0) {
+                fprintf(stderr, "psxgte check: unknown opcode '%s' (a mnemonic, 0x00..0x3f or "
+                                "none)\n", tok);
+            }
             if (op < 0) {
-                fprintf(stderr, "psxgte check: unknown opcode '%s'\n", tok);
                 free(copy);
                 return -1;
             }
@@ -168,6 +182,24 @@ static int check(const opt_parsed *opts)
             free(files);
             return EXIT_BAD_INPUT;
         }
+    }
+    /* A filter that selects nothing would pass with nothing checked. */
+    size_t selected = 0;
+    for (int f = 0; f < nfiles; f++)
+        for (size_t k = 0; k < files[f].ncases; k++) {
+            const vec_case *c = &files[f].cases[k];
+            selected += !filtered || want[c->has_command ? (c->command & 0x3F) : 64];
+        }
+    if (!selected) {
+        fprintf(stderr, "psxgte check: --opcode ");
+        for (int u = 0, n = 0; u < opts->nuses; u++)
+            if (opts->uses[u].option == CHECK_OPCODE)
+                fprintf(stderr, "%s%s", n++ ? "," : "", opts->uses[u].value);
+        fprintf(stderr, " selects no case\n");
+        for (int f = 0; f < nfiles; f++)
+            vec_free(&files[f]);
+        free(files);
+        return EXIT_BAD_INPUT;
     }
     unsigned long passed = 0, failed = 0, not_built = 0;
     for (int f = 0; f < nfiles; f++) {

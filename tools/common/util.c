@@ -231,17 +231,18 @@ int util_opcode_available(unsigned opcode)
 
 int util_parse_opcode(const char *s)
 {
-    for (unsigned op = 0; op < 64; op++) {
-        const char *n = psxgte_opcode_name(op);
-        if (n && strcasecmp(n, s) == 0)
-            return (int)op;
+    int op = util_parse_mnemonic(s, strlen(s));
+    if (op >= 0)
+        return op;
+    uint64_t v;
+    if (s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) {
+        int r = util_parse_number(s + 2, 16, 0, 63, &v);
+        return r == UTIL_NUMBER_OK ? (int)v : r == UTIL_NUMBER_RANGE ? UTIL_OPCODE_RANGE
+                                                                     : UTIL_OPCODE_BAD;
     }
-    char *end;
-    errno = 0;
-    long v = strtol(s, &end, 0);
-    if (errno || end == s || *end || v < 0 || v > 63)
-        return -1;
-    return (int)v;
+    if (util_parse_number(s, 10, 0, UINT64_MAX, &v) != UTIL_NUMBER_BAD)
+        return UTIL_OPCODE_DECIMAL;
+    return UTIL_OPCODE_BAD;
 }
 
 int util_parse_value(const char *s, size_t len, uint32_t *out)

@@ -58,7 +58,11 @@ const char *util_tier_name(int tier);
  * stderr ("psxgte: NCCT is not built (PSXGTE_COMMANDS)"), once per opcode
  * per process, so no result is ever reported for a command that never ran. */
 int util_opcode_available(unsigned opcode);
-/* Opcode from a mnemonic ("NCDS") or a number ("0x13", "19"); -1 if neither. */
+/* Opcode from a mnemonic (case-insensitive: "NCDS", "ncds") or 0xHEX
+ * ("0x13"). UTIL_OPCODE_BAD if neither, UTIL_OPCODE_DECIMAL for digits
+ * without 0x ("13": hex and decimal are both plausible, so it is refused),
+ * UTIL_OPCODE_RANGE for 0xHEX above 0x3f. */
+enum { UTIL_OPCODE_BAD = -1, UTIL_OPCODE_DECIMAL = -2, UTIL_OPCODE_RANGE = -3 };
 int util_parse_opcode(const char *s);
 
 /* ---- shared by the trace, .vec and log readers (tokens are not
