@@ -39,11 +39,11 @@ foreach(bad
     "reg64.vec:2:3: register '64' is not a number 0\\.\\.63"
     "opcode.vec:1:8: opcode 'NCDX' is neither 'none' nor a 25-bit hex command word"
     "overlong.vec:2:5: value '000000001' has more than 8 hex digits"
-    "empty.vec:1:1: no cases in file"
+    "empty.vec: empty input"
     "binary.vec:2:5: binary data \\(NUL byte\\) in a text file"
     "garbage.vec:1:99: binary data \\(NUL byte\\) in a text file"
     "opcode26.vec:1:8: opcode '02000000' is neither 'none' nor a 25-bit hex command word"
-    "nocases.vec:2:1: no cases in file")
+    "nocases.vec: empty input")
   string(REGEX MATCH "^[^.]+" stem "${bad}")
   add_test(NAME check.bad.${stem}
     COMMAND sh ${EXPECT_SH} 2 "^${BAD}/${bad}$" ${CLI} check ${BAD}/${stem}.vec)
@@ -457,6 +457,48 @@ add_test(NAME trace.import.bad_avocado
   COMMAND ${EXPECT} "-DARGS=import|${TRACE_DATA}/bad/avocado-bad.log|-o|${CMAKE_CURRENT_BINARY_DIR}/avocado-bad.trace"
           -DRC=2 -DNO_FILE=${CMAKE_CURRENT_BINARY_DIR}/avocado-bad.trace
           "-DERR1=avocado-bad\\.log:3:32: expected a number 0..3" ${EXPECT_SCRIPT})
+
+# import checks what it reads, in both formats: a command name that
+# contradicts its opcode, and a command whose outputs are missing (the log
+# cut off after its inputs, or a record without them), are errors.
+foreach(bad
+    "avocado-name.log:3:10: command name 'NCDS' contradicts opcode 0x01 \\(RTPS\\)"
+    "pcsx-name.log:2:21: command name 'NCDS' contradicts opcode 0x01 \\(RTPS\\)"
+    "pcsx-cut.log:7:1: file ends inside a record \\(no outputs after its inputs\\)"
+    "pcsx-no-outputs.log:4:1: the record of line 2 has no outputs \\(its command's results are missing\\)")
+  string(REGEX MATCH "^[^.]+" stem "${bad}")
+  add_test(NAME trace.import.${stem}
+    COMMAND ${EXPECT} "-DARGS=import|${TRACE_DATA}/bad/${stem}.log|-o|${CMAKE_CURRENT_BINARY_DIR}/${stem}.trace"
+            -DRC=2 -DNO_FILE=${CMAKE_CURRENT_BINARY_DIR}/${stem}.trace
+            "-DERR1=^[^\n]*/bad/${bad}\n$" ${EXPECT_SCRIPT})
+endforeach()
+
+# Empty input (no bytes, or only blank lines and comments) is an error in
+# every reader, "FILE: empty input" with exit 2: there is nothing to check,
+# and "0 passed, 0 failed" would read as success.
+set(EMPTY ${TRACE_DATA}/empty)
+foreach(case
+    "check|${EMPTY}/comments.vec=comments\\.vec"
+    "check|${CMAKE_CURRENT_SOURCE_DIR}/bad/empty.vec=empty\\.vec"
+    "replay|${EMPTY}/empty.trace=empty\\.trace"
+    "replay|${EMPTY}/comments.trace=comments\\.trace"
+    "replay|${EMPTY}/comments.vec=comments\\.vec"
+    "run|${EMPTY}/comments.trace=comments\\.trace"
+    "needs|${EMPTY}/comments.trace=comments\\.trace"
+    "import|${EMPTY}/comments.log|-o|${never_out}=comments\\.log"
+    "import|${EMPTY}/empty.trace|-o|${never_out}=empty\\.trace"
+    "scene|${EMPTY}/comments.scene|--image|${never_out}=comments\\.scene"
+    "scene|${EMPTY}/empty-obj.scene|--image|${never_out}=empty\\.obj")
+  string(REGEX REPLACE "=.*" "" args "${case}")
+  string(REGEX REPLACE ".*=" "" file "${case}")
+  string(REGEX MATCH "^[a-z]+" sub "${case}")
+  string(REGEX REPLACE "\\\\" "" stem "${file}")
+  add_test(NAME empty.${sub}.${stem}
+    COMMAND ${EXPECT} "-DARGS=${args}" -DRC=2 "-DERR1=^[^\n]*/${file}: empty input\n$" "-DNOT1=."
+            -DNO_FILE=${never_out} ${EXPECT_SCRIPT})
+endforeach()
+add_test(NAME empty.stdin
+  COMMAND sh ${EXPECT_SH} 2 "^<stdin>: empty input$" sh -c "${PSXGTE_EMU_SH} $<TARGET_FILE:psxgte_cli> replay - < ${EMPTY}/empty.trace")
 
 # The report is held back when a later file is malformed; --stream is not.
 add_test(NAME trace.held_report

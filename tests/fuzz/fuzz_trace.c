@@ -1,6 +1,7 @@
 /*
  * Fuzz the trace reader: any input either parses into well-formed
- * statements or stops with a "NAME:LINE:COL: message" error.
+ * statements or stops with a "NAME:LINE:COL: message" error (or "NAME:
+ * empty input").
  * SPDX-License-Identifier: MIT
  */
 #include <stdint.h>
@@ -10,9 +11,12 @@
 #include "formats/trace.h"
 #include "psxgte.h"
 
-/* "fuzz:LINE:COL: text" */
+/* "fuzz:LINE:COL: text", or "fuzz: empty input" for an input without a
+ * statement */
 static void check_error(const char *e)
 {
+    if (!strcmp(e, "fuzz: empty input"))
+        return;
     if (strncmp(e, "fuzz:", 5))
         abort();
     const char *p = e + 5;

@@ -24,9 +24,12 @@ typedef struct conv {
     int state;
     unsigned long cases;
     char next_name[64];
-    /* pcsx: the record's command, emitted before its first output */
+    /* pcsx: the record's command, emitted before its first output, and
+     * the line of its '*' header */
     int has_cmd, cmd_done;
     uint32_t cmd;
+    long record_line;
+    int content; /* a line that is neither blank nor a comment was read */
 } conv;
 
 static int fail(conv *c, const char *at, const char *fmt, ...)
@@ -153,6 +156,28 @@ static int check_binary(conv *c)
     return 0;
 }
 
+/* The mnemonic an opcode is logged under: its own, or for the aliases
+ * 0x00 and 0x1A the command they execute as (psxgte_execute). */
+static const char *logged_name(unsigned op)
+{
+    return op == 0x00 ? "RTPS" : op == 0x1A ? "DCPL" : psxgte_opcode_name(op);
+}
+
+/* A command name logged beside an opcode must not be another command's
+ * (a name that is no mnemonic is the log's own and left to the opcode). */
+static int check_name(conv *c, const char *name, size_t len, unsigned op)
+{
+    int named = util_parse_mnemonic(name, len);
+    const char *own = logged_name(op);
+    if (named < 0 || (own && util_parse_mnemonic(own, strlen(own)) == named))
+        return 0;
+    char ex[48];
+    util_excerpt(name, len, ex, sizeof ex);
+    if (own)
+        return fail(c, name, "command name '%s' contradicts opcode 0x%02x (%s)", ex, op, own);
+    return fail(c, name, "command name '%s' contradicts opcode 0x%02x (no command)", ex, op);
+}
+
 /* ---- Avocado / ps1-tests GTE log ---- */
 
 static void avocado_start_case(conv *c)
@@ -195,9 +220,10 @@ static int avocado_command(conv *c, const char *p, const char *end, uint32_t *cm
     if (op > 63)
         return fail(c, at, "opcode 0x%x out of range (0x00..0x3f)", op);
     p = skip_space(p, end);
+    const char *name = p;
     while (p < end && *p != '(' && *p != ' ' && *p != '\t')
-        p++; /* the command's name, if given: the opcode decides */
-    if (expect_char(c, &p, end, '('))
+        p++;
+    if (check_name(c, name, (size_t)(p - name), op) || expect_char(c, &p, end, '('))
         return -1;
     static const char *const keys[5] = {"sf", "lm", "tx", "vx", "mx"};
     static const unsigned long max[5] = {1, 1, 3, 3, 3};
@@ -353,6 +379,22 @@ static int pcsx_line(conv *c)
         size_t nlen = (size_t)(q - name);
         if (at_end(c, q, end))
             return -1;
+        if (c->state == 1 && c->has_cmd) /* the dump lost the previous outputs */
+            return fail(c, p, "the record of line %ld has no outputs (its command's results "
+                              "are missing)", c->record_line);
+        /* A full COP2 word (0x4A......) or just its 25-bit command field;
+         * register moves and loads carry no command. */
+        int has_cmd = 1;
+        uint32_t cmd = 0;
+        if ((code >> 26) == 0x12u && (code & (1u << 25)))
+            cmd = code & 0x1FFFFFFu;
+        else if (code <= 0x1FFFFFFu)
+            cmd = code;
+        else
+            has_cmd = 0;
+        (void)at;
+        if (has_cmd && check_name(c, name, nlen, PSXGTE_CMD_OPCODE(cmd)))
+            return -1;
         pcsx_flush(c);
         c->cases++;
         fprintf(c->out, "section %lu", c->cases);
@@ -361,20 +403,13 @@ static int pcsx_line(conv *c)
         fputc('\n', c->out);
         if (c->cases == 1)
             fprintf(c->out, "reset\n");
-        /* A full COP2 word (0x4A......) or just its 25-bit command field;
-         * register moves and loads carry no command. */
-        c->has_cmd = 1;
-        if ((code >> 26) == 0x12u && (code & (1u << 25)))
-            c->cmd = code & 0x1FFFFFFu;
-        else if (code <= 0x1FFFFFFu)
-            c->cmd = code;
-        else
-            c->has_cmd = 0;
-        if (!c->has_cmd)
+        if (!has_cmd)
             fprintf(c->out, "# %08x: no GTE command\n", code);
-        (void)at;
+        c->has_cmd = has_cmd;
+        c->cmd = cmd;
         c->cmd_done = 0;
         c->state = 1;
+        c->record_line = c->in->line;
         return 0;
     }
     if (*p == '+' || *p == '-') {
@@ -413,6 +448,13 @@ static int pcsx_line(conv *c)
     return fail(c, p, "not a line of a PCSX GTE dump: '%s'", ex);
 }
 
+/* Whether a line says nothing: blank, or a '#' comment (both formats). */
+static int blank_or_comment(const char *line, size_t len)
+{
+    const char *end = line + len, *p = skip_space(line, end);
+    return p == end || *p == '#';
+}
+
 /* The first character of the first non-blank line tells the formats apart. */
 static import_format detect(const char *line, size_t len)
 {
@@ -443,6 +485,8 @@ int import_convert(line_reader *in, import_format *format, FILE *out, char *err,
         if (!in->newline)
             return fail(&c, c.line + c.len,
                         "truncated: the last line does not end with a newline");
+        if (!blank_or_comment(c.line, c.len))
+            c.content = 1;
         if (*format == IMPORT_AUTO)
             *format = detect(c.line, c.len);
         if (*format == IMPORT_AUTO)
@@ -454,17 +498,25 @@ int import_convert(line_reader *in, import_format *format, FILE *out, char *err,
         snprintf(err, errlen, "%s", in->err);
         return -1;
     }
+    if (!c.content) { /* nothing but blank lines and comments */
+        snprintf(err, errlen, "%s: empty input", in->name);
+        return -1;
+    }
+    c.line = "";
+    c.len = 0;
+    if (*format == IMPORT_PCSX && c.state == 1 && c.has_cmd) {
+        /* a command's inputs and no outputs: the dump was cut short */
+        in->line++;
+        return fail(&c, NULL, "file ends inside a record (no outputs after its inputs)");
+    }
     if (*format == IMPORT_PCSX)
         pcsx_flush(&c);
     if (*format == IMPORT_AVOCADO && (c.state == 1 || c.state == 2)) {
         /* inputs with neither command nor outputs: the log was cut short */
-        c.line = "";
-        c.len = 0;
         in->line++;
         return fail(&c, NULL, "file ends inside a case (no outputs after its inputs or command)");
     }
     if (c.cases == 0) {
-        c.line = "";
         in->line = in->line ? in->line : 1;
         return fail(&c, NULL, "no GTE commands or cases in the log");
     }

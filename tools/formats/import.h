@@ -17,8 +17,11 @@ typedef enum import_format { IMPORT_AUTO = 0, IMPORT_PCSX, IMPORT_AVOCADO } impo
 /* "pcsx", "avocado" or "auto"; -1 if none of them. */
 int import_parse_format(const char *s);
 /* Convert the whole log to a trace written to out. Returns 0, or -1 with
- * "FILE:LINE:COL: what is wrong" in err (out then holds a partial trace
- * the caller must discard). *format receives the format used. */
+ * "FILE:LINE:COL: what is wrong" (or "FILE: empty input": only blank lines
+ * and comments) in err; out then holds a partial trace the caller must
+ * discard. *format receives the format used. A command name that
+ * contradicts its opcode, and a command whose outputs the log lacks (cut
+ * off), are errors in both formats. */
 int import_convert(line_reader *in, import_format *format, FILE *out, char *err, size_t errlen);
 /* One command as a trace statement (mnemonic and fields when that says
  * everything, else 'cmd HEX'), without the newline. */

@@ -313,7 +313,7 @@ int mesh_parse_obj(mesh *m, const char *path, char *text, size_t len, char *err,
     }
     char what[160];
     long line = 0;
-    int rc = 0;
+    int rc = 0, any = 0;
     char *p = text;
     while (*p && !rc) {
         char *nl = strchr(p, '\n');
@@ -327,6 +327,7 @@ int mesh_parse_obj(mesh *m, const char *path, char *text, size_t len, char *err,
         what[0] = '\0';
         if (nt == 0)
             continue;
+        any = 1;
         at = tok[0];
         if (nt > SCENE_MAX_TOKENS) {
             at = tok[SCENE_MAX_TOKENS - 1];
@@ -383,7 +384,10 @@ int mesh_parse_obj(mesh *m, const char *path, char *text, size_t len, char *err,
             rc = -1;
         }
     }
-    if (!rc && m->ntri == 0) {
+    if (!rc && !any) {
+        snprintf(err, errlen, "%s: empty input", path);
+        rc = -1;
+    } else if (!rc && m->ntri == 0) {
         snprintf(err, errlen, "%s:%ld:1: no faces", path, line);
         rc = -1;
     }

@@ -27,7 +27,8 @@ typedef struct mesh {
 } mesh;
 
 /* Mesh builders. Each returns 0, or -1 (out of memory or too big; the OBJ
- * reader: with "FILE:LINE:COL: what is wrong" in err). */
+ * reader: with "FILE:LINE:COL: what is wrong" or "FILE: empty input" in
+ * err). */
 int mesh_cube(mesh *m, double half);
 int mesh_sphere(mesh *m, double radius, int segments, int rings);
 int mesh_torus(mesh *m, double major, double minor, int segments, int sides);

@@ -479,6 +479,7 @@ int scene_parse(const char *path, char *text, size_t len, scene *sc, char *err, 
     reader r = {path, 0, text, err, errlen, 0};
     spot seen[K_COUNT];
     memset(seen, 0, sizeof seen);
+    int any = 0;
     if (strlen(text) != len)
         fail_at(&r, nul_spot(text), "file contains a NUL byte");
     char *p = text;
@@ -502,7 +503,12 @@ int scene_parse(const char *path, char *text, size_t len, scene *sc, char *err, 
             fail(&r, extra, "too many values on one line (at most %d)", SCENE_MAX_TOKENS - 1);
             break;
         }
+        any = 1;
         parse_line(&r, sc, tok, nt, seen);
+    }
+    if (!r.failed && !any) { /* nothing but blank lines and comments */
+        snprintf(err, errlen, "%s: empty input", path);
+        r.failed = 1;
     }
     if (!r.failed) {
         if (!seen[K_SCREEN].line) {

@@ -47,7 +47,8 @@ typedef struct scene {
 } scene;
 
 /* Parse a scene file (and the OBJ file it names). On error returns -1 with
- * "FILE:LINE:COL: what is wrong" in err. scene_free releases a parsed scene. */
+ * "FILE:LINE:COL: what is wrong" in err ("FILE: empty input" for a file of
+ * blank lines and comments only). scene_free releases a parsed scene. */
 int scene_load(const char *path, scene *sc, char *err, size_t errlen);
 /* The same for a scene already in memory (text[len] must be NUL; text is
  * modified); path names it in messages and anchors a relative OBJ path. */

@@ -404,6 +404,10 @@ int trace_next(trace_reader *r, trace_stmt *st)
                 return fail(r, 1, "file ends inside case '%s' (missing its '%c' line)",
                             r->section, r->vec_want == 1 ? 'w' : 'r');
             }
+            if (!r->any) { /* nothing to check must not pass as all passed */
+                snprintf(r->err, sizeof r->err, "%s: empty input", r->name);
+                return -1;
+            }
             return 0;
         }
         if (!r->started || r->vec) {
@@ -426,6 +430,7 @@ int trace_next(trace_reader *r, trace_stmt *st)
             return -1;
         if (n == 0)
             continue;
+        r->any = 1;
         if (!r->vec && !r->in_section && st->op != TRACE_SECTION) {
             /* Statements before any 'section' form one named after the file. */
             r->in_section = 1;

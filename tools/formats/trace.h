@@ -38,6 +38,7 @@ typedef struct trace_reader {
     int vec;            /* 1: the input is a .vec file */
     int started;        /* format decided */
     int in_section;     /* a section statement (or the implicit one) was given */
+    int any;            /* a statement was handed out (else the input is empty) */
     /* .vec state: 0 expect case, 1 expect w, 2 expect r */
     int vec_want;
     int vec_has_cmd;
@@ -61,7 +62,9 @@ typedef struct trace_reader {
 int trace_open_file(trace_reader *r, const char *path);
 void trace_open_mem(trace_reader *r, const char *name, const char *data, size_t len);
 /* Next statement: 1, 0 at the end of the input, -1 on malformed or
- * unreadable input ("FILE:LINE:COL: what is wrong" in trace_error()). */
+ * unreadable input ("FILE:LINE:COL: what is wrong" in trace_error(), or
+ * "FILE: empty input" for one without a statement: only blank lines and
+ * comments). */
 int trace_next(trace_reader *r, trace_stmt *st);
 const char *trace_error(const trace_reader *r);
 /* 1 once the first statement showed a .vec file. */

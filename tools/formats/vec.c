@@ -183,9 +183,8 @@ int vec_parse(const char *name, const char *buf, size_t len, vec_file *out, char
              want == 1 ? 'w' : 'r');
         goto error;
     }
-    if (out->ncases == 0) {
-        p.line = p.line ? p.line : 1;
-        fail(&p, NULL, "no cases in file");
+    if (out->ncases == 0) { /* nothing but blank lines and comments */
+        snprintf(err, errlen, "%s: empty input", name);
         goto error;
     }
     return 0;

@@ -33,7 +33,8 @@ typedef struct vec_file {
 } vec_file;
 
 /* Parse a whole buffer. On error returns -1 and writes
- * "NAME:LINE:COL: message" to err (size errlen); the file is left empty. */
+ * "NAME:LINE:COL: message" to err (size errlen), or "NAME: empty input"
+ * for a file without a case; the file is left empty. */
 int vec_parse(const char *name, const char *buf, size_t len, vec_file *out, char *err,
               size_t errlen);
 /* Read and parse a file; the same contract, plus I/O errors. */
