@@ -32,6 +32,8 @@ set_tests_properties(vectors.all PROPERTIES PASS_REGULAR_EXPRESSION "^1327 passe
 # Malformed input: exit 2 with FILE:LINE:COL: (the column of the offending
 # token, 1-based, in bytes) and no report.
 set(EXPECT_SH ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
+set(EXPECT ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:psxgte_cli> "-DEMU=${PSXGTE_EMU_BAR}")
+set(EXPECT_SCRIPT -P ${PROJECT_SOURCE_DIR}/tests/expect.cmake)
 set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/bad)
 foreach(bad
     "truncated.vec:3:1: file ends inside case 't' \\(missing its 'r' line\\)"
@@ -163,6 +165,18 @@ add_test(NAME scene.unwritable
           -DSCENE=${PROJECT_SOURCE_DIR}/examples/scenes/cube-saturate.scene
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/unwritable
           -P ${CMAKE_CURRENT_SOURCE_DIR}/scene_unwritable.cmake)
+# The eye inside a cube: the triangles with a corner at or behind the eye
+# (SZ 0) are counted, reported on stderr and not drawn (they used to be
+# drawn from meaningless screen positions), and the trace still replays.
+add_test(NAME scene.eye_inside_cube
+  COMMAND ${EXPECT} "-DARGS=scene|${CMAKE_CURRENT_SOURCE_DIR}/scenes/eye-inside-cube.scene|--trace|${CMAKE_CURRENT_BINARY_DIR}/eye-inside-cube.trace"
+          "-DOUT1=^[^\n]*/eye-inside-cube\\.scene: 12 triangles: 0 drawn, 6 back faces, 6 at or behind the eye; "
+          "-DERR1=^psxgte scene: [^\n]*/eye-inside-cube\\.scene: 6 triangles at or behind the eye, not drawn\n$"
+          ${EXPECT_SCRIPT})
+add_test(NAME scene.eye_inside_cube_replays
+  COMMAND ${EXPECT} "-DARGS=scene|${CMAKE_CURRENT_SOURCE_DIR}/scenes/eye-inside-cube.scene|--trace|${CMAKE_CURRENT_BINARY_DIR}/eye-inside-cube-2.trace"
+          "-DTHEN_ARGS=replay|${CMAKE_CURRENT_BINARY_DIR}/eye-inside-cube-2.trace"
+          "-DOUT1=^2 passed, 0 failed\n$" ${EXPECT_SCRIPT})
 # No scene file: exit 2 with the usage text, nothing written.
 add_test(NAME scene.usage
   COMMAND sh ${EXPECT_SH} 2 "^usage: psxgte scene FILE \\[--trace OUT\\] \\[--image OUT\\.png\\] \\[--aspect N:D\\]$"
@@ -187,8 +201,6 @@ add_test(NAME scene.aspect_trace
 set(torus_trace ${CMAKE_CURRENT_SOURCE_DIR}/golden/scenes/torus-lights.trace)
 set(torus_scene ${PROJECT_SOURCE_DIR}/examples/scenes/torus-lights.scene)
 set(TRACE_DATA ${PROJECT_SOURCE_DIR}/tests/data)
-set(EXPECT ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:psxgte_cli> "-DEMU=${PSXGTE_EMU_BAR}")
-set(EXPECT_SCRIPT -P ${PROJECT_SOURCE_DIR}/tests/expect.cmake)
 
 # Every .vec file replays as a trace with exactly the totals of 'check'.
 foreach(vec ${VEC_FILES})

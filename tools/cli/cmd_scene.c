@@ -167,6 +167,9 @@ static int run_scene(const opt_parsed *opts)
         discard(&pi);
         goto done;
     }
+    if (st.behind_eye) /* the picture lacks them: say so where warnings go */
+        fprintf(stderr, "psxgte scene: %s: %zu triangles at or behind the eye, not drawn\n",
+                file, st.behind_eye);
     printf("%s: %zu triangles: %zu drawn, %zu back faces, %zu at or behind the eye; "
            "%zu GTE commands, %zu register moves\n",
            file, st.triangles, st.drawn, st.back_faces, st.behind_eye, st.commands,

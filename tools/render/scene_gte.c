@@ -199,6 +199,25 @@ static void light_effect(gte *g, const int32_t nrm[3], int n)
     }
 }
 
+/* After RTPT: a corner at or behind the eye (SZ 0: depth <= 0, where the
+ * limiter clamps) has no meaningful screen position, so the triangle
+ * cannot be drawn (a PS1 program would clip it on the CPU). The depths
+ * are looked at like the rasteriser looks at its input, not read as a
+ * register move: the trace of every triangle in front of the eye is the
+ * moves a program makes, and this one gets a comment saying why it ends. */
+static int vertex_behind_eye(gte *g, size_t t)
+{
+    uint32_t sz[3];
+    for (unsigned k = 0; k < 3; k++)
+        sz[k] = psxgte_read(&g->s, PSXGTE_SZ1 + k);
+    if (sz[0] && sz[1] && sz[2])
+        return 0;
+    textbuf_printf(g->t, "# triangle %zu: a corner at or behind the eye (SZ1..SZ3 %u %u %u), "
+                         "not drawn\n", t + 1, (unsigned)sz[0], (unsigned)sz[1],
+                   (unsigned)sz[2]);
+    return 1;
+}
+
 static uint32_t rgbc(const uint8_t c[3], uint32_t code)
 {
     return (uint32_t)c[0] | (uint32_t)c[1] << 8 | (uint32_t)c[2] << 16 | code << 24;
@@ -250,6 +269,8 @@ int scene_run(const scene *sc, textbuf *trace, raster_tri **tris, size_t *ntris,
         for (unsigned k = 0; k < 3; k++)
             write_vector(&g, k, vtx[c[k].pos]);
         cmd(&g, PSXGTE_OP_RTPT, 0);
+        if (vertex_behind_eye(&g, t) && ++stats->behind_eye)
+            continue;
         cmd(&g, PSXGTE_OP_NCLIP, 0);
         if ((int32_t)r(&g, PSXGTE_MAC0) >= 0 && ++stats->back_faces)
             continue; /* back face (front faces are counter-clockwise: MAC0 < 0) */
