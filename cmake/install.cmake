@@ -24,6 +24,11 @@ if(TARGET psxgte_cli AND PSXGTE_BUILD_TOOLS)
     endif()
   endif()
   install(TARGETS psxgte_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  # The hardware vectors, with their provenance and licences: what `psxgte
+  # report` measures by default, found from the installed program.
+  file(GLOB PSXGTE_INSTALL_VECTORS ${PROJECT_SOURCE_DIR}/vectors/*.vec)
+  install(FILES ${PSXGTE_INSTALL_VECTORS} ${PROJECT_SOURCE_DIR}/vectors/README.md
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/psxgte/vectors)
 endif()
 
 install(EXPORT psxgteTargets NAMESPACE psxgte:: DESTINATION ${PSXGTE_CMAKE_DIR})

@@ -125,6 +125,12 @@ foreach(mode install package pkgconfig subdir)
     ${PSXGTE_CONSUMER_ARGS} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer.cmake)
 endforeach()
 set_tests_properties(package.install PROPERTIES FIXTURES_SETUP psxgte_installed)
+# The installed psxgte report, away from the source and build trees.
+add_test(NAME package.report COMMAND ${CMAKE_COMMAND} -DPREFIX=${PSXGTE_TEST_PREFIX}
+  -DWORK=${CMAKE_BINARY_DIR}/installed-report -DDOC=${PROJECT_SOURCE_DIR}/docs/report.md
+  "-DEMU=${PSXGTE_EMU_BAR}" -DEXE=${CMAKE_EXECUTABLE_SUFFIX}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/installed_report.cmake)
+set_tests_properties(package.report PROPERTIES FIXTURES_REQUIRED psxgte_installed)
 set_tests_properties(package.package package.pkgconfig PROPERTIES
   FIXTURES_REQUIRED psxgte_installed)
 set_tests_properties(package.pkgconfig PROPERTIES

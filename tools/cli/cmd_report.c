@@ -442,19 +442,63 @@ static uint64_t alloc_size(const char *path, uint64_t *text)
     return a;
 }
 
+/* Where installed data is, relative to the running psxgte: 0 with the
+ * path (dir + rel) in buf, -1 when the program's directory is not known. */
+static int beside_program(char *buf, size_t n, const char *rel)
+{
+    char dir[4096];
+    if (platform_executable_dir(dir, sizeof dir, cli_program) != 0)
+        return -1;
+    return snprintf(buf, n, "%s%s", dir, rel) < (int)n ? 0 : -1;
+}
+
+/* This psxgte's own library, measured where it is: installed beside the
+ * program (lib/ of the prefix), else in the build tree it was built in. */
+static void write_own_library(FILE *f)
+{
+    char installed[4096];
+    const char *lib = REPORT_BUILD_LIB;
+    if (beside_program(installed, sizeof installed, REPORT_LIB_FROM_BIN) == 0) {
+        FILE *probe = fopen(installed, "rb");
+        if (probe) {
+            fclose(probe);
+            lib = installed;
+        }
+    }
+    uint64_t text = 0, alloc = alloc_size(lib, &text);
+    FILE *probe = fopen(lib, "rb");
+    if (probe)
+        fclose(probe);
+    if (alloc)
+        fprintf(f, "This psxgte's library (%s; commands: %s): %llu code bytes, %llu code + "
+                   "data bytes.\n", lib, psxgte_commands_built(), (unsigned long long)text,
+                (unsigned long long)alloc);
+    else if (probe)
+        fprintf(f, "This psxgte's library (%s) holds no ELF64 objects, the only kind this "
+                   "report measures.\n", lib);
+    else
+        fprintf(f, "This psxgte's library is neither installed beside it nor in the build "
+                   "tree it was built in (%s), so its size is not measured.\n", lib);
+}
+
 static void write_sizes(FILE *f)
 {
     fprintf(f, "<!-- report:sizes -->\n");
     fprintf(f, "Built with %s, flags %s.\n\n", REPORT_COMPILER,
             REPORT_C_FLAGS[0] ? REPORT_C_FLAGS : "(none)");
-    if (!variants[0].name) {
-        uint64_t text = 0, alloc = alloc_size(REPORT_MAIN_LIB, &text);
-        fprintf(f, "The size variants are not available in this build (configure with "
-                   "-DPSXGTE_SIZE_VARIANTS=ON).\n\n");
-        if (alloc)
-            fprintf(f, "This build's library (%s): %llu code bytes, %llu code + data bytes.\n",
-                    psxgte_commands_built(), (unsigned long long)text,
-                    (unsigned long long)alloc);
+    FILE *probe = variants[0].name ? fopen(variants[0].lib, "rb") : NULL;
+    if (probe)
+        fclose(probe);
+    if (!variants[0].name || !probe) {
+        /* "not available": tools/figures.py then leaves the sizes out */
+        if (!variants[0].name)
+            fprintf(f, "The size variants are not available in this build (configure with "
+                       "-DPSXGTE_SIZE_VARIANTS=ON).\n\n");
+        else
+            fprintf(f, "The size variants are not available here: they are built in the "
+                       "build tree of this psxgte (%s), which it cannot read (an installed "
+                       "psxgte measures its own library only).\n\n", variants[0].lib);
+        write_own_library(f);
         fprintf(f, "<!-- /report -->\n");
         return;
     }
@@ -601,15 +645,18 @@ static void report_usage(FILE *f)
             "usage: psxgte report [--out DIR] [--vectors DIR]\n"
             "  Measures every tier on the lighting commands (NCDS NCDT NCCS NCCT CDP CC\n"
             "  MVMVA DCPL DPCS DPCT INTPL): differences from the exact tier on the\n"
-            "  hardware vectors (DIR/*.vec, default %s/vectors), on a generated realistic\n"
-            "  scene corpus and on the generated stiff/extreme suite, and ns per command\n"
-            "  (median and min..max of the runs, on the CPU /proc/cpuinfo names); and the\n"
-            "  library and minimal-program sizes of the size variants\n"
-            "  (-DPSXGTE_SIZE_VARIANTS=ON) with the compiler and flags.\n"
+            "  hardware vectors (DIR/*.vec; default: the vectors installed with psxgte,\n"
+            "  found from its directory: %s,\n"
+            "  or %s in a build tree), on a generated realistic scene\n"
+            "  corpus and on the generated stiff/extreme suite, and ns per command\n"
+            "  (median and min..max of the runs, on the CPU /proc/cpuinfo names); and\n"
+            "  the library and minimal-program sizes of the size variants\n"
+            "  (-DPSXGTE_SIZE_VARIANTS=ON, in the build tree) with the compiler and\n"
+            "  flags, or this psxgte's own library.\n"
             "  Writes report.md, report.csv and report.svg into --out DIR (default '.',\n"
             "  created if missing). Exit 0 written, 1 written but a command is not in\n"
             "  this build (PSXGTE_COMMANDS), 2 unusable input or output.\n",
-            REPORT_SOURCE_DIR);
+            REPORT_VECTORS_FROM_BIN, REPORT_VECTORS_IN_BUILD);
 }
 
 static int by_name(const void *a, const void *b)
@@ -691,8 +738,26 @@ static int report(const opt_parsed *opts)
     const char *out = opt_value(opts, REPORT_OUT), *vdir = opt_value(opts, REPORT_VECTORS);
     if (!out)
         out = ".";
-    if (!vdir)
-        vdir = REPORT_SOURCE_DIR "/vectors";
+    static char tried[2][4096]; /* outlives the loop: vdir points into it */
+    if (!vdir) {
+        /* installed (PREFIX/bin/psxgte and PREFIX/share/psxgte/vectors), or
+         * the copy a build tree makes beside the program */
+        static const char *const rel[2] = {REPORT_VECTORS_FROM_BIN, REPORT_VECTORS_IN_BUILD};
+        for (int k = 0; k < 2 && !vdir; k++) {
+            if (beside_program(tried[k], sizeof tried[k], rel[k]) != 0) {
+                fprintf(stderr, "psxgte report: cannot tell where this program is, so not "
+                                "where its vectors are installed: give --vectors DIR\n");
+                return EXIT_BAD_INPUT;
+            }
+            if (platform_is_directory(tried[k]))
+                vdir = tried[k];
+        }
+        if (!vdir) {
+            fprintf(stderr, "psxgte report: no vector directory: neither %s nor %s exists "
+                            "(give --vectors DIR)\n", tried[0], tried[1]);
+            return EXIT_BAD_INPUT;
+        }
+    }
     double t0 = now_ns();
     long hw = load_vectors(vdir);
     if (hw < 0)
@@ -736,7 +801,8 @@ static int report(const opt_parsed *opts)
     bad |= out_close(&svg);
     if (bad)
         return EXIT_BAD_INPUT;
-    printf("wrote %s/report.md, report.csv, report.svg (%.1f s)\n", out, seconds);
+    printf("wrote %s/report.md, report.csv, report.svg (%.1f s; vectors from %s)\n", out,
+           seconds, vdir);
     return report_not_built ? EXIT_MISMATCH : EXIT_PASS;
 }
 

@@ -9,6 +9,10 @@
 
 enum { EXIT_PASS = 0, EXIT_MISMATCH = 1, EXIT_BAD_INPUT = 2 };
 
+/* main's argv[0]: where the program is when the system cannot say
+ * (platform_executable_path). */
+extern const char *cli_program;
+
 int cmd_check(int argc, char **argv);
 /* trace commands (docs/trace-format.md) */
 int cmd_replay(int argc, char **argv);

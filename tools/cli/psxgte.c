@@ -33,8 +33,12 @@ static void usage(FILE *f)
     fprintf(f, "\n'psxgte COMMAND --help' describes one command.\n");
 }
 
+const char *cli_program = "psxgte";
+
 int main(int argc, char **argv)
 {
+    if (argc > 0 && argv[0] && argv[0][0])
+        cli_program = argv[0];
     if (argc < 2) {
         usage(stderr);
         return EXIT_BAD_INPUT;

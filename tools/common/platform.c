@@ -6,6 +6,7 @@
 
 #include <errno.h>
 #include <stdlib.h>
+#include <string.h>
 
 #if defined(_WIN32)
 #  include <direct.h>
@@ -19,6 +20,9 @@
 #  include <sys/types.h>
 #  include <time.h>
 #  include <unistd.h>
+#  if defined(__APPLE__)
+#    include <mach-o/dyld.h>
+#  endif
 #endif
 
 #if defined(_WIN32)
@@ -86,6 +90,18 @@ int platform_is_directory(const char *path)
     return _stat(path, &st) == 0 && (st.st_mode & _S_IFDIR) != 0;
 }
 
+static int executable_path(char *buf, size_t n)
+{
+    DWORD len = GetModuleFileNameA(NULL, buf, (DWORD)n);
+    return len > 0 && len < n ? 0 : -1;
+}
+
+static char *last_separator(char *path)
+{
+    char *slash = strrchr(path, '/'), *backslash = strrchr(path, '\\');
+    return backslash > slash ? backslash : slash;
+}
+
 #else
 
 uint64_t platform_now_ns(void)
@@ -139,4 +155,37 @@ int platform_is_directory(const char *path)
     return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
 }
 
+static int executable_path(char *buf, size_t n)
+{
+#  if defined(__APPLE__)
+    uint32_t size = n > UINT32_MAX ? UINT32_MAX : (uint32_t)n;
+    return n > 0 && _NSGetExecutablePath(buf, &size) == 0 ? 0 : -1;
+#  else
+    /* Linux and the systems that imitate its /proc (under qemu-user too) */
+    if (n < 2)
+        return -1;
+    ssize_t len = readlink("/proc/self/exe", buf, n - 1);
+    if (len <= 0 || (size_t)len >= n - 1)
+        return -1;
+    buf[len] = '\0';
+    return 0;
+#  endif
+}
+
+static char *last_separator(char *path)
+{
+    return strrchr(path, '/');
+}
+
 #endif
+
+int platform_executable_dir(char *buf, size_t n, const char *argv0)
+{
+    if (executable_path(buf, n) != 0 && (!argv0 || snprintf(buf, n, "%s", argv0) >= (int)n))
+        return -1;
+    char *sep = last_separator(buf);
+    if (!sep) /* a bare name, found through PATH: the directory is not known */
+        return -1;
+    sep[1] = '\0';
+    return 0;
+}

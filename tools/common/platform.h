@@ -6,6 +6,7 @@
 #ifndef PSXGTE_TOOLS_PLATFORM_H
 #define PSXGTE_TOOLS_PLATFORM_H
 
+#include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
 
@@ -42,5 +43,10 @@ void platform_binary_stdin(void);
 
 /* 1 if path names an existing directory, else 0. */
 int platform_is_directory(const char *path);
+
+/* The directory of the running program, with a separator at its end
+ * (installed data is found from there): from the system, else from argv0
+ * when that names a directory. 0 with the directory in buf, or -1. */
+int platform_executable_dir(char *buf, size_t n, const char *argv0);
 
 #endif
