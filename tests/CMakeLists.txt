@@ -29,22 +29,34 @@ endforeach()
 add_test(NAME vectors.all COMMAND psxgte_cli check --quiet ${VEC_FILES})
 set_tests_properties(vectors.all PROPERTIES PASS_REGULAR_EXPRESSION "^1327 passed, 0 failed")
 
-# Malformed input: exit 2 with FILE:LINE: and no report.
+# Malformed input: exit 2 with FILE:LINE:COL: (the column of the offending
+# token, 1-based, in bytes) and no report.
 set(EXPECT_SH ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
+set(EXPECT ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:psxgte_cli> "-DEMU=${PSXGTE_EMU_BAR}")
+set(EXPECT_SCRIPT -P ${PROJECT_SOURCE_DIR}/tests/expect.cmake)
 set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/bad)
-foreach(bad truncated badhex reg64 opcode overlong empty binary garbage opcode26 nocases)
-  add_test(NAME check.bad.${bad}
-    COMMAND sh ${EXPECT_SH} 2 "^${BAD}/${bad}\\.vec:[0-9]+: " ${CLI} check ${BAD}/${bad}.vec)
+foreach(bad
+    "truncated.vec:3:1: file ends inside case 't' \\(missing its 'r' line\\)"
+    "badhex.vec:2:5: value '0000000g' is not hex"
+    "reg64.vec:2:3: register '64' is not a number 0\\.\\.63"
+    "opcode.vec:1:8: opcode 'NCDX' is neither 'none' nor a 25-bit hex command word"
+    "overlong.vec:2:5: value '000000001' has more than 8 hex digits"
+    "empty.vec: empty input"
+    "binary.vec:2:5: binary data \\(NUL byte\\) in a text file"
+    "garbage.vec:1:99: binary data \\(NUL byte\\) in a text file"
+    "opcode26.vec:1:8: opcode '02000000' is neither 'none' nor a 25-bit hex command word"
+    "nocases.vec: empty input")
+  string(REGEX MATCH "^[^.]+" stem "${bad}")
+  add_test(NAME check.bad.${stem}
+    COMMAND sh ${EXPECT_SH} 2 "^${BAD}/${bad}$" ${CLI} check ${BAD}/${stem}.vec)
 endforeach()
-add_test(NAME check.bad.missing_file
-  COMMAND sh ${EXPECT_SH} 2 "^${BAD}/no-such\\.vec:0: cannot open" ${CLI} check ${BAD}/no-such.vec)
 add_test(NAME check.bad.unknown_option
   COMMAND sh ${EXPECT_SH} 2 "unknown option" ${CLI} check --bogus ${VEC_DIR}/psx-hardware-tests.vec)
 add_test(NAME check.bad.unknown_filter
-  COMMAND sh ${EXPECT_SH} 2 "unknown opcode 'FOO'" ${CLI} check --opcode FOO ${VEC_DIR}/psx-hardware-tests.vec)
+  COMMAND sh ${EXPECT_SH} 2 "^psxgte check: unknown opcode 'FOO' \\(a mnemonic, 0x00\\.\\.0x3f or none\\)$" ${CLI} check --opcode FOO ${VEC_DIR}/psx-hardware-tests.vec)
 # A bad file among good ones: nothing is reported for the good ones either.
 add_test(NAME check.bad.no_partial_report
-  COMMAND sh ${EXPECT_SH} 2 "^${BAD}/badhex\\.vec:2: value '0000000g' is not hex$" ${CLI} check ${VEC_DIR}/psx-hardware-tests.vec ${BAD}/badhex.vec)
+  COMMAND sh ${EXPECT_SH} 2 "^${BAD}/badhex\\.vec:2:5: value '0000000g' is not hex$" ${CLI} check ${VEC_DIR}/psx-hardware-tests.vec ${BAD}/badhex.vec)
 
 # Filters and failure reports.
 add_test(NAME check.filter.ncds
@@ -153,6 +165,18 @@ add_test(NAME scene.unwritable
           -DSCENE=${PROJECT_SOURCE_DIR}/examples/scenes/cube-saturate.scene
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/unwritable
           -P ${CMAKE_CURRENT_SOURCE_DIR}/scene_unwritable.cmake)
+# The eye inside a cube: the triangles with a corner at or behind the eye
+# (SZ 0) are counted, reported on stderr and not drawn (they used to be
+# drawn from meaningless screen positions), and the trace still replays.
+add_test(NAME scene.eye_inside_cube
+  COMMAND ${EXPECT} "-DARGS=scene|${CMAKE_CURRENT_SOURCE_DIR}/scenes/eye-inside-cube.scene|--trace|${CMAKE_CURRENT_BINARY_DIR}/eye-inside-cube.trace"
+          "-DOUT1=^[^\n]*/eye-inside-cube\\.scene: 12 triangles: 0 drawn, 6 back faces, 6 at or behind the eye; "
+          "-DERR1=^psxgte scene: [^\n]*/eye-inside-cube\\.scene: 6 triangles at or behind the eye, not drawn\n$"
+          ${EXPECT_SCRIPT})
+add_test(NAME scene.eye_inside_cube_replays
+  COMMAND ${EXPECT} "-DARGS=scene|${CMAKE_CURRENT_SOURCE_DIR}/scenes/eye-inside-cube.scene|--trace|${CMAKE_CURRENT_BINARY_DIR}/eye-inside-cube-2.trace"
+          "-DTHEN_ARGS=replay|${CMAKE_CURRENT_BINARY_DIR}/eye-inside-cube-2.trace"
+          "-DOUT1=^2 passed, 0 failed\n$" ${EXPECT_SCRIPT})
 # No scene file: exit 2 with the usage text, nothing written.
 add_test(NAME scene.usage
   COMMAND sh ${EXPECT_SH} 2 "^usage: psxgte scene FILE \\[--trace OUT\\] \\[--image OUT\\.png\\] \\[--aspect N:D\\]$"
@@ -174,9 +198,9 @@ add_test(NAME scene.aspect_trace
           --trace ${CMAKE_CURRENT_BINARY_DIR}/never.trace --aspect 21:9)
 
 # ---------------------------------------------------------------- traces
+set(torus_trace ${CMAKE_CURRENT_SOURCE_DIR}/golden/scenes/torus-lights.trace)
+set(torus_scene ${PROJECT_SOURCE_DIR}/examples/scenes/torus-lights.scene)
 set(TRACE_DATA ${PROJECT_SOURCE_DIR}/tests/data)
-set(EXPECT ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:psxgte_cli> "-DEMU=${PSXGTE_EMU_BAR}")
-set(EXPECT_SCRIPT -P ${PROJECT_SOURCE_DIR}/tests/expect.cmake)
 
 # Every .vec file replays as a trace with exactly the totals of 'check'.
 foreach(vec ${VEC_FILES})
@@ -251,6 +275,183 @@ add_test(NAME trace.bad.long_line
           "-DERR1=long_line\\.trace:1:65537: line longer than 65536 bytes" "-DNOT1=."
           ${EXPECT_SCRIPT})
 
+# An input that cannot be read, for every subcommand that reads files: a
+# missing one is "FILE: cannot open: REASON" (strerror), a directory "FILE:
+# is a directory"; exit 2, nothing on standard output, no output file.
+set(missing_input ${CMAKE_CURRENT_BINARY_DIR}/no-such-input)
+set(dir_input ${CMAKE_CURRENT_SOURCE_DIR}/bad)
+set(never_out ${CMAKE_CURRENT_BINARY_DIR}/never-written.out)
+foreach(case missing dir)
+  if(case STREQUAL "missing")
+    set(in ${missing_input})
+    set(why "no-such-input: cannot open: No such file or directory")
+  else()
+    set(in ${dir_input})
+    set(why "bad: is a directory")
+  endif()
+  foreach(sub "check|${in}" "replay|${in}" "run|${in}" "needs|${in}"
+              "scene|${in}|--image|${never_out}" "import|${in}|-o|${never_out}")
+    string(REGEX MATCH "^[a-z]+" name "${sub}")
+    add_test(NAME input.${case}.${name}
+      COMMAND ${EXPECT} "-DARGS=${sub}" -DRC=2 "-DERR1=^[^\n]*/${why}\n$" "-DNOT1=."
+              -DNO_FILE=${never_out} ${EXPECT_SCRIPT})
+  endforeach()
+endforeach()
+# report --vectors takes a directory: a missing one, a file, and a
+# directory where a vector file should be.
+add_test(NAME input.missing.report
+  COMMAND ${EXPECT} "-DARGS=report|--vectors|${missing_input}|--out|${CMAKE_CURRENT_BINARY_DIR}/never-report"
+          -DRC=2 "-DERR1=^[^\n]*/no-such-input: cannot open: No such file or directory\n$" "-DNOT1=."
+          ${EXPECT_SCRIPT})
+add_test(NAME input.file.report
+  COMMAND ${EXPECT} "-DARGS=report|--vectors|${CMAKE_CURRENT_SOURCE_DIR}/bad/badhex.vec|--out|${CMAKE_CURRENT_BINARY_DIR}/never-report"
+          -DRC=2 "-DERR1=^[^\n]*/badhex\\.vec: is not a directory\n$" "-DNOT1=." ${EXPECT_SCRIPT})
+add_test(NAME input.dir.report_vector
+  COMMAND ${EXPECT} "-DARGS=report|--vectors|${CMAKE_CURRENT_SOURCE_DIR}/data/vecdir|--out|${CMAKE_CURRENT_BINARY_DIR}/never-report"
+          -DRC=2 "-DERR1=^[^\n]*/vecdir/sub\\.vec: is a directory\n$" "-DNOT1=." ${EXPECT_SCRIPT})
+# The OBJ file a scene names: blamed on the line and column naming it.
+add_test(NAME input.missing.mesh
+  COMMAND ${EXPECT} "-DARGS=scene|${CMAKE_CURRENT_SOURCE_DIR}/scenes/bad/missing-mesh.scene|--image|${never_out}"
+          -DRC=2 -DNO_FILE=${never_out}
+          "-DERR1=^[^\n]*/missing-mesh\\.scene:2:10: [^\n]*/no-such-file\\.obj: cannot open: No such file or directory\n$"
+          ${EXPECT_SCRIPT})
+add_test(NAME input.dir.mesh
+  COMMAND ${EXPECT} "-DARGS=scene|${CMAKE_CURRENT_SOURCE_DIR}/scenes/mesh-directory.scene|--image|${never_out}"
+          -DRC=2 -DNO_FILE=${never_out}
+          "-DERR1=^[^\n]*/mesh-directory\\.scene:3:10: [^\n]*/bad: is a directory\n$"
+          ${EXPECT_SCRIPT})
+
+# A UTF-8 byte-order mark at the start of every text input is skipped
+# (columns count from the byte after it): .vec, trace, scene and OBJ, both
+# import formats (still told apart by what follows the mark), and standard
+# input.
+set(BOM ${TRACE_DATA}/bom)
+add_test(NAME bom.check
+  COMMAND ${EXPECT} "-DARGS=check|${BOM}/bom.vec" "-DOUT1=^1 passed, 0 failed\n$" ${EXPECT_SCRIPT})
+add_test(NAME bom.check_stdin
+  COMMAND sh ${EXPECT_SH} 0 "^1 passed, 0 failed$" sh -c "${PSXGTE_EMU_SH} $<TARGET_FILE:psxgte_cli> check - < ${BOM}/bom.vec")
+add_test(NAME bom.replay
+  COMMAND ${EXPECT} "-DARGS=replay|${BOM}/bom.trace" "-DOUT1=^8 passed, 0 failed\n$" ${EXPECT_SCRIPT})
+add_test(NAME bom.replay_stdin
+  COMMAND sh ${EXPECT_SH} 0 "^8 passed, 0 failed$" sh -c "${PSXGTE_EMU_SH} $<TARGET_FILE:psxgte_cli> replay - < ${BOM}/bom.trace")
+add_test(NAME bom.replay_vec
+  COMMAND ${EXPECT} "-DARGS=replay|${BOM}/bom.vec" "-DOUT1=^1 passed, 0 failed\n$" ${EXPECT_SCRIPT})
+add_test(NAME bom.column
+  COMMAND ${EXPECT} "-DARGS=replay|${BOM}/bom-error.trace" -DRC=2
+          "-DERR1=^[^\n]*/bom-error\\.trace:1:7: bad value \\(0xHEX or decimal\\): '0x1g'\n$" ${EXPECT_SCRIPT})
+add_test(NAME bom.run
+  COMMAND ${EXPECT} "-DARGS=run|${BOM}/bom.trace|--reg|OTZ" "-DOUT1=^OTZ +" ${EXPECT_SCRIPT})
+add_test(NAME bom.needs
+  COMMAND ${EXPECT} "-DARGS=needs|${BOM}/bom.trace" "-DOUT1=\n-DPSXGTE_COMMANDS=AVSZ3,AVSZ4,NCDS,NCLIP,RTPS\n$"
+          ${EXPECT_SCRIPT})
+add_test(NAME bom.import_pcsx
+  COMMAND ${EXPECT} "-DARGS=import|${BOM}/bom-pcsx.log|-o|${CMAKE_CURRENT_BINARY_DIR}/bom-pcsx.trace"
+          "-DTHEN_ARGS=replay|${CMAKE_CURRENT_BINARY_DIR}/bom-pcsx.trace"
+          "-DOUT1=^5 passed, 0 failed\n$" ${EXPECT_SCRIPT})
+add_test(NAME bom.import_avocado
+  COMMAND ${EXPECT} "-DARGS=import|${BOM}/bom-avocado.log|-o|${CMAKE_CURRENT_BINARY_DIR}/bom-avocado.trace"
+          "-DTHEN_ARGS=replay|${CMAKE_CURRENT_BINARY_DIR}/bom-avocado.trace"
+          "-DOUT1=^4 passed, 0 failed\n$" ${EXPECT_SCRIPT})
+add_test(NAME bom.import_stdin
+  COMMAND sh ${EXPECT_SH} 0 "^section 1_RTPS$" sh -c "${PSXGTE_EMU_SH} $<TARGET_FILE:psxgte_cli> import - -o - < ${BOM}/bom-pcsx.log")
+add_test(NAME bom.scene_and_obj
+  COMMAND ${EXPECT} "-DARGS=scene|${BOM}/bom.scene|--image|${CMAKE_CURRENT_BINARY_DIR}/bom.png"
+          "-DOUT1=bom\\.scene: 1 triangles: 1 drawn, " ${EXPECT_SCRIPT})
+
+# Options, parsed from one table per subcommand (tools/common/options.c):
+# a value missing (at the end, before another option, or empty after '=')
+# or an option given twice is named, for every subcommand; a flag takes no
+# value; extra arguments are named. Exit 2, nothing on standard output, no
+# output file.
+set(hw_vec ${VEC_DIR}/psx-hardware-tests.vec)
+set(opt_out ${CMAKE_CURRENT_BINARY_DIR}/option-never.out)
+function(psxgte_option_test name args message)
+  add_test(NAME option.${name}
+    COMMAND ${EXPECT} "-DARGS=${args}" -DRC=2 "-DERR1=^${message}\n$" "-DNOT1=."
+            -DNO_FILE=${opt_out} ${EXPECT_SCRIPT})
+endfunction()
+psxgte_option_test(scene_image_missing "scene|${torus_scene}|--trace|${opt_out}|--image"
+  "psxgte scene: --image needs a file name")
+psxgte_option_test(scene_image_before_option "scene|${torus_scene}|--image|--trace|${opt_out}"
+  "psxgte scene: --image needs a file name")
+psxgte_option_test(scene_trace_empty "scene|${torus_scene}|--image|${opt_out}|--trace="
+  "psxgte scene: --trace needs a file name")
+psxgte_option_test(scene_aspect_missing "scene|${torus_scene}|--image|${opt_out}|--aspect"
+  "psxgte scene: --aspect needs a ratio N:D")
+psxgte_option_test(scene_image_twice "scene|${torus_scene}|--image|${opt_out}|--image|${opt_out}"
+  "psxgte scene: --image given twice")
+psxgte_option_test(scene_two_files "scene|${torus_scene}|${torus_scene}|--image|${opt_out}"
+  "psxgte scene: unexpected argument '[^']*torus-lights\\.scene'")
+psxgte_option_test(check_opcode_missing "check|${hw_vec}|--opcode" "psxgte check: --opcode needs a list of opcodes \\(mnemonics or 0xHEX\\)")
+psxgte_option_test(check_tier_missing "check|--tier|--quiet|${hw_vec}"
+  "psxgte check: --tier needs exact, noflags, precise or float")
+psxgte_option_test(check_tier_twice "check|--tier|exact|--tier=noflags|${hw_vec}"
+  "psxgte check: --tier given twice")
+psxgte_option_test(check_quiet_twice "check|-q|--quiet|${hw_vec}" "psxgte check: --quiet given twice")
+psxgte_option_test(check_quiet_value "check|--quiet=yes|${hw_vec}" "psxgte check: --quiet takes no value")
+psxgte_option_test(check_tier_bad "check|--tier|fast|${hw_vec}"
+  "psxgte check: --tier must be exact, noflags, precise or float, not 'fast'")
+psxgte_option_test(replay_tier_missing "replay|${hw_vec}|--tier" "psxgte replay: --tier needs exact, noflags, precise or float")
+psxgte_option_test(replay_stream_twice "replay|--stream|${hw_vec}|--stream" "psxgte replay: --stream given twice")
+psxgte_option_test(run_reg_missing "run|${TRACE_DATA}/fifo.trace|--reg" "psxgte run: --reg needs a register name")
+psxgte_option_test(run_two_traces "run|${TRACE_DATA}/fifo.trace|${TRACE_DATA}/fifo.trace"
+  "psxgte run: unexpected argument '[^']*fifo\\.trace'")
+psxgte_option_test(needs_cmake_empty "needs|--cmake=|${TRACE_DATA}/fifo.trace" "psxgte needs: --cmake needs a file name")
+psxgte_option_test(import_output_missing "import|${TRACE_DATA}/pcsx-sample.log|-o" "psxgte import: -o needs a file name")
+psxgte_option_test(import_output_twice "import|${TRACE_DATA}/pcsx-sample.log|-o|${opt_out}|--output|${opt_out}"
+  "psxgte import: --output given twice")
+psxgte_option_test(import_three_args "import|pcsx|${TRACE_DATA}/pcsx-sample.log|extra|-o|${opt_out}"
+  "psxgte import: unexpected argument 'extra'")
+psxgte_option_test(report_out_missing "report|--out" "psxgte report: --out needs a directory name")
+psxgte_option_test(report_vectors_twice "report|--vectors|${VEC_DIR}|--vectors|${VEC_DIR}"
+  "psxgte report: --vectors given twice")
+psxgte_option_test(report_argument "report|${VEC_DIR}" "psxgte report: unexpected argument '[^']*vectors'")
+psxgte_option_test(bench_iterations_missing "bench|--command|NCDS|--iterations" "psxgte bench: --iterations needs a number")
+psxgte_option_test(bench_command_twice "bench|--command|NCDS|--command|NCDT|--iterations|10"
+  "psxgte bench: --command given twice")
+psxgte_option_test(bench_format_bad "bench|--format|xml" "psxgte bench: --format must be table, csv or json, not 'xml'")
+# Numbers out of range are refused with the option and its range named
+# (every numeric option goes through one checked parser, util_parse_number).
+psxgte_option_test(number_iterations_huge "bench|--command|NCDS|--iterations|99999999999999999999"
+  "psxgte bench: --iterations 99999999999999999999 is out of range \\(1\\.\\.1000000000\\)")
+psxgte_option_test(number_iterations_zero "bench|--command|NCDS|--iterations|0"
+  "psxgte bench: --iterations 0 is out of range \\(1\\.\\.1000000000\\)")
+psxgte_option_test(number_iterations_text "bench|--command|NCDS|--iterations=12abc"
+  "psxgte bench: --iterations needs a number from 1 to 1000000000, not '12abc'")
+psxgte_option_test(number_iterations_negative "bench|--command|NCDS|--iterations=-5"
+  "psxgte bench: --iterations needs a number from 1 to 1000000000, not '-5'")
+psxgte_option_test(number_repeats_over "bench|--repeats|1001"
+  "psxgte bench: --repeats 1001 is out of range \\(1\\.\\.1000\\)")
+psxgte_option_test(number_command_wide "bench|--command|0x2000000|--iterations|1"
+  "psxgte bench: --command 0x2000000 is out of range \\(0x0\\.\\.0x1ffffff: 25 bits\\)")
+psxgte_option_test(number_aspect_huge "scene|${torus_scene}|--image|${opt_out}|--aspect|99999999999999999999:1"
+  "psxgte scene: --aspect takes N:D with 1\\.\\.65535 each \\(e\\.g\\. 16:9\\), not '99999999999999999999:1'")
+add_test(NAME option.number_iterations_one
+  COMMAND ${EXPECT} "-DARGS=bench|--command|none|--iterations|1|--tier|exact"
+          "-DOUT1=^checksum [0-9a-f]+\n$" ${EXPECT_SCRIPT})
+# check --opcode: mnemonics in any case and 0xHEX select the same cases;
+# decimal is refused (13 could mean 0x13 or 0x0d), as is 0xHEX above 0x3f;
+# a filter that selects no case is an error, not a pass with nothing checked.
+set(ps1_vec ${VEC_DIR}/ps1-tests-gte.vec)
+add_test(NAME option.opcode_hex
+  COMMAND ${EXPECT} "-DARGS=check|--quiet|--opcode|0x13|${ps1_vec}" "-DOUT1=^50 passed, 0 failed\n$"
+          "-DSAME_ARGS=check|--quiet|--opcode|ncds|${ps1_vec}" ${EXPECT_SCRIPT})
+psxgte_option_test(opcode_decimal "check|--opcode|13|${hw_vec}"
+  "psxgte check: --opcode '13' is a decimal number: write opcodes as 0xHEX or mnemonics \\(decimal 13 is 0x0d\\)")
+psxgte_option_test(opcode_hex_range "check|--opcode|RTPS,0x40|${hw_vec}"
+  "psxgte check: --opcode 0x40 is out of range \\(0x00\\.\\.0x3f\\)")
+psxgte_option_test(opcode_selects_nothing "check|--opcode|0x00|--opcode|none|${hw_vec}"
+  "psxgte check: --opcode 0x00,none selects no case")
+# Options after the files, "--" before them, and '-' as standard input.
+add_test(NAME option.after_files
+  COMMAND ${EXPECT} "-DARGS=check|${hw_vec}|--quiet" "-DOUT1=^23 passed, 0 failed\n$" ${EXPECT_SCRIPT})
+add_test(NAME option.double_dash
+  COMMAND ${EXPECT} "-DARGS=check|--quiet|--|${hw_vec}" "-DOUT1=^23 passed, 0 failed\n$" ${EXPECT_SCRIPT})
+add_test(NAME option.check_stdin
+  COMMAND sh ${EXPECT_SH} 0 "^23 passed, 0 failed$" sh -c "${PSXGTE_EMU_SH} $<TARGET_FILE:psxgte_cli> check - < ${hw_vec}")
+add_test(NAME option.scene_stdin
+  COMMAND sh ${EXPECT_SH} 0 "^<stdin>: 1600 triangles: " sh -c "${PSXGTE_EMU_SH} $<TARGET_FILE:psxgte_cli> scene - --image ${CMAKE_CURRENT_BINARY_DIR}/stdin-torus.png < ${torus_scene}")
+
 # import, then replay: the round trip passes.
 add_test(NAME trace.import.avocado
   COMMAND ${EXPECT} "-DARGS=import|avocado|${TRACE_DATA}/avocado-sample.log|-o|${CMAKE_CURRENT_BINARY_DIR}/avocado.trace"
@@ -268,6 +469,48 @@ add_test(NAME trace.import.bad_avocado
   COMMAND ${EXPECT} "-DARGS=import|${TRACE_DATA}/bad/avocado-bad.log|-o|${CMAKE_CURRENT_BINARY_DIR}/avocado-bad.trace"
           -DRC=2 -DNO_FILE=${CMAKE_CURRENT_BINARY_DIR}/avocado-bad.trace
           "-DERR1=avocado-bad\\.log:3:32: expected a number 0..3" ${EXPECT_SCRIPT})
+
+# import checks what it reads, in both formats: a command name that
+# contradicts its opcode, and a command whose outputs are missing (the log
+# cut off after its inputs, or a record without them), are errors.
+foreach(bad
+    "avocado-name.log:3:10: command name 'NCDS' contradicts opcode 0x01 \\(RTPS\\)"
+    "pcsx-name.log:2:21: command name 'NCDS' contradicts opcode 0x01 \\(RTPS\\)"
+    "pcsx-cut.log:7:1: file ends inside a record \\(no outputs after its inputs\\)"
+    "pcsx-no-outputs.log:4:1: the record of line 2 has no outputs \\(its command's results are missing\\)")
+  string(REGEX MATCH "^[^.]+" stem "${bad}")
+  add_test(NAME trace.import.${stem}
+    COMMAND ${EXPECT} "-DARGS=import|${TRACE_DATA}/bad/${stem}.log|-o|${CMAKE_CURRENT_BINARY_DIR}/${stem}.trace"
+            -DRC=2 -DNO_FILE=${CMAKE_CURRENT_BINARY_DIR}/${stem}.trace
+            "-DERR1=^[^\n]*/bad/${bad}\n$" ${EXPECT_SCRIPT})
+endforeach()
+
+# Empty input (no bytes, or only blank lines and comments) is an error in
+# every reader, "FILE: empty input" with exit 2: there is nothing to check,
+# and "0 passed, 0 failed" would read as success.
+set(EMPTY ${TRACE_DATA}/empty)
+foreach(case
+    "check|${EMPTY}/comments.vec=comments\\.vec"
+    "check|${CMAKE_CURRENT_SOURCE_DIR}/bad/empty.vec=empty\\.vec"
+    "replay|${EMPTY}/empty.trace=empty\\.trace"
+    "replay|${EMPTY}/comments.trace=comments\\.trace"
+    "replay|${EMPTY}/comments.vec=comments\\.vec"
+    "run|${EMPTY}/comments.trace=comments\\.trace"
+    "needs|${EMPTY}/comments.trace=comments\\.trace"
+    "import|${EMPTY}/comments.log|-o|${never_out}=comments\\.log"
+    "import|${EMPTY}/empty.trace|-o|${never_out}=empty\\.trace"
+    "scene|${EMPTY}/comments.scene|--image|${never_out}=comments\\.scene"
+    "scene|${EMPTY}/empty-obj.scene|--image|${never_out}=empty\\.obj")
+  string(REGEX REPLACE "=.*" "" args "${case}")
+  string(REGEX REPLACE ".*=" "" file "${case}")
+  string(REGEX MATCH "^[a-z]+" sub "${case}")
+  string(REGEX REPLACE "\\\\" "" stem "${file}")
+  add_test(NAME empty.${sub}.${stem}
+    COMMAND ${EXPECT} "-DARGS=${args}" -DRC=2 "-DERR1=^[^\n]*/${file}: empty input\n$" "-DNOT1=."
+            -DNO_FILE=${never_out} ${EXPECT_SCRIPT})
+endforeach()
+add_test(NAME empty.stdin
+  COMMAND sh ${EXPECT_SH} 2 "^<stdin>: empty input$" sh -c "${PSXGTE_EMU_SH} $<TARGET_FILE:psxgte_cli> replay - < ${EMPTY}/empty.trace")
 
 # The report is held back when a later file is malformed; --stream is not.
 add_test(NAME trace.held_report
@@ -362,8 +605,6 @@ add_test(NAME subset.replay_totals_equal_check
 add_test(NAME full.replay_totals_equal_check
   COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:psxgte_cli> "-DEMU=${PSXGTE_EMU}"
     "-DFILES=${VEC_FILES}" -DEXPECT_EXIT=0 -P ${CMAKE_CURRENT_SOURCE_DIR}/same_totals.cmake)
-set(torus_trace ${CMAKE_CURRENT_SOURCE_DIR}/golden/scenes/torus-lights.trace)
-set(torus_scene ${PROJECT_SOURCE_DIR}/examples/scenes/torus-lights.scene)
 add_test(NAME subset.replay_names_not_built
   COMMAND sh ${EXPECT_SH} 1 "^psxgte: NCCT is not built \\(PSXGTE_COMMANDS\\)$"
     ${PSXGTE_EMU} ${subset_CLI} replay --quiet ${torus_trace})

@@ -6,17 +6,23 @@
 
 #include <errno.h>
 #include <stdlib.h>
+#include <string.h>
 
 #if defined(_WIN32)
 #  include <direct.h>
 #  include <fcntl.h>
 #  include <io.h>
+#  include <sys/stat.h>
+#  include <sys/types.h>
 #  include <windows.h>
 #else
 #  include <sys/stat.h>
 #  include <sys/types.h>
 #  include <time.h>
 #  include <unistd.h>
+#  if defined(__APPLE__)
+#    include <mach-o/dyld.h>
+#  endif
 #endif
 
 #if defined(_WIN32)
@@ -73,6 +79,29 @@ void platform_binary_stdout(void)
     _setmode(_fileno(stdout), _O_BINARY);
 }
 
+void platform_binary_stdin(void)
+{
+    _setmode(_fileno(stdin), _O_BINARY);
+}
+
+int platform_is_directory(const char *path)
+{
+    struct _stat st;
+    return _stat(path, &st) == 0 && (st.st_mode & _S_IFDIR) != 0;
+}
+
+static int executable_path(char *buf, size_t n)
+{
+    DWORD len = GetModuleFileNameA(NULL, buf, (DWORD)n);
+    return len > 0 && len < n ? 0 : -1;
+}
+
+static char *last_separator(char *path)
+{
+    char *slash = strrchr(path, '/'), *backslash = strrchr(path, '\\');
+    return backslash > slash ? backslash : slash;
+}
+
 #else
 
 uint64_t platform_now_ns(void)
@@ -116,4 +145,47 @@ void platform_binary_stdout(void)
 {
 }
 
+void platform_binary_stdin(void)
+{
+}
+
+int platform_is_directory(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+static int executable_path(char *buf, size_t n)
+{
+#  if defined(__APPLE__)
+    uint32_t size = n > UINT32_MAX ? UINT32_MAX : (uint32_t)n;
+    return n > 0 && _NSGetExecutablePath(buf, &size) == 0 ? 0 : -1;
+#  else
+    /* Linux and the systems that imitate its /proc (under qemu-user too) */
+    if (n < 2)
+        return -1;
+    ssize_t len = readlink("/proc/self/exe", buf, n - 1);
+    if (len <= 0 || (size_t)len >= n - 1)
+        return -1;
+    buf[len] = '\0';
+    return 0;
+#  endif
+}
+
+static char *last_separator(char *path)
+{
+    return strrchr(path, '/');
+}
+
 #endif
+
+int platform_executable_dir(char *buf, size_t n, const char *argv0)
+{
+    if (executable_path(buf, n) != 0 && (!argv0 || snprintf(buf, n, "%s", argv0) >= (int)n))
+        return -1;
+    char *sep = last_separator(buf);
+    if (!sep) /* a bare name, found through PATH: the directory is not known */
+        return -1;
+    sep[1] = '\0';
+    return 0;
+}

@@ -23,26 +23,46 @@ size_t util_next_token(const char **pos, const char *end, const char **tok);
 int util_parse_hex32(const char *s, size_t len, uint32_t *out);
 /* Decimal digits only, value <= max; returns 1 on success. */
 int util_parse_dec(const char *s, size_t len, unsigned long max, unsigned long *out);
+/* A whole number in [min, max], every character a digit of base (10, or
+ * 16 without the 0x), through strtoull with its errno and end checks:
+ * UTIL_NUMBER_OK with *out set, UTIL_NUMBER_BAD (empty, a sign, any other
+ * character) or UTIL_NUMBER_RANGE (outside [min, max], however long). */
+enum { UTIL_NUMBER_OK = 0, UTIL_NUMBER_BAD = 1, UTIL_NUMBER_RANGE = 2 };
+int util_parse_number(const char *s, int base, uint64_t min, uint64_t max, uint64_t *out);
 char *util_strndup(const char *s, size_t len);
-/* Whole file into a malloc'd buffer (NUL-terminated, len excludes it). */
+/* 3 if s starts with a UTF-8 byte-order mark (EF BB BF), else 0: every
+ * text reader skips one at the start of its input, and counts columns
+ * from the byte after it. */
+size_t util_bom_length(const char *s, size_t len);
+/* How messages name an input: "<stdin>" for "-", else the path itself. */
+const char *util_input_name(const char *path);
+/* Open an input file for reading, in binary mode ("-": standard input).
+ * NULL when it cannot be read, with "PATH: cannot open: REASON" (strerror)
+ * or "PATH: is a directory" in err. Every reader opens its files here. */
+FILE *util_open_input(const char *path, char *err, size_t errlen);
+/* Whole file ("-": standard input) into a malloc'd buffer (NUL-terminated,
+ * len excludes it); -1 with "PATH: ..." in err (util_open_input's
+ * messages, or a read error). */
 int util_read_file(const char *path, char **buf, size_t *len, char *err, size_t errlen);
 /* Names of the FLAG bits set in mask, space separated, into out. */
 void util_flag_names(uint32_t mask, char *out, size_t outlen);
 /* Print one register mismatch line, FLAG decoded by bit name. */
 void util_print_mismatch(FILE *f, unsigned reg, uint32_t expected, uint32_t actual);
-/* Tier from its command-line name (exact, noflags, precise, float); -1 if
- * none. util_tier_name is the reverse. */
+/* The tiers' command-line names, in psxgte_tier order (exact, noflags,
+ * precise, float). util_parse_tier: the tier of a name, or -1;
+ * util_tier_name is the reverse. */
+extern const char *const util_tier_names[PSXGTE_NUM_TIERS];
 int util_parse_tier(const char *name);
 const char *util_tier_name(int tier);
-/* The --tier NAME / --tier=NAME option at argv[*i] of `psxgte CMD`: 0 if
- * argv[*i] is another argument; 1 with *tier set (and *i past the name);
- * -1 after printing what is wrong. */
-int util_tier_option(const char *cmd, int argc, char **argv, int *i, psxgte_tier *tier);
 /* Whether opcode (0..63) runs in this build; when it does not, names it on
  * stderr ("psxgte: NCCT is not built (PSXGTE_COMMANDS)"), once per opcode
  * per process, so no result is ever reported for a command that never ran. */
 int util_opcode_available(unsigned opcode);
-/* Opcode from a mnemonic ("NCDS") or a number ("0x13", "19"); -1 if neither. */
+/* Opcode from a mnemonic (case-insensitive: "NCDS", "ncds") or 0xHEX
+ * ("0x13"). UTIL_OPCODE_BAD if neither, UTIL_OPCODE_DECIMAL for digits
+ * without 0x ("13": hex and decimal are both plausible, so it is refused),
+ * UTIL_OPCODE_RANGE for 0xHEX above 0x3f. */
+enum { UTIL_OPCODE_BAD = -1, UTIL_OPCODE_DECIMAL = -2, UTIL_OPCODE_RANGE = -3 };
 int util_parse_opcode(const char *s);
 
 /* ---- shared by the trace, .vec and log readers (tokens are not
@@ -57,9 +77,10 @@ int util_parse_reg(const char *s, size_t len);
 /* Documented mnemonic (case-insensitive) to opcode, or -1. */
 int util_parse_mnemonic(const char *s, size_t len);
 /* One .vec "REG:VALUE" pair (REG decimal 0..63, VALUE 1..8 hex digits).
- * Returns 0, or -1 with a message in err. */
-int util_parse_vec_pair(const char *tok, size_t len, unsigned *reg, uint32_t *value, char *err,
-                        size_t errlen);
+ * Returns 0, or -1 with a message in err and in *at the offset in tok of
+ * the part that is wrong (0: the register or the whole pair). */
+int util_parse_vec_pair(const char *tok, size_t len, unsigned *reg, uint32_t *value, size_t *at,
+                        char *err, size_t errlen);
 /* Fast path of util_parse_vec_pair for a token starting at s: scans up
  * to the next space, tab, CR or end. Returns the token's end, or NULL when
  * the token is not a valid pair (util_parse_vec_pair then says why). */

@@ -9,6 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "common/util.h"
+
 #define BUF_SIZE (2 * LINES_MAX + 2)
 
 static void init(line_reader *lr, const char *name)
@@ -19,21 +21,14 @@ static void init(line_reader *lr, const char *name)
 
 int lines_open_file(line_reader *lr, const char *path)
 {
-    init(lr, path);
-    if (!strcmp(path, "-")) {
-        lr->f = stdin;
-        lr->name = "<stdin>";
-    } else {
-        lr->f = fopen(path, "rb");
-        if (!lr->f) {
-            snprintf(lr->err, sizeof lr->err, "%s:0:0: cannot open: %s", path, strerror(errno));
-            return -1;
-        }
-        lr->own = 1;
-    }
+    init(lr, util_input_name(path));
+    lr->f = util_open_input(path, lr->err, sizeof lr->err);
+    if (!lr->f)
+        return -1;
+    lr->own = lr->f != stdin;
     lr->buf = malloc(BUF_SIZE);
     if (!lr->buf) {
-        snprintf(lr->err, sizeof lr->err, "%s:0:0: out of memory", lr->name);
+        snprintf(lr->err, sizeof lr->err, "%s: out of memory", lr->name);
         lines_close(lr);
         return -1;
     }
@@ -54,6 +49,16 @@ static int too_long(line_reader *lr)
     return -1;
 }
 
+/* A byte-order mark before the first line is not part of it. */
+static void skip_bom(const line_reader *lr, const char **line, size_t *len)
+{
+    if (lr->line == 1) {
+        size_t bom = util_bom_length(*line, *len);
+        *line += bom;
+        *len -= bom;
+    }
+}
+
 static int next_mem(line_reader *lr, const char **line, size_t *len)
 {
     if (lr->mempos >= lr->memlen)
@@ -69,6 +74,7 @@ static int next_mem(line_reader *lr, const char **line, size_t *len)
     lr->mempos += n + (nl != NULL);
     *line = s;
     *len = n;
+    skip_bom(lr, line, len);
     return 1;
 }
 
@@ -89,6 +95,7 @@ int lines_next(line_reader *lr, const char **line, size_t *len)
             lr->start += n + (nl != NULL);
             *line = s;
             *len = n;
+            skip_bom(lr, line, len);
             return 1;
         }
         if (lr->eof)
@@ -105,8 +112,8 @@ int lines_next(line_reader *lr, const char **line, size_t *len)
         lr->end += got;
         if (got == 0) {
             if (ferror(lr->f)) {
-                snprintf(lr->err, sizeof lr->err, "%s:%ld:0: read error", lr->name,
-                         lr->line + 1);
+                snprintf(lr->err, sizeof lr->err, "%s: read error: %s", lr->name,
+                         strerror(errno));
                 return -1;
             }
             lr->eof = 1;

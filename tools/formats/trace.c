@@ -329,8 +329,9 @@ static int parse_vec_line(trace_reader *r, const char *line, size_t len, trace_s
             const char *t;
             size_t tlen2 = util_next_token(&p, end, &t);
             char why[160];
-            if (util_parse_vec_pair(t, tlen2, &reg, &value, why, sizeof why))
-                return fail(r, (size_t)(t - line) + 1, "%s", why);
+            size_t at;
+            if (util_parse_vec_pair(t, tlen2, &reg, &value, &at, why, sizeof why))
+                return fail(r, (size_t)(t - line) + at + 1, "%s", why);
             e = p;
         }
         r->pairs[n].reg = reg;
@@ -403,6 +404,10 @@ int trace_next(trace_reader *r, trace_stmt *st)
                 return fail(r, 1, "file ends inside case '%s' (missing its '%c' line)",
                             r->section, r->vec_want == 1 ? 'w' : 'r');
             }
+            if (!r->any) { /* nothing to check must not pass as all passed */
+                snprintf(r->err, sizeof r->err, "%s: empty input", r->name);
+                return -1;
+            }
             return 0;
         }
         if (!r->started || r->vec) {
@@ -425,6 +430,7 @@ int trace_next(trace_reader *r, trace_stmt *st)
             return -1;
         if (n == 0)
             continue;
+        r->any = 1;
         if (!r->vec && !r->in_section && st->op != TRACE_SECTION) {
             /* Statements before any 'section' form one named after the file. */
             r->in_section = 1;
