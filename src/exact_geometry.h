@@ -234,7 +234,8 @@ PSXGTE_INLINE void exact_mvmva(psxgte_state *s, uint32_t cmd, unsigned mode)
     store_flag(s, fl, mode);
 }
 
-/* 6 SQR: MACi = s32(A(IRi*IRi) >> sh); IRi = limB(MACi, lm). */
+/* 6 SQR: MACi = s32(A(IRi*IRi) >> sh); IRi = limB(MACi, lm).
+ * |IRi| <= 0x8000, so IRi*IRi <= 2^30: the 44-bit check A cannot fire. */
 PSXGTE_INLINE void exact_sqr(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     uint32_t fl = 0;
@@ -243,7 +244,7 @@ PSXGTE_INLINE void exact_sqr(psxgte_state *s, uint32_t cmd, unsigned mode)
     load_ir(s, v);
     PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++)
-        mac[r] = s32(asr64(a44((int64_t)v[r] * v[r], (int)r + 1, &fl), sh));
+        mac[r] = s32(asr64((int64_t)v[r] * v[r], sh));
     store_mac_ir(s, mac, (int)PSXGTE_CMD_LM(cmd), &fl);
     store_flag(s, fl, mode);
 }

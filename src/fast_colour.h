@@ -513,7 +513,6 @@ PSXGTE_INLINE int lanes_dpct(psxgte_state *s, uint32_t cmd, unsigned mode)
     vreg fc = vload_fc_bytes(s, &c, mode);
     vpack ir0 = vir0(s);
     uint32_t rgbc = s->reg[PSXGTE_RGBC];
-    PSXGTE_UNROLL
     for (unsigned k = 0; k < 3; k++) {
         vreg base = vbytes16(s->reg[PSXGTE_RGB0 + k]);
         macs[k] = mac = vdepthcue_a(fc, base, 1, ir0, &c, &ir, &p);
@@ -521,7 +520,6 @@ PSXGTE_INLINE int lanes_dpct(psxgte_state *s, uint32_t cmd, unsigned mode)
     }
     if (vneed_full(&c))
         return 0;
-    PSXGTE_UNROLL
     for (unsigned k = 0; k < 3; k++)
         vpush_at(s, k, macs[k], cols[k], mode);
     vstore_mac_ir(s, mac, ir);
