@@ -150,7 +150,8 @@ PSXGTE_INLINE void exact_nclip(psxgte_state *s, uint32_t cmd, unsigned mode)
     int64_t x0 = lo16(s->reg[PSXGTE_SXY0]), y0 = hi16(s->reg[PSXGTE_SXY0]);
     int64_t x1 = lo16(s->reg[PSXGTE_SXY1]), y1 = hi16(s->reg[PSXGTE_SXY1]);
     int64_t x2 = lo16(s->reg[PSXGTE_SXY2]), y2 = hi16(s->reg[PSXGTE_SXY2]);
-    int64_t m = chk_mac0(x0 * y1 + x1 * y2 + x2 * y0 - x0 * y2 - x1 * y0 - x2 * y1, &fl);
+    /* the same integer, factored: three products instead of six */
+    int64_t m = chk_mac0(x0 * (y1 - y2) + x1 * (y2 - y0) + x2 * (y0 - y1), &fl);
     s->reg[PSXGTE_MAC0] = (uint32_t)s32(m);
     store_flag(s, fl, mode);
 }
