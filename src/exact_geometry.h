@@ -262,9 +262,11 @@ PSXGTE_INLINE void exact_op(psxgte_state *s, uint32_t cmd, unsigned mode)
     int64_t d1 = lo16(s->reg[PSXGTE_RT11RT12]);
     int64_t d2 = lo16(s->reg[PSXGTE_RT22RT23]);
     int64_t d3 = lo16(s->reg[PSXGTE_RT33]);
-    mac[0] = s32(asr64(a44(a44(ir[2] * d2, 1, &fl) - ir[1] * d3, 1, &fl), sh));
-    mac[1] = s32(asr64(a44(a44(ir[0] * d3, 2, &fl) - ir[2] * d1, 2, &fl), sh));
-    mac[2] = s32(asr64(a44(a44(ir[1] * d1, 3, &fl) - ir[0] * d2, 3, &fl), sh));
+    /* each product is at most 2^30 in size and the difference of two at
+     * most 2^31: the 44-bit checks A cannot fire */
+    mac[0] = s32(asr64(ir[2] * d2 - ir[1] * d3, sh));
+    mac[1] = s32(asr64(ir[0] * d3 - ir[2] * d1, sh));
+    mac[2] = s32(asr64(ir[1] * d1 - ir[0] * d2, sh));
     store_mac_ir(s, mac, (int)PSXGTE_CMD_LM(cmd), &fl);
     store_flag(s, fl, mode);
 }
