@@ -236,6 +236,61 @@ static void divide_sweep(void)
     }
 }
 
+/* Depths at the IR3 limits of RTPT: RT = identity, so the depth is TRZ +
+ * VZ; TRZ in -2..1 with VZ near -0x8000 and 0x7FFF puts it at -0x8002..
+ * -0x7FFE and 0x7FFE..0x8000, both sides of each IR3 bound, in lanes. */
+static void depth_edges(void)
+{
+    enum { NT = 40 };
+    uint32_t in[NT * 12];
+    test_rng r = {0x4952334544474531ull};
+    for (int trz = -2; trz <= 1; trz++) {
+        for (unsigned f = 0; f < 4; f++) {
+            psxgte_state s;
+            scene_state(&r, &s, 0);
+            psxgte_set_raw(&s, PSXGTE_RT11RT12, 0x1000);
+            psxgte_set_raw(&s, PSXGTE_RT13RT21, 0);
+            psxgte_set_raw(&s, PSXGTE_RT22RT23, 0x1000);
+            psxgte_set_raw(&s, PSXGTE_RT31RT32, 0);
+            psxgte_set_raw(&s, PSXGTE_RT33, 0x1000);
+            psxgte_set_raw(&s, PSXGTE_TRZ, (uint32_t)trz);
+            scene_inputs(&r, NT, in);
+            for (uint32_t v = 0; v < 3 * NT; v++) {
+                /* alternately just above -0x8000 and just below 0x7FFF */
+                int32_t d = (int32_t)(v / 2 % 3);
+                int32_t vz = (v & 1) ? 0x7FFF - d : -0x8000 + d;
+                in[12 * (v / 3) + 2 * (v % 3) + 1] = (uint32_t)vz & 0xFFFFu;
+            }
+            check_triangles(&s, PSXGTE_CMD(PSXGTE_OP_RTPT, f & 1, 0, 0, 0, f >> 1),
+                            PSXGTE_CMD(PSXGTE_OP_NCDT, 1, 0, 0, 0, 1), NT, in);
+        }
+    }
+}
+
+/* The depth cue MAC0 = DQB + q * DQA at both ends of 32 bits, in lanes:
+ * DQB at an edge and a small DQA move MAC0 just past it or stop just short
+ * (the MAC0 flags test the high half, so -0x8001 and 0x8000 matter). */
+static void depth_cue_edges(void)
+{
+    static const uint32_t dqa[] = {0xFFFF, 0, 1, 0x8000, 0x7FFF};
+    static const uint32_t dqb[] = {0x80000000u, 0x80000001u, 0x8000FFFFu, 0x80010000u,
+                                   0x7FFFFFFFu, 0x7FFF0000u, 0x7FFEFFFFu, 0x7FFFFFFEu};
+    enum { NT = 20 };
+    uint32_t in[NT * 12];
+    test_rng r = {0x4451454447455331ull};
+    for (size_t a = 0; a < sizeof dqa / sizeof dqa[0]; a++) {
+        for (size_t b = 0; b < sizeof dqb / sizeof dqb[0]; b++) {
+            psxgte_state s;
+            scene_state(&r, &s, 0);
+            psxgte_set_raw(&s, PSXGTE_DQA, dqa[a]);
+            psxgte_set_raw(&s, PSXGTE_DQB, dqb[b]);
+            scene_inputs(&r, NT, in);
+            check_triangles(&s, PSXGTE_CMD(PSXGTE_OP_RTPT, 1, 0, 0, 0, b & 1),
+                            PSXGTE_CMD(PSXGTE_OP_NCDT, 1, 0, 0, 0, a & 1), NT, in);
+        }
+    }
+}
+
 int main(int argc, char **argv)
 {
     unsigned long rounds = 300;
@@ -282,6 +337,8 @@ int main(int argc, char **argv)
                         in);
     }
     divide_sweep();
+    depth_edges();
+    depth_cue_edges();
     printf("%lu batches (", batches);
     for (unsigned impl = 1; impl <= PSXGTE_BATCH_NEON; impl++)
         printf("%s%s: %s", impl > 1 ? ", " : "", impl_names[impl],
