@@ -291,6 +291,56 @@ static void depth_cue_edges(void)
     }
 }
 
+/* docs/api.md: psxgte_light_batch takes NCS, NCCS, NCDS, NCT, NCCT, NCDT,
+ * CC and CDP, psxgte_triangle_batch RTPT then NCT, NCCT or NCDT; any other
+ * opcode is PSXGTE_BATCH_UNSUPPORTED and leaves the state and outputs alone. */
+static void supported_opcodes(void)
+{
+    static const unsigned triples[] = {PSXGTE_OP_NCT, PSXGTE_OP_NCCT, PSXGTE_OP_NCDT};
+    test_rng r = {0x4F50434F44455331ull};
+    for (unsigned op = 0; op < 64; op++) {
+        int light = 0, triple = 0;
+        for (size_t i = 0; i < sizeof ops / sizeof ops[0]; i++)
+            light |= ops[i] == op;
+        for (size_t i = 0; i < sizeof triples / sizeof triples[0]; i++)
+            triple |= triples[i] == op;
+        psxgte_state a, b;
+        test_gen_state(&r, &a);
+        b = a;
+        uint32_t in[2 * 12], out[2 * 7], want[2 * 7];
+        for (size_t i = 0; i < sizeof in / sizeof in[0]; i++)
+            in[i] = test_rng_u32(&r);
+        memset(out, 0xAB, sizeof out);
+        memcpy(want, out, sizeof want);
+        uint32_t cmd = PSXGTE_CMD(op, 1, 0, 0, 0, 0);
+        int rc = psxgte_light_batch(&a, cmd, 2, in, out, NULL, PSXGTE_BATCH_AUTO);
+        if (light) {
+            CHECK(rc == 0, "light batch of opcode 0x%02X returns 0", op);
+        } else {
+            CHECK(rc == PSXGTE_BATCH_UNSUPPORTED && test_same_state(&a, &b) &&
+                      !memcmp(out, want, sizeof out),
+                  "light batch of opcode 0x%02X is unsupported, nothing done", op);
+        }
+        /* op as the projection, then as the colour command */
+        a = b;
+        memcpy(out, want, sizeof out);
+        rc = psxgte_triangle_batch(&a, cmd, PSXGTE_CMD(PSXGTE_OP_NCDT, 1, 0, 0, 0, 0), 2, in,
+                                   out, out + 7, NULL, PSXGTE_BATCH_AUTO);
+        CHECK(op == PSXGTE_OP_RTPT ? rc == 0
+                                   : rc == PSXGTE_BATCH_UNSUPPORTED && test_same_state(&a, &b) &&
+                                         !memcmp(out, want, sizeof out),
+              "triangle batch with projection opcode 0x%02X", op);
+        a = b;
+        memcpy(out, want, sizeof out);
+        rc = psxgte_triangle_batch(&a, PSXGTE_CMD(PSXGTE_OP_RTPT, 1, 0, 0, 0, 0), cmd, 2, in,
+                                   out, out + 7, NULL, PSXGTE_BATCH_AUTO);
+        CHECK(triple ? rc == 0
+                     : rc == PSXGTE_BATCH_UNSUPPORTED && test_same_state(&a, &b) &&
+                           !memcmp(out, want, sizeof out),
+              "triangle batch with colour opcode 0x%02X", op);
+    }
+}
+
 int main(int argc, char **argv)
 {
     unsigned long rounds = 300;
@@ -339,6 +389,7 @@ int main(int argc, char **argv)
     divide_sweep();
     depth_edges();
     depth_cue_edges();
+    supported_opcodes();
     printf("%lu batches (", batches);
     for (unsigned impl = 1; impl <= PSXGTE_BATCH_NEON; impl++)
         printf("%s%s: %s", impl > 1 ? ", " : "", impl_names[impl],
