@@ -109,6 +109,17 @@ endif()
 # Library integration: savestates, timing, liveness, hooks, packaging, docs.
 include(${CMAKE_CURRENT_SOURCE_DIR}/integration.cmake)
 
+# The SSE2 lanes' FLAG table against the FLAG layout: it reads an internal
+# symbol, so it links a static build of the library (psxgte_hooks when
+# psxgte itself is shared).
+get_target_property(PSXGTE_LIB_TYPE psxgte TYPE)
+if(PSXGTE_LIB_TYPE STREQUAL "STATIC_LIBRARY")
+  psxgte_c_test(test_lane_flag SOURCES test_lane_flag.c LIBS psxgte_tools)
+else()
+  psxgte_c_test(test_lane_flag SOURCES test_lane_flag.c LIBS psxgte_hooks_tools)
+endif()
+add_test(NAME unit.lane_flag COMMAND test_lane_flag)
+
 # ---------------------------------------------------------------- scenes
 # Unit tests of the scene tools, plus a re-execution of the golden traces.
 psxgte_c_test(test_scene SOURCES test_scene.c LIBS psxgte_tools)
