@@ -150,7 +150,8 @@ PSXGTE_INLINE void exact_nclip(psxgte_state *s, uint32_t cmd, unsigned mode)
     int64_t x0 = lo16(s->reg[PSXGTE_SXY0]), y0 = hi16(s->reg[PSXGTE_SXY0]);
     int64_t x1 = lo16(s->reg[PSXGTE_SXY1]), y1 = hi16(s->reg[PSXGTE_SXY1]);
     int64_t x2 = lo16(s->reg[PSXGTE_SXY2]), y2 = hi16(s->reg[PSXGTE_SXY2]);
-    int64_t m = chk_mac0(x0 * y1 + x1 * y2 + x2 * y0 - x0 * y2 - x1 * y0 - x2 * y1, &fl);
+    /* the same integer, factored: three products instead of six */
+    int64_t m = chk_mac0(x0 * (y1 - y2) + x1 * (y2 - y0) + x2 * (y0 - y1), &fl);
     s->reg[PSXGTE_MAC0] = (uint32_t)s32(m);
     store_flag(s, fl, mode);
 }
@@ -234,7 +235,8 @@ PSXGTE_INLINE void exact_mvmva(psxgte_state *s, uint32_t cmd, unsigned mode)
     store_flag(s, fl, mode);
 }
 
-/* 6 SQR: MACi = s32(A(IRi*IRi) >> sh); IRi = limB(MACi, lm). */
+/* 6 SQR: MACi = s32(A(IRi*IRi) >> sh); IRi = limB(MACi, lm).
+ * |IRi| <= 0x8000, so IRi*IRi <= 2^30: the 44-bit check A cannot fire. */
 PSXGTE_INLINE void exact_sqr(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     uint32_t fl = 0;
@@ -243,7 +245,7 @@ PSXGTE_INLINE void exact_sqr(psxgte_state *s, uint32_t cmd, unsigned mode)
     load_ir(s, v);
     PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++)
-        mac[r] = s32(asr64(a44((int64_t)v[r] * v[r], (int)r + 1, &fl), sh));
+        mac[r] = s32(asr64((int64_t)v[r] * v[r], sh));
     store_mac_ir(s, mac, (int)PSXGTE_CMD_LM(cmd), &fl);
     store_flag(s, fl, mode);
 }
@@ -260,9 +262,11 @@ PSXGTE_INLINE void exact_op(psxgte_state *s, uint32_t cmd, unsigned mode)
     int64_t d1 = lo16(s->reg[PSXGTE_RT11RT12]);
     int64_t d2 = lo16(s->reg[PSXGTE_RT22RT23]);
     int64_t d3 = lo16(s->reg[PSXGTE_RT33]);
-    mac[0] = s32(asr64(a44(a44(ir[2] * d2, 1, &fl) - ir[1] * d3, 1, &fl), sh));
-    mac[1] = s32(asr64(a44(a44(ir[0] * d3, 2, &fl) - ir[2] * d1, 2, &fl), sh));
-    mac[2] = s32(asr64(a44(a44(ir[1] * d1, 3, &fl) - ir[0] * d2, 3, &fl), sh));
+    /* each product is at most 2^30 in size and the difference of two at
+     * most 2^31: the 44-bit checks A cannot fire */
+    mac[0] = s32(asr64(ir[2] * d2 - ir[1] * d3, sh));
+    mac[1] = s32(asr64(ir[0] * d3 - ir[2] * d1, sh));
+    mac[2] = s32(asr64(ir[1] * d1 - ir[0] * d2, sh));
     store_mac_ir(s, mac, (int)PSXGTE_CMD_LM(cmd), &fl);
     store_flag(s, fl, mode);
 }

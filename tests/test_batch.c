@@ -267,6 +267,111 @@ static void divide_sweep(void)
     }
 }
 
+/* Depths at the IR3 limits of RTPT: RT = identity, so the depth is TRZ +
+ * VZ; TRZ in -2..1 with VZ near -0x8000 and 0x7FFF puts it at -0x8002..
+ * -0x7FFE and 0x7FFE..0x8000, both sides of each IR3 bound, in lanes. */
+static void depth_edges(void)
+{
+    enum { NT = 40 };
+    uint32_t in[NT * 12];
+    test_rng r = {0x4952334544474531ull};
+    for (int trz = -2; trz <= 1; trz++) {
+        for (unsigned f = 0; f < 4; f++) {
+            psxgte_state s;
+            scene_state(&r, &s, 0);
+            psxgte_set_raw(&s, PSXGTE_RT11RT12, 0x1000);
+            psxgte_set_raw(&s, PSXGTE_RT13RT21, 0);
+            psxgte_set_raw(&s, PSXGTE_RT22RT23, 0x1000);
+            psxgte_set_raw(&s, PSXGTE_RT31RT32, 0);
+            psxgte_set_raw(&s, PSXGTE_RT33, 0x1000);
+            psxgte_set_raw(&s, PSXGTE_TRZ, (uint32_t)trz);
+            scene_inputs(&r, NT, in);
+            for (uint32_t v = 0; v < 3 * NT; v++) {
+                /* alternately just above -0x8000 and just below 0x7FFF */
+                int32_t d = (int32_t)(v / 2 % 3);
+                int32_t vz = (v & 1) ? 0x7FFF - d : -0x8000 + d;
+                in[12 * (v / 3) + 2 * (v % 3) + 1] = (uint32_t)vz & 0xFFFFu;
+            }
+            check_triangles(&s, PSXGTE_CMD(PSXGTE_OP_RTPT, f & 1, 0, 0, 0, f >> 1),
+                            PSXGTE_CMD(PSXGTE_OP_NCDT, 1, 0, 0, 0, 1), NT, in);
+        }
+    }
+}
+
+/* The depth cue MAC0 = DQB + q * DQA at both ends of 32 bits, in lanes:
+ * DQB at an edge and a small DQA move MAC0 just past it or stop just short
+ * (the MAC0 flags test the high half, so -0x8001 and 0x8000 matter). */
+static void depth_cue_edges(void)
+{
+    static const uint32_t dqa[] = {0xFFFF, 0, 1, 0x8000, 0x7FFF};
+    static const uint32_t dqb[] = {0x80000000u, 0x80000001u, 0x8000FFFFu, 0x80010000u,
+                                   0x7FFFFFFFu, 0x7FFF0000u, 0x7FFEFFFFu, 0x7FFFFFFEu};
+    enum { NT = 20 };
+    uint32_t in[NT * 12];
+    test_rng r = {0x4451454447455331ull};
+    for (size_t a = 0; a < sizeof dqa / sizeof dqa[0]; a++) {
+        for (size_t b = 0; b < sizeof dqb / sizeof dqb[0]; b++) {
+            psxgte_state s;
+            scene_state(&r, &s, 0);
+            psxgte_set_raw(&s, PSXGTE_DQA, dqa[a]);
+            psxgte_set_raw(&s, PSXGTE_DQB, dqb[b]);
+            scene_inputs(&r, NT, in);
+            check_triangles(&s, PSXGTE_CMD(PSXGTE_OP_RTPT, 1, 0, 0, 0, b & 1),
+                            PSXGTE_CMD(PSXGTE_OP_NCDT, 1, 0, 0, 0, a & 1), NT, in);
+        }
+    }
+}
+
+/* docs/api.md: psxgte_light_batch takes NCS, NCCS, NCDS, NCT, NCCT, NCDT,
+ * CC and CDP, psxgte_triangle_batch RTPT then NCT, NCCT or NCDT; any other
+ * opcode is PSXGTE_BATCH_UNSUPPORTED and leaves the state and outputs alone. */
+static void supported_opcodes(void)
+{
+    static const unsigned triples[] = {PSXGTE_OP_NCT, PSXGTE_OP_NCCT, PSXGTE_OP_NCDT};
+    test_rng r = {0x4F50434F44455331ull};
+    for (unsigned op = 0; op < 64; op++) {
+        int light = 0, triple = 0;
+        for (size_t i = 0; i < sizeof ops / sizeof ops[0]; i++)
+            light |= ops[i] == op;
+        for (size_t i = 0; i < sizeof triples / sizeof triples[0]; i++)
+            triple |= triples[i] == op;
+        psxgte_state a, b;
+        test_gen_state(&r, &a);
+        b = a;
+        uint32_t in[2 * 12], out[2 * 7], want[2 * 7];
+        for (size_t i = 0; i < sizeof in / sizeof in[0]; i++)
+            in[i] = test_rng_u32(&r);
+        memset(out, 0xAB, sizeof out);
+        memcpy(want, out, sizeof want);
+        uint32_t cmd = PSXGTE_CMD(op, 1, 0, 0, 0, 0);
+        int rc = psxgte_light_batch(&a, cmd, 2, in, out, NULL, PSXGTE_BATCH_AUTO);
+        if (light) {
+            CHECK(rc == 0, "light batch of opcode 0x%02X returns 0", op);
+        } else {
+            CHECK(rc == PSXGTE_BATCH_UNSUPPORTED && test_same_state(&a, &b) &&
+                      !memcmp(out, want, sizeof out),
+                  "light batch of opcode 0x%02X is unsupported, nothing done", op);
+        }
+        /* op as the projection, then as the colour command */
+        a = b;
+        memcpy(out, want, sizeof out);
+        rc = psxgte_triangle_batch(&a, cmd, PSXGTE_CMD(PSXGTE_OP_NCDT, 1, 0, 0, 0, 0), 2, in,
+                                   out, out + 7, NULL, PSXGTE_BATCH_AUTO);
+        CHECK(op == PSXGTE_OP_RTPT ? rc == 0
+                                   : rc == PSXGTE_BATCH_UNSUPPORTED && test_same_state(&a, &b) &&
+                                         !memcmp(out, want, sizeof out),
+              "triangle batch with projection opcode 0x%02X", op);
+        a = b;
+        memcpy(out, want, sizeof out);
+        rc = psxgte_triangle_batch(&a, PSXGTE_CMD(PSXGTE_OP_RTPT, 1, 0, 0, 0, 0), cmd, 2, in,
+                                   out, out + 7, NULL, PSXGTE_BATCH_AUTO);
+        CHECK(triple ? rc == 0
+                     : rc == PSXGTE_BATCH_UNSUPPORTED && test_same_state(&a, &b) &&
+                           !memcmp(out, want, sizeof out),
+              "triangle batch with colour opcode 0x%02X", op);
+    }
+}
+
 int main(int argc, char **argv)
 {
     unsigned long rounds = 300;
@@ -325,6 +430,9 @@ int main(int argc, char **argv)
                         in);
     }
     divide_sweep();
+    depth_edges();
+    depth_cue_edges();
+    supported_opcodes();
     printf("%lu batches, %lu of left-out commands (", batches, not_built);
     for (unsigned impl = 1; impl <= PSXGTE_BATCH_NEON; impl++)
         printf("%s%s: %s", impl > 1 ? ", " : "", impl_names[impl],

@@ -9,6 +9,7 @@
 #include <string.h>
 #include <strings.h>
 
+#include "common/platform.h"
 #include "psxgte.h"
 
 /* 1 + value for a hex digit, 17 for a token end, 0 for anything else. */
@@ -76,6 +77,25 @@ int util_parse_dec(const char *s, size_t len, unsigned long max, unsigned long *
     return 1;
 }
 
+int util_parse_number(const char *s, int base, uint64_t min, uint64_t max, uint64_t *out)
+{
+    /* strtoull alone would take spaces, a sign (negating) and a 0x */
+    for (const char *p = s; *p; p++)
+        if (base == 16 ? hex_digit(*p) < 0 : (*p < '0' || *p > '9'))
+            return UTIL_NUMBER_BAD;
+    if (!*s)
+        return UTIL_NUMBER_BAD;
+    char *end;
+    errno = 0;
+    unsigned long long v = strtoull(s, &end, base);
+    if (*end)
+        return UTIL_NUMBER_BAD;
+    if (errno == ERANGE || v < min || v > max)
+        return UTIL_NUMBER_RANGE;
+    *out = (uint64_t)v;
+    return UTIL_NUMBER_OK;
+}
+
 char *util_strndup(const char *s, size_t len)
 {
     char *p = malloc(len + 1);
@@ -86,19 +106,47 @@ char *util_strndup(const char *s, size_t len)
     return p;
 }
 
+size_t util_bom_length(const char *s, size_t len)
+{
+    return len >= 3 && !memcmp(s, "\xEF\xBB\xBF", 3) ? 3 : 0;
+}
+
+const char *util_input_name(const char *path)
+{
+    return strcmp(path, "-") ? path : "<stdin>";
+}
+
+FILE *util_open_input(const char *path, char *err, size_t errlen)
+{
+    if (!strcmp(path, "-")) {
+        platform_binary_stdin();
+        return stdin;
+    }
+    /* before fopen: POSIX opens a directory for reading, and only the
+     * first read fails */
+    if (platform_is_directory(path)) {
+        snprintf(err, errlen, "%s: is a directory", path);
+        return NULL;
+    }
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+    return f;
+}
+
 int util_read_file(const char *path, char **buf, size_t *len, char *err, size_t errlen)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        snprintf(err, errlen, "%s:0: cannot open: %s", path, strerror(errno));
+    FILE *f = util_open_input(path, err, errlen);
+    if (!f)
         return -1;
-    }
+    const char *name = util_input_name(path);
     size_t cap = 1 << 16, n = 0;
     char *b = malloc(cap);
     for (;;) {
         if (!b) {
-            fclose(f);
-            snprintf(err, errlen, "%s:0: out of memory", path);
+            if (f != stdin)
+                fclose(f);
+            snprintf(err, errlen, "%s: out of memory", name);
             return -1;
         }
         n += fread(b + n, 1, cap - n - 1, f);
@@ -111,10 +159,12 @@ int util_read_file(const char *path, char **buf, size_t *len, char *err, size_t 
         b = g;
     }
     int bad = ferror(f);
-    fclose(f);
+    int e = errno;
+    if (f != stdin)
+        fclose(f);
     if (bad) {
         free(b);
-        snprintf(err, errlen, "%s:0: read error", path);
+        snprintf(err, errlen, "%s: read error: %s", name, strerror(e));
         return -1;
     }
     b[n] = '\0';
@@ -195,17 +245,18 @@ int util_tier_available(psxgte_tier tier)
 
 int util_parse_opcode(const char *s)
 {
-    for (unsigned op = 0; op < 64; op++) {
-        const char *n = psxgte_opcode_name(op);
-        if (n && strcasecmp(n, s) == 0)
-            return (int)op;
+    int op = util_parse_mnemonic(s, strlen(s));
+    if (op >= 0)
+        return op;
+    uint64_t v;
+    if (s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) {
+        int r = util_parse_number(s + 2, 16, 0, 63, &v);
+        return r == UTIL_NUMBER_OK ? (int)v : r == UTIL_NUMBER_RANGE ? UTIL_OPCODE_RANGE
+                                                                     : UTIL_OPCODE_BAD;
     }
-    char *end;
-    errno = 0;
-    long v = strtol(s, &end, 0);
-    if (errno || end == s || *end || v < 0 || v > 63)
-        return -1;
-    return (int)v;
+    if (util_parse_number(s, 10, 0, UINT64_MAX, &v) != UTIL_NUMBER_BAD)
+        return UTIL_OPCODE_DECIMAL;
+    return UTIL_OPCODE_BAD;
 }
 
 int util_parse_value(const char *s, size_t len, uint32_t *out)
@@ -340,10 +391,11 @@ int util_parse_mnemonic(const char *s, size_t len)
     return table_find(&ops, s, len);
 }
 
-int util_parse_vec_pair(const char *tok, size_t len, unsigned *reg, uint32_t *value, char *err,
-                        size_t errlen)
+int util_parse_vec_pair(const char *tok, size_t len, unsigned *reg, uint32_t *value, size_t *at,
+                        char *err, size_t errlen)
 {
     const char *colon = memchr(tok, ':', len);
+    *at = 0;
     if (!colon) {
         snprintf(err, errlen, "expected REG:VALUE, got '%.*s'", (int)(len > 40 ? 40 : len), tok);
         return -1;
@@ -355,6 +407,7 @@ int util_parse_vec_pair(const char *tok, size_t len, unsigned *reg, uint32_t *va
                  (int)(rlen > 20 ? 20 : rlen), tok);
         return -1;
     }
+    *at = rlen + 1;
     int h = util_parse_hex32(colon + 1, vlen, value);
     if (h == UTIL_HEX_OVERLONG) {
         snprintf(err, errlen, "value '%.*s' has more than 8 hex digits",
@@ -412,33 +465,17 @@ const char *util_scan_vec_pair(const char *s, const char *end, unsigned *reg, ui
     return s;
 }
 
-static const char *const tier_names[PSXGTE_NUM_TIERS] = {"exact", "noflags", "precise",
-                                                          "float"};
+const char *const util_tier_names[PSXGTE_NUM_TIERS] = {"exact", "noflags", "precise", "float"};
 
 int util_parse_tier(const char *name)
 {
     for (int t = 0; name && t < PSXGTE_NUM_TIERS; t++)
-        if (!strcmp(name, tier_names[t]))
+        if (!strcmp(name, util_tier_names[t]))
             return t;
     return -1;
 }
 
-int util_tier_option(const char *cmd, int argc, char **argv, int *i, psxgte_tier *tier)
-{
-    const char *a = argv[*i];
-    if (strcmp(a, "--tier") && strncmp(a, "--tier=", 7))
-        return 0;
-    const char *name = a[6] == '=' ? a + 7 : (*i + 1 < argc ? argv[++*i] : NULL);
-    int found = util_parse_tier(name);
-    if (found < 0) {
-        fprintf(stderr, "psxgte %s: --tier needs exact, noflags, precise or float\n", cmd);
-        return -1;
-    }
-    *tier = (psxgte_tier)found;
-    return 1;
-}
-
 const char *util_tier_name(int tier)
 {
-    return tier >= 0 && tier < PSXGTE_NUM_TIERS ? tier_names[tier] : NULL;
+    return tier >= 0 && tier < PSXGTE_NUM_TIERS ? util_tier_names[tier] : NULL;
 }
