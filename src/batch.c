@@ -163,22 +163,38 @@ static int shape(uint32_t cmd, psxgte_i_bconst *k)
     return 1;
 }
 
-/* Why a batch of these commands does not run: PSXGTE_BATCH_NOT_BUILT for
- * every word without the batches (PSXGTE_NO_BATCH), and for a command with
- * a batch shape that PSXGTE_COMMANDS left out; PSXGTE_BATCH_UNSUPPORTED
- * otherwise. */
-static int refusal(uint32_t cmd, uint32_t cmd2)
+/* Why a batch does not run, given the shape a full build would see for its
+ * command (or its projection and colour command) and whether one of them
+ * is left out: PSXGTE_BATCH_NOT_BUILT where the full build would run it,
+ * and for every word without the batches (PSXGTE_NO_BATCH);
+ * PSXGTE_BATCH_UNSUPPORTED where it would refuse too. */
+static int full_shape(uint32_t cmd, int *left_out)
 {
+    int sh = psxgte_i_batch_shape_left_out[cmd & 0x3Fu];
+    *left_out |= sh != BATCH_SHAPE_NONE;
+    return sh != BATCH_SHAPE_NONE ? sh : psxgte_i_batch_shape[cmd & 0x3Fu];
+}
+
+static int light_refusal(uint32_t cmd)
+{
+    int left_out = 0, sh = full_shape(cmd, &left_out);
 #if defined(PSXGTE_NO_BATCH)
-    (void)cmd;
-    (void)cmd2;
-    return PSXGTE_BATCH_NOT_BUILT;
-#else
-    return psxgte_i_batch_shape[cmd & 0x3Fu] == BATCH_SHAPE_NOT_BUILT ||
-                   psxgte_i_batch_shape[cmd2 & 0x3Fu] == BATCH_SHAPE_NOT_BUILT
-               ? PSXGTE_BATCH_NOT_BUILT
-               : PSXGTE_BATCH_UNSUPPORTED;
+    left_out = 1;
+    sh = 0;
 #endif
+    return left_out && sh >= 0 && sh < BATCH_SHAPES ? PSXGTE_BATCH_NOT_BUILT
+                                                     : PSXGTE_BATCH_UNSUPPORTED;
+}
+
+static int triangle_refusal(uint32_t projection, uint32_t colour)
+{
+    int left_out = 0, p = full_shape(projection, &left_out), c = full_shape(colour, &left_out);
+    int fits = p == BATCH_SHAPE_TRI &&
+               (c == BATCH_SHAPE_NC3 || c == BATCH_SHAPE_NCC3 || c == BATCH_SHAPE_NCD3);
+#if defined(PSXGTE_NO_BATCH)
+    left_out = fits = 1;
+#endif
+    return left_out && fits ? PSXGTE_BATCH_NOT_BUILT : PSXGTE_BATCH_UNSUPPORTED;
 }
 
 /* Every entry of the matrix at base within +-0x5555. */
@@ -307,7 +323,7 @@ int psxgte_light_batch(psxgte_state *s, uint32_t command, size_t n, const uint32
 {
     psxgte_i_bconst k;
     if (!shape(command, &k) || !rgb)
-        return refusal(command, command);
+        return light_refusal(command);
     if (!psxgte_batch_impl_available(impl))
         return PSXGTE_BATCH_UNAVAILABLE;
     psxgte_decoded d = psxgte_decode(command, psxgte_get_tier(s));
@@ -432,7 +448,7 @@ int psxgte_triangle_batch(psxgte_state *s, uint32_t projection, uint32_t colour,
     psxgte_i_rconst kr;
     if (!shape(colour, &k) || k.passes != 3 || !k.light1 ||
         psxgte_i_batch_shape[projection & 0x3Fu] != BATCH_SHAPE_TRI || !rgb)
-        return refusal(projection, colour);
+        return triangle_refusal(projection, colour);
     if (!psxgte_batch_impl_available(impl))
         return PSXGTE_BATCH_UNAVAILABLE;
     psxgte_tier tier = psxgte_get_tier(s);

@@ -37,11 +37,9 @@ typedef struct psxgte_i_bconst {
     int shape;               /* BATCH_SHAPE_* */
 } psxgte_i_bconst;
 
-/* What psxgte_i_batch_shape holds for an opcode without a shape. */
-enum {
-    BATCH_SHAPE_NOT_BUILT = -2, /* a command with a shape, left out of the build */
-    BATCH_SHAPE_NONE = -1       /* no batch shape */
-};
+/* What psxgte_i_batch_shape holds for an opcode without a shape (or not
+ * built), psxgte_i_batch_shape_left_out for one that is built or has none. */
+enum { BATCH_SHAPE_NONE = -1 };
 
 /* Shapes (index of the kernel tables). */
 enum {

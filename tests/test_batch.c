@@ -322,9 +322,18 @@ static void depth_cue_edges(void)
     }
 }
 
+/* The return of a batch that runs where every command it names is built:
+ * 0, else PSXGTE_BATCH_NOT_BUILT. */
+static int ran(unsigned op1, unsigned op2)
+{
+    return psxgte_opcode_built(op1) && psxgte_opcode_built(op2) ? 0 : PSXGTE_BATCH_NOT_BUILT;
+}
+
 /* docs/api.md: psxgte_light_batch takes NCS, NCCS, NCDS, NCT, NCCT, NCDT,
- * CC and CDP, psxgte_triangle_batch RTPT then NCT, NCCT or NCDT; any other
- * opcode is PSXGTE_BATCH_UNSUPPORTED and leaves the state and outputs alone. */
+ * CC and CDP, psxgte_triangle_batch RTPT then NCT, NCCT or NCDT (in a build
+ * that leaves one of those out: PSXGTE_BATCH_NOT_BUILT, nothing done); any
+ * other opcode is PSXGTE_BATCH_UNSUPPORTED and leaves the state and outputs
+ * alone, in every build. */
 static void supported_opcodes(void)
 {
     static const unsigned triples[] = {PSXGTE_OP_NCT, PSXGTE_OP_NCCT, PSXGTE_OP_NCDT};
@@ -345,7 +354,11 @@ static void supported_opcodes(void)
         memcpy(want, out, sizeof want);
         uint32_t cmd = PSXGTE_CMD(op, 1, 0, 0, 0, 0);
         int rc = psxgte_light_batch(&a, cmd, 2, in, out, NULL, PSXGTE_BATCH_AUTO);
-        if (light) {
+        if (light && ran(op, op) == PSXGTE_BATCH_NOT_BUILT) {
+            CHECK(rc == PSXGTE_BATCH_NOT_BUILT && test_same_state(&a, &b) &&
+                      !memcmp(out, want, sizeof out),
+                  "light batch of opcode 0x%02X is not built, nothing done", op);
+        } else if (light) {
             CHECK(rc == 0, "light batch of opcode 0x%02X returns 0", op);
         } else {
             CHECK(rc == PSXGTE_BATCH_UNSUPPORTED && test_same_state(&a, &b) &&
@@ -357,18 +370,18 @@ static void supported_opcodes(void)
         memcpy(out, want, sizeof out);
         rc = psxgte_triangle_batch(&a, cmd, PSXGTE_CMD(PSXGTE_OP_NCDT, 1, 0, 0, 0, 0), 2, in,
                                    out, out + 7, NULL, PSXGTE_BATCH_AUTO);
-        CHECK(op == PSXGTE_OP_RTPT ? rc == 0
-                                   : rc == PSXGTE_BATCH_UNSUPPORTED && test_same_state(&a, &b) &&
-                                         !memcmp(out, want, sizeof out),
-              "triangle batch with projection opcode 0x%02X", op);
+        int want_rc = op == PSXGTE_OP_RTPT ? ran(op, PSXGTE_OP_NCDT) : PSXGTE_BATCH_UNSUPPORTED;
+        CHECK(rc == want_rc && (rc == 0 || (test_same_state(&a, &b) &&
+                                            !memcmp(out, want, sizeof out))),
+              "triangle batch with projection opcode 0x%02X: %d, expected %d", op, rc, want_rc);
         a = b;
         memcpy(out, want, sizeof out);
         rc = psxgte_triangle_batch(&a, PSXGTE_CMD(PSXGTE_OP_RTPT, 1, 0, 0, 0, 0), cmd, 2, in,
                                    out, out + 7, NULL, PSXGTE_BATCH_AUTO);
-        CHECK(triple ? rc == 0
-                     : rc == PSXGTE_BATCH_UNSUPPORTED && test_same_state(&a, &b) &&
-                           !memcmp(out, want, sizeof out),
-              "triangle batch with colour opcode 0x%02X", op);
+        want_rc = triple ? ran(PSXGTE_OP_RTPT, op) : PSXGTE_BATCH_UNSUPPORTED;
+        CHECK(rc == want_rc && (rc == 0 || (test_same_state(&a, &b) &&
+                                            !memcmp(out, want, sizeof out))),
+              "triangle batch with colour opcode 0x%02X: %d, expected %d", op, rc, want_rc);
     }
 }
 

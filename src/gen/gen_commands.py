@@ -478,21 +478,25 @@ def generate(rows, fields, byop, regs):
         o("    %s, /* mx=%d v=%d cv=%d */" % (hexmask(m), mx, vs, cv))
     o("};")
     o()
-    o("/* Lane-batch shape by opcode (BATCH_SHAPE_*): BATCH_SHAPE_NONE for none,")
-    o(" * BATCH_SHAPE_NOT_BUILT for a command with a shape that is left out. */")
-    o("PSXGTE_INTERNAL const int8_t psxgte_i_batch_shape[64] = {")
-    for opc in range(64):
-        r = byop.get(opc)
-        if r is None or not r["batch"] or r["ops"][0] != opc:
-            o("    BATCH_SHAPE_NONE, /* 0x%02X */" % opc)
-        else:
+    o("/* Lane-batch shape by opcode (BATCH_SHAPE_*), BATCH_SHAPE_NONE for none or")
+    o(" * not built; and the shape of each command left out (BATCH_SHAPE_NONE for")
+    o(" * the others), which tells PSXGTE_BATCH_NOT_BUILT from unsupported. */")
+    for table, have, left in (("psxgte_i_batch_shape", True, False),
+                              ("psxgte_i_batch_shape_left_out", False, True)):
+        o("PSXGTE_INTERNAL const int8_t %s[64] = {" % table)
+        for opc in range(64):
+            r = byop.get(opc)
+            if r is None or not r["batch"] or r["ops"][0] != opc:
+                o("    BATCH_SHAPE_NONE, /* 0x%02X */" % opc)
+                continue
+            shape = "BATCH_SHAPE_%s, /* 0x%02X %s */" % (r["batch"], opc, r["name"])
             o("#if PSXGTE_HAVE_%s" % r["name"])
-            o("    BATCH_SHAPE_%s, /* 0x%02X %s */" % (r["batch"], opc, r["name"]))
+            o("    %s" % (shape if have else "BATCH_SHAPE_NONE,"))
             o("#else")
-            o("    BATCH_SHAPE_NOT_BUILT,")
+            o("    %s" % (shape if left else "BATCH_SHAPE_NONE,"))
             o("#endif")
-    o("};")
-    o()
+        o("};")
+        o()
     # only the x86 lane helpers read it, and only for the commands with lanes
     lanes = " || ".join("PSXGTE_HAVE_%s" % r["name"] for r in rows if "lanes" in r["fast"])
     o("#if PSXGTE_I_LANES && !PSXGTE_I_NEON && (%s)" % lanes)
