@@ -734,6 +734,36 @@ if(PSXGTE_SIZE_VARIANTS)
   endif()
 endif()
 
+# ---------------------------------------------------------------- lean
+# A build without the float tier and the batches (docs/tiers.md): every
+# subcommand that needs them says so and reports no result; the rest works.
+psxgte_variant_build(lean -DPSXGTE_FLOAT_TIER=OFF -DPSXGTE_BATCH=OFF)
+add_test(NAME lean.vectors
+  COMMAND ${PSXGTE_EMU} ${lean_CLI} check --quiet ${VEC_FILES} ${SPEC_VEC})
+set_tests_properties(lean.vectors PROPERTIES
+  PASS_REGULAR_EXPRESSION "^[1-9][0-9]* passed, 0 failed\r?\n$")
+add_test(NAME lean.check_float_not_built
+  COMMAND sh ${EXPECT_SH} 1 "^psxgte: the float tier is not built \\(PSXGTE_FLOAT_TIER\\)$"
+    ${PSXGTE_EMU} ${lean_CLI} check --quiet --tier float ${VEC_FILES})
+add_test(NAME lean.check_float_counts
+  COMMAND sh ${EXPECT_SH} 1 "^[0-9]+ passed, 0 failed, [1-9][0-9]* not built$"
+    ${PSXGTE_EMU} ${lean_CLI} check --quiet --tier float ${VEC_FILES})
+add_test(NAME lean.replay_float_not_built
+  COMMAND sh ${EXPECT_SH} 1 "^psxgte: the float tier is not built \\(PSXGTE_FLOAT_TIER\\)$"
+    ${PSXGTE_EMU} ${lean_CLI} replay --quiet --tier float ${torus_trace})
+add_test(NAME lean.report_refuses
+  COMMAND sh ${EXPECT_SH} 2 "^psxgte report: nothing written$"
+    ${PSXGTE_EMU} ${lean_CLI} report --out ${CMAKE_CURRENT_BINARY_DIR}/lean-report-never)
+add_test(NAME lean.bench_batch_refused
+  COMMAND sh ${EXPECT_SH} 2 "^psxgte: the lighting and triangle batches are not built \\(PSXGTE_BATCH\\)$"
+    ${PSXGTE_EMU} ${lean_CLI} bench --command NCDS --path batch --iterations 10)
+add_test(NAME lean.bench_execute
+  COMMAND sh ${EXPECT_SH} 0 "^checksum [0-9a-f]{8}$"
+    ${PSXGTE_EMU} ${lean_CLI} bench --command NCDS --path execute --iterations 10)
+set_tests_properties(lean.vectors lean.check_float_not_built lean.check_float_counts
+  lean.replay_float_not_built lean.report_refuses lean.bench_batch_refused lean.bench_execute
+  PROPERTIES FIXTURES_REQUIRED lean)
+
 # ---------------------------------------------------------------- portable
 # A build with -DPSXGTE_NO_SIMD=ON: the portable command bodies that CPUs
 # without SSE2 get (and no batch kernels) must pass every vector too.
