@@ -120,6 +120,24 @@ else()
 endif()
 add_test(NAME unit.lane_flag COMMAND test_lane_flag)
 
+# Batch implementations against the CPU's own feature report, on this CPU
+# and (native x86-64 builds with qemu-x86_64) on emulated CPUs without
+# SSE4.1 (qemu64), without AVX (Nehalem) and without AVX-512 (Haswell).
+psxgte_c_test(test_batch_impl SOURCES test_batch_impl.c LIBS psxgte_tools
+  DEFS ${PSXGTE_SOURCE_DEFS})
+add_test(NAME api.batch_impl COMMAND test_batch_impl)
+if(NOT CMAKE_CROSSCOMPILING AND CMAKE_SIZEOF_VOID_P EQUAL 8 AND
+   CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  find_program(PSXGTE_QEMU_X86_64 qemu-x86_64)
+  if(PSXGTE_QEMU_X86_64)
+    foreach(cpu qemu64 Nehalem Haswell)
+      string(TOLOWER ${cpu} cpu_name)
+      add_test(NAME api.batch_impl.${cpu_name}
+        COMMAND ${PSXGTE_QEMU_X86_64} -cpu ${cpu} $<TARGET_FILE:test_batch_impl>)
+    endforeach()
+  endif()
+endif()
+
 # ---------------------------------------------------------------- scenes
 # Unit tests of the scene tools, plus a re-execution of the golden traces.
 psxgte_c_test(test_scene SOURCES test_scene.c LIBS psxgte_tools)
