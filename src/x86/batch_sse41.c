@@ -144,10 +144,6 @@ KFN VT VOR(VT a, VT b)
 {
     return _mm_or_si128(a, b);
 }
-KFN VT VXOR(VT a, VT b)
-{
-    return _mm_xor_si128(a, b);
-}
 KFN VT VCMPEQ(VT a, VT b)
 {
     return _mm_cmpeq_epi32(a, b);
