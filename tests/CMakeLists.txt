@@ -124,13 +124,29 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/integration.cmake)
 # The SSE2 lanes' FLAG table against the FLAG layout: it reads an internal
 # symbol, so it links a static build of the library (psxgte_hooks when
 # psxgte itself is shared).
-get_target_property(PSXGTE_LIB_TYPE psxgte TYPE)
-if(PSXGTE_LIB_TYPE STREQUAL "STATIC_LIBRARY")
-  psxgte_c_test(test_lane_flag SOURCES test_lane_flag.c LIBS psxgte_tools)
-else()
-  psxgte_c_test(test_lane_flag SOURCES test_lane_flag.c LIBS psxgte_hooks_tools)
+# The table exists where the SSE2 lane helpers do: x86-64 with SIMD and a
+# built command that has a lanes body (the fast column of src/commands.tbl).
+set(psxgte_lane_commands OFF)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND NOT PSXGTE_NO_SIMD)
+  file(READ ${PSXGTE_CONFIG_DIR}/psxgte_config.h psxgte_config_text)
+  foreach(row ${psxgte_rows})
+    string(REGEX REPLACE "[ \t]+" ";" cols "${row}")
+    list(GET cols 0 name)
+    list(GET cols 5 fast)
+    if(fast MATCHES "lanes" AND psxgte_config_text MATCHES "PSXGTE_HAVE_${name} 1")
+      set(psxgte_lane_commands ON)
+    endif()
+  endforeach()
 endif()
-add_test(NAME unit.lane_flag COMMAND test_lane_flag)
+if(psxgte_lane_commands)
+  get_target_property(PSXGTE_LIB_TYPE psxgte TYPE)
+  if(PSXGTE_LIB_TYPE STREQUAL "STATIC_LIBRARY")
+    psxgte_c_test(test_lane_flag SOURCES test_lane_flag.c LIBS psxgte_tools)
+  else()
+    psxgte_c_test(test_lane_flag SOURCES test_lane_flag.c LIBS psxgte_hooks_tools)
+  endif()
+  add_test(NAME unit.lane_flag COMMAND test_lane_flag)
+endif()
 
 # Batch implementations against the CPU's own feature report, on this CPU
 # and (native x86-64 builds with qemu-x86_64) on emulated CPUs without
