@@ -17,7 +17,7 @@
  * Inputs: every command of the traces named on the command line (run in
  * their state in the trace; the error bound only on traces, not on .vec
  * files of stiff cases), and --states N random states per opcode (all 64
- * opcodes, random fields).
+ * opcodes, random fields; a quarter of them with a widescreen correction).
  * usage: test_tier_values [--states N] FILE.trace|FILE.vec...
  * SPDX-License-Identifier: MIT
  */
@@ -29,6 +29,7 @@
 typedef struct model {
     uint32_t w[64]; /* registers as psxgte_get_raw returns them */
     uint32_t flag;
+    unsigned aspect_n, aspect_d; /* psxgte_get_aspect_ratio; 0/0: none */
 } model;
 
 static double half_lo(uint32_t v)
@@ -260,7 +261,12 @@ static void rtp_vertex(model *m, unsigned k, double scale, int lm, int last)
         q = h * 65536.0 / sz;
         q = q > 131071.0 ? 131071.0 : q;
     }
-    double x = over32(m, q * ir1 + word_s32(m->w[PSXGTE_OFX]));
+    /* docs/api.md: the widescreen correction scales q*IR1 by
+     * 4*denominator / (3*numerator), in double precision in this tier */
+    double px = q * ir1;
+    if (m->aspect_n)
+        px = px * (4.0 * m->aspect_d) / (3.0 * m->aspect_n);
+    double x = over32(m, px + word_s32(m->w[PSXGTE_OFX]));
     double y = over32(m, q * ir2 + word_s32(m->w[PSXGTE_OFY]));
     int64_t sx = nearest(limit(m, x / 65536.0, -1024.0, 1023.0, 14), -1024, 1023);
     int64_t sy = nearest(limit(m, y / 65536.0, -1024.0, 1023.0, 13), -1024, 1023);
@@ -502,6 +508,7 @@ static void check_command(const psxgte_state *s0, uint32_t cmd, const char *wher
     model m;
     for (unsigned r = 0; r < 64; r++)
         m.w[r] = psxgte_get_raw(s0, r);
+    psxgte_get_aspect_ratio(s0, &m.aspect_n, &m.aspect_d);
     model_run(&m, cmd);
     unsigned bad = 64;
     for (unsigned r = 0; r < 64 && bad == 64; r++)
@@ -611,10 +618,19 @@ int main(int argc, char **argv)
         check_trace(argv[i], vec ? NULL : &err);
     }
     test_rng r = {0x5449455256414C31ull};
+    /* a quarter of the states with a widescreen correction (only RTPS and
+     * RTPT may change); its own generator keeps the states' sequence */
+    static const unsigned aspects[][2] = {{16, 9}, {21, 9}, {5, 4}, {1, 1}, {3, 4},
+                                          {0xFFFF, 1}, {1, 0xFFFF}, {16, 10}};
+    test_rng ra = {0x4153504543543131ull};
     for (unsigned op = 0; op < 64; op++) {
         for (unsigned long k = 0; k < states; k++) {
             psxgte_state s;
             test_gen_state(&r, &s);
+            if (k % 4 == 3) {
+                const unsigned *a = aspects[test_rng_below(&ra, sizeof aspects / sizeof aspects[0])];
+                CHECK(psxgte_set_aspect_ratio(&s, a[0], a[1]) == 0, "aspect %u:%u", a[0], a[1]);
+            }
             uint32_t cmd = op | (test_rng_u32(&r) & 0x1FFFFC0u);
             check_command(&s, cmd, "random", NULL);
         }
