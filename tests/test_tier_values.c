@@ -628,7 +628,8 @@ int main(int argc, char **argv)
             psxgte_state s;
             test_gen_state(&r, &s);
             if (k % 4 == 3) {
-                const unsigned *a = aspects[test_rng_below(&ra, sizeof aspects / sizeof aspects[0])];
+                unsigned pick = test_rng_below(&ra, sizeof aspects / sizeof aspects[0]);
+                const unsigned *a = aspects[pick];
                 CHECK(psxgte_set_aspect_ratio(&s, a[0], a[1]) == 0, "aspect %u:%u", a[0], a[1]);
             }
             uint32_t cmd = op | (test_rng_u32(&r) & 0x1FFFFC0u);
