@@ -154,8 +154,11 @@ endif()
 psxgte_c_test(test_batch_impl SOURCES test_batch_impl.c LIBS psxgte_tools
   DEFS ${PSXGTE_SOURCE_DEFS})
 add_test(NAME api.batch_impl COMMAND test_batch_impl)
+# Not in sanitizer builds: qemu-user cannot host ASan's shadow memory (the
+# program grows past 10 GiB and never ends).
 if(NOT CMAKE_CROSSCOMPILING AND CMAKE_SIZEOF_VOID_P EQUAL 8 AND
-   CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+   CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND
+   NOT CMAKE_C_FLAGS MATCHES "-fsanitize")
   find_program(PSXGTE_QEMU_X86_64 qemu-x86_64)
   if(PSXGTE_QEMU_X86_64)
     foreach(cpu qemu64 Nehalem Haswell)
