@@ -245,50 +245,34 @@ KFN void KNAME(consts)(const psxgte_i_bconst *k, KNAME(kc) *c)
  * batch.c never asks for another one. */
 #if PSXGTE_I_SHAPE_NC1
 KSHAPE(nc1_f, BATCH_NC, 1, 1, 1, 2)
-#endif
-#if PSXGTE_I_SHAPE_NC3
-KSHAPE(nc3_f, BATCH_NC, 1, 3, 1, 0)
-#endif
-#if PSXGTE_I_SHAPE_NCC1
-KSHAPE(ncc1_f, BATCH_NCC, 1, 1, 1, 2)
-#endif
-#if PSXGTE_I_SHAPE_NCC3
-KSHAPE(ncc3_f, BATCH_NCC, 1, 3, 1, 0)
-#endif
-#if PSXGTE_I_SHAPE_NCD1
-KSHAPE(ncd1_f, BATCH_NCD, 1, 1, 1, 2)
-#endif
-#if PSXGTE_I_SHAPE_NCD3
-KSHAPE(ncd3_f, BATCH_NCD, 1, 3, 1, 0)
-#endif
-#if PSXGTE_I_SHAPE_IRC
-KSHAPE(irc_f, BATCH_NCC, 0, 1, 1, 3)
-#endif
-#if PSXGTE_I_SHAPE_IRD
-KSHAPE(ird_f, BATCH_NCD, 0, 1, 1, 3)
-#endif
-#if PSXGTE_I_SHAPE_NC1
 KSHAPE(nc1_n, BATCH_NC, 1, 1, 0, 2)
 #endif
 #if PSXGTE_I_SHAPE_NC3
+KSHAPE(nc3_f, BATCH_NC, 1, 3, 1, 0)
 KSHAPE(nc3_n, BATCH_NC, 1, 3, 0, 0)
 #endif
 #if PSXGTE_I_SHAPE_NCC1
+KSHAPE(ncc1_f, BATCH_NCC, 1, 1, 1, 2)
 KSHAPE(ncc1_n, BATCH_NCC, 1, 1, 0, 2)
 #endif
 #if PSXGTE_I_SHAPE_NCC3
+KSHAPE(ncc3_f, BATCH_NCC, 1, 3, 1, 0)
 KSHAPE(ncc3_n, BATCH_NCC, 1, 3, 0, 0)
 #endif
 #if PSXGTE_I_SHAPE_NCD1
+KSHAPE(ncd1_f, BATCH_NCD, 1, 1, 1, 2)
 KSHAPE(ncd1_n, BATCH_NCD, 1, 1, 0, 2)
 #endif
 #if PSXGTE_I_SHAPE_NCD3
+KSHAPE(ncd3_f, BATCH_NCD, 1, 3, 1, 0)
 KSHAPE(ncd3_n, BATCH_NCD, 1, 3, 0, 0)
 #endif
 #if PSXGTE_I_SHAPE_IRC
+KSHAPE(irc_f, BATCH_NCC, 0, 1, 1, 3)
 KSHAPE(irc_n, BATCH_NCC, 0, 1, 0, 3)
 #endif
 #if PSXGTE_I_SHAPE_IRD
+KSHAPE(ird_f, BATCH_NCD, 0, 1, 1, 3)
 KSHAPE(ird_n, BATCH_NCD, 0, 1, 0, 3)
 #endif
 

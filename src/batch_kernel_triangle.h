@@ -190,20 +190,14 @@ KFN void KNAME(store7)(uint32_t *p, const VT g[7])
  * when the projection is (batch.c asks for no other). */
 #if PSXGTE_I_SHAPE_TRI && PSXGTE_I_SHAPE_NC3
 KTRI(tri_nc_f, BATCH_NC, 1)
-#endif
-#if PSXGTE_I_SHAPE_TRI && PSXGTE_I_SHAPE_NCC3
-KTRI(tri_ncc_f, BATCH_NCC, 1)
-#endif
-#if PSXGTE_I_SHAPE_TRI && PSXGTE_I_SHAPE_NCD3
-KTRI(tri_ncd_f, BATCH_NCD, 1)
-#endif
-#if PSXGTE_I_SHAPE_TRI && PSXGTE_I_SHAPE_NC3
 KTRI(tri_nc_n, BATCH_NC, 0)
 #endif
 #if PSXGTE_I_SHAPE_TRI && PSXGTE_I_SHAPE_NCC3
+KTRI(tri_ncc_f, BATCH_NCC, 1)
 KTRI(tri_ncc_n, BATCH_NCC, 0)
 #endif
 #if PSXGTE_I_SHAPE_TRI && PSXGTE_I_SHAPE_NCD3
+KTRI(tri_ncd_f, BATCH_NCD, 1)
 KTRI(tri_ncd_n, BATCH_NCD, 0)
 #endif
 
