@@ -984,11 +984,5 @@ static int bench(const opt_parsed *opts)
 
 int cmd_bench(int argc, char **argv)
 {
-    opt_parsed opts;
-    int got = opt_parse(&bench_command, argc, argv, &opts);
-    int rc = got == OPT_HELP ? EXIT_PASS : EXIT_BAD_INPUT;
-    if (got == OPT_OK)
-        rc = bench(&opts);
-    opt_free(&opts);
-    return rc;
+    return opt_run(&bench_command, argc, argv, bench);
 }

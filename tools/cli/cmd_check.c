@@ -228,11 +228,5 @@ static int check(const opt_parsed *opts)
 
 int cmd_check(int argc, char **argv)
 {
-    opt_parsed opts;
-    int got = opt_parse(&check_command, argc, argv, &opts);
-    int rc = got == OPT_HELP ? EXIT_PASS : EXIT_BAD_INPUT;
-    if (got == OPT_OK)
-        rc = check(&opts);
-    opt_free(&opts);
-    return rc;
+    return opt_run(&check_command, argc, argv, check);
 }

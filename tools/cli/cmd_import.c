@@ -109,11 +109,5 @@ static int import(const opt_parsed *opts)
 
 int cmd_import(int argc, char **argv)
 {
-    opt_parsed opts;
-    int got = opt_parse(&import_command, argc, argv, &opts);
-    int rc = got == OPT_HELP ? EXIT_PASS : EXIT_BAD_INPUT;
-    if (got == OPT_OK)
-        rc = import(&opts);
-    opt_free(&opts);
-    return rc;
+    return opt_run(&import_command, argc, argv, import);
 }

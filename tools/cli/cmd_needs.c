@@ -316,11 +316,5 @@ static int report_needs(const opt_parsed *opts)
 
 int cmd_needs(int argc, char **argv)
 {
-    opt_parsed opts;
-    int got = opt_parse(&needs_command, argc, argv, &opts);
-    int rc = got == OPT_HELP ? EXIT_PASS : EXIT_BAD_INPUT;
-    if (got == OPT_OK)
-        rc = report_needs(&opts);
-    opt_free(&opts);
-    return rc;
+    return opt_run(&needs_command, argc, argv, report_needs);
 }

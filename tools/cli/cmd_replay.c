@@ -287,11 +287,5 @@ static int replay(const opt_parsed *opts)
 
 int cmd_replay(int argc, char **argv)
 {
-    opt_parsed opts;
-    int got = opt_parse(&replay_command, argc, argv, &opts);
-    int rc = got == OPT_HELP ? EXIT_PASS : EXIT_BAD_INPUT;
-    if (got == OPT_OK)
-        rc = replay(&opts);
-    opt_free(&opts);
-    return rc;
+    return opt_run(&replay_command, argc, argv, replay);
 }

@@ -814,11 +814,5 @@ static int report(const opt_parsed *opts)
 
 int cmd_report(int argc, char **argv)
 {
-    opt_parsed opts;
-    int got = opt_parse(&report_command, argc, argv, &opts);
-    int rc = got == OPT_HELP ? EXIT_PASS : EXIT_BAD_INPUT;
-    if (got == OPT_OK)
-        rc = report(&opts);
-    opt_free(&opts);
-    return rc;
+    return opt_run(&report_command, argc, argv, report);
 }

@@ -143,11 +143,5 @@ static int run(const opt_parsed *opts)
 
 int cmd_run(int argc, char **argv)
 {
-    opt_parsed opts;
-    int got = opt_parse(&run_command, argc, argv, &opts);
-    int rc = got == OPT_HELP ? EXIT_PASS : EXIT_BAD_INPUT;
-    if (got == OPT_OK)
-        rc = run(&opts);
-    opt_free(&opts);
-    return rc;
+    return opt_run(&run_command, argc, argv, run);
 }

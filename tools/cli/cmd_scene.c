@@ -186,11 +186,5 @@ done:
 
 int cmd_scene(int argc, char **argv)
 {
-    opt_parsed opts;
-    int got = opt_parse(&scene_command, argc, argv, &opts);
-    int rc = got == OPT_HELP ? EXIT_PASS : EXIT_BAD_INPUT;
-    if (got == OPT_OK)
-        rc = run_scene(&opts);
-    opt_free(&opts);
-    return rc;
+    return opt_run(&scene_command, argc, argv, run_scene);
 }

@@ -106,6 +106,17 @@ void opt_free(opt_parsed *p)
     memset(p, 0, sizeof *p);
 }
 
+int opt_run(const opt_command *cmd, int argc, char **argv, int (*body)(const opt_parsed *))
+{
+    opt_parsed opts;
+    int got = opt_parse(cmd, argc, argv, &opts);
+    int rc = got == OPT_HELP ? 0 : OPT_BAD;
+    if (got == OPT_OK)
+        rc = body(&opts);
+    opt_free(&opts);
+    return rc;
+}
+
 const char *opt_value(const opt_parsed *p, int option)
 {
     for (int u = 0; u < p->nuses; u++)

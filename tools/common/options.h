@@ -52,6 +52,9 @@ enum { OPT_OK = 0, OPT_HELP = 1, OPT_BAD = 2 };
  * every case. */
 int opt_parse(const opt_command *cmd, int argc, char **argv, opt_parsed *out);
 void opt_free(opt_parsed *p);
+/* A subcommand's whole run: parse, then body on the options; exit status 0
+ * after --help, 2 for a bad command line, else body's. */
+int opt_run(const opt_command *cmd, int argc, char **argv, int (*body)(const opt_parsed *));
 /* The value of an option that does not repeat: NULL if it was not given,
  * "" for a flag that was. */
 const char *opt_value(const opt_parsed *p, int option);
