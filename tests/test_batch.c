@@ -240,6 +240,16 @@ static void scene_inputs(test_rng *r, size_t n, uint32_t *in)
     }
 }
 
+/* RT = identity (1.0 = 0x1000): the depth of a vertex is TRZ + VZ. */
+static void set_identity_rotation(psxgte_state *s)
+{
+    psxgte_set_raw(s, PSXGTE_RT11RT12, 0x1000);
+    psxgte_set_raw(s, PSXGTE_RT13RT21, 0);
+    psxgte_set_raw(s, PSXGTE_RT22RT23, 0x1000);
+    psxgte_set_raw(s, PSXGTE_RT31RT32, 0);
+    psxgte_set_raw(s, PSXGTE_RT33, 0x1000);
+}
+
 /* Every SZ3 0..0xFFFF through the divide, for a set of H: RT = identity,
  * TRZ = 0x8000 (SZ = VZ + 0x8000), sf = 1. */
 static void divide_sweep(void)
@@ -252,11 +262,7 @@ static void divide_sweep(void)
     for (size_t i = 0; i < sizeof hs / sizeof hs[0]; i++) {
         psxgte_state s;
         scene_state(&r, &s, 0);
-        psxgte_set_raw(&s, PSXGTE_RT11RT12, 0x1000);
-        psxgte_set_raw(&s, PSXGTE_RT13RT21, 0);
-        psxgte_set_raw(&s, PSXGTE_RT22RT23, 0x1000);
-        psxgte_set_raw(&s, PSXGTE_RT31RT32, 0);
-        psxgte_set_raw(&s, PSXGTE_RT33, 0x1000);
+        set_identity_rotation(&s);
         psxgte_set_raw(&s, PSXGTE_TRZ, 0x8000);
         psxgte_set_raw(&s, PSXGTE_H, hs[i]);
         scene_inputs(&r, NT, in);
@@ -279,11 +285,7 @@ static void depth_edges(void)
         for (unsigned f = 0; f < 4; f++) {
             psxgte_state s;
             scene_state(&r, &s, 0);
-            psxgte_set_raw(&s, PSXGTE_RT11RT12, 0x1000);
-            psxgte_set_raw(&s, PSXGTE_RT13RT21, 0);
-            psxgte_set_raw(&s, PSXGTE_RT22RT23, 0x1000);
-            psxgte_set_raw(&s, PSXGTE_RT31RT32, 0);
-            psxgte_set_raw(&s, PSXGTE_RT33, 0x1000);
+            set_identity_rotation(&s);
             psxgte_set_raw(&s, PSXGTE_TRZ, (uint32_t)trz);
             scene_inputs(&r, NT, in);
             for (uint32_t v = 0; v < 3 * NT; v++) {
