@@ -170,9 +170,9 @@ static int shape(uint32_t cmd, psxgte_i_bconst *k)
  * PSXGTE_BATCH_UNSUPPORTED where it would refuse too. */
 static int full_shape(uint32_t cmd, int *left_out)
 {
-    int sh = psxgte_i_batch_shape_left_out[cmd & 0x3Fu];
-    *left_out |= sh != BATCH_SHAPE_NONE;
-    return sh != BATCH_SHAPE_NONE ? sh : psxgte_i_batch_shape[cmd & 0x3Fu];
+    int sh = psxgte_i_batch_shape_full[cmd & 0x3Fu];
+    *left_out |= sh != psxgte_i_batch_shape[cmd & 0x3Fu];
+    return sh;
 }
 
 static int light_refusal(uint32_t cmd)

@@ -38,7 +38,7 @@ typedef struct psxgte_i_bconst {
 } psxgte_i_bconst;
 
 /* What psxgte_i_batch_shape holds for an opcode without a shape (or not
- * built), psxgte_i_batch_shape_left_out for one that is built or has none. */
+ * built), psxgte_i_batch_shape_full for one without a shape. */
 enum { BATCH_SHAPE_NONE = -1 };
 
 /* Shapes (index of the kernel tables). */

@@ -8483,9 +8483,76 @@ PSXGTE_INTERNAL const uint64_t psxgte_i_field_reads[64] = {
     0x0000000600000F40ULL, /* mx=3 v=3 cv=3 */
 };
 
-/* Lane-batch shape by opcode (BATCH_SHAPE_*), BATCH_SHAPE_NONE for none or
- * not built; and the shape of each command left out (BATCH_SHAPE_NONE for
- * the others), which tells PSXGTE_BATCH_NOT_BUILT from unsupported. */
+/* Lane-batch shape by opcode (BATCH_SHAPE_*) as a full build has it, and
+ * as this build has it (BATCH_SHAPE_NONE for a command not built): where
+ * they differ, a batch is PSXGTE_BATCH_NOT_BUILT, not unsupported. */
+PSXGTE_INTERNAL const int8_t psxgte_i_batch_shape_full[64] = {
+    BATCH_SHAPE_NONE, /* 0x00 */
+    BATCH_SHAPE_NONE, /* 0x01 */
+    BATCH_SHAPE_NONE, /* 0x02 */
+    BATCH_SHAPE_NONE, /* 0x03 */
+    BATCH_SHAPE_NONE, /* 0x04 */
+    BATCH_SHAPE_NONE, /* 0x05 */
+    BATCH_SHAPE_NONE, /* 0x06 */
+    BATCH_SHAPE_NONE, /* 0x07 */
+    BATCH_SHAPE_NONE, /* 0x08 */
+    BATCH_SHAPE_NONE, /* 0x09 */
+    BATCH_SHAPE_NONE, /* 0x0A */
+    BATCH_SHAPE_NONE, /* 0x0B */
+    BATCH_SHAPE_NONE, /* 0x0C */
+    BATCH_SHAPE_NONE, /* 0x0D */
+    BATCH_SHAPE_NONE, /* 0x0E */
+    BATCH_SHAPE_NONE, /* 0x0F */
+    BATCH_SHAPE_NONE, /* 0x10 */
+    BATCH_SHAPE_NONE, /* 0x11 */
+    BATCH_SHAPE_NONE, /* 0x12 */
+    BATCH_SHAPE_NCD1, /* 0x13 NCDS */
+    BATCH_SHAPE_IRD, /* 0x14 CDP */
+    BATCH_SHAPE_NONE, /* 0x15 */
+    BATCH_SHAPE_NCD3, /* 0x16 NCDT */
+    BATCH_SHAPE_NONE, /* 0x17 */
+    BATCH_SHAPE_NONE, /* 0x18 */
+    BATCH_SHAPE_NONE, /* 0x19 */
+    BATCH_SHAPE_NONE, /* 0x1A */
+    BATCH_SHAPE_NCC1, /* 0x1B NCCS */
+    BATCH_SHAPE_IRC, /* 0x1C CC */
+    BATCH_SHAPE_NONE, /* 0x1D */
+    BATCH_SHAPE_NC1, /* 0x1E NCS */
+    BATCH_SHAPE_NONE, /* 0x1F */
+    BATCH_SHAPE_NC3, /* 0x20 NCT */
+    BATCH_SHAPE_NONE, /* 0x21 */
+    BATCH_SHAPE_NONE, /* 0x22 */
+    BATCH_SHAPE_NONE, /* 0x23 */
+    BATCH_SHAPE_NONE, /* 0x24 */
+    BATCH_SHAPE_NONE, /* 0x25 */
+    BATCH_SHAPE_NONE, /* 0x26 */
+    BATCH_SHAPE_NONE, /* 0x27 */
+    BATCH_SHAPE_NONE, /* 0x28 */
+    BATCH_SHAPE_NONE, /* 0x29 */
+    BATCH_SHAPE_NONE, /* 0x2A */
+    BATCH_SHAPE_NONE, /* 0x2B */
+    BATCH_SHAPE_NONE, /* 0x2C */
+    BATCH_SHAPE_NONE, /* 0x2D */
+    BATCH_SHAPE_NONE, /* 0x2E */
+    BATCH_SHAPE_NONE, /* 0x2F */
+    BATCH_SHAPE_TRI, /* 0x30 RTPT */
+    BATCH_SHAPE_NONE, /* 0x31 */
+    BATCH_SHAPE_NONE, /* 0x32 */
+    BATCH_SHAPE_NONE, /* 0x33 */
+    BATCH_SHAPE_NONE, /* 0x34 */
+    BATCH_SHAPE_NONE, /* 0x35 */
+    BATCH_SHAPE_NONE, /* 0x36 */
+    BATCH_SHAPE_NONE, /* 0x37 */
+    BATCH_SHAPE_NONE, /* 0x38 */
+    BATCH_SHAPE_NONE, /* 0x39 */
+    BATCH_SHAPE_NONE, /* 0x3A */
+    BATCH_SHAPE_NONE, /* 0x3B */
+    BATCH_SHAPE_NONE, /* 0x3C */
+    BATCH_SHAPE_NONE, /* 0x3D */
+    BATCH_SHAPE_NONE, /* 0x3E */
+    BATCH_SHAPE_NCC3, /* 0x3F NCCT */
+};
+
 PSXGTE_INTERNAL const int8_t psxgte_i_batch_shape[64] = {
     BATCH_SHAPE_NONE, /* 0x00 */
     BATCH_SHAPE_NONE, /* 0x01 */
@@ -8586,109 +8653,6 @@ PSXGTE_INTERNAL const int8_t psxgte_i_batch_shape[64] = {
     BATCH_SHAPE_NCC3, /* 0x3F NCCT */
 #else
     BATCH_SHAPE_NONE,
-#endif
-};
-
-PSXGTE_INTERNAL const int8_t psxgte_i_batch_shape_left_out[64] = {
-    BATCH_SHAPE_NONE, /* 0x00 */
-    BATCH_SHAPE_NONE, /* 0x01 */
-    BATCH_SHAPE_NONE, /* 0x02 */
-    BATCH_SHAPE_NONE, /* 0x03 */
-    BATCH_SHAPE_NONE, /* 0x04 */
-    BATCH_SHAPE_NONE, /* 0x05 */
-    BATCH_SHAPE_NONE, /* 0x06 */
-    BATCH_SHAPE_NONE, /* 0x07 */
-    BATCH_SHAPE_NONE, /* 0x08 */
-    BATCH_SHAPE_NONE, /* 0x09 */
-    BATCH_SHAPE_NONE, /* 0x0A */
-    BATCH_SHAPE_NONE, /* 0x0B */
-    BATCH_SHAPE_NONE, /* 0x0C */
-    BATCH_SHAPE_NONE, /* 0x0D */
-    BATCH_SHAPE_NONE, /* 0x0E */
-    BATCH_SHAPE_NONE, /* 0x0F */
-    BATCH_SHAPE_NONE, /* 0x10 */
-    BATCH_SHAPE_NONE, /* 0x11 */
-    BATCH_SHAPE_NONE, /* 0x12 */
-#if PSXGTE_HAVE_NCDS
-    BATCH_SHAPE_NONE,
-#else
-    BATCH_SHAPE_NCD1, /* 0x13 NCDS */
-#endif
-#if PSXGTE_HAVE_CDP
-    BATCH_SHAPE_NONE,
-#else
-    BATCH_SHAPE_IRD, /* 0x14 CDP */
-#endif
-    BATCH_SHAPE_NONE, /* 0x15 */
-#if PSXGTE_HAVE_NCDT
-    BATCH_SHAPE_NONE,
-#else
-    BATCH_SHAPE_NCD3, /* 0x16 NCDT */
-#endif
-    BATCH_SHAPE_NONE, /* 0x17 */
-    BATCH_SHAPE_NONE, /* 0x18 */
-    BATCH_SHAPE_NONE, /* 0x19 */
-    BATCH_SHAPE_NONE, /* 0x1A */
-#if PSXGTE_HAVE_NCCS
-    BATCH_SHAPE_NONE,
-#else
-    BATCH_SHAPE_NCC1, /* 0x1B NCCS */
-#endif
-#if PSXGTE_HAVE_CC
-    BATCH_SHAPE_NONE,
-#else
-    BATCH_SHAPE_IRC, /* 0x1C CC */
-#endif
-    BATCH_SHAPE_NONE, /* 0x1D */
-#if PSXGTE_HAVE_NCS
-    BATCH_SHAPE_NONE,
-#else
-    BATCH_SHAPE_NC1, /* 0x1E NCS */
-#endif
-    BATCH_SHAPE_NONE, /* 0x1F */
-#if PSXGTE_HAVE_NCT
-    BATCH_SHAPE_NONE,
-#else
-    BATCH_SHAPE_NC3, /* 0x20 NCT */
-#endif
-    BATCH_SHAPE_NONE, /* 0x21 */
-    BATCH_SHAPE_NONE, /* 0x22 */
-    BATCH_SHAPE_NONE, /* 0x23 */
-    BATCH_SHAPE_NONE, /* 0x24 */
-    BATCH_SHAPE_NONE, /* 0x25 */
-    BATCH_SHAPE_NONE, /* 0x26 */
-    BATCH_SHAPE_NONE, /* 0x27 */
-    BATCH_SHAPE_NONE, /* 0x28 */
-    BATCH_SHAPE_NONE, /* 0x29 */
-    BATCH_SHAPE_NONE, /* 0x2A */
-    BATCH_SHAPE_NONE, /* 0x2B */
-    BATCH_SHAPE_NONE, /* 0x2C */
-    BATCH_SHAPE_NONE, /* 0x2D */
-    BATCH_SHAPE_NONE, /* 0x2E */
-    BATCH_SHAPE_NONE, /* 0x2F */
-#if PSXGTE_HAVE_RTPT
-    BATCH_SHAPE_NONE,
-#else
-    BATCH_SHAPE_TRI, /* 0x30 RTPT */
-#endif
-    BATCH_SHAPE_NONE, /* 0x31 */
-    BATCH_SHAPE_NONE, /* 0x32 */
-    BATCH_SHAPE_NONE, /* 0x33 */
-    BATCH_SHAPE_NONE, /* 0x34 */
-    BATCH_SHAPE_NONE, /* 0x35 */
-    BATCH_SHAPE_NONE, /* 0x36 */
-    BATCH_SHAPE_NONE, /* 0x37 */
-    BATCH_SHAPE_NONE, /* 0x38 */
-    BATCH_SHAPE_NONE, /* 0x39 */
-    BATCH_SHAPE_NONE, /* 0x3A */
-    BATCH_SHAPE_NONE, /* 0x3B */
-    BATCH_SHAPE_NONE, /* 0x3C */
-    BATCH_SHAPE_NONE, /* 0x3D */
-    BATCH_SHAPE_NONE, /* 0x3E */
-#if PSXGTE_HAVE_NCCT
-    BATCH_SHAPE_NONE,
-#else
-    BATCH_SHAPE_NCC3, /* 0x3F NCCT */
 #endif
 };
 

@@ -66,10 +66,10 @@ PSXGTE_INTERNAL extern const uint64_t psxgte_i_field_reads[64];
 PSXGTE_INTERNAL extern const uint32_t psxgte_i_lane_flag[256];
 
 /* commands_gen.c: lane-batch shape of each opcode (BATCH_SHAPE_* of
- * batch_impl.h), -1 for none and for a command not built; and the shape of
- * each command left out of the build (-1 for the others). */
+ * batch_impl.h), -1 for none and for a command not built; and the shape
+ * every opcode has in a full build. */
 PSXGTE_INTERNAL extern const int8_t psxgte_i_batch_shape[64];
-PSXGTE_INTERNAL extern const int8_t psxgte_i_batch_shape_left_out[64];
+PSXGTE_INTERNAL extern const int8_t psxgte_i_batch_shape_full[64];
 
 /* Store form of each register (regs.c): ((v & mask) ^ sign) - sign, or
  * mask 0 for the registers a write treats specially. */

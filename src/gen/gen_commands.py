@@ -478,11 +478,10 @@ def generate(rows, fields, byop, regs):
         o("    %s, /* mx=%d v=%d cv=%d */" % (hexmask(m), mx, vs, cv))
     o("};")
     o()
-    o("/* Lane-batch shape by opcode (BATCH_SHAPE_*), BATCH_SHAPE_NONE for none or")
-    o(" * not built; and the shape of each command left out (BATCH_SHAPE_NONE for")
-    o(" * the others), which tells PSXGTE_BATCH_NOT_BUILT from unsupported. */")
-    for table, have, left in (("psxgte_i_batch_shape", True, False),
-                              ("psxgte_i_batch_shape_left_out", False, True)):
+    o("/* Lane-batch shape by opcode (BATCH_SHAPE_*) as a full build has it, and")
+    o(" * as this build has it (BATCH_SHAPE_NONE for a command not built): where")
+    o(" * they differ, a batch is PSXGTE_BATCH_NOT_BUILT, not unsupported. */")
+    for table, built in (("psxgte_i_batch_shape_full", False), ("psxgte_i_batch_shape", True)):
         o("PSXGTE_INTERNAL const int8_t %s[64] = {" % table)
         for opc in range(64):
             r = byop.get(opc)
@@ -490,10 +489,13 @@ def generate(rows, fields, byop, regs):
                 o("    BATCH_SHAPE_NONE, /* 0x%02X */" % opc)
                 continue
             shape = "BATCH_SHAPE_%s, /* 0x%02X %s */" % (r["batch"], opc, r["name"])
+            if not built:
+                o("    %s" % shape)
+                continue
             o("#if PSXGTE_HAVE_%s" % r["name"])
-            o("    %s" % (shape if have else "BATCH_SHAPE_NONE,"))
+            o("    %s" % shape)
             o("#else")
-            o("    %s" % (shape if left else "BATCH_SHAPE_NONE,"))
+            o("    BATCH_SHAPE_NONE,")
             o("#endif")
         o("};")
         o()
