@@ -906,6 +906,11 @@ if(PSXGTE_PYTHON3)
       "-DOUT3=\nstructure: [0-9]+ broken\n$" ${EXPECT_SCRIPT})
   # Every rule broken once on made-up trees, each noticed.
   add_test(NAME structure.self_test COMMAND ${PSXGTE_PYTHON3} ${structure} --self-test)
+
+  # Every mutant argued equivalent in tests/mutation/equivalent.txt is still a
+  # mutant of src/: an argument for code that has changed argues nothing.
+  add_test(NAME mutation.equivalent_current
+    COMMAND ${PSXGTE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/mutation/mutate.py --stale)
 endif()
 
 # ---------------------------------------------------------------- fuzz targets as plain tests

@@ -324,6 +324,29 @@ static void depth_cue_edges(void)
     }
 }
 
+/* The projection declined by the lanes (an RT row over 0xFFFF), the colours
+ * still in lanes: each triangle's IR0 is handed to them from its single
+ * RTPT, so the depth cue is mid-range and its low bit varies (IR0 =
+ * (DQB + q * DQA) >> 12 with a small DQA). */
+static void declined_projection_depth_cue(void)
+{
+    static const uint32_t dqa[] = {0, 1, 3, 0x10};
+    enum { NT = 24 };
+    uint32_t in[NT * 12];
+    test_rng r = {0x4952304C4F574231ull};
+    for (size_t a = 0; a < sizeof dqa / sizeof dqa[0]; a++) {
+        psxgte_state s;
+        scene_state(&r, &s, 4);
+        /* |RT11| + |RT12| + |RT13| = 0x5556 + 0x5556 + 0x5555 > 0xFFFF */
+        psxgte_set_raw(&s, PSXGTE_RT11RT12, test_pack16(-0x5556, 0x5556));
+        psxgte_set_raw(&s, PSXGTE_DQA, dqa[a]);
+        psxgte_set_raw(&s, PSXGTE_DQB, 0x00801000u + (uint32_t)a * 0x1000u);
+        scene_inputs(&r, NT, in);
+        check_triangles(&s, PSXGTE_CMD(PSXGTE_OP_RTPT, 1, 0, 0, 0, a & 1),
+                        PSXGTE_CMD(PSXGTE_OP_NCDT, 1, 0, 0, 0, (a >> 1) & 1), NT, in);
+    }
+}
+
 /* The return of a batch that runs where every command it names is built:
  * 0, else PSXGTE_BATCH_NOT_BUILT. */
 static int ran(unsigned op1, unsigned op2)
@@ -447,6 +470,7 @@ int main(int argc, char **argv)
     divide_sweep();
     depth_edges();
     depth_cue_edges();
+    declined_projection_depth_cue();
     supported_opcodes();
     printf("%lu batches, %lu of left-out commands (", batches, not_built);
     for (unsigned impl = 1; impl <= PSXGTE_BATCH_NEON; impl++)

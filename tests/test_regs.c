@@ -195,7 +195,12 @@ static void test_raw(void)
     model_store(m, PSXGTE_VZ0, 0x00018000);
     CHECK_EQ(psxgte_get_raw(&s, PSXGTE_VZ0), 0xFFFF8000u);
     psxgte_set_raw(&s, 64, 1); /* out of range: ignored */
+    /* the field after reg[] non-zero, so a read one past the end shows */
+    psxgte_set_tier(&s, PSXGTE_TIER_FLOAT);
     CHECK_EQ(psxgte_get_raw(&s, 64), 0u);
+    CHECK_EQ(psxgte_read(&s, 64), 0u);
+    CHECK_EQ(psxgte_get_tier(&s), PSXGTE_TIER_FLOAT);
+    psxgte_set_tier(&s, PSXGTE_TIER_EXACT);
     /* Random stores of every register, each followed by a read of all. */
     for (int i = 0; i < 4000; i++) {
         unsigned r = test_rand() % 65;

@@ -602,6 +602,53 @@ static void check_trace(const char *path, errors *err)
     trace_close(&tr);
 }
 
+/* The float limits at their bounds, where random states seldom land: RT
+ * zero and TRZ = H = 0x1000 make q = 1.0 and IR1 = IR2 = 0, so SX = OFX /
+ * 2^16, SY = OFY / 2^16 and (DQA = 0) IR0 = DQB / 2^12 exactly; RT11 =
+ * RT22 = 1 with TRX, TRY at an IR limit and VX, VY a fraction of 2^12 put
+ * IR1, IR2 a fraction either side of it. Each value below, at and above a
+ * bound, by a half and by the smallest step. */
+static void boundary_states(void)
+{
+    static const int64_t deltas[] = {-2, -1, 0, 1, 2}; /* in halves */
+    static const int32_t screen[] = {-1024, 1023}, depth[] = {0, 4096};
+    static const int32_t irs[] = {-0x8000, 0, 0x7FFF};
+    static const uint32_t cmds[] = {PSXGTE_CMD(PSXGTE_OP_RTPS, 1, 0, 0, 0, 0),
+                                    PSXGTE_CMD(PSXGTE_OP_RTPS, 1, 0, 0, 0, 1),
+                                    PSXGTE_CMD(PSXGTE_OP_RTPT, 1, 0, 0, 0, 0)};
+    for (size_t c = 0; c < sizeof cmds / sizeof cmds[0]; c++) {
+        for (size_t d = 0; d < sizeof deltas / sizeof deltas[0]; d++) {
+            for (int tiny = 0; tiny < 2; tiny++) {
+                /* a half of the unit, or the smallest step (sign of delta) */
+                int64_t step = tiny ? (deltas[d] > 0) - (deltas[d] < 0) : 0;
+                psxgte_state s;
+                psxgte_reset(&s);
+                psxgte_set_raw(&s, PSXGTE_TRZ, 0x1000);
+                psxgte_set_raw(&s, PSXGTE_H, 0x1000);
+                for (size_t b = 0; b < 2; b++) {
+                    int64_t of = (int64_t)screen[b] * 65536 + (tiny ? step : deltas[d] * 32768);
+                    psxgte_set_raw(&s, PSXGTE_OFX, word_of(of));
+                    psxgte_set_raw(&s, PSXGTE_OFY, word_of(of));
+                    int64_t dq = (int64_t)depth[b] * 4096 + (tiny ? step : deltas[d] * 2048);
+                    psxgte_set_raw(&s, PSXGTE_DQB, word_of(dq));
+                    check_command(&s, cmds[c], "boundary SX/SY/IR0", NULL);
+                }
+                psxgte_set_raw(&s, PSXGTE_OFX, 0);
+                psxgte_set_raw(&s, PSXGTE_OFY, 0);
+                psxgte_set_raw(&s, PSXGTE_RT11RT12, 1);
+                psxgte_set_raw(&s, PSXGTE_RT22RT23, 1);
+                int64_t v = tiny ? step : deltas[d] * 2048;
+                psxgte_set_raw(&s, PSXGTE_VXY0, test_pack16((int32_t)v, (int32_t)v));
+                for (size_t b = 0; b < sizeof irs / sizeof irs[0]; b++) {
+                    psxgte_set_raw(&s, PSXGTE_TRX, word_of(irs[b]));
+                    psxgte_set_raw(&s, PSXGTE_TRY, word_of(irs[b]));
+                    check_command(&s, cmds[c], "boundary IR1/IR2", NULL);
+                }
+            }
+        }
+    }
+}
+
 int main(int argc, char **argv)
 {
     unsigned long states = 2000;
@@ -636,6 +683,7 @@ int main(int argc, char **argv)
             check_command(&s, cmd, "random", NULL);
         }
     }
+    boundary_states();
     printf("%lu corpus commands: float vs exact at most %d in a colour byte, %d in IR1..3\n",
            err.commands, err.colour, err.ir);
     return test_summary();

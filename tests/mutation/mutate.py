@@ -246,6 +246,8 @@ def main():
     ap.add_argument("--min", type=float, default=None,
                     help="exit 1 if the score is below this percentage")
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--stale", action="store_true",
+                    help="list the names in equivalent.txt no mutant of src/ has; exit 1 if any")
     args = ap.parse_args()
 
     equivalent = read_equivalent(os.path.join(HERE, "equivalent.txt"))
@@ -253,6 +255,14 @@ def main():
     for rel in source_files(ROOT, args.file):
         with open(os.path.join(ROOT, rel), encoding="utf-8") as f:
             allm.extend(enumerate_mutants(rel, f.read()))
+    if args.stale:
+        # an argument for a mutant that no longer exists argues nothing
+        ids = {m["id"] for m in allm}
+        stale = sorted(equivalent - ids)
+        for name in stale:
+            print(name)
+        print("%d of %d names in equivalent.txt match no mutant" % (len(stale), len(equivalent)))
+        return 1 if stale else 0
     if args.match:
         allm = [m for m in allm if re.search(args.match, m["id"])]
     if not allm:
