@@ -907,6 +907,14 @@ if(PSXGTE_PYTHON3)
   # Every rule broken once on made-up trees, each noticed.
   add_test(NAME structure.self_test COMMAND ${PSXGTE_PYTHON3} ${structure} --self-test)
 
+  # The tests' evidence is not a copy of what it checks: no run of 8 lines in
+  # tests/ (the oracle, the models, the drivers) identical to one in src/.
+  add_test(NAME structure.tests_share_no_code
+    COMMAND ${PSXGTE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_shared_lines.py
+      --root ${PROJECT_SOURCE_DIR})
+  add_test(NAME structure.tests_share_no_code.self_test
+    COMMAND ${PSXGTE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_shared_lines.py --self-test)
+
   # Every mutant argued equivalent in tests/mutation/equivalent.txt is still a
   # mutant of src/: an argument for code that has changed argues nothing.
   add_test(NAME mutation.equivalent_current

@@ -176,10 +176,10 @@ def read_equivalent(path):
 # ------------------------------------------------------------ build & run
 
 
-def run(cmd, cwd=None, timeout=None):
+def run(cmd, cwd=None, timeout=None, env=None):
     try:
         p = subprocess.run(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                           timeout=timeout)
+                           timeout=timeout, env=env)
         return p.returncode, p.stdout.decode("utf-8", "replace")
     except subprocess.TimeoutExpired as e:
         out = e.stdout.decode("utf-8", "replace") if e.stdout else ""
@@ -246,6 +246,8 @@ def main():
     ap.add_argument("--min", type=float, default=None,
                     help="exit 1 if the score is below this percentage")
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--no-sanitize", action="store_true",
+                    help="do not re-run survivors in an ASan+UBSan build")
     ap.add_argument("--stale", action="store_true",
                     help="list the names in equivalent.txt no mutant of src/ has; exit 1 if any")
     args = ap.parse_args()
@@ -369,6 +371,45 @@ def main():
                 return failed[0] if failed else "exit %s" % rc
         return 0
 
+    # A survivor whose change reads or writes out of bounds (a loop bound
+    # one too far) may leave every result right by luck: it is run again in
+    # an ASan + UBSan build of the same tree, configured the first time one
+    # is needed; failing there kills it.
+    san = os.path.join(args.work, "build-sanitize")
+    san_env = dict(os.environ, ASAN_OPTIONS="detect_leaks=1:abort_on_error=1",
+                   UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1")
+    san_state = {"ready": False}
+
+    def sanitizer_kills():
+        """The failing test's name in the sanitizer build, else 0."""
+        if not san_state["ready"]:
+            flags = ("-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all "
+                     "-fno-omit-frame-pointer")
+            rc, out = run(["cmake", "-S", tree, "-B", san, "-G", "Ninja",
+                           "-DCMAKE_BUILD_TYPE=Debug", "-DPSXGTE_BUILD_TOOLS=ON",
+                           "-DPSXGTE_BUILD_TESTS=ON", "-DPSXGTE_SIZE_VARIANTS=OFF",
+                           "-DPSXGTE_WERROR=OFF", "-DPSXGTE_ORACLE_STATES=%d" % ORACLE_STATES,
+                           "-DCMAKE_C_FLAGS=" + flags, "-DCMAKE_CXX_FLAGS=" + flags,
+                           "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined",
+                           "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined"])
+            if rc != 0:
+                print(out)
+                raise SystemExit("the sanitizer build does not configure")
+            san_state["ready"] = True
+        rc, out = run(["ninja", "-C", san, "-j%d" % args.jobs] + targets)
+        if rc != 0:
+            return "sanitizer build: exit %s" % rc
+        for g, b in zip(groups, base):
+            cmd = ctest_cmd(g)
+            cmd[2] = san
+            rc, out = run(cmd, timeout=max(180.0, 40 * b), env=san_env)
+            if rc == "timeout":
+                return "timeout"
+            if rc != 0:
+                failed = re.findall(r"\d+ - (\S+) \(", out)
+                return failed[0] if failed else "exit %s" % rc
+        return 0
+
     t0 = time.time()  # --seconds counts the mutants only, not the first build
     digest = library_digest(build)
     killed = survived = compile_fail = equiv = unchanged = 0
@@ -400,6 +441,9 @@ def main():
                 verdict = "same objects"
             else:
                 by = run_tests()
+                if by == 0 and not args.no_sanitize:
+                    by = sanitizer_kills()
+                    by = by and by + " (ASan + UBSan)"
                 if by == 0:
                     survived += 1
                     survivors.append(m)
