@@ -16,15 +16,11 @@
 #include "exact_blocks.h"
 #include "unr_table.h"
 
-/* 4 E: the UNR reciprocal divide H / SZ3 (17-bit result, 16 fraction bits). */
-PSXGTE_INLINE uint32_t unr_divide(uint32_t h, uint32_t z, uint32_t *fl)
+/* 4 E, for h < 2z (so z >= 1): the UNR reciprocal divide H / SZ3 (17-bit
+ * result, 16 fraction bits). */
+PSXGTE_INLINE uint32_t unr_quotient(uint32_t h, uint32_t z)
 {
-    /* if h >= 2z: q = 0x1FFFF, FLAG[17] */
-    if (h >= 2 * z) {
-        *fl |= PSXGTE_FLAG_DIV_OVF;
-        return 0x1FFFF;
-    }
-    /* s = leading_zeros_16(z); z >= 1 here (h >= 2z when z is 0) */
+    /* s = leading_zeros_16(z) */
 #if defined(__GNUC__)
     unsigned shift = (unsigned)__builtin_clz(z) - 16u;
 #else
@@ -43,6 +39,17 @@ PSXGTE_INLINE uint32_t unr_divide(uint32_t h, uint32_t z, uint32_t *fl)
     /* q = min(0x1FFFF, (n*d + 0x8000) >> 16), no flag */
     uint64_t q = (n * (uint64_t)d + 0x8000u) >> 16;
     return q > 0x1FFFF ? 0x1FFFFu : (uint32_t)q;
+}
+
+/* 4 E: the whole divide, with its overflow case. */
+PSXGTE_INLINE uint32_t unr_divide(uint32_t h, uint32_t z, uint32_t *fl)
+{
+    /* if h >= 2z: q = 0x1FFFF, FLAG[17] */
+    if (h >= 2 * z) {
+        *fl |= PSXGTE_FLAG_DIV_OVF;
+        return 0x1FFFF;
+    }
+    return unr_quotient(h, z);
 }
 
 /* 6 RTPS/RTPT: one vertex Vk; `last` adds the depth cue of the last vertex. */

@@ -5,6 +5,8 @@
 #ifndef PSXGTE_FAST_BLOCKS_H
 #define PSXGTE_FAST_BLOCKS_H
 
+#include <string.h>
+
 #include "exact_blocks.h"
 
 /* ------------------------------------------------------------------------
@@ -33,6 +35,22 @@ PSXGTE_INLINE int tr_fits(const psxgte_state *s, unsigned base)
     uint32_t m = a < b ? a : b;
     m = m < c ? m : c;
     return m >= 0x00200000u;
+}
+
+/* High half of a word, sign-extended, as one arithmetic shift (hi16 is the
+ * three-instruction form the vectorised colour paths want). */
+PSXGTE_INLINE int64_t fhi16(uint32_t w)
+{
+    return asr64(s32(w), 16);
+}
+
+/* w[0], w[1] = w[1], w[2]: one 8-byte move, as bytes, so the same on
+ * every byte order (the FIFO shifts). */
+PSXGTE_INLINE void fshift2(uint32_t *w)
+{
+    uint64_t t;
+    memcpy(&t, w + 1, sizeof t);
+    memcpy(w, &t, sizeof t);
 }
 
 /* IR limiter with lower bound lo (0 or -0x8000). */

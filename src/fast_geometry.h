@@ -14,123 +14,198 @@
 #include "fast_blocks.h"
 #include "lanes.h"
 
-/* Results of one fast RTP vertex. */
+/* ------------------------------------------------------------------------
+ * RTPS / RTPT. All three rows are summed in 64 bits with no 44-bit checks:
+ * MAC = bits sh..sh+31 of the sum, which a 44-bit wrap never changes, so
+ * with sf = 1 MAC = TR + (M*V >> 12) and with sf = 0 MAC = (TR << 12) + M*V
+ * modulo 2^32; z = TRZ + (row 3 >> 12). Only FLAG can tell a 44-bit
+ * overflow, and with sf = 1 none can happen unless a row saturates:
+ * |M*V >> 12| <= 3 * 2^18, so TR + (M*V >> 12) of row 1 or 2 within 16
+ * bits, or z within 0..0xFFFF, puts |TR| of that row below 2^20 and every
+ * partial sum below 2^33. A vertex that saturates IR1, IR2 or SZ3 (the
+ * limiters' slow branch) makes an exact tier check tr_fits before anything
+ * is stored; with sf = 0 it is checked first.
+ * FLAG: every bit of PSXGTE_FLAG_ERROR_MASK is set together with bit 31
+ * (the common path sets only bit 22, and IR0's bit 12, outside the mask).
+ * ---------------------------------------------------------------------- */
+
+/* Results of one fast RTP vertex, kept in locals until the command stores. */
 typedef struct rtp_out {
-    int32_t mac[3], ir[3];
+    uint32_t mac[3];
+    int64_t ir[3];
     uint32_t sz, sxy;
-    int64_t q; /* the divide result, for the depth cue */
+    int64_t x, y; /* the sums behind SX2 / SY2 (the precision hook) */
+    int64_t q;    /* the divide result, for the depth cue */
 } rtp_out;
 
-/* One vertex without 44-bit checks (TR fits, see the fast-path blocks):
- * every limiter sets its FLAG bit from a comparison, no branches. */
-PSXGTE_INLINE void frtp_vertex(psxgte_state *s, const int32_t rt[9], const int64_t tr[3],
-                               unsigned k, unsigned sh, int32_t lo, rtp_out *o, uint32_t *fl)
+/* The rotation matrix as 64-bit elements (no widening at each product),
+ * and TR. */
+PSXGTE_INLINE void frtp_load(const psxgte_state *s, int64_t m[9], int64_t tr[3])
 {
-    int32_t v[3];
-    int64_t acc[3];
-    load_vector(s, k, v);
+    const uint32_t *w = &s->reg[PSXGTE_RT11RT12];
+    PSXGTE_UNROLL
+    for (unsigned i = 0; i < 4; i++) {
+        m[2 * i] = lo16(w[i]);
+        m[2 * i + 1] = fhi16(w[i]);
+    }
+    m[8] = lo16(w[4]);
+    PSXGTE_UNROLL
+    for (unsigned r = 0; r < 3; r++)
+        tr[r] = s32(s->reg[PSXGTE_TRX + r]);
+}
+
+/* Vertex k into o, nothing stored; returns 0 (decline) when a limiter of
+ * IR1, IR2 or SZ3 took its slow branch in an exact tier with sf = 1 and TR
+ * does not fit (the 44-bit argument above does not hold then). */
+PSXGTE_INLINE int frtp_vertex(const psxgte_state *s, const int64_t m[9], const int64_t tr[3],
+                              unsigned k, unsigned sh, int32_t lo, unsigned mode, rtp_out *o,
+                              uint32_t *fl)
+{
+    uint32_t xy = s->reg[PSXGTE_VXY0 + 2 * k];
+    int64_t vx = lo16(xy), vy = fhi16(xy), vz = lo16(s->reg[PSXGTE_VZ0 + 2 * k]);
+    int64_t w[3]; /* TR + (row >> 12), exact */
     PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++) {
-        acc[r] = tr[r] + (int64_t)(rt[3 * r] * v[0]) + (int64_t)(rt[3 * r + 1] * v[1]) +
-                 (int64_t)(rt[3 * r + 2] * v[2]);
-        o->mac[r] = s32(asr64(acc[r], sh));
+        int64_t dot = m[3 * r] * vx + m[3 * r + 1] * vy + m[3 * r + 2] * vz;
+        w[r] = tr[r] + asr64(dot, 12);
+        o->mac[r] = sh ? (uint32_t)w[r] : ((uint32_t)tr[r] << 12) + (uint32_t)dot;
     }
-    uint32_t d = 0;
-    o->ir[0] = fclamp(o->mac[0], lo, &d);
-    *fl |= d ? PSXGTE_FLAG_IR1_SAT : 0u;
-    d = 0;
-    o->ir[1] = fclamp(o->mac[1], lo, &d);
-    *fl |= d ? PSXGTE_FLAG_IR2_SAT : 0u;
-    /* IR3: the flag from acc >> 12 against the lm = 0 range, the value from
-     * MAC3 with the real lm and no flag */
-    int32_t z = s32(asr64(acc[2], 12));
-    *fl |= (z < -0x8000 || z > 0x7FFF) ? PSXGTE_FLAG_IR3_SAT : 0u;
-    d = 0;
-    o->ir[2] = fclamp(o->mac[2], lo, &d);
-    int32_t sz = z < 0 ? 0 : z > 0xFFFF ? 0xFFFF : z;
-    *fl |= sz != z ? PSXGTE_FLAG_SZ3_OTZ_SAT : 0u;
-    o->sz = (uint32_t)sz;
-    int64_t q = unr_divide(s->reg[PSXGTE_H] & 0xFFFFu, (uint32_t)sz, fl);
-    int64_t x = chk_mac0(q * o->ir[0] + s32(s->reg[PSXGTE_OFX]), fl);
-    int64_t y = chk_mac0(q * o->ir[1] + s32(s->reg[PSXGTE_OFY]), fl);
-    PSXGTE_HOOK_SXY(s, x, y);
-    int64_t sx = asr64(x, 16), sy = asr64(y, 16);
-    int64_t csx = sx < -0x400 ? -0x400 : sx > 0x3FF ? 0x3FF : sx;
-    int64_t csy = sy < -0x400 ? -0x400 : sy > 0x3FF ? 0x3FF : sy;
-    *fl |= (csx != sx ? PSXGTE_FLAG_SX2_SAT : 0u) | (csy != sy ? PSXGTE_FLAG_SY2_SAT : 0u);
-    o->sxy = ((uint32_t)csx & 0xFFFFu) | ((uint32_t)csy << 16);
+    /* in range: MAC1, MAC2 (and MAC3 with sf = 0) in lo..0x7FFF, z in
+     * 0..0xFFFF; IR = MAC then, IR3 (sf = 1) is min(z, 0x7FFF) and only
+     * FLAG[22] can be set (z >= 0x8000) */
+    uint64_t span = 0x7FFFu - (uint64_t)(int64_t)lo;
+    uint64_t t = sh ? (uint64_t)(w[0] - lo) | (uint64_t)(w[1] - lo)
+                    : (uint32_t)(o->mac[0] - (uint32_t)lo) | (uint32_t)(o->mac[1] - (uint32_t)lo) |
+                          (uint32_t)(o->mac[2] - (uint32_t)lo);
+    if (t <= span && (uint64_t)w[2] <= 0xFFFFu) {
+        o->ir[0] = sh ? w[0] : s32(o->mac[0]);
+        o->ir[1] = sh ? w[1] : s32(o->mac[1]);
+        o->ir[2] = sh ? (w[2] > 0x7FFF ? 0x7FFF : w[2]) : s32(o->mac[2]);
+        *fl |= (uint32_t)(w[2] >> 15) * PSXGTE_FLAG_IR3_SAT;
+        o->sz = (uint32_t)w[2];
+    } else {
+        uint32_t d1 = 0, d2 = 0, d3 = 0, f;
+        int32_t z = s32(w[2]);
+        o->ir[0] = fclamp(s32(o->mac[0]), lo, &d1);
+        o->ir[1] = fclamp(s32(o->mac[1]), lo, &d2);
+        o->ir[2] = fclamp(s32(o->mac[2]), lo, &d3);
+        f = (d1 ? PSXGTE_FLAG_IR1_SAT : 0u) | (d2 ? PSXGTE_FLAG_IR2_SAT : 0u) |
+            (z < -0x8000 || z > 0x7FFF ? PSXGTE_FLAG_IR3_SAT : 0u) |
+            (z < 0 || z > 0xFFFF ? PSXGTE_FLAG_SZ3_OTZ_SAT : 0u);
+        *fl |= flag_final(f);
+        o->sz = z < 0 ? 0u : z > 0xFFFF ? 0xFFFFu : (uint32_t)z;
+        if ((mode & MODE_FLAGS) && sh && !tr_fits(s, PSXGTE_TRX))
+            return 0;
+    }
+    uint32_t h = s->reg[PSXGTE_H] & 0xFFFFu;
+    int64_t q = 0x1FFFF;
+    if (h < 2 * o->sz)
+        q = unr_quotient(h, o->sz);
+    else
+        *fl |= PSXGTE_FLAG_DIV_OVF | PSXGTE_FLAG_ERROR;
+    int64_t x = q * o->ir[0] + s32(s->reg[PSXGTE_OFX]);
+    int64_t y = q * o->ir[1] + s32(s->reg[PSXGTE_OFY]);
+    o->x = x;
+    o->y = y;
+    /* SX2 and SY2 in range (x and y in -2^26..2^26 - 1): no MAC0 overflow */
+    if (((uint64_t)(x + 0x4000000) | (uint64_t)(y + 0x4000000)) >> 27) {
+        uint32_t f = 0;
+        (void)chk_mac0(x, &f);
+        (void)chk_mac0(y, &f);
+        x = lim_sxy(asr64(x, 16), PSXGTE_FLAG_SX2_SAT, &f) * 65536;
+        y = lim_sxy(asr64(y, 16), PSXGTE_FLAG_SY2_SAT, &f) * 65536;
+        *fl |= flag_final(f);
+    }
+    o->sxy = ((uint32_t)asr64(x, 16) & 0xFFFFu) | ((uint32_t)y & 0xFFFF0000u);
     o->q = q;
+    return 1;
 }
 
 /* Depth cue of the last vertex: MAC0 = q * DQA + DQB, IR0 = limH(MAC0 >> 12). */
 PSXGTE_INLINE void frtp_depth(psxgte_state *s, int64_t q, uint32_t *fl)
 {
-    int64_t d = chk_mac0(q * lo16(s->reg[PSXGTE_DQA]) + s32(s->reg[PSXGTE_DQB]), fl);
+    int64_t d = q * lo16(s->reg[PSXGTE_DQA]) + s32(s->reg[PSXGTE_DQB]);
+    if ((int64_t)s32(d) != d)
+        *fl |= (d > 0 ? PSXGTE_FLAG_MAC0_POS : PSXGTE_FLAG_MAC0_NEG) | PSXGTE_FLAG_ERROR;
+    int64_t e = asr64(d, 12);
     s->reg[PSXGTE_MAC0] = (uint32_t)s32(d);
-    s->reg[PSXGTE_IR0] = (uint32_t)lim_ir0(asr64(d, 12), fl);
+    s->reg[PSXGTE_IR0] = (uint32_t)(e < 0 ? 0 : e > 0x1000 ? 0x1000 : e);
+    *fl |= (uint64_t)e > 0x1000u ? PSXGTE_FLAG_IR0_SAT : 0u;
 }
 
-PSXGTE_INLINE void frtp_store(psxgte_state *s, const rtp_out *o)
+/* MAC, IR, and FLAG (bit 31 already in place, see above). */
+PSXGTE_INLINE void frtp_store(psxgte_state *s, const rtp_out *o, uint32_t fl, unsigned mode)
 {
-    fstore_mac_ir(s, o->mac, o->ir);
+    PSXGTE_UNROLL
+    for (unsigned r = 0; r < 3; r++) {
+        s->reg[PSXGTE_MAC1 + r] = o->mac[r];
+        s->reg[PSXGTE_IR1 + r] = (uint32_t)o->ir[r];
+    }
+    if (mode & MODE_FLAGS)
+        s->reg[PSXGTE_FLAG] = fl;
 }
 
-/* Equals exact_rtps; declines when FLAG is wanted and TR does not fit, and
- * under the widescreen correction. */
+/* The fast RTP path runs: not under the widescreen correction, and with
+ * sf = 0 in an exact tier only when TR fits (see above). */
+PSXGTE_INLINE int frtp_ok(const psxgte_state *s, unsigned sh, unsigned mode)
+{
+    return !s->aspect[0] && (sh || !(mode & MODE_FLAGS) || tr_fits(s, PSXGTE_TRX));
+}
+
+/* Equals exact_rtps; declines as frtp_ok and frtp_vertex say. */
 PSXGTE_INLINE int fast_rtps(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
-    if (((mode & MODE_FLAGS) && !tr_fits(s, PSXGTE_TRX)) || s->aspect[0])
+    unsigned sh = cmd_sh(cmd);
+    if (!frtp_ok(s, sh, mode))
         return 0;
     uint32_t fl = 0;
-    int32_t rt[9];
-    int64_t tr[3];
+    int64_t m[9], tr[3];
     rtp_out o;
-    load_matrix(s, PSXGTE_RT11RT12, rt);
-    load_translation(s, PSXGTE_TRX, tr);
-    frtp_vertex(s, rt, tr, 0, cmd_sh(cmd), PSXGTE_CMD_LM(cmd) ? 0 : -0x8000, &o, &fl);
-    frtp_store(s, &o);
-    s->reg[PSXGTE_SZ0] = s->reg[PSXGTE_SZ1];
-    s->reg[PSXGTE_SZ1] = s->reg[PSXGTE_SZ2];
+    frtp_load(s, m, tr);
+    if (!frtp_vertex(s, m, tr, 0, sh, PSXGTE_CMD_LM(cmd) ? 0 : -0x8000, mode, &o, &fl))
+        return 0;
+    fshift2(&s->reg[PSXGTE_SZ0]);
     s->reg[PSXGTE_SZ2] = s->reg[PSXGTE_SZ3];
     s->reg[PSXGTE_SZ3] = o.sz;
-    s->reg[PSXGTE_SXY0] = s->reg[PSXGTE_SXY1];
-    s->reg[PSXGTE_SXY1] = s->reg[PSXGTE_SXY2];
-    s->reg[PSXGTE_SXY2] = o.sxy;
     frtp_depth(s, o.q, &fl);
-    store_flag(s, fl, mode);
+    frtp_store(s, &o, fl, mode);
+    PSXGTE_HOOK_SXY(s, o.x, o.y);
+    fshift2(&s->reg[PSXGTE_SXY0]);
+    s->reg[PSXGTE_SXY2] = o.sxy;
     return 1;
 }
 
-/* Equals exact_rtpt; declines when FLAG is wanted and TR does not fit, and
- * under the widescreen correction.
- * The FIFOs end holding SZ3 (old) and the three new SZ, and the three new
+/* Equals exact_rtpt; declines as fast_rtps does. The three vertices are
+ * computed before anything is stored (they read no register RTPT writes);
+ * the FIFOs end holding SZ3 (old) and the three new SZ, and the three new
  * SXY, so each is stored in its final place. */
 PSXGTE_INLINE int fast_rtpt(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
-    if (((mode & MODE_FLAGS) && !tr_fits(s, PSXGTE_TRX)) || s->aspect[0])
+    unsigned sh = cmd_sh(cmd);
+    if (!frtp_ok(s, sh, mode))
         return 0;
     uint32_t fl = 0;
-    int32_t rt[9];
-    int64_t tr[3];
-    unsigned sh = cmd_sh(cmd);
+    int64_t m[9], tr[3];
     int32_t lo = PSXGTE_CMD_LM(cmd) ? 0 : -0x8000;
-    rtp_out o;
-    load_matrix(s, PSXGTE_RT11RT12, rt);
-    load_translation(s, PSXGTE_TRX, tr);
+    rtp_out o0, o1, o2;
+    frtp_load(s, m, tr);
+    /* written out: a loop would keep the outputs in memory */
+    if (!frtp_vertex(s, m, tr, 0, sh, lo, mode, &o0, &fl) ||
+        !frtp_vertex(s, m, tr, 1, sh, lo, mode, &o1, &fl) ||
+        !frtp_vertex(s, m, tr, 2, sh, lo, mode, &o2, &fl))
+        return 0;
+    PSXGTE_HOOK_SXY(s, o0.x, o0.y);
+    PSXGTE_HOOK_SXY(s, o1.x, o1.y);
+    PSXGTE_HOOK_SXY(s, o2.x, o2.y);
     s->reg[PSXGTE_SZ0] = s->reg[PSXGTE_SZ3];
-    /* written out: the loop would keep o in memory */
-    frtp_vertex(s, rt, tr, 0, sh, lo, &o, &fl);
-    s->reg[PSXGTE_SZ1] = o.sz;
-    s->reg[PSXGTE_SXY0] = o.sxy;
-    frtp_vertex(s, rt, tr, 1, sh, lo, &o, &fl);
-    s->reg[PSXGTE_SZ2] = o.sz;
-    s->reg[PSXGTE_SXY1] = o.sxy;
-    frtp_vertex(s, rt, tr, 2, sh, lo, &o, &fl);
-    s->reg[PSXGTE_SZ3] = o.sz;
-    s->reg[PSXGTE_SXY2] = o.sxy;
-    frtp_store(s, &o);
-    frtp_depth(s, o.q, &fl);
-    store_flag(s, fl, mode);
+    s->reg[PSXGTE_SZ1] = o0.sz;
+    s->reg[PSXGTE_SZ2] = o1.sz;
+    s->reg[PSXGTE_SZ3] = o2.sz;
+    s->reg[PSXGTE_SXY0] = o0.sxy;
+    s->reg[PSXGTE_SXY1] = o1.sxy;
+    s->reg[PSXGTE_SXY2] = o2.sxy;
+    frtp_depth(s, o2.q, &fl);
+    frtp_store(s, &o2, fl, mode);
     return 1;
 }
 
