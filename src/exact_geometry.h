@@ -20,9 +20,10 @@
  * result, 16 fraction bits). */
 PSXGTE_INLINE uint32_t unr_quotient(uint32_t h, uint32_t z)
 {
-    /* s = leading_zeros_16(z) */
+    /* s = leading_zeros_16(z); z <= 0xFFFF, so clz is 16..31 and - 16 is ^ 16
+     * (which folds into the xor that turns bsr into clz) */
 #if defined(__GNUC__)
-    unsigned shift = (unsigned)__builtin_clz(z) - 16u;
+    unsigned shift = (unsigned)__builtin_clz(z) ^ 16u;
 #else
     unsigned shift = 0;
     while (!(z & (0x8000u >> shift)))

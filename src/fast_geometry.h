@@ -54,12 +54,12 @@ PSXGTE_INLINE void frtp_load(const psxgte_state *s, int64_t m[9], int64_t tr[3])
         tr[r] = s32(s->reg[PSXGTE_TRX + r]);
 }
 
-/* Vertex k into o, nothing stored; returns 0 (decline) when a limiter of
- * IR1, IR2 or SZ3 took its slow branch in an exact tier with sf = 1 and TR
- * does not fit (the 44-bit argument above does not hold then). */
-PSXGTE_INLINE int frtp_vertex(const psxgte_state *s, const int64_t m[9], const int64_t tr[3],
-                              unsigned k, unsigned sh, int32_t lo, unsigned mode, rtp_out *o,
-                              uint32_t *fl)
+/* MAC and IR of vertex k into o, nothing stored; returns 0 (decline) when
+ * a limiter of IR1, IR2 or SZ3 took its slow branch in an exact tier with
+ * sf = 1 and TR does not fit (the 44-bit argument above does not hold). */
+PSXGTE_INLINE int frtp_ir(const psxgte_state *s, const int64_t m[9], const int64_t tr[3],
+                          unsigned k, unsigned sh, int32_t lo, unsigned mode, rtp_out *o,
+                          uint32_t *fl)
 {
     uint32_t xy = s->reg[PSXGTE_VXY0 + 2 * k];
     int64_t vx = lo16(xy), vy = fhi16(xy), vz = lo16(s->reg[PSXGTE_VZ0 + 2 * k]);
@@ -83,20 +83,29 @@ PSXGTE_INLINE int frtp_vertex(const psxgte_state *s, const int64_t m[9], const i
         o->ir[2] = sh ? (w[2] > 0x7FFF ? 0x7FFF : w[2]) : s32(o->mac[2]);
         *fl |= (uint32_t)(w[2] >> 15) * PSXGTE_FLAG_IR3_SAT;
         o->sz = (uint32_t)w[2];
-    } else {
-        uint32_t d1 = 0, d2 = 0, d3 = 0, f;
-        int32_t z = s32(w[2]);
-        o->ir[0] = fclamp(s32(o->mac[0]), lo, &d1);
-        o->ir[1] = fclamp(s32(o->mac[1]), lo, &d2);
-        o->ir[2] = fclamp(s32(o->mac[2]), lo, &d3);
-        f = (d1 ? PSXGTE_FLAG_IR1_SAT : 0u) | (d2 ? PSXGTE_FLAG_IR2_SAT : 0u) |
-            (z < -0x8000 || z > 0x7FFF ? PSXGTE_FLAG_IR3_SAT : 0u) |
-            (z < 0 || z > 0xFFFF ? PSXGTE_FLAG_SZ3_OTZ_SAT : 0u);
-        *fl |= flag_final(f);
-        o->sz = z < 0 ? 0u : z > 0xFFFF ? 0xFFFFu : (uint32_t)z;
-        if ((mode & MODE_FLAGS) && sh && !tr_fits(s, PSXGTE_TRX))
-            return 0;
+        return 1;
     }
+    uint32_t d1 = 0, d2 = 0, d3 = 0, f;
+    int32_t z = s32(w[2]);
+    o->ir[0] = fclamp(s32(o->mac[0]), lo, &d1);
+    o->ir[1] = fclamp(s32(o->mac[1]), lo, &d2);
+    o->ir[2] = fclamp(s32(o->mac[2]), lo, &d3);
+    f = (d1 ? PSXGTE_FLAG_IR1_SAT : 0u) | (d2 ? PSXGTE_FLAG_IR2_SAT : 0u) |
+        (z < -0x8000 || z > 0x7FFF ? PSXGTE_FLAG_IR3_SAT : 0u) |
+        (z < 0 || z > 0xFFFF ? PSXGTE_FLAG_SZ3_OTZ_SAT : 0u);
+    *fl |= flag_final(f);
+    o->sz = z < 0 ? 0u : z > 0xFFFF ? 0xFFFFu : (uint32_t)z;
+    /* tr_fits on the loaded words: every TR in -2^31 + 2^20 .. 2^31 - 2^20 - 1 */
+    int fits = 1;
+    PSXGTE_UNROLL
+    for (unsigned r = 0; r < 3; r++)
+        fits &= (uint64_t)(tr[r] + 0x7FF00000) < 0xFFE00000u;
+    return !((mode & MODE_FLAGS) && sh && !fits);
+}
+
+/* The divide and SXY of the vertex in o (after frtp_ir). */
+PSXGTE_INLINE void frtp_project(const psxgte_state *s, rtp_out *o, uint32_t *fl)
+{
     uint32_t h = s->reg[PSXGTE_H] & 0xFFFFu;
     int64_t q = 0x1FFFF;
     if (h < 2 * o->sz)
@@ -118,7 +127,6 @@ PSXGTE_INLINE int frtp_vertex(const psxgte_state *s, const int64_t m[9], const i
     }
     o->sxy = ((uint32_t)asr64(x, 16) & 0xFFFFu) | ((uint32_t)y & 0xFFFF0000u);
     o->q = q;
-    return 1;
 }
 
 /* Depth cue of the last vertex: MAC0 = q * DQA + DQB, IR0 = limH(MAC0 >> 12). */
@@ -133,14 +141,18 @@ PSXGTE_INLINE void frtp_depth(psxgte_state *s, int64_t q, uint32_t *fl)
     *fl |= (uint64_t)e > 0x1000u ? PSXGTE_FLAG_IR0_SAT : 0u;
 }
 
-/* MAC, IR, and FLAG (bit 31 already in place, see above). */
-PSXGTE_INLINE void frtp_store(psxgte_state *s, const rtp_out *o, uint32_t fl, unsigned mode)
+PSXGTE_INLINE void frtp_store(psxgte_state *s, const rtp_out *o)
 {
     PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++) {
         s->reg[PSXGTE_MAC1 + r] = o->mac[r];
         s->reg[PSXGTE_IR1 + r] = (uint32_t)o->ir[r];
     }
+}
+
+/* FLAG, bit 31 already in place (see above). */
+PSXGTE_INLINE void frtp_flag(psxgte_state *s, uint32_t fl, unsigned mode)
+{
     if (mode & MODE_FLAGS)
         s->reg[PSXGTE_FLAG] = fl;
 }
@@ -152,7 +164,7 @@ PSXGTE_INLINE int frtp_ok(const psxgte_state *s, unsigned sh, unsigned mode)
     return !s->aspect[0] && (sh || !(mode & MODE_FLAGS) || tr_fits(s, PSXGTE_TRX));
 }
 
-/* Equals exact_rtps; declines as frtp_ok and frtp_vertex say. */
+/* Equals exact_rtps; declines as frtp_ok and frtp_ir say. */
 PSXGTE_INLINE int fast_rtps(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     unsigned sh = cmd_sh(cmd);
@@ -162,23 +174,25 @@ PSXGTE_INLINE int fast_rtps(psxgte_state *s, uint32_t cmd, unsigned mode)
     int64_t m[9], tr[3];
     rtp_out o;
     frtp_load(s, m, tr);
-    if (!frtp_vertex(s, m, tr, 0, sh, PSXGTE_CMD_LM(cmd) ? 0 : -0x8000, mode, &o, &fl))
+    if (!frtp_ir(s, m, tr, 0, sh, PSXGTE_CMD_LM(cmd) ? 0 : -0x8000, mode, &o, &fl))
         return 0;
+    frtp_store(s, &o);
     fshift2(&s->reg[PSXGTE_SZ0]);
     s->reg[PSXGTE_SZ2] = s->reg[PSXGTE_SZ3];
     s->reg[PSXGTE_SZ3] = o.sz;
-    frtp_depth(s, o.q, &fl);
-    frtp_store(s, &o, fl, mode);
+    frtp_project(s, &o, &fl);
     PSXGTE_HOOK_SXY(s, o.x, o.y);
     fshift2(&s->reg[PSXGTE_SXY0]);
     s->reg[PSXGTE_SXY2] = o.sxy;
+    frtp_depth(s, o.q, &fl);
+    frtp_flag(s, fl, mode);
     return 1;
 }
 
-/* Equals exact_rtpt; declines as fast_rtps does. The three vertices are
- * computed before anything is stored (they read no register RTPT writes);
- * the FIFOs end holding SZ3 (old) and the three new SZ, and the three new
- * SXY, so each is stored in its final place. */
+/* Equals exact_rtpt; declines as fast_rtps does, before anything is stored
+ * (the vertices read no register RTPT writes). The FIFOs end holding SZ3
+ * (old) and the three new SZ, and the three new SXY, so each is stored in
+ * its final place. */
 PSXGTE_INLINE int fast_rtpt(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     unsigned sh = cmd_sh(cmd);
@@ -190,22 +204,28 @@ PSXGTE_INLINE int fast_rtpt(psxgte_state *s, uint32_t cmd, unsigned mode)
     rtp_out o0, o1, o2;
     frtp_load(s, m, tr);
     /* written out: a loop would keep the outputs in memory */
-    if (!frtp_vertex(s, m, tr, 0, sh, lo, mode, &o0, &fl) ||
-        !frtp_vertex(s, m, tr, 1, sh, lo, mode, &o1, &fl) ||
-        !frtp_vertex(s, m, tr, 2, sh, lo, mode, &o2, &fl))
+    if (!frtp_ir(s, m, tr, 0, sh, lo, mode, &o0, &fl))
         return 0;
-    PSXGTE_HOOK_SXY(s, o0.x, o0.y);
-    PSXGTE_HOOK_SXY(s, o1.x, o1.y);
-    PSXGTE_HOOK_SXY(s, o2.x, o2.y);
+    frtp_project(s, &o0, &fl);
+    if (!frtp_ir(s, m, tr, 1, sh, lo, mode, &o1, &fl))
+        return 0;
+    frtp_project(s, &o1, &fl);
+    if (!frtp_ir(s, m, tr, 2, sh, lo, mode, &o2, &fl))
+        return 0;
+    frtp_store(s, &o2);
     s->reg[PSXGTE_SZ0] = s->reg[PSXGTE_SZ3];
     s->reg[PSXGTE_SZ1] = o0.sz;
     s->reg[PSXGTE_SZ2] = o1.sz;
     s->reg[PSXGTE_SZ3] = o2.sz;
     s->reg[PSXGTE_SXY0] = o0.sxy;
     s->reg[PSXGTE_SXY1] = o1.sxy;
+    PSXGTE_HOOK_SXY(s, o0.x, o0.y);
+    PSXGTE_HOOK_SXY(s, o1.x, o1.y);
+    frtp_project(s, &o2, &fl);
+    PSXGTE_HOOK_SXY(s, o2.x, o2.y);
     s->reg[PSXGTE_SXY2] = o2.sxy;
     frtp_depth(s, o2.q, &fl);
-    frtp_store(s, &o2, fl, mode);
+    frtp_flag(s, fl, mode);
     return 1;
 }
 
