@@ -5572,7 +5572,7 @@ static void d_gpl_fl(psxgte_state *s, uint32_t cmd)
 }
 #endif
 
-/* Handlers by psxgte_i_exec_index (opcode, lm in bit 6, sf in bit 7), then tier. */
+/* Handlers by psxgte_i_exec_index (lm in bit 0, sf in bit 1, opcode in 2..7), then tier. */
 PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = {
 #if PSXGTE_I_SPECIALISED
 #if PSXGTE_HAVE_RTPS
@@ -5581,93 +5581,81 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
 #if PSXGTE_HAVE_RTPS
-    {x_rtps_s00, x_rtps_s00_nf, x_rtps_pr, x_rtps_fl}, /* 0x01: RTPS sf=0 lm=0 */
+    {x_rtps_s01, x_rtps_s01_nf, x_rtps_pr, x_rtps_fl}, /* 0x01: RTPS sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x02 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x03 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x04 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x05 */
-#if PSXGTE_HAVE_NCLIP
-    {x_nclip_s00, x_nclip_s00_nf, x_nclip_pr, x_nclip_fl}, /* 0x06: NCLIP sf=0 lm=0 */
+#if PSXGTE_HAVE_RTPS
+    {x_rtps_s10, x_rtps_s10_nf, x_rtps_pr, x_rtps_fl}, /* 0x02: RTPS sf=1 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x07 */
+#if PSXGTE_HAVE_RTPS
+    {x_rtps_s11, x_rtps_s11_nf, x_rtps_pr, x_rtps_fl}, /* 0x03: RTPS sf=1 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_RTPS
+    {x_rtps_s00, x_rtps_s00_nf, x_rtps_pr, x_rtps_fl}, /* 0x04: RTPS sf=0 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_RTPS
+    {x_rtps_s01, x_rtps_s01_nf, x_rtps_pr, x_rtps_fl}, /* 0x05: RTPS sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_RTPS
+    {x_rtps_s10, x_rtps_s10_nf, x_rtps_pr, x_rtps_fl}, /* 0x06: RTPS sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_RTPS
+    {x_rtps_s11, x_rtps_s11_nf, x_rtps_pr, x_rtps_fl}, /* 0x07: RTPS sf=1 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x08 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x09 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0A */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0B */
-#if PSXGTE_HAVE_OP
-    {x_op_s00, x_op_s00_nf, x_op_pr, x_op_fl}, /* 0x0C: OP sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0C */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0D */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0E */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0F */
-#if PSXGTE_HAVE_DPCS
-    {x_dpcs_s00, x_dpcs_s00_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x10: DPCS sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_INTPL
-    {x_intpl_s00, x_intpl_s00_nf, x_intpl_pr, x_intpl_fl}, /* 0x11: INTPL sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_MVMVA
-    {x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl}, /* 0x12: MVMVA sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCDS
-    {x_ncds_s00, x_ncds_s00_nf, x_ncds_pr, x_ncds_fl}, /* 0x13: NCDS sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_CDP
-    {x_cdp_s00, x_cdp_s00_nf, x_cdp_pr, x_cdp_fl}, /* 0x14: CDP sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x10 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x11 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x12 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x13 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x14 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x15 */
-#if PSXGTE_HAVE_NCDT
-    {x_ncdt_s00, x_ncdt_s00_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x16: NCDT sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x16 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x17 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x18 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x19 */
-#if PSXGTE_HAVE_DCPL
-    {x_dcpl_s00, x_dcpl_s00_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x1A: DCPL sf=0 lm=0 */
+#if PSXGTE_HAVE_NCLIP
+    {x_nclip_s00, x_nclip_s00_nf, x_nclip_pr, x_nclip_fl}, /* 0x18: NCLIP sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_NCCS
-    {x_nccs_s00, x_nccs_s00_nf, x_nccs_pr, x_nccs_fl}, /* 0x1B: NCCS sf=0 lm=0 */
+#if PSXGTE_HAVE_NCLIP
+    {x_nclip_s01, x_nclip_s01_nf, x_nclip_pr, x_nclip_fl}, /* 0x19: NCLIP sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_CC
-    {x_cc_s00, x_cc_s00_nf, x_cc_pr, x_cc_fl}, /* 0x1C: CC sf=0 lm=0 */
+#if PSXGTE_HAVE_NCLIP
+    {x_nclip_s10, x_nclip_s10_nf, x_nclip_pr, x_nclip_fl}, /* 0x1A: NCLIP sf=1 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
+#if PSXGTE_HAVE_NCLIP
+    {x_nclip_s11, x_nclip_s11_nf, x_nclip_pr, x_nclip_fl}, /* 0x1B: NCLIP sf=1 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x1C */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x1D */
-#if PSXGTE_HAVE_NCS
-    {x_ncs_s00, x_ncs_s00_nf, x_ncs_pr, x_ncs_fl}, /* 0x1E: NCS sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x1E */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x1F */
-#if PSXGTE_HAVE_NCT
-    {x_nct_s00, x_nct_s00_nf, x_nct_pr, x_nct_fl}, /* 0x20: NCT sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x20 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x21 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x22 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x23 */
@@ -5675,42 +5663,34 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x25 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x26 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x27 */
-#if PSXGTE_HAVE_SQR
-    {x_sqr_s00, x_sqr_s00_nf, x_sqr_pr, x_sqr_fl}, /* 0x28: SQR sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_DCPL
-    {x_dcpl_s00, x_dcpl_s00_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x29: DCPL sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_DPCT
-    {x_dpct_s00, x_dpct_s00_nf, x_dpct_pr, x_dpct_fl}, /* 0x2A: DPCT sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x28 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x29 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2A */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2B */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2C */
-#if PSXGTE_HAVE_AVSZ3
-    {x_avsz3_s00, x_avsz3_s00_nf, x_avsz3_pr, x_avsz3_fl}, /* 0x2D: AVSZ3 sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_AVSZ4
-    {x_avsz4_s00, x_avsz4_s00_nf, x_avsz4_pr, x_avsz4_fl}, /* 0x2E: AVSZ4 sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2D */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2E */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2F */
-#if PSXGTE_HAVE_RTPT
-    {x_rtpt_s00, x_rtpt_s00_nf, x_rtpt_pr, x_rtpt_fl}, /* 0x30: RTPT sf=0 lm=0 */
+#if PSXGTE_HAVE_OP
+    {x_op_s00, x_op_s00_nf, x_op_pr, x_op_fl}, /* 0x30: OP sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x31 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x32 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x33 */
+#if PSXGTE_HAVE_OP
+    {x_op_s01, x_op_s01_nf, x_op_pr, x_op_fl}, /* 0x31: OP sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_OP
+    {x_op_s10, x_op_s10_nf, x_op_pr, x_op_fl}, /* 0x32: OP sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_OP
+    {x_op_s11, x_op_s11_nf, x_op_pr, x_op_fl}, /* 0x33: OP sf=1 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x34 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x35 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x36 */
@@ -5720,114 +5700,138 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3A */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3B */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3C */
-#if PSXGTE_HAVE_GPF
-    {x_gpf_s00, x_gpf_s00_nf, x_gpf_pr, x_gpf_fl}, /* 0x3D: GPF sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_GPL
-    {x_gpl_s00, x_gpl_s00_nf, x_gpl_pr, x_gpl_fl}, /* 0x3E: GPL sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCCT
-    {x_ncct_s00, x_ncct_s00_nf, x_ncct_pr, x_ncct_fl}, /* 0x3F: NCCT sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_RTPS
-    {x_rtps_s01, x_rtps_s01_nf, x_rtps_pr, x_rtps_fl}, /* 0x40: RTPS sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_RTPS
-    {x_rtps_s01, x_rtps_s01_nf, x_rtps_pr, x_rtps_fl}, /* 0x41: RTPS sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x42 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x43 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x44 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x45 */
-#if PSXGTE_HAVE_NCLIP
-    {x_nclip_s01, x_nclip_s01_nf, x_nclip_pr, x_nclip_fl}, /* 0x46: NCLIP sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x47 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x48 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x49 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x4A */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x4B */
-#if PSXGTE_HAVE_OP
-    {x_op_s01, x_op_s01_nf, x_op_pr, x_op_fl}, /* 0x4C: OP sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x4D */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x4E */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x4F */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3D */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3E */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3F */
 #if PSXGTE_HAVE_DPCS
-    {x_dpcs_s01, x_dpcs_s01_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x50: DPCS sf=0 lm=1 */
+    {x_dpcs_s00, x_dpcs_s00_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x40: DPCS sf=0 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_DPCS
+    {x_dpcs_s01, x_dpcs_s01_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x41: DPCS sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_DPCS
+    {x_dpcs_s10, x_dpcs_s10_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x42: DPCS sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_DPCS
+    {x_dpcs_s11, x_dpcs_s11_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x43: DPCS sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
 #if PSXGTE_HAVE_INTPL
-    {x_intpl_s01, x_intpl_s01_nf, x_intpl_pr, x_intpl_fl}, /* 0x51: INTPL sf=0 lm=1 */
+    {x_intpl_s00, x_intpl_s00_nf, x_intpl_pr, x_intpl_fl}, /* 0x44: INTPL sf=0 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_INTPL
+    {x_intpl_s01, x_intpl_s01_nf, x_intpl_pr, x_intpl_fl}, /* 0x45: INTPL sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_INTPL
+    {x_intpl_s10, x_intpl_s10_nf, x_intpl_pr, x_intpl_fl}, /* 0x46: INTPL sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_INTPL
+    {x_intpl_s11, x_intpl_s11_nf, x_intpl_pr, x_intpl_fl}, /* 0x47: INTPL sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
 #if PSXGTE_HAVE_MVMVA
-    {x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl}, /* 0x52: MVMVA sf=0 lm=1 */
+    {x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl}, /* 0x48: MVMVA sf=0 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_MVMVA
+    {x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl}, /* 0x49: MVMVA sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_MVMVA
+    {x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl}, /* 0x4A: MVMVA sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_MVMVA
+    {x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl}, /* 0x4B: MVMVA sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
 #if PSXGTE_HAVE_NCDS
-    {x_ncds_s01, x_ncds_s01_nf, x_ncds_pr, x_ncds_fl}, /* 0x53: NCDS sf=0 lm=1 */
+    {x_ncds_s00, x_ncds_s00_nf, x_ncds_pr, x_ncds_fl}, /* 0x4C: NCDS sf=0 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_NCDS
+    {x_ncds_s01, x_ncds_s01_nf, x_ncds_pr, x_ncds_fl}, /* 0x4D: NCDS sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_NCDS
+    {x_ncds_s10, x_ncds_s10_nf, x_ncds_pr, x_ncds_fl}, /* 0x4E: NCDS sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_NCDS
+    {x_ncds_s11, x_ncds_s11_nf, x_ncds_pr, x_ncds_fl}, /* 0x4F: NCDS sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
 #if PSXGTE_HAVE_CDP
-    {x_cdp_s01, x_cdp_s01_nf, x_cdp_pr, x_cdp_fl}, /* 0x54: CDP sf=0 lm=1 */
+    {x_cdp_s00, x_cdp_s00_nf, x_cdp_pr, x_cdp_fl}, /* 0x50: CDP sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
+#if PSXGTE_HAVE_CDP
+    {x_cdp_s01, x_cdp_s01_nf, x_cdp_pr, x_cdp_fl}, /* 0x51: CDP sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_CDP
+    {x_cdp_s10, x_cdp_s10_nf, x_cdp_pr, x_cdp_fl}, /* 0x52: CDP sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_CDP
+    {x_cdp_s11, x_cdp_s11_nf, x_cdp_pr, x_cdp_fl}, /* 0x53: CDP sf=1 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x54 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x55 */
-#if PSXGTE_HAVE_NCDT
-    {x_ncdt_s01, x_ncdt_s01_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x56: NCDT sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x56 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x57 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x58 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x59 */
-#if PSXGTE_HAVE_DCPL
-    {x_dcpl_s01, x_dcpl_s01_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x5A: DCPL sf=0 lm=1 */
+#if PSXGTE_HAVE_NCDT
+    {x_ncdt_s00, x_ncdt_s00_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x58: NCDT sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_NCCS
-    {x_nccs_s01, x_nccs_s01_nf, x_nccs_pr, x_nccs_fl}, /* 0x5B: NCCS sf=0 lm=1 */
+#if PSXGTE_HAVE_NCDT
+    {x_ncdt_s01, x_ncdt_s01_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x59: NCDT sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_CC
-    {x_cc_s01, x_cc_s01_nf, x_cc_pr, x_cc_fl}, /* 0x5C: CC sf=0 lm=1 */
+#if PSXGTE_HAVE_NCDT
+    {x_ncdt_s10, x_ncdt_s10_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x5A: NCDT sf=1 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
+#if PSXGTE_HAVE_NCDT
+    {x_ncdt_s11, x_ncdt_s11_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x5B: NCDT sf=1 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x5C */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x5D */
-#if PSXGTE_HAVE_NCS
-    {x_ncs_s01, x_ncs_s01_nf, x_ncs_pr, x_ncs_fl}, /* 0x5E: NCS sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x5E */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x5F */
-#if PSXGTE_HAVE_NCT
-    {x_nct_s01, x_nct_s01_nf, x_nct_pr, x_nct_fl}, /* 0x60: NCT sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x60 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x61 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x62 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x63 */
@@ -5835,8 +5839,8 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x65 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x66 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x67 */
-#if PSXGTE_HAVE_SQR
-    {x_sqr_s01, x_sqr_s01_nf, x_sqr_pr, x_sqr_fl}, /* 0x68: SQR sf=0 lm=1 */
+#if PSXGTE_HAVE_DCPL
+    {x_dcpl_s00, x_dcpl_s00_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x68: DCPL sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
@@ -5845,163 +5849,179 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_DPCT
-    {x_dpct_s01, x_dpct_s01_nf, x_dpct_pr, x_dpct_fl}, /* 0x6A: DPCT sf=0 lm=1 */
+#if PSXGTE_HAVE_DCPL
+    {x_dcpl_s10, x_dcpl_s10_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x6A: DCPL sf=1 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x6B */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x6C */
-#if PSXGTE_HAVE_AVSZ3
-    {x_avsz3_s01, x_avsz3_s01_nf, x_avsz3_pr, x_avsz3_fl}, /* 0x6D: AVSZ3 sf=0 lm=1 */
+#if PSXGTE_HAVE_DCPL
+    {x_dcpl_s11, x_dcpl_s11_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x6B: DCPL sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_AVSZ4
-    {x_avsz4_s01, x_avsz4_s01_nf, x_avsz4_pr, x_avsz4_fl}, /* 0x6E: AVSZ4 sf=0 lm=1 */
+#if PSXGTE_HAVE_NCCS
+    {x_nccs_s00, x_nccs_s00_nf, x_nccs_pr, x_nccs_fl}, /* 0x6C: NCCS sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x6F */
-#if PSXGTE_HAVE_RTPT
-    {x_rtpt_s01, x_rtpt_s01_nf, x_rtpt_pr, x_rtpt_fl}, /* 0x70: RTPT sf=0 lm=1 */
+#if PSXGTE_HAVE_NCCS
+    {x_nccs_s01, x_nccs_s01_nf, x_nccs_pr, x_nccs_fl}, /* 0x6D: NCCS sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x71 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x72 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x73 */
+#if PSXGTE_HAVE_NCCS
+    {x_nccs_s10, x_nccs_s10_nf, x_nccs_pr, x_nccs_fl}, /* 0x6E: NCCS sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_NCCS
+    {x_nccs_s11, x_nccs_s11_nf, x_nccs_pr, x_nccs_fl}, /* 0x6F: NCCS sf=1 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_CC
+    {x_cc_s00, x_cc_s00_nf, x_cc_pr, x_cc_fl}, /* 0x70: CC sf=0 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_CC
+    {x_cc_s01, x_cc_s01_nf, x_cc_pr, x_cc_fl}, /* 0x71: CC sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_CC
+    {x_cc_s10, x_cc_s10_nf, x_cc_pr, x_cc_fl}, /* 0x72: CC sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_CC
+    {x_cc_s11, x_cc_s11_nf, x_cc_pr, x_cc_fl}, /* 0x73: CC sf=1 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x74 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x75 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x76 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x77 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x78 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x79 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x7A */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x7B */
+#if PSXGTE_HAVE_NCS
+    {x_ncs_s00, x_ncs_s00_nf, x_ncs_pr, x_ncs_fl}, /* 0x78: NCS sf=0 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_NCS
+    {x_ncs_s01, x_ncs_s01_nf, x_ncs_pr, x_ncs_fl}, /* 0x79: NCS sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_NCS
+    {x_ncs_s10, x_ncs_s10_nf, x_ncs_pr, x_ncs_fl}, /* 0x7A: NCS sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_NCS
+    {x_ncs_s11, x_ncs_s11_nf, x_ncs_pr, x_ncs_fl}, /* 0x7B: NCS sf=1 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x7C */
-#if PSXGTE_HAVE_GPF
-    {x_gpf_s01, x_gpf_s01_nf, x_gpf_pr, x_gpf_fl}, /* 0x7D: GPF sf=0 lm=1 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x7D */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x7E */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x7F */
+#if PSXGTE_HAVE_NCT
+    {x_nct_s00, x_nct_s00_nf, x_nct_pr, x_nct_fl}, /* 0x80: NCT sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_GPL
-    {x_gpl_s01, x_gpl_s01_nf, x_gpl_pr, x_gpl_fl}, /* 0x7E: GPL sf=0 lm=1 */
+#if PSXGTE_HAVE_NCT
+    {x_nct_s01, x_nct_s01_nf, x_nct_pr, x_nct_fl}, /* 0x81: NCT sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_NCCT
-    {x_ncct_s01, x_ncct_s01_nf, x_ncct_pr, x_ncct_fl}, /* 0x7F: NCCT sf=0 lm=1 */
+#if PSXGTE_HAVE_NCT
+    {x_nct_s10, x_nct_s10_nf, x_nct_pr, x_nct_fl}, /* 0x82: NCT sf=1 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_RTPS
-    {x_rtps_s10, x_rtps_s10_nf, x_rtps_pr, x_rtps_fl}, /* 0x80: RTPS sf=1 lm=0 */
+#if PSXGTE_HAVE_NCT
+    {x_nct_s11, x_nct_s11_nf, x_nct_pr, x_nct_fl}, /* 0x83: NCT sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_RTPS
-    {x_rtps_s10, x_rtps_s10_nf, x_rtps_pr, x_rtps_fl}, /* 0x81: RTPS sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x82 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x83 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x84 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x85 */
-#if PSXGTE_HAVE_NCLIP
-    {x_nclip_s10, x_nclip_s10_nf, x_nclip_pr, x_nclip_fl}, /* 0x86: NCLIP sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x86 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x87 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x88 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x89 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8A */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8B */
-#if PSXGTE_HAVE_OP
-    {x_op_s10, x_op_s10_nf, x_op_pr, x_op_fl}, /* 0x8C: OP sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8C */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8D */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8E */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8F */
-#if PSXGTE_HAVE_DPCS
-    {x_dpcs_s10, x_dpcs_s10_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x90: DPCS sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_INTPL
-    {x_intpl_s10, x_intpl_s10_nf, x_intpl_pr, x_intpl_fl}, /* 0x91: INTPL sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_MVMVA
-    {x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl}, /* 0x92: MVMVA sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCDS
-    {x_ncds_s10, x_ncds_s10_nf, x_ncds_pr, x_ncds_fl}, /* 0x93: NCDS sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_CDP
-    {x_cdp_s10, x_cdp_s10_nf, x_cdp_pr, x_cdp_fl}, /* 0x94: CDP sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x90 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x91 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x92 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x93 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x94 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x95 */
-#if PSXGTE_HAVE_NCDT
-    {x_ncdt_s10, x_ncdt_s10_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x96: NCDT sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x96 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x97 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x98 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x99 */
-#if PSXGTE_HAVE_DCPL
-    {x_dcpl_s10, x_dcpl_s10_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x9A: DCPL sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCCS
-    {x_nccs_s10, x_nccs_s10_nf, x_nccs_pr, x_nccs_fl}, /* 0x9B: NCCS sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_CC
-    {x_cc_s10, x_cc_s10_nf, x_cc_pr, x_cc_fl}, /* 0x9C: CC sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9A */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9B */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9C */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9D */
-#if PSXGTE_HAVE_NCS
-    {x_ncs_s10, x_ncs_s10_nf, x_ncs_pr, x_ncs_fl}, /* 0x9E: NCS sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9E */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9F */
-#if PSXGTE_HAVE_NCT
-    {x_nct_s10, x_nct_s10_nf, x_nct_pr, x_nct_fl}, /* 0xA0: NCT sf=1 lm=0 */
+#if PSXGTE_HAVE_SQR
+    {x_sqr_s00, x_sqr_s00_nf, x_sqr_pr, x_sqr_fl}, /* 0xA0: SQR sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA1 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA2 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA3 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA4 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA5 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA6 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA7 */
 #if PSXGTE_HAVE_SQR
-    {x_sqr_s10, x_sqr_s10_nf, x_sqr_pr, x_sqr_fl}, /* 0xA8: SQR sf=1 lm=0 */
+    {x_sqr_s01, x_sqr_s01_nf, x_sqr_pr, x_sqr_fl}, /* 0xA1: SQR sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_SQR
+    {x_sqr_s10, x_sqr_s10_nf, x_sqr_pr, x_sqr_fl}, /* 0xA2: SQR sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_SQR
+    {x_sqr_s11, x_sqr_s11_nf, x_sqr_pr, x_sqr_fl}, /* 0xA3: SQR sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
 #if PSXGTE_HAVE_DCPL
-    {x_dcpl_s10, x_dcpl_s10_nf, x_dcpl_pr, x_dcpl_fl}, /* 0xA9: DCPL sf=1 lm=0 */
+    {x_dcpl_s00, x_dcpl_s00_nf, x_dcpl_pr, x_dcpl_fl}, /* 0xA4: DCPL sf=0 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_DCPL
+    {x_dcpl_s01, x_dcpl_s01_nf, x_dcpl_pr, x_dcpl_fl}, /* 0xA5: DCPL sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_DCPL
+    {x_dcpl_s10, x_dcpl_s10_nf, x_dcpl_pr, x_dcpl_fl}, /* 0xA6: DCPL sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_DCPL
+    {x_dcpl_s11, x_dcpl_s11_nf, x_dcpl_pr, x_dcpl_fl}, /* 0xA7: DCPL sf=1 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_DPCT
+    {x_dpct_s00, x_dpct_s00_nf, x_dpct_pr, x_dpct_fl}, /* 0xA8: DPCT sf=0 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_DPCT
+    {x_dpct_s01, x_dpct_s01_nf, x_dpct_pr, x_dpct_fl}, /* 0xA9: DPCT sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
@@ -6010,144 +6030,112 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xAB */
+#if PSXGTE_HAVE_DPCT
+    {x_dpct_s11, x_dpct_s11_nf, x_dpct_pr, x_dpct_fl}, /* 0xAB: DPCT sf=1 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xAC */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xAD */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xAE */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xAF */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB0 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB1 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB2 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB3 */
 #if PSXGTE_HAVE_AVSZ3
-    {x_avsz3_s10, x_avsz3_s10_nf, x_avsz3_pr, x_avsz3_fl}, /* 0xAD: AVSZ3 sf=1 lm=0 */
+    {x_avsz3_s00, x_avsz3_s00_nf, x_avsz3_pr, x_avsz3_fl}, /* 0xB4: AVSZ3 sf=0 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_AVSZ3
+    {x_avsz3_s01, x_avsz3_s01_nf, x_avsz3_pr, x_avsz3_fl}, /* 0xB5: AVSZ3 sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_AVSZ3
+    {x_avsz3_s10, x_avsz3_s10_nf, x_avsz3_pr, x_avsz3_fl}, /* 0xB6: AVSZ3 sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_AVSZ3
+    {x_avsz3_s11, x_avsz3_s11_nf, x_avsz3_pr, x_avsz3_fl}, /* 0xB7: AVSZ3 sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
 #if PSXGTE_HAVE_AVSZ4
-    {x_avsz4_s10, x_avsz4_s10_nf, x_avsz4_pr, x_avsz4_fl}, /* 0xAE: AVSZ4 sf=1 lm=0 */
+    {x_avsz4_s00, x_avsz4_s00_nf, x_avsz4_pr, x_avsz4_fl}, /* 0xB8: AVSZ4 sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xAF */
-#if PSXGTE_HAVE_RTPT
-    {x_rtpt_s10, x_rtpt_s10_nf, x_rtpt_pr, x_rtpt_fl}, /* 0xB0: RTPT sf=1 lm=0 */
+#if PSXGTE_HAVE_AVSZ4
+    {x_avsz4_s01, x_avsz4_s01_nf, x_avsz4_pr, x_avsz4_fl}, /* 0xB9: AVSZ4 sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB1 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB2 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB3 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB4 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB5 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB6 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB7 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB8 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB9 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xBA */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xBB */
+#if PSXGTE_HAVE_AVSZ4
+    {x_avsz4_s10, x_avsz4_s10_nf, x_avsz4_pr, x_avsz4_fl}, /* 0xBA: AVSZ4 sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_AVSZ4
+    {x_avsz4_s11, x_avsz4_s11_nf, x_avsz4_pr, x_avsz4_fl}, /* 0xBB: AVSZ4 sf=1 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xBC */
-#if PSXGTE_HAVE_GPF
-    {x_gpf_s10, x_gpf_s10_nf, x_gpf_pr, x_gpf_fl}, /* 0xBD: GPF sf=1 lm=0 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xBD */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xBE */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xBF */
+#if PSXGTE_HAVE_RTPT
+    {x_rtpt_s00, x_rtpt_s00_nf, x_rtpt_pr, x_rtpt_fl}, /* 0xC0: RTPT sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_GPL
-    {x_gpl_s10, x_gpl_s10_nf, x_gpl_pr, x_gpl_fl}, /* 0xBE: GPL sf=1 lm=0 */
+#if PSXGTE_HAVE_RTPT
+    {x_rtpt_s01, x_rtpt_s01_nf, x_rtpt_pr, x_rtpt_fl}, /* 0xC1: RTPT sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_NCCT
-    {x_ncct_s10, x_ncct_s10_nf, x_ncct_pr, x_ncct_fl}, /* 0xBF: NCCT sf=1 lm=0 */
+#if PSXGTE_HAVE_RTPT
+    {x_rtpt_s10, x_rtpt_s10_nf, x_rtpt_pr, x_rtpt_fl}, /* 0xC2: RTPT sf=1 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_RTPS
-    {x_rtps_s11, x_rtps_s11_nf, x_rtps_pr, x_rtps_fl}, /* 0xC0: RTPS sf=1 lm=1 */
+#if PSXGTE_HAVE_RTPT
+    {x_rtpt_s11, x_rtpt_s11_nf, x_rtpt_pr, x_rtpt_fl}, /* 0xC3: RTPT sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_RTPS
-    {x_rtps_s11, x_rtps_s11_nf, x_rtps_pr, x_rtps_fl}, /* 0xC1: RTPS sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC2 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC3 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC4 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC5 */
-#if PSXGTE_HAVE_NCLIP
-    {x_nclip_s11, x_nclip_s11_nf, x_nclip_pr, x_nclip_fl}, /* 0xC6: NCLIP sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC6 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC7 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC8 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC9 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCA */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCB */
-#if PSXGTE_HAVE_OP
-    {x_op_s11, x_op_s11_nf, x_op_pr, x_op_fl}, /* 0xCC: OP sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCC */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCD */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCE */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCF */
-#if PSXGTE_HAVE_DPCS
-    {x_dpcs_s11, x_dpcs_s11_nf, x_dpcs_pr, x_dpcs_fl}, /* 0xD0: DPCS sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_INTPL
-    {x_intpl_s11, x_intpl_s11_nf, x_intpl_pr, x_intpl_fl}, /* 0xD1: INTPL sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_MVMVA
-    {x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl}, /* 0xD2: MVMVA sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCDS
-    {x_ncds_s11, x_ncds_s11_nf, x_ncds_pr, x_ncds_fl}, /* 0xD3: NCDS sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_CDP
-    {x_cdp_s11, x_cdp_s11_nf, x_cdp_pr, x_cdp_fl}, /* 0xD4: CDP sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD0 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD1 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD2 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD3 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD4 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD5 */
-#if PSXGTE_HAVE_NCDT
-    {x_ncdt_s11, x_ncdt_s11_nf, x_ncdt_pr, x_ncdt_fl}, /* 0xD6: NCDT sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD6 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD7 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD8 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD9 */
-#if PSXGTE_HAVE_DCPL
-    {x_dcpl_s11, x_dcpl_s11_nf, x_dcpl_pr, x_dcpl_fl}, /* 0xDA: DCPL sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCCS
-    {x_nccs_s11, x_nccs_s11_nf, x_nccs_pr, x_nccs_fl}, /* 0xDB: NCCS sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_CC
-    {x_cc_s11, x_cc_s11_nf, x_cc_pr, x_cc_fl}, /* 0xDC: CC sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDA */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDB */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDC */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDD */
-#if PSXGTE_HAVE_NCS
-    {x_ncs_s11, x_ncs_s11_nf, x_ncs_pr, x_ncs_fl}, /* 0xDE: NCS sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDE */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDF */
-#if PSXGTE_HAVE_NCT
-    {x_nct_s11, x_nct_s11_nf, x_nct_pr, x_nct_fl}, /* 0xE0: NCT sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE0 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE1 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE2 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE3 */
@@ -6155,58 +6143,70 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE5 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE6 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE7 */
-#if PSXGTE_HAVE_SQR
-    {x_sqr_s11, x_sqr_s11_nf, x_sqr_pr, x_sqr_fl}, /* 0xE8: SQR sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_DCPL
-    {x_dcpl_s11, x_dcpl_s11_nf, x_dcpl_pr, x_dcpl_fl}, /* 0xE9: DCPL sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_DPCT
-    {x_dpct_s11, x_dpct_s11_nf, x_dpct_pr, x_dpct_fl}, /* 0xEA: DPCT sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE8 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE9 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xEA */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xEB */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xEC */
-#if PSXGTE_HAVE_AVSZ3
-    {x_avsz3_s11, x_avsz3_s11_nf, x_avsz3_pr, x_avsz3_fl}, /* 0xED: AVSZ3 sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_AVSZ4
-    {x_avsz4_s11, x_avsz4_s11_nf, x_avsz4_pr, x_avsz4_fl}, /* 0xEE: AVSZ4 sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xED */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xEE */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xEF */
-#if PSXGTE_HAVE_RTPT
-    {x_rtpt_s11, x_rtpt_s11_nf, x_rtpt_pr, x_rtpt_fl}, /* 0xF0: RTPT sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF0 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF1 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF2 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF3 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF4 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF5 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF6 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF7 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF8 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF9 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xFA */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xFB */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xFC */
 #if PSXGTE_HAVE_GPF
-    {x_gpf_s11, x_gpf_s11_nf, x_gpf_pr, x_gpf_fl}, /* 0xFD: GPF sf=1 lm=1 */
+    {x_gpf_s00, x_gpf_s00_nf, x_gpf_pr, x_gpf_fl}, /* 0xF4: GPF sf=0 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_GPF
+    {x_gpf_s01, x_gpf_s01_nf, x_gpf_pr, x_gpf_fl}, /* 0xF5: GPF sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_GPF
+    {x_gpf_s10, x_gpf_s10_nf, x_gpf_pr, x_gpf_fl}, /* 0xF6: GPF sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_GPF
+    {x_gpf_s11, x_gpf_s11_nf, x_gpf_pr, x_gpf_fl}, /* 0xF7: GPF sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
 #if PSXGTE_HAVE_GPL
-    {x_gpl_s11, x_gpl_s11_nf, x_gpl_pr, x_gpl_fl}, /* 0xFE: GPL sf=1 lm=1 */
+    {x_gpl_s00, x_gpl_s00_nf, x_gpl_pr, x_gpl_fl}, /* 0xF8: GPL sf=0 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_GPL
+    {x_gpl_s01, x_gpl_s01_nf, x_gpl_pr, x_gpl_fl}, /* 0xF9: GPL sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_GPL
+    {x_gpl_s10, x_gpl_s10_nf, x_gpl_pr, x_gpl_fl}, /* 0xFA: GPL sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_GPL
+    {x_gpl_s11, x_gpl_s11_nf, x_gpl_pr, x_gpl_fl}, /* 0xFB: GPL sf=1 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_NCCT
+    {x_ncct_s00, x_ncct_s00_nf, x_ncct_pr, x_ncct_fl}, /* 0xFC: NCCT sf=0 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_NCCT
+    {x_ncct_s01, x_ncct_s01_nf, x_ncct_pr, x_ncct_fl}, /* 0xFD: NCCT sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_NCCT
+    {x_ncct_s10, x_ncct_s10_nf, x_ncct_pr, x_ncct_fl}, /* 0xFE: NCCT sf=1 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
@@ -6222,93 +6222,81 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
 #if PSXGTE_HAVE_RTPS
-    {x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl}, /* 0x01: RTPS sf=0 lm=0 */
+    {x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl}, /* 0x01: RTPS sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x02 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x03 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x04 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x05 */
-#if PSXGTE_HAVE_NCLIP
-    {x_nclip, x_nclip_nf, x_nclip_pr, x_nclip_fl}, /* 0x06: NCLIP sf=0 lm=0 */
+#if PSXGTE_HAVE_RTPS
+    {x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl}, /* 0x02: RTPS sf=1 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x07 */
+#if PSXGTE_HAVE_RTPS
+    {x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl}, /* 0x03: RTPS sf=1 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_RTPS
+    {x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl}, /* 0x04: RTPS sf=0 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_RTPS
+    {x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl}, /* 0x05: RTPS sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_RTPS
+    {x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl}, /* 0x06: RTPS sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_RTPS
+    {x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl}, /* 0x07: RTPS sf=1 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x08 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x09 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0A */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0B */
-#if PSXGTE_HAVE_OP
-    {x_op, x_op_nf, x_op_pr, x_op_fl}, /* 0x0C: OP sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0C */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0D */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0E */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0F */
-#if PSXGTE_HAVE_DPCS
-    {x_dpcs, x_dpcs_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x10: DPCS sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_INTPL
-    {x_intpl, x_intpl_nf, x_intpl_pr, x_intpl_fl}, /* 0x11: INTPL sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_MVMVA
-    {x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl}, /* 0x12: MVMVA sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCDS
-    {x_ncds, x_ncds_nf, x_ncds_pr, x_ncds_fl}, /* 0x13: NCDS sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_CDP
-    {x_cdp, x_cdp_nf, x_cdp_pr, x_cdp_fl}, /* 0x14: CDP sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x10 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x11 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x12 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x13 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x14 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x15 */
-#if PSXGTE_HAVE_NCDT
-    {x_ncdt, x_ncdt_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x16: NCDT sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x16 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x17 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x18 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x19 */
-#if PSXGTE_HAVE_DCPL
-    {x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x1A: DCPL sf=0 lm=0 */
+#if PSXGTE_HAVE_NCLIP
+    {x_nclip, x_nclip_nf, x_nclip_pr, x_nclip_fl}, /* 0x18: NCLIP sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_NCCS
-    {x_nccs, x_nccs_nf, x_nccs_pr, x_nccs_fl}, /* 0x1B: NCCS sf=0 lm=0 */
+#if PSXGTE_HAVE_NCLIP
+    {x_nclip, x_nclip_nf, x_nclip_pr, x_nclip_fl}, /* 0x19: NCLIP sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_CC
-    {x_cc, x_cc_nf, x_cc_pr, x_cc_fl}, /* 0x1C: CC sf=0 lm=0 */
+#if PSXGTE_HAVE_NCLIP
+    {x_nclip, x_nclip_nf, x_nclip_pr, x_nclip_fl}, /* 0x1A: NCLIP sf=1 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
+#if PSXGTE_HAVE_NCLIP
+    {x_nclip, x_nclip_nf, x_nclip_pr, x_nclip_fl}, /* 0x1B: NCLIP sf=1 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x1C */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x1D */
-#if PSXGTE_HAVE_NCS
-    {x_ncs, x_ncs_nf, x_ncs_pr, x_ncs_fl}, /* 0x1E: NCS sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x1E */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x1F */
-#if PSXGTE_HAVE_NCT
-    {x_nct, x_nct_nf, x_nct_pr, x_nct_fl}, /* 0x20: NCT sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x20 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x21 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x22 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x23 */
@@ -6316,42 +6304,34 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x25 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x26 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x27 */
-#if PSXGTE_HAVE_SQR
-    {x_sqr, x_sqr_nf, x_sqr_pr, x_sqr_fl}, /* 0x28: SQR sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_DCPL
-    {x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x29: DCPL sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_DPCT
-    {x_dpct, x_dpct_nf, x_dpct_pr, x_dpct_fl}, /* 0x2A: DPCT sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x28 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x29 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2A */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2B */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2C */
-#if PSXGTE_HAVE_AVSZ3
-    {x_avsz3, x_avsz3_nf, x_avsz3_pr, x_avsz3_fl}, /* 0x2D: AVSZ3 sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_AVSZ4
-    {x_avsz4, x_avsz4_nf, x_avsz4_pr, x_avsz4_fl}, /* 0x2E: AVSZ4 sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2D */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2E */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2F */
-#if PSXGTE_HAVE_RTPT
-    {x_rtpt, x_rtpt_nf, x_rtpt_pr, x_rtpt_fl}, /* 0x30: RTPT sf=0 lm=0 */
+#if PSXGTE_HAVE_OP
+    {x_op, x_op_nf, x_op_pr, x_op_fl}, /* 0x30: OP sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x31 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x32 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x33 */
+#if PSXGTE_HAVE_OP
+    {x_op, x_op_nf, x_op_pr, x_op_fl}, /* 0x31: OP sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_OP
+    {x_op, x_op_nf, x_op_pr, x_op_fl}, /* 0x32: OP sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_OP
+    {x_op, x_op_nf, x_op_pr, x_op_fl}, /* 0x33: OP sf=1 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x34 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x35 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x36 */
@@ -6361,114 +6341,138 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3A */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3B */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3C */
-#if PSXGTE_HAVE_GPF
-    {x_gpf, x_gpf_nf, x_gpf_pr, x_gpf_fl}, /* 0x3D: GPF sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_GPL
-    {x_gpl, x_gpl_nf, x_gpl_pr, x_gpl_fl}, /* 0x3E: GPL sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCCT
-    {x_ncct, x_ncct_nf, x_ncct_pr, x_ncct_fl}, /* 0x3F: NCCT sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_RTPS
-    {x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl}, /* 0x40: RTPS sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_RTPS
-    {x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl}, /* 0x41: RTPS sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x42 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x43 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x44 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x45 */
-#if PSXGTE_HAVE_NCLIP
-    {x_nclip, x_nclip_nf, x_nclip_pr, x_nclip_fl}, /* 0x46: NCLIP sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x47 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x48 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x49 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x4A */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x4B */
-#if PSXGTE_HAVE_OP
-    {x_op, x_op_nf, x_op_pr, x_op_fl}, /* 0x4C: OP sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x4D */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x4E */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x4F */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3D */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3E */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3F */
 #if PSXGTE_HAVE_DPCS
-    {x_dpcs, x_dpcs_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x50: DPCS sf=0 lm=1 */
+    {x_dpcs, x_dpcs_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x40: DPCS sf=0 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_DPCS
+    {x_dpcs, x_dpcs_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x41: DPCS sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_DPCS
+    {x_dpcs, x_dpcs_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x42: DPCS sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_DPCS
+    {x_dpcs, x_dpcs_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x43: DPCS sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
 #if PSXGTE_HAVE_INTPL
-    {x_intpl, x_intpl_nf, x_intpl_pr, x_intpl_fl}, /* 0x51: INTPL sf=0 lm=1 */
+    {x_intpl, x_intpl_nf, x_intpl_pr, x_intpl_fl}, /* 0x44: INTPL sf=0 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_INTPL
+    {x_intpl, x_intpl_nf, x_intpl_pr, x_intpl_fl}, /* 0x45: INTPL sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_INTPL
+    {x_intpl, x_intpl_nf, x_intpl_pr, x_intpl_fl}, /* 0x46: INTPL sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_INTPL
+    {x_intpl, x_intpl_nf, x_intpl_pr, x_intpl_fl}, /* 0x47: INTPL sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
 #if PSXGTE_HAVE_MVMVA
-    {x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl}, /* 0x52: MVMVA sf=0 lm=1 */
+    {x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl}, /* 0x48: MVMVA sf=0 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_MVMVA
+    {x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl}, /* 0x49: MVMVA sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_MVMVA
+    {x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl}, /* 0x4A: MVMVA sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_MVMVA
+    {x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl}, /* 0x4B: MVMVA sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
 #if PSXGTE_HAVE_NCDS
-    {x_ncds, x_ncds_nf, x_ncds_pr, x_ncds_fl}, /* 0x53: NCDS sf=0 lm=1 */
+    {x_ncds, x_ncds_nf, x_ncds_pr, x_ncds_fl}, /* 0x4C: NCDS sf=0 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_NCDS
+    {x_ncds, x_ncds_nf, x_ncds_pr, x_ncds_fl}, /* 0x4D: NCDS sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_NCDS
+    {x_ncds, x_ncds_nf, x_ncds_pr, x_ncds_fl}, /* 0x4E: NCDS sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_NCDS
+    {x_ncds, x_ncds_nf, x_ncds_pr, x_ncds_fl}, /* 0x4F: NCDS sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
 #if PSXGTE_HAVE_CDP
-    {x_cdp, x_cdp_nf, x_cdp_pr, x_cdp_fl}, /* 0x54: CDP sf=0 lm=1 */
+    {x_cdp, x_cdp_nf, x_cdp_pr, x_cdp_fl}, /* 0x50: CDP sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
+#if PSXGTE_HAVE_CDP
+    {x_cdp, x_cdp_nf, x_cdp_pr, x_cdp_fl}, /* 0x51: CDP sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_CDP
+    {x_cdp, x_cdp_nf, x_cdp_pr, x_cdp_fl}, /* 0x52: CDP sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_CDP
+    {x_cdp, x_cdp_nf, x_cdp_pr, x_cdp_fl}, /* 0x53: CDP sf=1 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x54 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x55 */
-#if PSXGTE_HAVE_NCDT
-    {x_ncdt, x_ncdt_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x56: NCDT sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x56 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x57 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x58 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x59 */
-#if PSXGTE_HAVE_DCPL
-    {x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x5A: DCPL sf=0 lm=1 */
+#if PSXGTE_HAVE_NCDT
+    {x_ncdt, x_ncdt_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x58: NCDT sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_NCCS
-    {x_nccs, x_nccs_nf, x_nccs_pr, x_nccs_fl}, /* 0x5B: NCCS sf=0 lm=1 */
+#if PSXGTE_HAVE_NCDT
+    {x_ncdt, x_ncdt_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x59: NCDT sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_CC
-    {x_cc, x_cc_nf, x_cc_pr, x_cc_fl}, /* 0x5C: CC sf=0 lm=1 */
+#if PSXGTE_HAVE_NCDT
+    {x_ncdt, x_ncdt_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x5A: NCDT sf=1 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
+#if PSXGTE_HAVE_NCDT
+    {x_ncdt, x_ncdt_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x5B: NCDT sf=1 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x5C */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x5D */
-#if PSXGTE_HAVE_NCS
-    {x_ncs, x_ncs_nf, x_ncs_pr, x_ncs_fl}, /* 0x5E: NCS sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x5E */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x5F */
-#if PSXGTE_HAVE_NCT
-    {x_nct, x_nct_nf, x_nct_pr, x_nct_fl}, /* 0x60: NCT sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x60 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x61 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x62 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x63 */
@@ -6476,8 +6480,8 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x65 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x66 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x67 */
-#if PSXGTE_HAVE_SQR
-    {x_sqr, x_sqr_nf, x_sqr_pr, x_sqr_fl}, /* 0x68: SQR sf=0 lm=1 */
+#if PSXGTE_HAVE_DCPL
+    {x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x68: DCPL sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
@@ -6486,163 +6490,179 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_DPCT
-    {x_dpct, x_dpct_nf, x_dpct_pr, x_dpct_fl}, /* 0x6A: DPCT sf=0 lm=1 */
+#if PSXGTE_HAVE_DCPL
+    {x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x6A: DCPL sf=1 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x6B */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x6C */
-#if PSXGTE_HAVE_AVSZ3
-    {x_avsz3, x_avsz3_nf, x_avsz3_pr, x_avsz3_fl}, /* 0x6D: AVSZ3 sf=0 lm=1 */
+#if PSXGTE_HAVE_DCPL
+    {x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x6B: DCPL sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_AVSZ4
-    {x_avsz4, x_avsz4_nf, x_avsz4_pr, x_avsz4_fl}, /* 0x6E: AVSZ4 sf=0 lm=1 */
+#if PSXGTE_HAVE_NCCS
+    {x_nccs, x_nccs_nf, x_nccs_pr, x_nccs_fl}, /* 0x6C: NCCS sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x6F */
-#if PSXGTE_HAVE_RTPT
-    {x_rtpt, x_rtpt_nf, x_rtpt_pr, x_rtpt_fl}, /* 0x70: RTPT sf=0 lm=1 */
+#if PSXGTE_HAVE_NCCS
+    {x_nccs, x_nccs_nf, x_nccs_pr, x_nccs_fl}, /* 0x6D: NCCS sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x71 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x72 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x73 */
+#if PSXGTE_HAVE_NCCS
+    {x_nccs, x_nccs_nf, x_nccs_pr, x_nccs_fl}, /* 0x6E: NCCS sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_NCCS
+    {x_nccs, x_nccs_nf, x_nccs_pr, x_nccs_fl}, /* 0x6F: NCCS sf=1 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_CC
+    {x_cc, x_cc_nf, x_cc_pr, x_cc_fl}, /* 0x70: CC sf=0 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_CC
+    {x_cc, x_cc_nf, x_cc_pr, x_cc_fl}, /* 0x71: CC sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_CC
+    {x_cc, x_cc_nf, x_cc_pr, x_cc_fl}, /* 0x72: CC sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_CC
+    {x_cc, x_cc_nf, x_cc_pr, x_cc_fl}, /* 0x73: CC sf=1 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x74 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x75 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x76 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x77 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x78 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x79 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x7A */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x7B */
+#if PSXGTE_HAVE_NCS
+    {x_ncs, x_ncs_nf, x_ncs_pr, x_ncs_fl}, /* 0x78: NCS sf=0 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_NCS
+    {x_ncs, x_ncs_nf, x_ncs_pr, x_ncs_fl}, /* 0x79: NCS sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_NCS
+    {x_ncs, x_ncs_nf, x_ncs_pr, x_ncs_fl}, /* 0x7A: NCS sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_NCS
+    {x_ncs, x_ncs_nf, x_ncs_pr, x_ncs_fl}, /* 0x7B: NCS sf=1 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x7C */
-#if PSXGTE_HAVE_GPF
-    {x_gpf, x_gpf_nf, x_gpf_pr, x_gpf_fl}, /* 0x7D: GPF sf=0 lm=1 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x7D */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x7E */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x7F */
+#if PSXGTE_HAVE_NCT
+    {x_nct, x_nct_nf, x_nct_pr, x_nct_fl}, /* 0x80: NCT sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_GPL
-    {x_gpl, x_gpl_nf, x_gpl_pr, x_gpl_fl}, /* 0x7E: GPL sf=0 lm=1 */
+#if PSXGTE_HAVE_NCT
+    {x_nct, x_nct_nf, x_nct_pr, x_nct_fl}, /* 0x81: NCT sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_NCCT
-    {x_ncct, x_ncct_nf, x_ncct_pr, x_ncct_fl}, /* 0x7F: NCCT sf=0 lm=1 */
+#if PSXGTE_HAVE_NCT
+    {x_nct, x_nct_nf, x_nct_pr, x_nct_fl}, /* 0x82: NCT sf=1 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_RTPS
-    {x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl}, /* 0x80: RTPS sf=1 lm=0 */
+#if PSXGTE_HAVE_NCT
+    {x_nct, x_nct_nf, x_nct_pr, x_nct_fl}, /* 0x83: NCT sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_RTPS
-    {x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl}, /* 0x81: RTPS sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x82 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x83 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x84 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x85 */
-#if PSXGTE_HAVE_NCLIP
-    {x_nclip, x_nclip_nf, x_nclip_pr, x_nclip_fl}, /* 0x86: NCLIP sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x86 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x87 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x88 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x89 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8A */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8B */
-#if PSXGTE_HAVE_OP
-    {x_op, x_op_nf, x_op_pr, x_op_fl}, /* 0x8C: OP sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8C */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8D */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8E */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8F */
-#if PSXGTE_HAVE_DPCS
-    {x_dpcs, x_dpcs_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x90: DPCS sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_INTPL
-    {x_intpl, x_intpl_nf, x_intpl_pr, x_intpl_fl}, /* 0x91: INTPL sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_MVMVA
-    {x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl}, /* 0x92: MVMVA sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCDS
-    {x_ncds, x_ncds_nf, x_ncds_pr, x_ncds_fl}, /* 0x93: NCDS sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_CDP
-    {x_cdp, x_cdp_nf, x_cdp_pr, x_cdp_fl}, /* 0x94: CDP sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x90 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x91 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x92 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x93 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x94 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x95 */
-#if PSXGTE_HAVE_NCDT
-    {x_ncdt, x_ncdt_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x96: NCDT sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x96 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x97 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x98 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x99 */
-#if PSXGTE_HAVE_DCPL
-    {x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x9A: DCPL sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCCS
-    {x_nccs, x_nccs_nf, x_nccs_pr, x_nccs_fl}, /* 0x9B: NCCS sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_CC
-    {x_cc, x_cc_nf, x_cc_pr, x_cc_fl}, /* 0x9C: CC sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9A */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9B */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9C */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9D */
-#if PSXGTE_HAVE_NCS
-    {x_ncs, x_ncs_nf, x_ncs_pr, x_ncs_fl}, /* 0x9E: NCS sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9E */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9F */
-#if PSXGTE_HAVE_NCT
-    {x_nct, x_nct_nf, x_nct_pr, x_nct_fl}, /* 0xA0: NCT sf=1 lm=0 */
+#if PSXGTE_HAVE_SQR
+    {x_sqr, x_sqr_nf, x_sqr_pr, x_sqr_fl}, /* 0xA0: SQR sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA1 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA2 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA3 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA4 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA5 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA6 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xA7 */
 #if PSXGTE_HAVE_SQR
-    {x_sqr, x_sqr_nf, x_sqr_pr, x_sqr_fl}, /* 0xA8: SQR sf=1 lm=0 */
+    {x_sqr, x_sqr_nf, x_sqr_pr, x_sqr_fl}, /* 0xA1: SQR sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_SQR
+    {x_sqr, x_sqr_nf, x_sqr_pr, x_sqr_fl}, /* 0xA2: SQR sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_SQR
+    {x_sqr, x_sqr_nf, x_sqr_pr, x_sqr_fl}, /* 0xA3: SQR sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
 #if PSXGTE_HAVE_DCPL
-    {x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl}, /* 0xA9: DCPL sf=1 lm=0 */
+    {x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl}, /* 0xA4: DCPL sf=0 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_DCPL
+    {x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl}, /* 0xA5: DCPL sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_DCPL
+    {x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl}, /* 0xA6: DCPL sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_DCPL
+    {x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl}, /* 0xA7: DCPL sf=1 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_DPCT
+    {x_dpct, x_dpct_nf, x_dpct_pr, x_dpct_fl}, /* 0xA8: DPCT sf=0 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_DPCT
+    {x_dpct, x_dpct_nf, x_dpct_pr, x_dpct_fl}, /* 0xA9: DPCT sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
@@ -6651,144 +6671,112 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xAB */
+#if PSXGTE_HAVE_DPCT
+    {x_dpct, x_dpct_nf, x_dpct_pr, x_dpct_fl}, /* 0xAB: DPCT sf=1 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xAC */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xAD */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xAE */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xAF */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB0 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB1 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB2 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB3 */
 #if PSXGTE_HAVE_AVSZ3
-    {x_avsz3, x_avsz3_nf, x_avsz3_pr, x_avsz3_fl}, /* 0xAD: AVSZ3 sf=1 lm=0 */
+    {x_avsz3, x_avsz3_nf, x_avsz3_pr, x_avsz3_fl}, /* 0xB4: AVSZ3 sf=0 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_AVSZ3
+    {x_avsz3, x_avsz3_nf, x_avsz3_pr, x_avsz3_fl}, /* 0xB5: AVSZ3 sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_AVSZ3
+    {x_avsz3, x_avsz3_nf, x_avsz3_pr, x_avsz3_fl}, /* 0xB6: AVSZ3 sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_AVSZ3
+    {x_avsz3, x_avsz3_nf, x_avsz3_pr, x_avsz3_fl}, /* 0xB7: AVSZ3 sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
 #if PSXGTE_HAVE_AVSZ4
-    {x_avsz4, x_avsz4_nf, x_avsz4_pr, x_avsz4_fl}, /* 0xAE: AVSZ4 sf=1 lm=0 */
+    {x_avsz4, x_avsz4_nf, x_avsz4_pr, x_avsz4_fl}, /* 0xB8: AVSZ4 sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xAF */
-#if PSXGTE_HAVE_RTPT
-    {x_rtpt, x_rtpt_nf, x_rtpt_pr, x_rtpt_fl}, /* 0xB0: RTPT sf=1 lm=0 */
+#if PSXGTE_HAVE_AVSZ4
+    {x_avsz4, x_avsz4_nf, x_avsz4_pr, x_avsz4_fl}, /* 0xB9: AVSZ4 sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB1 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB2 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB3 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB4 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB5 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB6 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB7 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB8 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB9 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xBA */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xBB */
+#if PSXGTE_HAVE_AVSZ4
+    {x_avsz4, x_avsz4_nf, x_avsz4_pr, x_avsz4_fl}, /* 0xBA: AVSZ4 sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_AVSZ4
+    {x_avsz4, x_avsz4_nf, x_avsz4_pr, x_avsz4_fl}, /* 0xBB: AVSZ4 sf=1 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xBC */
-#if PSXGTE_HAVE_GPF
-    {x_gpf, x_gpf_nf, x_gpf_pr, x_gpf_fl}, /* 0xBD: GPF sf=1 lm=0 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xBD */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xBE */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xBF */
+#if PSXGTE_HAVE_RTPT
+    {x_rtpt, x_rtpt_nf, x_rtpt_pr, x_rtpt_fl}, /* 0xC0: RTPT sf=0 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_GPL
-    {x_gpl, x_gpl_nf, x_gpl_pr, x_gpl_fl}, /* 0xBE: GPL sf=1 lm=0 */
+#if PSXGTE_HAVE_RTPT
+    {x_rtpt, x_rtpt_nf, x_rtpt_pr, x_rtpt_fl}, /* 0xC1: RTPT sf=0 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_NCCT
-    {x_ncct, x_ncct_nf, x_ncct_pr, x_ncct_fl}, /* 0xBF: NCCT sf=1 lm=0 */
+#if PSXGTE_HAVE_RTPT
+    {x_rtpt, x_rtpt_nf, x_rtpt_pr, x_rtpt_fl}, /* 0xC2: RTPT sf=1 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_RTPS
-    {x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl}, /* 0xC0: RTPS sf=1 lm=1 */
+#if PSXGTE_HAVE_RTPT
+    {x_rtpt, x_rtpt_nf, x_rtpt_pr, x_rtpt_fl}, /* 0xC3: RTPT sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
-#if PSXGTE_HAVE_RTPS
-    {x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl}, /* 0xC1: RTPS sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC2 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC3 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC4 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC5 */
-#if PSXGTE_HAVE_NCLIP
-    {x_nclip, x_nclip_nf, x_nclip_pr, x_nclip_fl}, /* 0xC6: NCLIP sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC6 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC7 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC8 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC9 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCA */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCB */
-#if PSXGTE_HAVE_OP
-    {x_op, x_op_nf, x_op_pr, x_op_fl}, /* 0xCC: OP sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCC */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCD */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCE */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCF */
-#if PSXGTE_HAVE_DPCS
-    {x_dpcs, x_dpcs_nf, x_dpcs_pr, x_dpcs_fl}, /* 0xD0: DPCS sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_INTPL
-    {x_intpl, x_intpl_nf, x_intpl_pr, x_intpl_fl}, /* 0xD1: INTPL sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_MVMVA
-    {x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl}, /* 0xD2: MVMVA sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCDS
-    {x_ncds, x_ncds_nf, x_ncds_pr, x_ncds_fl}, /* 0xD3: NCDS sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_CDP
-    {x_cdp, x_cdp_nf, x_cdp_pr, x_cdp_fl}, /* 0xD4: CDP sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD0 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD1 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD2 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD3 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD4 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD5 */
-#if PSXGTE_HAVE_NCDT
-    {x_ncdt, x_ncdt_nf, x_ncdt_pr, x_ncdt_fl}, /* 0xD6: NCDT sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD6 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD7 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD8 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD9 */
-#if PSXGTE_HAVE_DCPL
-    {x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl}, /* 0xDA: DCPL sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCCS
-    {x_nccs, x_nccs_nf, x_nccs_pr, x_nccs_fl}, /* 0xDB: NCCS sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_CC
-    {x_cc, x_cc_nf, x_cc_pr, x_cc_fl}, /* 0xDC: CC sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDA */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDB */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDC */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDD */
-#if PSXGTE_HAVE_NCS
-    {x_ncs, x_ncs_nf, x_ncs_pr, x_ncs_fl}, /* 0xDE: NCS sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDE */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDF */
-#if PSXGTE_HAVE_NCT
-    {x_nct, x_nct_nf, x_nct_pr, x_nct_fl}, /* 0xE0: NCT sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE0 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE1 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE2 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE3 */
@@ -6796,58 +6784,70 @@ PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE5 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE6 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE7 */
-#if PSXGTE_HAVE_SQR
-    {x_sqr, x_sqr_nf, x_sqr_pr, x_sqr_fl}, /* 0xE8: SQR sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_DCPL
-    {x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl}, /* 0xE9: DCPL sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_DPCT
-    {x_dpct, x_dpct_nf, x_dpct_pr, x_dpct_fl}, /* 0xEA: DPCT sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE8 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE9 */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xEA */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xEB */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xEC */
-#if PSXGTE_HAVE_AVSZ3
-    {x_avsz3, x_avsz3_nf, x_avsz3_pr, x_avsz3_fl}, /* 0xED: AVSZ3 sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_AVSZ4
-    {x_avsz4, x_avsz4_nf, x_avsz4_pr, x_avsz4_fl}, /* 0xEE: AVSZ4 sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xED */
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xEE */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xEF */
-#if PSXGTE_HAVE_RTPT
-    {x_rtpt, x_rtpt_nf, x_rtpt_pr, x_rtpt_fl}, /* 0xF0: RTPT sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
+    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF0 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF1 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF2 */
     {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF3 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF4 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF5 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF6 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF7 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF8 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF9 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xFA */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xFB */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xFC */
 #if PSXGTE_HAVE_GPF
-    {x_gpf, x_gpf_nf, x_gpf_pr, x_gpf_fl}, /* 0xFD: GPF sf=1 lm=1 */
+    {x_gpf, x_gpf_nf, x_gpf_pr, x_gpf_fl}, /* 0xF4: GPF sf=0 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_GPF
+    {x_gpf, x_gpf_nf, x_gpf_pr, x_gpf_fl}, /* 0xF5: GPF sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_GPF
+    {x_gpf, x_gpf_nf, x_gpf_pr, x_gpf_fl}, /* 0xF6: GPF sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_GPF
+    {x_gpf, x_gpf_nf, x_gpf_pr, x_gpf_fl}, /* 0xF7: GPF sf=1 lm=1 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
 #if PSXGTE_HAVE_GPL
-    {x_gpl, x_gpl_nf, x_gpl_pr, x_gpl_fl}, /* 0xFE: GPL sf=1 lm=1 */
+    {x_gpl, x_gpl_nf, x_gpl_pr, x_gpl_fl}, /* 0xF8: GPL sf=0 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_GPL
+    {x_gpl, x_gpl_nf, x_gpl_pr, x_gpl_fl}, /* 0xF9: GPL sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_GPL
+    {x_gpl, x_gpl_nf, x_gpl_pr, x_gpl_fl}, /* 0xFA: GPL sf=1 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_GPL
+    {x_gpl, x_gpl_nf, x_gpl_pr, x_gpl_fl}, /* 0xFB: GPL sf=1 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_NCCT
+    {x_ncct, x_ncct_nf, x_ncct_pr, x_ncct_fl}, /* 0xFC: NCCT sf=0 lm=0 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_NCCT
+    {x_ncct, x_ncct_nf, x_ncct_pr, x_ncct_fl}, /* 0xFD: NCCT sf=0 lm=1 */
+#else
+    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+#endif
+#if PSXGTE_HAVE_NCCT
+    {x_ncct, x_ncct_nf, x_ncct_pr, x_ncct_fl}, /* 0xFE: NCCT sf=1 lm=0 */
 #else
     {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
 #endif
@@ -6868,93 +6868,81 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
 #if PSXGTE_HAVE_RTPS
-    {d_rtps_s00, d_rtps_s00_nf, d_rtps_pr, d_rtps_fl}, /* 0x01: RTPS sf=0 lm=0 */
+    {d_rtps_s01, d_rtps_s01_nf, d_rtps_pr, d_rtps_fl}, /* 0x01: RTPS sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x02 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x03 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x04 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x05 */
-#if PSXGTE_HAVE_NCLIP
-    {d_nclip_s00, d_nclip_s00_nf, d_nclip_pr, d_nclip_fl}, /* 0x06: NCLIP sf=0 lm=0 */
+#if PSXGTE_HAVE_RTPS
+    {d_rtps_s10, d_rtps_s10_nf, d_rtps_pr, d_rtps_fl}, /* 0x02: RTPS sf=1 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x07 */
+#if PSXGTE_HAVE_RTPS
+    {d_rtps_s11, d_rtps_s11_nf, d_rtps_pr, d_rtps_fl}, /* 0x03: RTPS sf=1 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_RTPS
+    {d_rtps_s00, d_rtps_s00_nf, d_rtps_pr, d_rtps_fl}, /* 0x04: RTPS sf=0 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_RTPS
+    {d_rtps_s01, d_rtps_s01_nf, d_rtps_pr, d_rtps_fl}, /* 0x05: RTPS sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_RTPS
+    {d_rtps_s10, d_rtps_s10_nf, d_rtps_pr, d_rtps_fl}, /* 0x06: RTPS sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_RTPS
+    {d_rtps_s11, d_rtps_s11_nf, d_rtps_pr, d_rtps_fl}, /* 0x07: RTPS sf=1 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x08 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x09 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x0A */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x0B */
-#if PSXGTE_HAVE_OP
-    {d_op_s00, d_op_s00_nf, d_op_pr, d_op_fl}, /* 0x0C: OP sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x0C */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x0D */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x0E */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x0F */
-#if PSXGTE_HAVE_DPCS
-    {d_dpcs_s00, d_dpcs_s00_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x10: DPCS sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_INTPL
-    {d_intpl_s00, d_intpl_s00_nf, d_intpl_pr, d_intpl_fl}, /* 0x11: INTPL sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_MVMVA
-    {d_mvmva, d_mvmva_nf, d_mvmva_pr, d_mvmva_fl}, /* 0x12: MVMVA sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_NCDS
-    {d_ncds_s00, d_ncds_s00_nf, d_ncds_pr, d_ncds_fl}, /* 0x13: NCDS sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_CDP
-    {d_cdp_s00, d_cdp_s00_nf, d_cdp_pr, d_cdp_fl}, /* 0x14: CDP sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x10 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x11 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x12 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x13 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x14 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x15 */
-#if PSXGTE_HAVE_NCDT
-    {d_ncdt_s00, d_ncdt_s00_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x16: NCDT sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x16 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x17 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x18 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x19 */
-#if PSXGTE_HAVE_DCPL
-    {d_dcpl_s00, d_dcpl_s00_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x1A: DCPL sf=0 lm=0 */
+#if PSXGTE_HAVE_NCLIP
+    {d_nclip_s00, d_nclip_s00_nf, d_nclip_pr, d_nclip_fl}, /* 0x18: NCLIP sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_NCCS
-    {d_nccs_s00, d_nccs_s00_nf, d_nccs_pr, d_nccs_fl}, /* 0x1B: NCCS sf=0 lm=0 */
+#if PSXGTE_HAVE_NCLIP
+    {d_nclip_s01, d_nclip_s01_nf, d_nclip_pr, d_nclip_fl}, /* 0x19: NCLIP sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_CC
-    {d_cc_s00, d_cc_s00_nf, d_cc_pr, d_cc_fl}, /* 0x1C: CC sf=0 lm=0 */
+#if PSXGTE_HAVE_NCLIP
+    {d_nclip_s10, d_nclip_s10_nf, d_nclip_pr, d_nclip_fl}, /* 0x1A: NCLIP sf=1 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
+#if PSXGTE_HAVE_NCLIP
+    {d_nclip_s11, d_nclip_s11_nf, d_nclip_pr, d_nclip_fl}, /* 0x1B: NCLIP sf=1 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x1C */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x1D */
-#if PSXGTE_HAVE_NCS
-    {d_ncs_s00, d_ncs_s00_nf, d_ncs_pr, d_ncs_fl}, /* 0x1E: NCS sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x1E */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x1F */
-#if PSXGTE_HAVE_NCT
-    {d_nct_s00, d_nct_s00_nf, d_nct_pr, d_nct_fl}, /* 0x20: NCT sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x20 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x21 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x22 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x23 */
@@ -6962,42 +6950,34 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x25 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x26 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x27 */
-#if PSXGTE_HAVE_SQR
-    {d_sqr_s00, d_sqr_s00_nf, d_sqr_pr, d_sqr_fl}, /* 0x28: SQR sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_DCPL
-    {d_dcpl_s00, d_dcpl_s00_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x29: DCPL sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_DPCT
-    {d_dpct_s00, d_dpct_s00_nf, d_dpct_pr, d_dpct_fl}, /* 0x2A: DPCT sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x28 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x29 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x2A */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x2B */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x2C */
-#if PSXGTE_HAVE_AVSZ3
-    {d_avsz3_s00, d_avsz3_s00_nf, d_avsz3_pr, d_avsz3_fl}, /* 0x2D: AVSZ3 sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_AVSZ4
-    {d_avsz4_s00, d_avsz4_s00_nf, d_avsz4_pr, d_avsz4_fl}, /* 0x2E: AVSZ4 sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x2D */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x2E */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x2F */
-#if PSXGTE_HAVE_RTPT
-    {d_rtpt_s00, d_rtpt_s00_nf, d_rtpt_pr, d_rtpt_fl}, /* 0x30: RTPT sf=0 lm=0 */
+#if PSXGTE_HAVE_OP
+    {d_op_s00, d_op_s00_nf, d_op_pr, d_op_fl}, /* 0x30: OP sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x31 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x32 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x33 */
+#if PSXGTE_HAVE_OP
+    {d_op_s01, d_op_s01_nf, d_op_pr, d_op_fl}, /* 0x31: OP sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_OP
+    {d_op_s10, d_op_s10_nf, d_op_pr, d_op_fl}, /* 0x32: OP sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_OP
+    {d_op_s11, d_op_s11_nf, d_op_pr, d_op_fl}, /* 0x33: OP sf=1 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x34 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x35 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x36 */
@@ -7007,114 +6987,138 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x3A */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x3B */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x3C */
-#if PSXGTE_HAVE_GPF
-    {d_gpf_s00, d_gpf_s00_nf, d_gpf_pr, d_gpf_fl}, /* 0x3D: GPF sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_GPL
-    {d_gpl_s00, d_gpl_s00_nf, d_gpl_pr, d_gpl_fl}, /* 0x3E: GPL sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_NCCT
-    {d_ncct_s00, d_ncct_s00_nf, d_ncct_pr, d_ncct_fl}, /* 0x3F: NCCT sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_RTPS
-    {d_rtps_s01, d_rtps_s01_nf, d_rtps_pr, d_rtps_fl}, /* 0x40: RTPS sf=0 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_RTPS
-    {d_rtps_s01, d_rtps_s01_nf, d_rtps_pr, d_rtps_fl}, /* 0x41: RTPS sf=0 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x42 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x43 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x44 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x45 */
-#if PSXGTE_HAVE_NCLIP
-    {d_nclip_s01, d_nclip_s01_nf, d_nclip_pr, d_nclip_fl}, /* 0x46: NCLIP sf=0 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x47 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x48 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x49 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x4A */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x4B */
-#if PSXGTE_HAVE_OP
-    {d_op_s01, d_op_s01_nf, d_op_pr, d_op_fl}, /* 0x4C: OP sf=0 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x4D */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x4E */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x4F */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x3D */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x3E */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x3F */
 #if PSXGTE_HAVE_DPCS
-    {d_dpcs_s01, d_dpcs_s01_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x50: DPCS sf=0 lm=1 */
+    {d_dpcs_s00, d_dpcs_s00_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x40: DPCS sf=0 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_DPCS
+    {d_dpcs_s01, d_dpcs_s01_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x41: DPCS sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_DPCS
+    {d_dpcs_s10, d_dpcs_s10_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x42: DPCS sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_DPCS
+    {d_dpcs_s11, d_dpcs_s11_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x43: DPCS sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
 #if PSXGTE_HAVE_INTPL
-    {d_intpl_s01, d_intpl_s01_nf, d_intpl_pr, d_intpl_fl}, /* 0x51: INTPL sf=0 lm=1 */
+    {d_intpl_s00, d_intpl_s00_nf, d_intpl_pr, d_intpl_fl}, /* 0x44: INTPL sf=0 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_INTPL
+    {d_intpl_s01, d_intpl_s01_nf, d_intpl_pr, d_intpl_fl}, /* 0x45: INTPL sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_INTPL
+    {d_intpl_s10, d_intpl_s10_nf, d_intpl_pr, d_intpl_fl}, /* 0x46: INTPL sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_INTPL
+    {d_intpl_s11, d_intpl_s11_nf, d_intpl_pr, d_intpl_fl}, /* 0x47: INTPL sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
 #if PSXGTE_HAVE_MVMVA
-    {d_mvmva, d_mvmva_nf, d_mvmva_pr, d_mvmva_fl}, /* 0x52: MVMVA sf=0 lm=1 */
+    {d_mvmva, d_mvmva_nf, d_mvmva_pr, d_mvmva_fl}, /* 0x48: MVMVA sf=0 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_MVMVA
+    {d_mvmva, d_mvmva_nf, d_mvmva_pr, d_mvmva_fl}, /* 0x49: MVMVA sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_MVMVA
+    {d_mvmva, d_mvmva_nf, d_mvmva_pr, d_mvmva_fl}, /* 0x4A: MVMVA sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_MVMVA
+    {d_mvmva, d_mvmva_nf, d_mvmva_pr, d_mvmva_fl}, /* 0x4B: MVMVA sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
 #if PSXGTE_HAVE_NCDS
-    {d_ncds_s01, d_ncds_s01_nf, d_ncds_pr, d_ncds_fl}, /* 0x53: NCDS sf=0 lm=1 */
+    {d_ncds_s00, d_ncds_s00_nf, d_ncds_pr, d_ncds_fl}, /* 0x4C: NCDS sf=0 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_NCDS
+    {d_ncds_s01, d_ncds_s01_nf, d_ncds_pr, d_ncds_fl}, /* 0x4D: NCDS sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_NCDS
+    {d_ncds_s10, d_ncds_s10_nf, d_ncds_pr, d_ncds_fl}, /* 0x4E: NCDS sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_NCDS
+    {d_ncds_s11, d_ncds_s11_nf, d_ncds_pr, d_ncds_fl}, /* 0x4F: NCDS sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
 #if PSXGTE_HAVE_CDP
-    {d_cdp_s01, d_cdp_s01_nf, d_cdp_pr, d_cdp_fl}, /* 0x54: CDP sf=0 lm=1 */
+    {d_cdp_s00, d_cdp_s00_nf, d_cdp_pr, d_cdp_fl}, /* 0x50: CDP sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
+#if PSXGTE_HAVE_CDP
+    {d_cdp_s01, d_cdp_s01_nf, d_cdp_pr, d_cdp_fl}, /* 0x51: CDP sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_CDP
+    {d_cdp_s10, d_cdp_s10_nf, d_cdp_pr, d_cdp_fl}, /* 0x52: CDP sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_CDP
+    {d_cdp_s11, d_cdp_s11_nf, d_cdp_pr, d_cdp_fl}, /* 0x53: CDP sf=1 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x54 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x55 */
-#if PSXGTE_HAVE_NCDT
-    {d_ncdt_s01, d_ncdt_s01_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x56: NCDT sf=0 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x56 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x57 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x58 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x59 */
-#if PSXGTE_HAVE_DCPL
-    {d_dcpl_s01, d_dcpl_s01_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x5A: DCPL sf=0 lm=1 */
+#if PSXGTE_HAVE_NCDT
+    {d_ncdt_s00, d_ncdt_s00_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x58: NCDT sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_NCCS
-    {d_nccs_s01, d_nccs_s01_nf, d_nccs_pr, d_nccs_fl}, /* 0x5B: NCCS sf=0 lm=1 */
+#if PSXGTE_HAVE_NCDT
+    {d_ncdt_s01, d_ncdt_s01_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x59: NCDT sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_CC
-    {d_cc_s01, d_cc_s01_nf, d_cc_pr, d_cc_fl}, /* 0x5C: CC sf=0 lm=1 */
+#if PSXGTE_HAVE_NCDT
+    {d_ncdt_s10, d_ncdt_s10_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x5A: NCDT sf=1 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
+#if PSXGTE_HAVE_NCDT
+    {d_ncdt_s11, d_ncdt_s11_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x5B: NCDT sf=1 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x5C */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x5D */
-#if PSXGTE_HAVE_NCS
-    {d_ncs_s01, d_ncs_s01_nf, d_ncs_pr, d_ncs_fl}, /* 0x5E: NCS sf=0 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x5E */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x5F */
-#if PSXGTE_HAVE_NCT
-    {d_nct_s01, d_nct_s01_nf, d_nct_pr, d_nct_fl}, /* 0x60: NCT sf=0 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x60 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x61 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x62 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x63 */
@@ -7122,8 +7126,8 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x65 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x66 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x67 */
-#if PSXGTE_HAVE_SQR
-    {d_sqr_s01, d_sqr_s01_nf, d_sqr_pr, d_sqr_fl}, /* 0x68: SQR sf=0 lm=1 */
+#if PSXGTE_HAVE_DCPL
+    {d_dcpl_s00, d_dcpl_s00_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x68: DCPL sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
@@ -7132,163 +7136,179 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_DPCT
-    {d_dpct_s01, d_dpct_s01_nf, d_dpct_pr, d_dpct_fl}, /* 0x6A: DPCT sf=0 lm=1 */
+#if PSXGTE_HAVE_DCPL
+    {d_dcpl_s10, d_dcpl_s10_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x6A: DCPL sf=1 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x6B */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x6C */
-#if PSXGTE_HAVE_AVSZ3
-    {d_avsz3_s01, d_avsz3_s01_nf, d_avsz3_pr, d_avsz3_fl}, /* 0x6D: AVSZ3 sf=0 lm=1 */
+#if PSXGTE_HAVE_DCPL
+    {d_dcpl_s11, d_dcpl_s11_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x6B: DCPL sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_AVSZ4
-    {d_avsz4_s01, d_avsz4_s01_nf, d_avsz4_pr, d_avsz4_fl}, /* 0x6E: AVSZ4 sf=0 lm=1 */
+#if PSXGTE_HAVE_NCCS
+    {d_nccs_s00, d_nccs_s00_nf, d_nccs_pr, d_nccs_fl}, /* 0x6C: NCCS sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x6F */
-#if PSXGTE_HAVE_RTPT
-    {d_rtpt_s01, d_rtpt_s01_nf, d_rtpt_pr, d_rtpt_fl}, /* 0x70: RTPT sf=0 lm=1 */
+#if PSXGTE_HAVE_NCCS
+    {d_nccs_s01, d_nccs_s01_nf, d_nccs_pr, d_nccs_fl}, /* 0x6D: NCCS sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x71 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x72 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x73 */
+#if PSXGTE_HAVE_NCCS
+    {d_nccs_s10, d_nccs_s10_nf, d_nccs_pr, d_nccs_fl}, /* 0x6E: NCCS sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_NCCS
+    {d_nccs_s11, d_nccs_s11_nf, d_nccs_pr, d_nccs_fl}, /* 0x6F: NCCS sf=1 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_CC
+    {d_cc_s00, d_cc_s00_nf, d_cc_pr, d_cc_fl}, /* 0x70: CC sf=0 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_CC
+    {d_cc_s01, d_cc_s01_nf, d_cc_pr, d_cc_fl}, /* 0x71: CC sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_CC
+    {d_cc_s10, d_cc_s10_nf, d_cc_pr, d_cc_fl}, /* 0x72: CC sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_CC
+    {d_cc_s11, d_cc_s11_nf, d_cc_pr, d_cc_fl}, /* 0x73: CC sf=1 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x74 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x75 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x76 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x77 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x78 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x79 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x7A */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x7B */
+#if PSXGTE_HAVE_NCS
+    {d_ncs_s00, d_ncs_s00_nf, d_ncs_pr, d_ncs_fl}, /* 0x78: NCS sf=0 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_NCS
+    {d_ncs_s01, d_ncs_s01_nf, d_ncs_pr, d_ncs_fl}, /* 0x79: NCS sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_NCS
+    {d_ncs_s10, d_ncs_s10_nf, d_ncs_pr, d_ncs_fl}, /* 0x7A: NCS sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_NCS
+    {d_ncs_s11, d_ncs_s11_nf, d_ncs_pr, d_ncs_fl}, /* 0x7B: NCS sf=1 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x7C */
-#if PSXGTE_HAVE_GPF
-    {d_gpf_s01, d_gpf_s01_nf, d_gpf_pr, d_gpf_fl}, /* 0x7D: GPF sf=0 lm=1 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x7D */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x7E */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x7F */
+#if PSXGTE_HAVE_NCT
+    {d_nct_s00, d_nct_s00_nf, d_nct_pr, d_nct_fl}, /* 0x80: NCT sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_GPL
-    {d_gpl_s01, d_gpl_s01_nf, d_gpl_pr, d_gpl_fl}, /* 0x7E: GPL sf=0 lm=1 */
+#if PSXGTE_HAVE_NCT
+    {d_nct_s01, d_nct_s01_nf, d_nct_pr, d_nct_fl}, /* 0x81: NCT sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_NCCT
-    {d_ncct_s01, d_ncct_s01_nf, d_ncct_pr, d_ncct_fl}, /* 0x7F: NCCT sf=0 lm=1 */
+#if PSXGTE_HAVE_NCT
+    {d_nct_s10, d_nct_s10_nf, d_nct_pr, d_nct_fl}, /* 0x82: NCT sf=1 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_RTPS
-    {d_rtps_s10, d_rtps_s10_nf, d_rtps_pr, d_rtps_fl}, /* 0x80: RTPS sf=1 lm=0 */
+#if PSXGTE_HAVE_NCT
+    {d_nct_s11, d_nct_s11_nf, d_nct_pr, d_nct_fl}, /* 0x83: NCT sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_RTPS
-    {d_rtps_s10, d_rtps_s10_nf, d_rtps_pr, d_rtps_fl}, /* 0x81: RTPS sf=1 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x82 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x83 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x84 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x85 */
-#if PSXGTE_HAVE_NCLIP
-    {d_nclip_s10, d_nclip_s10_nf, d_nclip_pr, d_nclip_fl}, /* 0x86: NCLIP sf=1 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x86 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x87 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x88 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x89 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x8A */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x8B */
-#if PSXGTE_HAVE_OP
-    {d_op_s10, d_op_s10_nf, d_op_pr, d_op_fl}, /* 0x8C: OP sf=1 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x8C */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x8D */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x8E */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x8F */
-#if PSXGTE_HAVE_DPCS
-    {d_dpcs_s10, d_dpcs_s10_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x90: DPCS sf=1 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_INTPL
-    {d_intpl_s10, d_intpl_s10_nf, d_intpl_pr, d_intpl_fl}, /* 0x91: INTPL sf=1 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_MVMVA
-    {d_mvmva, d_mvmva_nf, d_mvmva_pr, d_mvmva_fl}, /* 0x92: MVMVA sf=1 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_NCDS
-    {d_ncds_s10, d_ncds_s10_nf, d_ncds_pr, d_ncds_fl}, /* 0x93: NCDS sf=1 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_CDP
-    {d_cdp_s10, d_cdp_s10_nf, d_cdp_pr, d_cdp_fl}, /* 0x94: CDP sf=1 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x90 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x91 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x92 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x93 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x94 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x95 */
-#if PSXGTE_HAVE_NCDT
-    {d_ncdt_s10, d_ncdt_s10_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x96: NCDT sf=1 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x96 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x97 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x98 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x99 */
-#if PSXGTE_HAVE_DCPL
-    {d_dcpl_s10, d_dcpl_s10_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x9A: DCPL sf=1 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_NCCS
-    {d_nccs_s10, d_nccs_s10_nf, d_nccs_pr, d_nccs_fl}, /* 0x9B: NCCS sf=1 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_CC
-    {d_cc_s10, d_cc_s10_nf, d_cc_pr, d_cc_fl}, /* 0x9C: CC sf=1 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x9A */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x9B */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x9C */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x9D */
-#if PSXGTE_HAVE_NCS
-    {d_ncs_s10, d_ncs_s10_nf, d_ncs_pr, d_ncs_fl}, /* 0x9E: NCS sf=1 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x9E */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x9F */
-#if PSXGTE_HAVE_NCT
-    {d_nct_s10, d_nct_s10_nf, d_nct_pr, d_nct_fl}, /* 0xA0: NCT sf=1 lm=0 */
+#if PSXGTE_HAVE_SQR
+    {d_sqr_s00, d_sqr_s00_nf, d_sqr_pr, d_sqr_fl}, /* 0xA0: SQR sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA1 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA2 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA3 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA4 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA5 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA6 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA7 */
 #if PSXGTE_HAVE_SQR
-    {d_sqr_s10, d_sqr_s10_nf, d_sqr_pr, d_sqr_fl}, /* 0xA8: SQR sf=1 lm=0 */
+    {d_sqr_s01, d_sqr_s01_nf, d_sqr_pr, d_sqr_fl}, /* 0xA1: SQR sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_SQR
+    {d_sqr_s10, d_sqr_s10_nf, d_sqr_pr, d_sqr_fl}, /* 0xA2: SQR sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_SQR
+    {d_sqr_s11, d_sqr_s11_nf, d_sqr_pr, d_sqr_fl}, /* 0xA3: SQR sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
 #if PSXGTE_HAVE_DCPL
-    {d_dcpl_s10, d_dcpl_s10_nf, d_dcpl_pr, d_dcpl_fl}, /* 0xA9: DCPL sf=1 lm=0 */
+    {d_dcpl_s00, d_dcpl_s00_nf, d_dcpl_pr, d_dcpl_fl}, /* 0xA4: DCPL sf=0 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_DCPL
+    {d_dcpl_s01, d_dcpl_s01_nf, d_dcpl_pr, d_dcpl_fl}, /* 0xA5: DCPL sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_DCPL
+    {d_dcpl_s10, d_dcpl_s10_nf, d_dcpl_pr, d_dcpl_fl}, /* 0xA6: DCPL sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_DCPL
+    {d_dcpl_s11, d_dcpl_s11_nf, d_dcpl_pr, d_dcpl_fl}, /* 0xA7: DCPL sf=1 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_DPCT
+    {d_dpct_s00, d_dpct_s00_nf, d_dpct_pr, d_dpct_fl}, /* 0xA8: DPCT sf=0 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_DPCT
+    {d_dpct_s01, d_dpct_s01_nf, d_dpct_pr, d_dpct_fl}, /* 0xA9: DPCT sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
@@ -7297,144 +7317,112 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xAB */
+#if PSXGTE_HAVE_DPCT
+    {d_dpct_s11, d_dpct_s11_nf, d_dpct_pr, d_dpct_fl}, /* 0xAB: DPCT sf=1 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xAC */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xAD */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xAE */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xAF */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB0 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB1 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB2 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB3 */
 #if PSXGTE_HAVE_AVSZ3
-    {d_avsz3_s10, d_avsz3_s10_nf, d_avsz3_pr, d_avsz3_fl}, /* 0xAD: AVSZ3 sf=1 lm=0 */
+    {d_avsz3_s00, d_avsz3_s00_nf, d_avsz3_pr, d_avsz3_fl}, /* 0xB4: AVSZ3 sf=0 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_AVSZ3
+    {d_avsz3_s01, d_avsz3_s01_nf, d_avsz3_pr, d_avsz3_fl}, /* 0xB5: AVSZ3 sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_AVSZ3
+    {d_avsz3_s10, d_avsz3_s10_nf, d_avsz3_pr, d_avsz3_fl}, /* 0xB6: AVSZ3 sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_AVSZ3
+    {d_avsz3_s11, d_avsz3_s11_nf, d_avsz3_pr, d_avsz3_fl}, /* 0xB7: AVSZ3 sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
 #if PSXGTE_HAVE_AVSZ4
-    {d_avsz4_s10, d_avsz4_s10_nf, d_avsz4_pr, d_avsz4_fl}, /* 0xAE: AVSZ4 sf=1 lm=0 */
+    {d_avsz4_s00, d_avsz4_s00_nf, d_avsz4_pr, d_avsz4_fl}, /* 0xB8: AVSZ4 sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xAF */
-#if PSXGTE_HAVE_RTPT
-    {d_rtpt_s10, d_rtpt_s10_nf, d_rtpt_pr, d_rtpt_fl}, /* 0xB0: RTPT sf=1 lm=0 */
+#if PSXGTE_HAVE_AVSZ4
+    {d_avsz4_s01, d_avsz4_s01_nf, d_avsz4_pr, d_avsz4_fl}, /* 0xB9: AVSZ4 sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB1 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB2 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB3 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB4 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB5 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB6 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB7 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB8 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB9 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xBA */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xBB */
+#if PSXGTE_HAVE_AVSZ4
+    {d_avsz4_s10, d_avsz4_s10_nf, d_avsz4_pr, d_avsz4_fl}, /* 0xBA: AVSZ4 sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_AVSZ4
+    {d_avsz4_s11, d_avsz4_s11_nf, d_avsz4_pr, d_avsz4_fl}, /* 0xBB: AVSZ4 sf=1 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xBC */
-#if PSXGTE_HAVE_GPF
-    {d_gpf_s10, d_gpf_s10_nf, d_gpf_pr, d_gpf_fl}, /* 0xBD: GPF sf=1 lm=0 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xBD */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xBE */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xBF */
+#if PSXGTE_HAVE_RTPT
+    {d_rtpt_s00, d_rtpt_s00_nf, d_rtpt_pr, d_rtpt_fl}, /* 0xC0: RTPT sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_GPL
-    {d_gpl_s10, d_gpl_s10_nf, d_gpl_pr, d_gpl_fl}, /* 0xBE: GPL sf=1 lm=0 */
+#if PSXGTE_HAVE_RTPT
+    {d_rtpt_s01, d_rtpt_s01_nf, d_rtpt_pr, d_rtpt_fl}, /* 0xC1: RTPT sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_NCCT
-    {d_ncct_s10, d_ncct_s10_nf, d_ncct_pr, d_ncct_fl}, /* 0xBF: NCCT sf=1 lm=0 */
+#if PSXGTE_HAVE_RTPT
+    {d_rtpt_s10, d_rtpt_s10_nf, d_rtpt_pr, d_rtpt_fl}, /* 0xC2: RTPT sf=1 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_RTPS
-    {d_rtps_s11, d_rtps_s11_nf, d_rtps_pr, d_rtps_fl}, /* 0xC0: RTPS sf=1 lm=1 */
+#if PSXGTE_HAVE_RTPT
+    {d_rtpt_s11, d_rtpt_s11_nf, d_rtpt_pr, d_rtpt_fl}, /* 0xC3: RTPT sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_RTPS
-    {d_rtps_s11, d_rtps_s11_nf, d_rtps_pr, d_rtps_fl}, /* 0xC1: RTPS sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC2 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC3 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC4 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC5 */
-#if PSXGTE_HAVE_NCLIP
-    {d_nclip_s11, d_nclip_s11_nf, d_nclip_pr, d_nclip_fl}, /* 0xC6: NCLIP sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC6 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC7 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC8 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC9 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xCA */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xCB */
-#if PSXGTE_HAVE_OP
-    {d_op_s11, d_op_s11_nf, d_op_pr, d_op_fl}, /* 0xCC: OP sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xCC */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xCD */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xCE */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xCF */
-#if PSXGTE_HAVE_DPCS
-    {d_dpcs_s11, d_dpcs_s11_nf, d_dpcs_pr, d_dpcs_fl}, /* 0xD0: DPCS sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_INTPL
-    {d_intpl_s11, d_intpl_s11_nf, d_intpl_pr, d_intpl_fl}, /* 0xD1: INTPL sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_MVMVA
-    {d_mvmva, d_mvmva_nf, d_mvmva_pr, d_mvmva_fl}, /* 0xD2: MVMVA sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_NCDS
-    {d_ncds_s11, d_ncds_s11_nf, d_ncds_pr, d_ncds_fl}, /* 0xD3: NCDS sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_CDP
-    {d_cdp_s11, d_cdp_s11_nf, d_cdp_pr, d_cdp_fl}, /* 0xD4: CDP sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD0 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD1 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD2 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD3 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD4 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD5 */
-#if PSXGTE_HAVE_NCDT
-    {d_ncdt_s11, d_ncdt_s11_nf, d_ncdt_pr, d_ncdt_fl}, /* 0xD6: NCDT sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD6 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD7 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD8 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD9 */
-#if PSXGTE_HAVE_DCPL
-    {d_dcpl_s11, d_dcpl_s11_nf, d_dcpl_pr, d_dcpl_fl}, /* 0xDA: DCPL sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_NCCS
-    {d_nccs_s11, d_nccs_s11_nf, d_nccs_pr, d_nccs_fl}, /* 0xDB: NCCS sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_CC
-    {d_cc_s11, d_cc_s11_nf, d_cc_pr, d_cc_fl}, /* 0xDC: CC sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xDA */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xDB */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xDC */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xDD */
-#if PSXGTE_HAVE_NCS
-    {d_ncs_s11, d_ncs_s11_nf, d_ncs_pr, d_ncs_fl}, /* 0xDE: NCS sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xDE */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xDF */
-#if PSXGTE_HAVE_NCT
-    {d_nct_s11, d_nct_s11_nf, d_nct_pr, d_nct_fl}, /* 0xE0: NCT sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE0 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE1 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE2 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE3 */
@@ -7442,58 +7430,70 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE5 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE6 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE7 */
-#if PSXGTE_HAVE_SQR
-    {d_sqr_s11, d_sqr_s11_nf, d_sqr_pr, d_sqr_fl}, /* 0xE8: SQR sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_DCPL
-    {d_dcpl_s11, d_dcpl_s11_nf, d_dcpl_pr, d_dcpl_fl}, /* 0xE9: DCPL sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_DPCT
-    {d_dpct_s11, d_dpct_s11_nf, d_dpct_pr, d_dpct_fl}, /* 0xEA: DPCT sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE8 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE9 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xEA */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xEB */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xEC */
-#if PSXGTE_HAVE_AVSZ3
-    {d_avsz3_s11, d_avsz3_s11_nf, d_avsz3_pr, d_avsz3_fl}, /* 0xED: AVSZ3 sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_AVSZ4
-    {d_avsz4_s11, d_avsz4_s11_nf, d_avsz4_pr, d_avsz4_fl}, /* 0xEE: AVSZ4 sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xED */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xEE */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xEF */
-#if PSXGTE_HAVE_RTPT
-    {d_rtpt_s11, d_rtpt_s11_nf, d_rtpt_pr, d_rtpt_fl}, /* 0xF0: RTPT sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF0 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF1 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF2 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF3 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF4 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF5 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF6 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF7 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF8 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF9 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xFA */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xFB */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xFC */
 #if PSXGTE_HAVE_GPF
-    {d_gpf_s11, d_gpf_s11_nf, d_gpf_pr, d_gpf_fl}, /* 0xFD: GPF sf=1 lm=1 */
+    {d_gpf_s00, d_gpf_s00_nf, d_gpf_pr, d_gpf_fl}, /* 0xF4: GPF sf=0 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_GPF
+    {d_gpf_s01, d_gpf_s01_nf, d_gpf_pr, d_gpf_fl}, /* 0xF5: GPF sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_GPF
+    {d_gpf_s10, d_gpf_s10_nf, d_gpf_pr, d_gpf_fl}, /* 0xF6: GPF sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_GPF
+    {d_gpf_s11, d_gpf_s11_nf, d_gpf_pr, d_gpf_fl}, /* 0xF7: GPF sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
 #if PSXGTE_HAVE_GPL
-    {d_gpl_s11, d_gpl_s11_nf, d_gpl_pr, d_gpl_fl}, /* 0xFE: GPL sf=1 lm=1 */
+    {d_gpl_s00, d_gpl_s00_nf, d_gpl_pr, d_gpl_fl}, /* 0xF8: GPL sf=0 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_GPL
+    {d_gpl_s01, d_gpl_s01_nf, d_gpl_pr, d_gpl_fl}, /* 0xF9: GPL sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_GPL
+    {d_gpl_s10, d_gpl_s10_nf, d_gpl_pr, d_gpl_fl}, /* 0xFA: GPL sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_GPL
+    {d_gpl_s11, d_gpl_s11_nf, d_gpl_pr, d_gpl_fl}, /* 0xFB: GPL sf=1 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_NCCT
+    {d_ncct_s00, d_ncct_s00_nf, d_ncct_pr, d_ncct_fl}, /* 0xFC: NCCT sf=0 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_NCCT
+    {d_ncct_s01, d_ncct_s01_nf, d_ncct_pr, d_ncct_fl}, /* 0xFD: NCCT sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_NCCT
+    {d_ncct_s10, d_ncct_s10_nf, d_ncct_pr, d_ncct_fl}, /* 0xFE: NCCT sf=1 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
@@ -7509,93 +7509,81 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
 #if PSXGTE_HAVE_RTPS
-    {d_rtps, d_rtps_nf, d_rtps_pr, d_rtps_fl}, /* 0x01: RTPS sf=0 lm=0 */
+    {d_rtps, d_rtps_nf, d_rtps_pr, d_rtps_fl}, /* 0x01: RTPS sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x02 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x03 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x04 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x05 */
-#if PSXGTE_HAVE_NCLIP
-    {d_nclip, d_nclip_nf, d_nclip_pr, d_nclip_fl}, /* 0x06: NCLIP sf=0 lm=0 */
+#if PSXGTE_HAVE_RTPS
+    {d_rtps, d_rtps_nf, d_rtps_pr, d_rtps_fl}, /* 0x02: RTPS sf=1 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x07 */
+#if PSXGTE_HAVE_RTPS
+    {d_rtps, d_rtps_nf, d_rtps_pr, d_rtps_fl}, /* 0x03: RTPS sf=1 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_RTPS
+    {d_rtps, d_rtps_nf, d_rtps_pr, d_rtps_fl}, /* 0x04: RTPS sf=0 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_RTPS
+    {d_rtps, d_rtps_nf, d_rtps_pr, d_rtps_fl}, /* 0x05: RTPS sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_RTPS
+    {d_rtps, d_rtps_nf, d_rtps_pr, d_rtps_fl}, /* 0x06: RTPS sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_RTPS
+    {d_rtps, d_rtps_nf, d_rtps_pr, d_rtps_fl}, /* 0x07: RTPS sf=1 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x08 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x09 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x0A */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x0B */
-#if PSXGTE_HAVE_OP
-    {d_op, d_op_nf, d_op_pr, d_op_fl}, /* 0x0C: OP sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x0C */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x0D */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x0E */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x0F */
-#if PSXGTE_HAVE_DPCS
-    {d_dpcs, d_dpcs_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x10: DPCS sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_INTPL
-    {d_intpl, d_intpl_nf, d_intpl_pr, d_intpl_fl}, /* 0x11: INTPL sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_MVMVA
-    {d_mvmva, d_mvmva_nf, d_mvmva_pr, d_mvmva_fl}, /* 0x12: MVMVA sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_NCDS
-    {d_ncds, d_ncds_nf, d_ncds_pr, d_ncds_fl}, /* 0x13: NCDS sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_CDP
-    {d_cdp, d_cdp_nf, d_cdp_pr, d_cdp_fl}, /* 0x14: CDP sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x10 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x11 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x12 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x13 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x14 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x15 */
-#if PSXGTE_HAVE_NCDT
-    {d_ncdt, d_ncdt_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x16: NCDT sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x16 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x17 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x18 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x19 */
-#if PSXGTE_HAVE_DCPL
-    {d_dcpl, d_dcpl_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x1A: DCPL sf=0 lm=0 */
+#if PSXGTE_HAVE_NCLIP
+    {d_nclip, d_nclip_nf, d_nclip_pr, d_nclip_fl}, /* 0x18: NCLIP sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_NCCS
-    {d_nccs, d_nccs_nf, d_nccs_pr, d_nccs_fl}, /* 0x1B: NCCS sf=0 lm=0 */
+#if PSXGTE_HAVE_NCLIP
+    {d_nclip, d_nclip_nf, d_nclip_pr, d_nclip_fl}, /* 0x19: NCLIP sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_CC
-    {d_cc, d_cc_nf, d_cc_pr, d_cc_fl}, /* 0x1C: CC sf=0 lm=0 */
+#if PSXGTE_HAVE_NCLIP
+    {d_nclip, d_nclip_nf, d_nclip_pr, d_nclip_fl}, /* 0x1A: NCLIP sf=1 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
+#if PSXGTE_HAVE_NCLIP
+    {d_nclip, d_nclip_nf, d_nclip_pr, d_nclip_fl}, /* 0x1B: NCLIP sf=1 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x1C */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x1D */
-#if PSXGTE_HAVE_NCS
-    {d_ncs, d_ncs_nf, d_ncs_pr, d_ncs_fl}, /* 0x1E: NCS sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x1E */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x1F */
-#if PSXGTE_HAVE_NCT
-    {d_nct, d_nct_nf, d_nct_pr, d_nct_fl}, /* 0x20: NCT sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x20 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x21 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x22 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x23 */
@@ -7603,42 +7591,34 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x25 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x26 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x27 */
-#if PSXGTE_HAVE_SQR
-    {d_sqr, d_sqr_nf, d_sqr_pr, d_sqr_fl}, /* 0x28: SQR sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_DCPL
-    {d_dcpl, d_dcpl_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x29: DCPL sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_DPCT
-    {d_dpct, d_dpct_nf, d_dpct_pr, d_dpct_fl}, /* 0x2A: DPCT sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x28 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x29 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x2A */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x2B */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x2C */
-#if PSXGTE_HAVE_AVSZ3
-    {d_avsz3, d_avsz3_nf, d_avsz3_pr, d_avsz3_fl}, /* 0x2D: AVSZ3 sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_AVSZ4
-    {d_avsz4, d_avsz4_nf, d_avsz4_pr, d_avsz4_fl}, /* 0x2E: AVSZ4 sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x2D */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x2E */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x2F */
-#if PSXGTE_HAVE_RTPT
-    {d_rtpt, d_rtpt_nf, d_rtpt_pr, d_rtpt_fl}, /* 0x30: RTPT sf=0 lm=0 */
+#if PSXGTE_HAVE_OP
+    {d_op, d_op_nf, d_op_pr, d_op_fl}, /* 0x30: OP sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x31 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x32 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x33 */
+#if PSXGTE_HAVE_OP
+    {d_op, d_op_nf, d_op_pr, d_op_fl}, /* 0x31: OP sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_OP
+    {d_op, d_op_nf, d_op_pr, d_op_fl}, /* 0x32: OP sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_OP
+    {d_op, d_op_nf, d_op_pr, d_op_fl}, /* 0x33: OP sf=1 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x34 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x35 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x36 */
@@ -7648,114 +7628,138 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x3A */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x3B */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x3C */
-#if PSXGTE_HAVE_GPF
-    {d_gpf, d_gpf_nf, d_gpf_pr, d_gpf_fl}, /* 0x3D: GPF sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_GPL
-    {d_gpl, d_gpl_nf, d_gpl_pr, d_gpl_fl}, /* 0x3E: GPL sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_NCCT
-    {d_ncct, d_ncct_nf, d_ncct_pr, d_ncct_fl}, /* 0x3F: NCCT sf=0 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_RTPS
-    {d_rtps, d_rtps_nf, d_rtps_pr, d_rtps_fl}, /* 0x40: RTPS sf=0 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_RTPS
-    {d_rtps, d_rtps_nf, d_rtps_pr, d_rtps_fl}, /* 0x41: RTPS sf=0 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x42 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x43 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x44 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x45 */
-#if PSXGTE_HAVE_NCLIP
-    {d_nclip, d_nclip_nf, d_nclip_pr, d_nclip_fl}, /* 0x46: NCLIP sf=0 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x47 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x48 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x49 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x4A */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x4B */
-#if PSXGTE_HAVE_OP
-    {d_op, d_op_nf, d_op_pr, d_op_fl}, /* 0x4C: OP sf=0 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x4D */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x4E */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x4F */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x3D */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x3E */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x3F */
 #if PSXGTE_HAVE_DPCS
-    {d_dpcs, d_dpcs_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x50: DPCS sf=0 lm=1 */
+    {d_dpcs, d_dpcs_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x40: DPCS sf=0 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_DPCS
+    {d_dpcs, d_dpcs_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x41: DPCS sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_DPCS
+    {d_dpcs, d_dpcs_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x42: DPCS sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_DPCS
+    {d_dpcs, d_dpcs_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x43: DPCS sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
 #if PSXGTE_HAVE_INTPL
-    {d_intpl, d_intpl_nf, d_intpl_pr, d_intpl_fl}, /* 0x51: INTPL sf=0 lm=1 */
+    {d_intpl, d_intpl_nf, d_intpl_pr, d_intpl_fl}, /* 0x44: INTPL sf=0 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_INTPL
+    {d_intpl, d_intpl_nf, d_intpl_pr, d_intpl_fl}, /* 0x45: INTPL sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_INTPL
+    {d_intpl, d_intpl_nf, d_intpl_pr, d_intpl_fl}, /* 0x46: INTPL sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_INTPL
+    {d_intpl, d_intpl_nf, d_intpl_pr, d_intpl_fl}, /* 0x47: INTPL sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
 #if PSXGTE_HAVE_MVMVA
-    {d_mvmva, d_mvmva_nf, d_mvmva_pr, d_mvmva_fl}, /* 0x52: MVMVA sf=0 lm=1 */
+    {d_mvmva, d_mvmva_nf, d_mvmva_pr, d_mvmva_fl}, /* 0x48: MVMVA sf=0 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_MVMVA
+    {d_mvmva, d_mvmva_nf, d_mvmva_pr, d_mvmva_fl}, /* 0x49: MVMVA sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_MVMVA
+    {d_mvmva, d_mvmva_nf, d_mvmva_pr, d_mvmva_fl}, /* 0x4A: MVMVA sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_MVMVA
+    {d_mvmva, d_mvmva_nf, d_mvmva_pr, d_mvmva_fl}, /* 0x4B: MVMVA sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
 #if PSXGTE_HAVE_NCDS
-    {d_ncds, d_ncds_nf, d_ncds_pr, d_ncds_fl}, /* 0x53: NCDS sf=0 lm=1 */
+    {d_ncds, d_ncds_nf, d_ncds_pr, d_ncds_fl}, /* 0x4C: NCDS sf=0 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_NCDS
+    {d_ncds, d_ncds_nf, d_ncds_pr, d_ncds_fl}, /* 0x4D: NCDS sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_NCDS
+    {d_ncds, d_ncds_nf, d_ncds_pr, d_ncds_fl}, /* 0x4E: NCDS sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_NCDS
+    {d_ncds, d_ncds_nf, d_ncds_pr, d_ncds_fl}, /* 0x4F: NCDS sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
 #if PSXGTE_HAVE_CDP
-    {d_cdp, d_cdp_nf, d_cdp_pr, d_cdp_fl}, /* 0x54: CDP sf=0 lm=1 */
+    {d_cdp, d_cdp_nf, d_cdp_pr, d_cdp_fl}, /* 0x50: CDP sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
+#if PSXGTE_HAVE_CDP
+    {d_cdp, d_cdp_nf, d_cdp_pr, d_cdp_fl}, /* 0x51: CDP sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_CDP
+    {d_cdp, d_cdp_nf, d_cdp_pr, d_cdp_fl}, /* 0x52: CDP sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_CDP
+    {d_cdp, d_cdp_nf, d_cdp_pr, d_cdp_fl}, /* 0x53: CDP sf=1 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x54 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x55 */
-#if PSXGTE_HAVE_NCDT
-    {d_ncdt, d_ncdt_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x56: NCDT sf=0 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x56 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x57 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x58 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x59 */
-#if PSXGTE_HAVE_DCPL
-    {d_dcpl, d_dcpl_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x5A: DCPL sf=0 lm=1 */
+#if PSXGTE_HAVE_NCDT
+    {d_ncdt, d_ncdt_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x58: NCDT sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_NCCS
-    {d_nccs, d_nccs_nf, d_nccs_pr, d_nccs_fl}, /* 0x5B: NCCS sf=0 lm=1 */
+#if PSXGTE_HAVE_NCDT
+    {d_ncdt, d_ncdt_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x59: NCDT sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_CC
-    {d_cc, d_cc_nf, d_cc_pr, d_cc_fl}, /* 0x5C: CC sf=0 lm=1 */
+#if PSXGTE_HAVE_NCDT
+    {d_ncdt, d_ncdt_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x5A: NCDT sf=1 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
+#if PSXGTE_HAVE_NCDT
+    {d_ncdt, d_ncdt_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x5B: NCDT sf=1 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x5C */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x5D */
-#if PSXGTE_HAVE_NCS
-    {d_ncs, d_ncs_nf, d_ncs_pr, d_ncs_fl}, /* 0x5E: NCS sf=0 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x5E */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x5F */
-#if PSXGTE_HAVE_NCT
-    {d_nct, d_nct_nf, d_nct_pr, d_nct_fl}, /* 0x60: NCT sf=0 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x60 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x61 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x62 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x63 */
@@ -7763,8 +7767,8 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x65 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x66 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x67 */
-#if PSXGTE_HAVE_SQR
-    {d_sqr, d_sqr_nf, d_sqr_pr, d_sqr_fl}, /* 0x68: SQR sf=0 lm=1 */
+#if PSXGTE_HAVE_DCPL
+    {d_dcpl, d_dcpl_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x68: DCPL sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
@@ -7773,163 +7777,179 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_DPCT
-    {d_dpct, d_dpct_nf, d_dpct_pr, d_dpct_fl}, /* 0x6A: DPCT sf=0 lm=1 */
+#if PSXGTE_HAVE_DCPL
+    {d_dcpl, d_dcpl_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x6A: DCPL sf=1 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x6B */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x6C */
-#if PSXGTE_HAVE_AVSZ3
-    {d_avsz3, d_avsz3_nf, d_avsz3_pr, d_avsz3_fl}, /* 0x6D: AVSZ3 sf=0 lm=1 */
+#if PSXGTE_HAVE_DCPL
+    {d_dcpl, d_dcpl_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x6B: DCPL sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_AVSZ4
-    {d_avsz4, d_avsz4_nf, d_avsz4_pr, d_avsz4_fl}, /* 0x6E: AVSZ4 sf=0 lm=1 */
+#if PSXGTE_HAVE_NCCS
+    {d_nccs, d_nccs_nf, d_nccs_pr, d_nccs_fl}, /* 0x6C: NCCS sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x6F */
-#if PSXGTE_HAVE_RTPT
-    {d_rtpt, d_rtpt_nf, d_rtpt_pr, d_rtpt_fl}, /* 0x70: RTPT sf=0 lm=1 */
+#if PSXGTE_HAVE_NCCS
+    {d_nccs, d_nccs_nf, d_nccs_pr, d_nccs_fl}, /* 0x6D: NCCS sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x71 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x72 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x73 */
+#if PSXGTE_HAVE_NCCS
+    {d_nccs, d_nccs_nf, d_nccs_pr, d_nccs_fl}, /* 0x6E: NCCS sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_NCCS
+    {d_nccs, d_nccs_nf, d_nccs_pr, d_nccs_fl}, /* 0x6F: NCCS sf=1 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_CC
+    {d_cc, d_cc_nf, d_cc_pr, d_cc_fl}, /* 0x70: CC sf=0 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_CC
+    {d_cc, d_cc_nf, d_cc_pr, d_cc_fl}, /* 0x71: CC sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_CC
+    {d_cc, d_cc_nf, d_cc_pr, d_cc_fl}, /* 0x72: CC sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_CC
+    {d_cc, d_cc_nf, d_cc_pr, d_cc_fl}, /* 0x73: CC sf=1 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x74 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x75 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x76 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x77 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x78 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x79 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x7A */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x7B */
+#if PSXGTE_HAVE_NCS
+    {d_ncs, d_ncs_nf, d_ncs_pr, d_ncs_fl}, /* 0x78: NCS sf=0 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_NCS
+    {d_ncs, d_ncs_nf, d_ncs_pr, d_ncs_fl}, /* 0x79: NCS sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_NCS
+    {d_ncs, d_ncs_nf, d_ncs_pr, d_ncs_fl}, /* 0x7A: NCS sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_NCS
+    {d_ncs, d_ncs_nf, d_ncs_pr, d_ncs_fl}, /* 0x7B: NCS sf=1 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x7C */
-#if PSXGTE_HAVE_GPF
-    {d_gpf, d_gpf_nf, d_gpf_pr, d_gpf_fl}, /* 0x7D: GPF sf=0 lm=1 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x7D */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x7E */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x7F */
+#if PSXGTE_HAVE_NCT
+    {d_nct, d_nct_nf, d_nct_pr, d_nct_fl}, /* 0x80: NCT sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_GPL
-    {d_gpl, d_gpl_nf, d_gpl_pr, d_gpl_fl}, /* 0x7E: GPL sf=0 lm=1 */
+#if PSXGTE_HAVE_NCT
+    {d_nct, d_nct_nf, d_nct_pr, d_nct_fl}, /* 0x81: NCT sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_NCCT
-    {d_ncct, d_ncct_nf, d_ncct_pr, d_ncct_fl}, /* 0x7F: NCCT sf=0 lm=1 */
+#if PSXGTE_HAVE_NCT
+    {d_nct, d_nct_nf, d_nct_pr, d_nct_fl}, /* 0x82: NCT sf=1 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_RTPS
-    {d_rtps, d_rtps_nf, d_rtps_pr, d_rtps_fl}, /* 0x80: RTPS sf=1 lm=0 */
+#if PSXGTE_HAVE_NCT
+    {d_nct, d_nct_nf, d_nct_pr, d_nct_fl}, /* 0x83: NCT sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_RTPS
-    {d_rtps, d_rtps_nf, d_rtps_pr, d_rtps_fl}, /* 0x81: RTPS sf=1 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x82 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x83 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x84 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x85 */
-#if PSXGTE_HAVE_NCLIP
-    {d_nclip, d_nclip_nf, d_nclip_pr, d_nclip_fl}, /* 0x86: NCLIP sf=1 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x86 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x87 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x88 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x89 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x8A */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x8B */
-#if PSXGTE_HAVE_OP
-    {d_op, d_op_nf, d_op_pr, d_op_fl}, /* 0x8C: OP sf=1 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x8C */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x8D */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x8E */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x8F */
-#if PSXGTE_HAVE_DPCS
-    {d_dpcs, d_dpcs_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x90: DPCS sf=1 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_INTPL
-    {d_intpl, d_intpl_nf, d_intpl_pr, d_intpl_fl}, /* 0x91: INTPL sf=1 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_MVMVA
-    {d_mvmva, d_mvmva_nf, d_mvmva_pr, d_mvmva_fl}, /* 0x92: MVMVA sf=1 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_NCDS
-    {d_ncds, d_ncds_nf, d_ncds_pr, d_ncds_fl}, /* 0x93: NCDS sf=1 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_CDP
-    {d_cdp, d_cdp_nf, d_cdp_pr, d_cdp_fl}, /* 0x94: CDP sf=1 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x90 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x91 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x92 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x93 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x94 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x95 */
-#if PSXGTE_HAVE_NCDT
-    {d_ncdt, d_ncdt_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x96: NCDT sf=1 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x96 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x97 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x98 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x99 */
-#if PSXGTE_HAVE_DCPL
-    {d_dcpl, d_dcpl_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x9A: DCPL sf=1 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_NCCS
-    {d_nccs, d_nccs_nf, d_nccs_pr, d_nccs_fl}, /* 0x9B: NCCS sf=1 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_CC
-    {d_cc, d_cc_nf, d_cc_pr, d_cc_fl}, /* 0x9C: CC sf=1 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x9A */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x9B */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x9C */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x9D */
-#if PSXGTE_HAVE_NCS
-    {d_ncs, d_ncs_nf, d_ncs_pr, d_ncs_fl}, /* 0x9E: NCS sf=1 lm=0 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x9E */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x9F */
-#if PSXGTE_HAVE_NCT
-    {d_nct, d_nct_nf, d_nct_pr, d_nct_fl}, /* 0xA0: NCT sf=1 lm=0 */
+#if PSXGTE_HAVE_SQR
+    {d_sqr, d_sqr_nf, d_sqr_pr, d_sqr_fl}, /* 0xA0: SQR sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA1 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA2 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA3 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA4 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA5 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA6 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xA7 */
 #if PSXGTE_HAVE_SQR
-    {d_sqr, d_sqr_nf, d_sqr_pr, d_sqr_fl}, /* 0xA8: SQR sf=1 lm=0 */
+    {d_sqr, d_sqr_nf, d_sqr_pr, d_sqr_fl}, /* 0xA1: SQR sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_SQR
+    {d_sqr, d_sqr_nf, d_sqr_pr, d_sqr_fl}, /* 0xA2: SQR sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_SQR
+    {d_sqr, d_sqr_nf, d_sqr_pr, d_sqr_fl}, /* 0xA3: SQR sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
 #if PSXGTE_HAVE_DCPL
-    {d_dcpl, d_dcpl_nf, d_dcpl_pr, d_dcpl_fl}, /* 0xA9: DCPL sf=1 lm=0 */
+    {d_dcpl, d_dcpl_nf, d_dcpl_pr, d_dcpl_fl}, /* 0xA4: DCPL sf=0 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_DCPL
+    {d_dcpl, d_dcpl_nf, d_dcpl_pr, d_dcpl_fl}, /* 0xA5: DCPL sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_DCPL
+    {d_dcpl, d_dcpl_nf, d_dcpl_pr, d_dcpl_fl}, /* 0xA6: DCPL sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_DCPL
+    {d_dcpl, d_dcpl_nf, d_dcpl_pr, d_dcpl_fl}, /* 0xA7: DCPL sf=1 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_DPCT
+    {d_dpct, d_dpct_nf, d_dpct_pr, d_dpct_fl}, /* 0xA8: DPCT sf=0 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_DPCT
+    {d_dpct, d_dpct_nf, d_dpct_pr, d_dpct_fl}, /* 0xA9: DPCT sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
@@ -7938,144 +7958,112 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xAB */
+#if PSXGTE_HAVE_DPCT
+    {d_dpct, d_dpct_nf, d_dpct_pr, d_dpct_fl}, /* 0xAB: DPCT sf=1 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xAC */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xAD */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xAE */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xAF */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB0 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB1 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB2 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB3 */
 #if PSXGTE_HAVE_AVSZ3
-    {d_avsz3, d_avsz3_nf, d_avsz3_pr, d_avsz3_fl}, /* 0xAD: AVSZ3 sf=1 lm=0 */
+    {d_avsz3, d_avsz3_nf, d_avsz3_pr, d_avsz3_fl}, /* 0xB4: AVSZ3 sf=0 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_AVSZ3
+    {d_avsz3, d_avsz3_nf, d_avsz3_pr, d_avsz3_fl}, /* 0xB5: AVSZ3 sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_AVSZ3
+    {d_avsz3, d_avsz3_nf, d_avsz3_pr, d_avsz3_fl}, /* 0xB6: AVSZ3 sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_AVSZ3
+    {d_avsz3, d_avsz3_nf, d_avsz3_pr, d_avsz3_fl}, /* 0xB7: AVSZ3 sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
 #if PSXGTE_HAVE_AVSZ4
-    {d_avsz4, d_avsz4_nf, d_avsz4_pr, d_avsz4_fl}, /* 0xAE: AVSZ4 sf=1 lm=0 */
+    {d_avsz4, d_avsz4_nf, d_avsz4_pr, d_avsz4_fl}, /* 0xB8: AVSZ4 sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xAF */
-#if PSXGTE_HAVE_RTPT
-    {d_rtpt, d_rtpt_nf, d_rtpt_pr, d_rtpt_fl}, /* 0xB0: RTPT sf=1 lm=0 */
+#if PSXGTE_HAVE_AVSZ4
+    {d_avsz4, d_avsz4_nf, d_avsz4_pr, d_avsz4_fl}, /* 0xB9: AVSZ4 sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB1 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB2 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB3 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB4 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB5 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB6 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB7 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB8 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xB9 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xBA */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xBB */
+#if PSXGTE_HAVE_AVSZ4
+    {d_avsz4, d_avsz4_nf, d_avsz4_pr, d_avsz4_fl}, /* 0xBA: AVSZ4 sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_AVSZ4
+    {d_avsz4, d_avsz4_nf, d_avsz4_pr, d_avsz4_fl}, /* 0xBB: AVSZ4 sf=1 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xBC */
-#if PSXGTE_HAVE_GPF
-    {d_gpf, d_gpf_nf, d_gpf_pr, d_gpf_fl}, /* 0xBD: GPF sf=1 lm=0 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xBD */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xBE */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xBF */
+#if PSXGTE_HAVE_RTPT
+    {d_rtpt, d_rtpt_nf, d_rtpt_pr, d_rtpt_fl}, /* 0xC0: RTPT sf=0 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_GPL
-    {d_gpl, d_gpl_nf, d_gpl_pr, d_gpl_fl}, /* 0xBE: GPL sf=1 lm=0 */
+#if PSXGTE_HAVE_RTPT
+    {d_rtpt, d_rtpt_nf, d_rtpt_pr, d_rtpt_fl}, /* 0xC1: RTPT sf=0 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_NCCT
-    {d_ncct, d_ncct_nf, d_ncct_pr, d_ncct_fl}, /* 0xBF: NCCT sf=1 lm=0 */
+#if PSXGTE_HAVE_RTPT
+    {d_rtpt, d_rtpt_nf, d_rtpt_pr, d_rtpt_fl}, /* 0xC2: RTPT sf=1 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_RTPS
-    {d_rtps, d_rtps_nf, d_rtps_pr, d_rtps_fl}, /* 0xC0: RTPS sf=1 lm=1 */
+#if PSXGTE_HAVE_RTPT
+    {d_rtpt, d_rtpt_nf, d_rtpt_pr, d_rtpt_fl}, /* 0xC3: RTPT sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
-#if PSXGTE_HAVE_RTPS
-    {d_rtps, d_rtps_nf, d_rtps_pr, d_rtps_fl}, /* 0xC1: RTPS sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC2 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC3 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC4 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC5 */
-#if PSXGTE_HAVE_NCLIP
-    {d_nclip, d_nclip_nf, d_nclip_pr, d_nclip_fl}, /* 0xC6: NCLIP sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC6 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC7 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC8 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC9 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xCA */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xCB */
-#if PSXGTE_HAVE_OP
-    {d_op, d_op_nf, d_op_pr, d_op_fl}, /* 0xCC: OP sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xCC */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xCD */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xCE */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xCF */
-#if PSXGTE_HAVE_DPCS
-    {d_dpcs, d_dpcs_nf, d_dpcs_pr, d_dpcs_fl}, /* 0xD0: DPCS sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_INTPL
-    {d_intpl, d_intpl_nf, d_intpl_pr, d_intpl_fl}, /* 0xD1: INTPL sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_MVMVA
-    {d_mvmva, d_mvmva_nf, d_mvmva_pr, d_mvmva_fl}, /* 0xD2: MVMVA sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_NCDS
-    {d_ncds, d_ncds_nf, d_ncds_pr, d_ncds_fl}, /* 0xD3: NCDS sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_CDP
-    {d_cdp, d_cdp_nf, d_cdp_pr, d_cdp_fl}, /* 0xD4: CDP sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD0 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD1 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD2 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD3 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD4 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD5 */
-#if PSXGTE_HAVE_NCDT
-    {d_ncdt, d_ncdt_nf, d_ncdt_pr, d_ncdt_fl}, /* 0xD6: NCDT sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD6 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD7 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD8 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xD9 */
-#if PSXGTE_HAVE_DCPL
-    {d_dcpl, d_dcpl_nf, d_dcpl_pr, d_dcpl_fl}, /* 0xDA: DCPL sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_NCCS
-    {d_nccs, d_nccs_nf, d_nccs_pr, d_nccs_fl}, /* 0xDB: NCCS sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_CC
-    {d_cc, d_cc_nf, d_cc_pr, d_cc_fl}, /* 0xDC: CC sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xDA */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xDB */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xDC */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xDD */
-#if PSXGTE_HAVE_NCS
-    {d_ncs, d_ncs_nf, d_ncs_pr, d_ncs_fl}, /* 0xDE: NCS sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xDE */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xDF */
-#if PSXGTE_HAVE_NCT
-    {d_nct, d_nct_nf, d_nct_pr, d_nct_fl}, /* 0xE0: NCT sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE0 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE1 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE2 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE3 */
@@ -8083,58 +8071,70 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE5 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE6 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE7 */
-#if PSXGTE_HAVE_SQR
-    {d_sqr, d_sqr_nf, d_sqr_pr, d_sqr_fl}, /* 0xE8: SQR sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_DCPL
-    {d_dcpl, d_dcpl_nf, d_dcpl_pr, d_dcpl_fl}, /* 0xE9: DCPL sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_DPCT
-    {d_dpct, d_dpct_nf, d_dpct_pr, d_dpct_fl}, /* 0xEA: DPCT sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE8 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xE9 */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xEA */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xEB */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xEC */
-#if PSXGTE_HAVE_AVSZ3
-    {d_avsz3, d_avsz3_nf, d_avsz3_pr, d_avsz3_fl}, /* 0xED: AVSZ3 sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
-#if PSXGTE_HAVE_AVSZ4
-    {d_avsz4, d_avsz4_nf, d_avsz4_pr, d_avsz4_fl}, /* 0xEE: AVSZ4 sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xED */
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xEE */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xEF */
-#if PSXGTE_HAVE_RTPT
-    {d_rtpt, d_rtpt_nf, d_rtpt_pr, d_rtpt_fl}, /* 0xF0: RTPT sf=1 lm=1 */
-#else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
-#endif
+    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF0 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF1 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF2 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF3 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF4 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF5 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF6 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF7 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF8 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xF9 */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xFA */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xFB */
-    {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xFC */
 #if PSXGTE_HAVE_GPF
-    {d_gpf, d_gpf_nf, d_gpf_pr, d_gpf_fl}, /* 0xFD: GPF sf=1 lm=1 */
+    {d_gpf, d_gpf_nf, d_gpf_pr, d_gpf_fl}, /* 0xF4: GPF sf=0 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_GPF
+    {d_gpf, d_gpf_nf, d_gpf_pr, d_gpf_fl}, /* 0xF5: GPF sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_GPF
+    {d_gpf, d_gpf_nf, d_gpf_pr, d_gpf_fl}, /* 0xF6: GPF sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_GPF
+    {d_gpf, d_gpf_nf, d_gpf_pr, d_gpf_fl}, /* 0xF7: GPF sf=1 lm=1 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif
 #if PSXGTE_HAVE_GPL
-    {d_gpl, d_gpl_nf, d_gpl_pr, d_gpl_fl}, /* 0xFE: GPL sf=1 lm=1 */
+    {d_gpl, d_gpl_nf, d_gpl_pr, d_gpl_fl}, /* 0xF8: GPL sf=0 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_GPL
+    {d_gpl, d_gpl_nf, d_gpl_pr, d_gpl_fl}, /* 0xF9: GPL sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_GPL
+    {d_gpl, d_gpl_nf, d_gpl_pr, d_gpl_fl}, /* 0xFA: GPL sf=1 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_GPL
+    {d_gpl, d_gpl_nf, d_gpl_pr, d_gpl_fl}, /* 0xFB: GPL sf=1 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_NCCT
+    {d_ncct, d_ncct_nf, d_ncct_pr, d_ncct_fl}, /* 0xFC: NCCT sf=0 lm=0 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_NCCT
+    {d_ncct, d_ncct_nf, d_ncct_pr, d_ncct_fl}, /* 0xFD: NCCT sf=0 lm=1 */
+#else
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+#endif
+#if PSXGTE_HAVE_NCCT
+    {d_ncct, d_ncct_nf, d_ncct_pr, d_ncct_fl}, /* 0xFE: NCCT sf=1 lm=0 */
 #else
     {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
 #endif

@@ -41,13 +41,14 @@ enum {
 
 /* commands_gen.c: psxgte_execute's handlers, indexed by psxgte_i_exec_index
  * of the command and then by tier; each runs the command and returns its
- * cycle count, so the entry is one indirect tail jump. The index is the
- * opcode with lm in bit 6 and sf in bit 7: one multiply moves bits 10 and
- * 19 to 30 and 31 (the cross products land in bits 22 and 39, below the
- * shift or beyond 32 bits). */
+ * cycle count, so the entry is one indirect tail jump. The index is lm in
+ * bit 0, sf in bit 1 and the opcode in bits 2..7: one multiply by 2^26 +
+ * 2^14 + 2^6 moves bits 0..5 to 26..31, bit 10 to 24 and bit 19 to 25; the
+ * other products land in bits 6..11, 14..19 and 16 (summing below 2^21,
+ * so nothing carries into bit 24) or beyond 32 bits. */
 PSXGTE_INLINE uint32_t psxgte_i_exec_index(uint32_t cmd)
 {
-    return (uint32_t)((cmd & 0x80400u) * 0x101000u) >> 24 | (cmd & 0x3Fu);
+    return (uint32_t)((cmd & 0x8043Fu) * 0x04004040u) >> 24;
 }
 PSXGTE_INTERNAL extern int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *s,
                                                                           uint32_t cmd);

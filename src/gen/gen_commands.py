@@ -398,7 +398,7 @@ def generate(rows, fields, byop, regs):
     def table(kind, specialised):
         pre = "x" if kind == "exec" else "d"
         for i in range(256):
-            block, opc = i >> 6, i & 63
+            block, opc = i & 3, i >> 2
             r = byop.get(opc)
             if r is None:
                 o("    {%s_unknown, %s_unknown_nf, %s_unknown, %s_unknown_fl}, /* 0x%02X */" % (
@@ -413,7 +413,7 @@ def generate(rows, fields, byop, regs):
             o("    {%s, %s, %s, %s}," % (nb, nb, nb, nb))
             o("#endif")
 
-    o("/* Handlers by psxgte_i_exec_index (opcode, lm in bit 6, sf in bit 7), then tier. */")
+    o("/* Handlers by psxgte_i_exec_index (lm in bit 0, sf in bit 1, opcode in 2..7), then tier. */")
     o("PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = {")
     o("#if PSXGTE_I_SPECIALISED")
     table("exec", True)
