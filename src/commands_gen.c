@@ -368,75 +368,90 @@ static void d_rtpt_fl(psxgte_state *s, uint32_t cmd)
 }
 #endif
 
-/* ---- NCLIP: opcode 0x06, 8 cycles; exact_nclip (exact_geometry.h) */
+/* ---- NCLIP: opcode 0x06, 8 cycles; exact_nclip (exact_geometry.h); fast: portable */
 #if PSXGTE_HAVE_NCLIP
+static PSXGTE_I_COLD void cold_nclip(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    exact_nclip(s, cmd, mode);
+}
 #if PSXGTE_I_SPECIALISED
 PSXGTE_I_NOINLINE static int x_nclip_s00(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_nclip(s, 0x0000006u, MODE_FLAGS);
+    if (!fast_nclip(s, 0x0000006u, MODE_FLAGS))
+        cold_nclip(s, 0x0000006u, MODE_FLAGS);
     return 8;
 }
 PSXGTE_I_NOINLINE static int x_nclip_s01(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_nclip(s, 0x0000406u, MODE_FLAGS);
+    if (!fast_nclip(s, 0x0000406u, MODE_FLAGS))
+        cold_nclip(s, 0x0000406u, MODE_FLAGS);
     return 8;
 }
 PSXGTE_I_NOINLINE static int x_nclip_s10(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_nclip(s, 0x0080006u, MODE_FLAGS);
+    if (!fast_nclip(s, 0x0080006u, MODE_FLAGS))
+        cold_nclip(s, 0x0080006u, MODE_FLAGS);
     return 8;
 }
 PSXGTE_I_NOINLINE static int x_nclip_s11(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_nclip(s, 0x0080406u, MODE_FLAGS);
+    if (!fast_nclip(s, 0x0080406u, MODE_FLAGS))
+        cold_nclip(s, 0x0080406u, MODE_FLAGS);
     return 8;
 }
 PSXGTE_I_NOINLINE static int x_nclip_s00_nf(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_nclip(s, 0x0000006u, 0);
+    if (!fast_nclip(s, 0x0000006u, 0))
+        cold_nclip(s, 0x0000006u, 0);
     return 8;
 }
 PSXGTE_I_NOINLINE static int x_nclip_s01_nf(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_nclip(s, 0x0000406u, 0);
+    if (!fast_nclip(s, 0x0000406u, 0))
+        cold_nclip(s, 0x0000406u, 0);
     return 8;
 }
 PSXGTE_I_NOINLINE static int x_nclip_s10_nf(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_nclip(s, 0x0080006u, 0);
+    if (!fast_nclip(s, 0x0080006u, 0))
+        cold_nclip(s, 0x0080006u, 0);
     return 8;
 }
 PSXGTE_I_NOINLINE static int x_nclip_s11_nf(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_nclip(s, 0x0080406u, 0);
+    if (!fast_nclip(s, 0x0080406u, 0))
+        cold_nclip(s, 0x0080406u, 0);
     return 8;
 }
 #else
 static int x_nclip(psxgte_state *s, uint32_t cmd)
 {
     cmd &= 0x1FFFFFFu;
-    exact_nclip(s, cmd, MODE_FLAGS);
+    if (!fast_nclip(s, cmd, MODE_FLAGS))
+        cold_nclip(s, cmd, MODE_FLAGS);
     return 8;
 }
 static int x_nclip_nf(psxgte_state *s, uint32_t cmd)
 {
     cmd &= 0x1FFFFFFu;
-    exact_nclip(s, cmd, 0);
+    if (!fast_nclip(s, cmd, 0))
+        cold_nclip(s, cmd, 0);
     return 8;
 }
 #endif
 static int x_nclip_pr(psxgte_state *s, uint32_t cmd)
 {
     cmd &= 0x1FFFFFFu;
-    exact_nclip(s, cmd, MODE_FLAGS | MODE_PRECISE);
+    if (!fast_nclip(s, cmd, MODE_FLAGS | MODE_PRECISE))
+        cold_nclip(s, cmd, MODE_FLAGS | MODE_PRECISE);
     return 8;
 }
 PSXGTE_INTERNAL void psxgte_i_float_nclip(psxgte_state *s, uint32_t cmd);
@@ -502,75 +517,90 @@ static void d_nclip_fl(psxgte_state *s, uint32_t cmd)
 }
 #endif
 
-/* ---- AVSZ3: opcode 0x2D, 5 cycles; exact_avsz3 (exact_geometry.h) */
+/* ---- AVSZ3: opcode 0x2D, 5 cycles; exact_avsz3 (exact_geometry.h); fast: portable */
 #if PSXGTE_HAVE_AVSZ3
+static PSXGTE_I_COLD void cold_avsz3(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    exact_avsz3(s, cmd, mode);
+}
 #if PSXGTE_I_SPECIALISED
 PSXGTE_I_NOINLINE static int x_avsz3_s00(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_avsz3(s, 0x000002Du, MODE_FLAGS);
+    if (!fast_avsz3(s, 0x000002Du, MODE_FLAGS))
+        cold_avsz3(s, 0x000002Du, MODE_FLAGS);
     return 5;
 }
 PSXGTE_I_NOINLINE static int x_avsz3_s01(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_avsz3(s, 0x000042Du, MODE_FLAGS);
+    if (!fast_avsz3(s, 0x000042Du, MODE_FLAGS))
+        cold_avsz3(s, 0x000042Du, MODE_FLAGS);
     return 5;
 }
 PSXGTE_I_NOINLINE static int x_avsz3_s10(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_avsz3(s, 0x008002Du, MODE_FLAGS);
+    if (!fast_avsz3(s, 0x008002Du, MODE_FLAGS))
+        cold_avsz3(s, 0x008002Du, MODE_FLAGS);
     return 5;
 }
 PSXGTE_I_NOINLINE static int x_avsz3_s11(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_avsz3(s, 0x008042Du, MODE_FLAGS);
+    if (!fast_avsz3(s, 0x008042Du, MODE_FLAGS))
+        cold_avsz3(s, 0x008042Du, MODE_FLAGS);
     return 5;
 }
 PSXGTE_I_NOINLINE static int x_avsz3_s00_nf(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_avsz3(s, 0x000002Du, 0);
+    if (!fast_avsz3(s, 0x000002Du, 0))
+        cold_avsz3(s, 0x000002Du, 0);
     return 5;
 }
 PSXGTE_I_NOINLINE static int x_avsz3_s01_nf(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_avsz3(s, 0x000042Du, 0);
+    if (!fast_avsz3(s, 0x000042Du, 0))
+        cold_avsz3(s, 0x000042Du, 0);
     return 5;
 }
 PSXGTE_I_NOINLINE static int x_avsz3_s10_nf(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_avsz3(s, 0x008002Du, 0);
+    if (!fast_avsz3(s, 0x008002Du, 0))
+        cold_avsz3(s, 0x008002Du, 0);
     return 5;
 }
 PSXGTE_I_NOINLINE static int x_avsz3_s11_nf(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_avsz3(s, 0x008042Du, 0);
+    if (!fast_avsz3(s, 0x008042Du, 0))
+        cold_avsz3(s, 0x008042Du, 0);
     return 5;
 }
 #else
 static int x_avsz3(psxgte_state *s, uint32_t cmd)
 {
     cmd &= 0x1FFFFFFu;
-    exact_avsz3(s, cmd, MODE_FLAGS);
+    if (!fast_avsz3(s, cmd, MODE_FLAGS))
+        cold_avsz3(s, cmd, MODE_FLAGS);
     return 5;
 }
 static int x_avsz3_nf(psxgte_state *s, uint32_t cmd)
 {
     cmd &= 0x1FFFFFFu;
-    exact_avsz3(s, cmd, 0);
+    if (!fast_avsz3(s, cmd, 0))
+        cold_avsz3(s, cmd, 0);
     return 5;
 }
 #endif
 static int x_avsz3_pr(psxgte_state *s, uint32_t cmd)
 {
     cmd &= 0x1FFFFFFu;
-    exact_avsz3(s, cmd, MODE_FLAGS | MODE_PRECISE);
+    if (!fast_avsz3(s, cmd, MODE_FLAGS | MODE_PRECISE))
+        cold_avsz3(s, cmd, MODE_FLAGS | MODE_PRECISE);
     return 5;
 }
 PSXGTE_INTERNAL void psxgte_i_float_avsz3(psxgte_state *s, uint32_t cmd);
@@ -636,75 +666,90 @@ static void d_avsz3_fl(psxgte_state *s, uint32_t cmd)
 }
 #endif
 
-/* ---- AVSZ4: opcode 0x2E, 6 cycles; exact_avsz4 (exact_geometry.h) */
+/* ---- AVSZ4: opcode 0x2E, 6 cycles; exact_avsz4 (exact_geometry.h); fast: portable */
 #if PSXGTE_HAVE_AVSZ4
+static PSXGTE_I_COLD void cold_avsz4(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    exact_avsz4(s, cmd, mode);
+}
 #if PSXGTE_I_SPECIALISED
 PSXGTE_I_NOINLINE static int x_avsz4_s00(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_avsz4(s, 0x000002Eu, MODE_FLAGS);
+    if (!fast_avsz4(s, 0x000002Eu, MODE_FLAGS))
+        cold_avsz4(s, 0x000002Eu, MODE_FLAGS);
     return 6;
 }
 PSXGTE_I_NOINLINE static int x_avsz4_s01(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_avsz4(s, 0x000042Eu, MODE_FLAGS);
+    if (!fast_avsz4(s, 0x000042Eu, MODE_FLAGS))
+        cold_avsz4(s, 0x000042Eu, MODE_FLAGS);
     return 6;
 }
 PSXGTE_I_NOINLINE static int x_avsz4_s10(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_avsz4(s, 0x008002Eu, MODE_FLAGS);
+    if (!fast_avsz4(s, 0x008002Eu, MODE_FLAGS))
+        cold_avsz4(s, 0x008002Eu, MODE_FLAGS);
     return 6;
 }
 PSXGTE_I_NOINLINE static int x_avsz4_s11(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_avsz4(s, 0x008042Eu, MODE_FLAGS);
+    if (!fast_avsz4(s, 0x008042Eu, MODE_FLAGS))
+        cold_avsz4(s, 0x008042Eu, MODE_FLAGS);
     return 6;
 }
 PSXGTE_I_NOINLINE static int x_avsz4_s00_nf(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_avsz4(s, 0x000002Eu, 0);
+    if (!fast_avsz4(s, 0x000002Eu, 0))
+        cold_avsz4(s, 0x000002Eu, 0);
     return 6;
 }
 PSXGTE_I_NOINLINE static int x_avsz4_s01_nf(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_avsz4(s, 0x000042Eu, 0);
+    if (!fast_avsz4(s, 0x000042Eu, 0))
+        cold_avsz4(s, 0x000042Eu, 0);
     return 6;
 }
 PSXGTE_I_NOINLINE static int x_avsz4_s10_nf(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_avsz4(s, 0x008002Eu, 0);
+    if (!fast_avsz4(s, 0x008002Eu, 0))
+        cold_avsz4(s, 0x008002Eu, 0);
     return 6;
 }
 PSXGTE_I_NOINLINE static int x_avsz4_s11_nf(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_avsz4(s, 0x008042Eu, 0);
+    if (!fast_avsz4(s, 0x008042Eu, 0))
+        cold_avsz4(s, 0x008042Eu, 0);
     return 6;
 }
 #else
 static int x_avsz4(psxgte_state *s, uint32_t cmd)
 {
     cmd &= 0x1FFFFFFu;
-    exact_avsz4(s, cmd, MODE_FLAGS);
+    if (!fast_avsz4(s, cmd, MODE_FLAGS))
+        cold_avsz4(s, cmd, MODE_FLAGS);
     return 6;
 }
 static int x_avsz4_nf(psxgte_state *s, uint32_t cmd)
 {
     cmd &= 0x1FFFFFFu;
-    exact_avsz4(s, cmd, 0);
+    if (!fast_avsz4(s, cmd, 0))
+        cold_avsz4(s, cmd, 0);
     return 6;
 }
 #endif
 static int x_avsz4_pr(psxgte_state *s, uint32_t cmd)
 {
     cmd &= 0x1FFFFFFu;
-    exact_avsz4(s, cmd, MODE_FLAGS | MODE_PRECISE);
+    if (!fast_avsz4(s, cmd, MODE_FLAGS | MODE_PRECISE))
+        cold_avsz4(s, cmd, MODE_FLAGS | MODE_PRECISE);
     return 6;
 }
 PSXGTE_INTERNAL void psxgte_i_float_avsz4(psxgte_state *s, uint32_t cmd);
@@ -5274,7 +5319,7 @@ static void d_intpl_fl(psxgte_state *s, uint32_t cmd)
 }
 #endif
 
-/* ---- GPF: opcode 0x3D, 5 cycles; exact_gpf (exact_colour.h); fast: portable */
+/* ---- GPF: opcode 0x3D, 5 cycles; exact_gpf (exact_colour.h); fast: portable, lanes */
 #if PSXGTE_HAVE_GPF
 static PSXGTE_I_COLD void cold_gpf(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
@@ -5284,56 +5329,88 @@ static PSXGTE_I_COLD void cold_gpf(psxgte_state *s, uint32_t cmd, unsigned mode)
 PSXGTE_I_NOINLINE static int x_gpf_s00(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
+#if PSXGTE_I_LANES
+    if (!lanes_gpf(s, 0x000003Du, MODE_FLAGS))
+#else
     if (!fast_gpf(s, 0x000003Du, MODE_FLAGS))
+#endif
         cold_gpf(s, 0x000003Du, MODE_FLAGS);
     return 5;
 }
 PSXGTE_I_NOINLINE static int x_gpf_s01(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
+#if PSXGTE_I_LANES
+    if (!lanes_gpf(s, 0x000043Du, MODE_FLAGS))
+#else
     if (!fast_gpf(s, 0x000043Du, MODE_FLAGS))
+#endif
         cold_gpf(s, 0x000043Du, MODE_FLAGS);
     return 5;
 }
 PSXGTE_I_NOINLINE static int x_gpf_s10(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
+#if PSXGTE_I_LANES
+    if (!lanes_gpf(s, 0x008003Du, MODE_FLAGS))
+#else
     if (!fast_gpf(s, 0x008003Du, MODE_FLAGS))
+#endif
         cold_gpf(s, 0x008003Du, MODE_FLAGS);
     return 5;
 }
 PSXGTE_I_NOINLINE static int x_gpf_s11(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
+#if PSXGTE_I_LANES
+    if (!lanes_gpf(s, 0x008043Du, MODE_FLAGS))
+#else
     if (!fast_gpf(s, 0x008043Du, MODE_FLAGS))
+#endif
         cold_gpf(s, 0x008043Du, MODE_FLAGS);
     return 5;
 }
 PSXGTE_I_NOINLINE static int x_gpf_s00_nf(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
+#if PSXGTE_I_LANES
+    if (!lanes_gpf(s, 0x000003Du, 0))
+#else
     if (!fast_gpf(s, 0x000003Du, 0))
+#endif
         cold_gpf(s, 0x000003Du, 0);
     return 5;
 }
 PSXGTE_I_NOINLINE static int x_gpf_s01_nf(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
+#if PSXGTE_I_LANES
+    if (!lanes_gpf(s, 0x000043Du, 0))
+#else
     if (!fast_gpf(s, 0x000043Du, 0))
+#endif
         cold_gpf(s, 0x000043Du, 0);
     return 5;
 }
 PSXGTE_I_NOINLINE static int x_gpf_s10_nf(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
+#if PSXGTE_I_LANES
+    if (!lanes_gpf(s, 0x008003Du, 0))
+#else
     if (!fast_gpf(s, 0x008003Du, 0))
+#endif
         cold_gpf(s, 0x008003Du, 0);
     return 5;
 }
 PSXGTE_I_NOINLINE static int x_gpf_s11_nf(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
+#if PSXGTE_I_LANES
+    if (!lanes_gpf(s, 0x008043Du, 0))
+#else
     if (!fast_gpf(s, 0x008043Du, 0))
+#endif
         cold_gpf(s, 0x008043Du, 0);
     return 5;
 }
@@ -5341,14 +5418,22 @@ PSXGTE_I_NOINLINE static int x_gpf_s11_nf(psxgte_state *s, uint32_t cmd)
 static int x_gpf(psxgte_state *s, uint32_t cmd)
 {
     cmd &= 0x1FFFFFFu;
+#if PSXGTE_I_LANES
+    if (!lanes_gpf(s, cmd, MODE_FLAGS))
+#else
     if (!fast_gpf(s, cmd, MODE_FLAGS))
+#endif
         cold_gpf(s, cmd, MODE_FLAGS);
     return 5;
 }
 static int x_gpf_nf(psxgte_state *s, uint32_t cmd)
 {
     cmd &= 0x1FFFFFFu;
+#if PSXGTE_I_LANES
+    if (!lanes_gpf(s, cmd, 0))
+#else
     if (!fast_gpf(s, cmd, 0))
+#endif
         cold_gpf(s, cmd, 0);
     return 5;
 }
@@ -5356,7 +5441,11 @@ static int x_gpf_nf(psxgte_state *s, uint32_t cmd)
 static int x_gpf_pr(psxgte_state *s, uint32_t cmd)
 {
     cmd &= 0x1FFFFFFu;
+#if PSXGTE_I_LANES
+    if (!lanes_gpf(s, cmd, MODE_FLAGS | MODE_PRECISE))
+#else
     if (!fast_gpf(s, cmd, MODE_FLAGS | MODE_PRECISE))
+#endif
         cold_gpf(s, cmd, MODE_FLAGS | MODE_PRECISE);
     return 5;
 }
@@ -5423,7 +5512,7 @@ static void d_gpf_fl(psxgte_state *s, uint32_t cmd)
 }
 #endif
 
-/* ---- GPL: opcode 0x3E, 5 cycles; exact_gpl (exact_colour.h); fast: portable */
+/* ---- GPL: opcode 0x3E, 5 cycles; exact_gpl (exact_colour.h); fast: portable, lanes */
 #if PSXGTE_HAVE_GPL
 static PSXGTE_I_COLD void cold_gpl(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
@@ -5433,56 +5522,88 @@ static PSXGTE_I_COLD void cold_gpl(psxgte_state *s, uint32_t cmd, unsigned mode)
 PSXGTE_I_NOINLINE static int x_gpl_s00(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
+#if PSXGTE_I_LANES
+    if (!lanes_gpl(s, 0x000003Eu, MODE_FLAGS))
+#else
     if (!fast_gpl(s, 0x000003Eu, MODE_FLAGS))
+#endif
         cold_gpl(s, 0x000003Eu, MODE_FLAGS);
     return 5;
 }
 PSXGTE_I_NOINLINE static int x_gpl_s01(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
+#if PSXGTE_I_LANES
+    if (!lanes_gpl(s, 0x000043Eu, MODE_FLAGS))
+#else
     if (!fast_gpl(s, 0x000043Eu, MODE_FLAGS))
+#endif
         cold_gpl(s, 0x000043Eu, MODE_FLAGS);
     return 5;
 }
 PSXGTE_I_NOINLINE static int x_gpl_s10(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
+#if PSXGTE_I_LANES
+    if (!lanes_gpl(s, 0x008003Eu, MODE_FLAGS))
+#else
     if (!fast_gpl(s, 0x008003Eu, MODE_FLAGS))
+#endif
         cold_gpl(s, 0x008003Eu, MODE_FLAGS);
     return 5;
 }
 PSXGTE_I_NOINLINE static int x_gpl_s11(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
+#if PSXGTE_I_LANES
+    if (!lanes_gpl(s, 0x008043Eu, MODE_FLAGS))
+#else
     if (!fast_gpl(s, 0x008043Eu, MODE_FLAGS))
+#endif
         cold_gpl(s, 0x008043Eu, MODE_FLAGS);
     return 5;
 }
 PSXGTE_I_NOINLINE static int x_gpl_s00_nf(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
+#if PSXGTE_I_LANES
+    if (!lanes_gpl(s, 0x000003Eu, 0))
+#else
     if (!fast_gpl(s, 0x000003Eu, 0))
+#endif
         cold_gpl(s, 0x000003Eu, 0);
     return 5;
 }
 PSXGTE_I_NOINLINE static int x_gpl_s01_nf(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
+#if PSXGTE_I_LANES
+    if (!lanes_gpl(s, 0x000043Eu, 0))
+#else
     if (!fast_gpl(s, 0x000043Eu, 0))
+#endif
         cold_gpl(s, 0x000043Eu, 0);
     return 5;
 }
 PSXGTE_I_NOINLINE static int x_gpl_s10_nf(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
+#if PSXGTE_I_LANES
+    if (!lanes_gpl(s, 0x008003Eu, 0))
+#else
     if (!fast_gpl(s, 0x008003Eu, 0))
+#endif
         cold_gpl(s, 0x008003Eu, 0);
     return 5;
 }
 PSXGTE_I_NOINLINE static int x_gpl_s11_nf(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
+#if PSXGTE_I_LANES
+    if (!lanes_gpl(s, 0x008043Eu, 0))
+#else
     if (!fast_gpl(s, 0x008043Eu, 0))
+#endif
         cold_gpl(s, 0x008043Eu, 0);
     return 5;
 }
@@ -5490,14 +5611,22 @@ PSXGTE_I_NOINLINE static int x_gpl_s11_nf(psxgte_state *s, uint32_t cmd)
 static int x_gpl(psxgte_state *s, uint32_t cmd)
 {
     cmd &= 0x1FFFFFFu;
+#if PSXGTE_I_LANES
+    if (!lanes_gpl(s, cmd, MODE_FLAGS))
+#else
     if (!fast_gpl(s, cmd, MODE_FLAGS))
+#endif
         cold_gpl(s, cmd, MODE_FLAGS);
     return 5;
 }
 static int x_gpl_nf(psxgte_state *s, uint32_t cmd)
 {
     cmd &= 0x1FFFFFFu;
+#if PSXGTE_I_LANES
+    if (!lanes_gpl(s, cmd, 0))
+#else
     if (!fast_gpl(s, cmd, 0))
+#endif
         cold_gpl(s, cmd, 0);
     return 5;
 }
@@ -5505,7 +5634,11 @@ static int x_gpl_nf(psxgte_state *s, uint32_t cmd)
 static int x_gpl_pr(psxgte_state *s, uint32_t cmd)
 {
     cmd &= 0x1FFFFFFu;
+#if PSXGTE_I_LANES
+    if (!lanes_gpl(s, cmd, MODE_FLAGS | MODE_PRECISE))
+#else
     if (!fast_gpl(s, cmd, MODE_FLAGS | MODE_PRECISE))
+#endif
         cold_gpl(s, cmd, MODE_FLAGS | MODE_PRECISE);
     return 5;
 }
@@ -8656,7 +8789,7 @@ PSXGTE_INTERNAL const int8_t psxgte_i_batch_shape[64] = {
 #endif
 };
 
-#if PSXGTE_I_LANES && !PSXGTE_I_NEON && (PSXGTE_HAVE_MVMVA || PSXGTE_HAVE_NCS || PSXGTE_HAVE_NCT || PSXGTE_HAVE_NCCS || PSXGTE_HAVE_NCCT || PSXGTE_HAVE_NCDS || PSXGTE_HAVE_NCDT || PSXGTE_HAVE_CC || PSXGTE_HAVE_CDP || PSXGTE_HAVE_DCPL || PSXGTE_HAVE_DPCS || PSXGTE_HAVE_DPCT || PSXGTE_HAVE_INTPL)
+#if PSXGTE_I_LANES && !PSXGTE_I_NEON && (PSXGTE_HAVE_MVMVA || PSXGTE_HAVE_NCS || PSXGTE_HAVE_NCT || PSXGTE_HAVE_NCCS || PSXGTE_HAVE_NCCT || PSXGTE_HAVE_NCDS || PSXGTE_HAVE_NCDT || PSXGTE_HAVE_CC || PSXGTE_HAVE_CDP || PSXGTE_HAVE_DCPL || PSXGTE_HAVE_DPCS || PSXGTE_HAVE_DPCT || PSXGTE_HAVE_INTPL || PSXGTE_HAVE_GPF || PSXGTE_HAVE_GPL)
 /* FLAG from the clean-lane mask of the lane helpers (x86/sse2_lanes.h,
  * vstore_flag): bits 0..2 = IR1..3 clean, bits 4..6 = R, G, B clean, 3 and 7
  * ignored. Each dirty channel sets its saturation bit (IR: 24..22, colour:

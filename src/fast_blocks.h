@@ -113,12 +113,28 @@ PSXGTE_INLINE uint32_t fcolour(const int32_t mac[3], uint32_t code, fdirt *d)
     return out;
 }
 
-/* One colour FIFO push of MAC1..3 (single-vector commands). */
-PSXGTE_INLINE void fpush(psxgte_state *s, const int32_t mac[3], fdirt *d, unsigned mode)
+/* Every MAC in 0..0xFFF: no limiter of IR (either lm) or of the colour
+ * bytes can fire, so IR = MAC, colour = MAC >> 4 and FLAG is 0 (the
+ * common case of the general-purpose interpolations, one compare). */
+PSXGTE_INLINE int fcolour_plain(const int32_t mac[3])
 {
-    uint32_t c = fcolour(mac, s->reg[PSXGTE_RGBC], d);
-    s->reg[PSXGTE_RGB0] = s->reg[PSXGTE_RGB1];
-    s->reg[PSXGTE_RGB1] = s->reg[PSXGTE_RGB2];
+    return ((uint32_t)mac[0] | (uint32_t)mac[1] | (uint32_t)mac[2]) <= 0xFFFu;
+}
+
+/* Every MAC in lo..0x7FFF (lo 0 or -0x8000, so the span is 2^15 - 1 or
+ * 2^16 - 1 and an OR of the offsets is below it exactly when each is):
+ * IR = MAC and no IR bit of FLAG. */
+PSXGTE_INLINE int fir_plain(const int32_t mac[3], int32_t lo)
+{
+    uint32_t l = (uint32_t)lo;
+    uint32_t t = ((uint32_t)mac[0] - l) | ((uint32_t)mac[1] - l) | ((uint32_t)mac[2] - l);
+    return t <= 0x7FFFu - l;
+}
+
+/* One colour FIFO push of the colour word c (made of MAC1..3). */
+PSXGTE_INLINE void fpush_word(psxgte_state *s, uint32_t c, const int32_t mac[3], unsigned mode)
+{
+    fshift2(&s->reg[PSXGTE_RGB0]);
     s->reg[PSXGTE_RGB2] = c;
     PSXGTE_HOOK_COLOUR(s, mac[0], mac[1], mac[2]);
     if (mode & MODE_PRECISE) {
@@ -129,6 +145,20 @@ PSXGTE_INLINE void fpush(psxgte_state *s, const int32_t mac[3], fdirt *d, unsign
             s->precise_rgb[2][r] = mac[r];
         }
     }
+}
+
+/* The push of MAC1..3 all in 0..0xFFF (fcolour_plain): no byte saturates. */
+PSXGTE_INLINE void fpush_plain(psxgte_state *s, const int32_t mac[3], unsigned mode)
+{
+    uint32_t c = (s->reg[PSXGTE_RGBC] & 0xFF000000u) | (uint32_t)mac[0] >> 4 |
+                 ((uint32_t)mac[1] >> 4) << 8 | ((uint32_t)mac[2] >> 4) << 16;
+    fpush_word(s, c, mac, mode);
+}
+
+/* One colour FIFO push of MAC1..3 (single-vector commands). */
+PSXGTE_INLINE void fpush(psxgte_state *s, const int32_t mac[3], fdirt *d, unsigned mode)
+{
+    fpush_word(s, fcolour(mac, s->reg[PSXGTE_RGBC], d), mac, mode);
 }
 
 /* Push k (0..2) of a triple command: after three pushes the FIFO holds
@@ -142,6 +172,13 @@ PSXGTE_INLINE void fpush_at(psxgte_state *s, unsigned k, const int32_t mac[3], f
         PSXGTE_UNROLL
         for (unsigned r = 0; r < 3; r++)
             s->precise_rgb[k][r] = mac[r];
+}
+
+/* FLAG as the word fl, bit 31 included (exact tiers only). */
+PSXGTE_INLINE void fstore_flag_word(psxgte_state *s, uint32_t fl, unsigned mode)
+{
+    if (mode & MODE_FLAGS)
+        s->reg[PSXGTE_FLAG] = fl;
 }
 
 /* FLAG from the dirt words plus any other bits (exact tiers only). */

@@ -18,32 +18,33 @@
 #include "fast_blocks.h"
 #include "lanes.h"
 
-/* Equals exact_gpf and never declines: MAC = IR * IR0 >> sh is at most
- * 2^30, never a MAC overflow. */
+/* Equals exact_gpf where every MAC = IR * IR0 >> sh is in 0..0xFFF (no
+ * limiter fires, FLAG is 0; the product is at most 2^30, never an
+ * overflow); declines otherwise. */
 PSXGTE_INLINE int fast_gpf(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     unsigned sh = cmd_sh(cmd);
-    int32_t lo = PSXGTE_CMD_LM(cmd) ? 0 : -0x8000;
-    fdirt d = {{0, 0, 0}, {0, 0, 0}};
     int32_t mac[3], ir[3];
     int32_t ir0 = s32(s->reg[PSXGTE_IR0]);
     fload_ir(s, ir);
     PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++)
         mac[r] = s32(asr64((int64_t)(ir[r] * ir0), sh));
-    fclamp3(mac, lo, ir, &d);
-    fstore_mac_ir(s, mac, ir);
-    fpush(s, mac, &d, mode);
-    fstore_flag(s, &d, 0, mode);
+    if (!fcolour_plain(mac))
+        return 0;
+    fstore_mac_ir(s, mac, mac);
+    fpush_plain(s, mac, mode);
+    fstore_flag_word(s, 0, mode);
     return 1;
 }
 
-/* Equals exact_gpl; MAC << 12 is a translation, declines when it does not fit. */
+/* Equals exact_gpl where every MAC = (MAC << sh + IR * IR0) >> sh is in
+ * 0..0xFFF, as fast_gpf; declines otherwise, and when FLAG is wanted and
+ * MAC << 12, a translation, does not fit (a 44-bit overflow). Without
+ * FLAG, a wrap of the sum never changes bits sh..sh+31. */
 PSXGTE_INLINE int fast_gpl(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     unsigned sh = cmd_sh(cmd);
-    int32_t lo = PSXGTE_CMD_LM(cmd) ? 0 : -0x8000;
-    fdirt d = {{0, 0, 0}, {0, 0, 0}};
     if ((mode & MODE_FLAGS) && !(tr_fits(s, PSXGTE_MAC1)))
         return 0;
     int32_t mac[3], ir[3];
@@ -54,10 +55,11 @@ PSXGTE_INLINE int fast_gpl(psxgte_state *s, uint32_t cmd, unsigned mode)
         int64_t m = (int64_t)s32(s->reg[PSXGTE_MAC1 + r]) * ((int64_t)1 << sh);
         mac[r] = s32(asr64(m + (int64_t)(ir[r] * ir0), sh));
     }
-    fclamp3(mac, lo, ir, &d);
-    fstore_mac_ir(s, mac, ir);
-    fpush(s, mac, &d, mode);
-    fstore_flag(s, &d, 0, mode);
+    if (!fcolour_plain(mac))
+        return 0;
+    fstore_mac_ir(s, mac, mac);
+    fpush_plain(s, mac, mode);
+    fstore_flag_word(s, 0, mode);
     return 1;
 }
 
@@ -417,6 +419,42 @@ PSXGTE_INLINE int lanes_ncdt(psxgte_state *s, uint32_t cmd, unsigned mode)
     return nc_family_lanes(s, cmd, mode, NC_DEPTH, 3);
 }
 
+
+/* GPF: MAC = IR * IR0 >> sh, never an overflow. */
+PSXGTE_INLINE int lanes_gpf(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    vctx c;
+    vctx_init(&c, cmd);
+    vpack p;
+    (void)vload_ir(s, &p);
+    vreg mac = vscale_ir0(vzero(), p, vir0(s), &c);
+    vreg ir = vlimit_c(mac, &c, &p);
+    uint32_t col = vcolour(mac, s->reg[PSXGTE_RGBC], &c);
+    vstore_mac_ir(s, mac, ir);
+    vpush(s, mac, col, mode);
+    vstore_flag(s, &c, mode);
+    return 1;
+}
+
+/* GPL: MAC = (MAC << sh + IR * IR0) >> sh; MAC << 12 is a translation
+ * (vload_tr asks for the full path where a 44-bit overflow could occur). */
+PSXGTE_INLINE int lanes_gpl(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    vctx c;
+    vctx_init(&c, cmd);
+    vpack p;
+    vreg t = vload_tr(s, PSXGTE_MAC1, &c, mode);
+    (void)vload_ir(s, &p);
+    vreg mac = vscale_ir0(t, p, vir0(s), &c);
+    vreg ir = vlimit_c(mac, &c, &p);
+    uint32_t col = vcolour(mac, s->reg[PSXGTE_RGBC], &c);
+    if (vneed_full(&c))
+        return 0;
+    vstore_mac_ir(s, mac, ir);
+    vpush(s, mac, col, mode);
+    vstore_flag(s, &c, mode);
+    return 1;
+}
 
 PSXGTE_INLINE int lanes_cc(psxgte_state *s, uint32_t cmd, unsigned mode)
 {

@@ -150,13 +150,6 @@ PSXGTE_INLINE void frtp_store(psxgte_state *s, const rtp_out *o)
     }
 }
 
-/* FLAG, bit 31 already in place (see above). */
-PSXGTE_INLINE void frtp_flag(psxgte_state *s, uint32_t fl, unsigned mode)
-{
-    if (mode & MODE_FLAGS)
-        s->reg[PSXGTE_FLAG] = fl;
-}
-
 /* The fast RTP path runs: not under the widescreen correction, and with
  * sf = 0 in an exact tier only when TR fits (see above). */
 PSXGTE_INLINE int frtp_ok(const psxgte_state *s, unsigned sh, unsigned mode)
@@ -185,7 +178,7 @@ PSXGTE_INLINE int fast_rtps(psxgte_state *s, uint32_t cmd, unsigned mode)
     fshift2(&s->reg[PSXGTE_SXY0]);
     s->reg[PSXGTE_SXY2] = o.sxy;
     frtp_depth(s, o.q, &fl);
-    frtp_flag(s, fl, mode);
+    fstore_flag_word(s, fl, mode); /* bit 31 already in place */
     return 1;
 }
 
@@ -225,8 +218,50 @@ PSXGTE_INLINE int fast_rtpt(psxgte_state *s, uint32_t cmd, unsigned mode)
     PSXGTE_HOOK_SXY(s, o2.x, o2.y);
     s->reg[PSXGTE_SXY2] = o2.sxy;
     frtp_depth(s, o2.q, &fl);
-    frtp_flag(s, fl, mode);
+    fstore_flag_word(s, fl, mode); /* bit 31 already in place */
     return 1;
+}
+
+/* Equals exact_nclip where MAC0 needs no limit (FLAG 0); declines otherwise. */
+PSXGTE_INLINE int fast_nclip(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    (void)cmd;
+    uint32_t w0 = s->reg[PSXGTE_SXY0], w1 = s->reg[PSXGTE_SXY1], w2 = s->reg[PSXGTE_SXY2];
+    int64_t y0 = fhi16(w0), y1 = fhi16(w1), y2 = fhi16(w2);
+    int64_t m = lo16(w0) * (y1 - y2) + lo16(w1) * (y2 - y0) + lo16(w2) * (y0 - y1);
+    if ((int64_t)s32(m) != m)
+        return 0;
+    s->reg[PSXGTE_MAC0] = (uint32_t)m;
+    fstore_flag_word(s, 0, mode);
+    return 1;
+}
+
+/* AVSZ3/AVSZ4 where ZSF * sum is in 0..0x0FFFFFFF: MAC0 is the product,
+ * OTZ = MAC0 >> 12 needs no limit and FLAG is 0; declines otherwise. */
+PSXGTE_INLINE int favsz(psxgte_state *s, int64_t zsf, int64_t sum, unsigned mode)
+{
+    int64_t m = zsf * sum;
+    if ((uint64_t)m > 0x0FFFFFFFu)
+        return 0;
+    s->reg[PSXGTE_MAC0] = (uint32_t)m;
+    s->reg[PSXGTE_OTZ] = (uint32_t)m >> 12;
+    fstore_flag_word(s, 0, mode);
+    return 1;
+}
+
+PSXGTE_INLINE int fast_avsz3(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    (void)cmd;
+    int64_t sum = (int64_t)s->reg[PSXGTE_SZ1] + s->reg[PSXGTE_SZ2] + s->reg[PSXGTE_SZ3];
+    return favsz(s, lo16(s->reg[PSXGTE_ZSF3]), sum, mode);
+}
+
+PSXGTE_INLINE int fast_avsz4(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    (void)cmd;
+    int64_t sum = (int64_t)s->reg[PSXGTE_SZ0] + s->reg[PSXGTE_SZ1] + s->reg[PSXGTE_SZ2] +
+                  s->reg[PSXGTE_SZ3];
+    return favsz(s, lo16(s->reg[PSXGTE_ZSF4]), sum, mode);
 }
 
 /* Equals exact_mvmva for the mx, v and cv given as constants. Declines

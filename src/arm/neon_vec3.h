@@ -199,6 +199,14 @@ PSXGTE_INLINE vpack vir0(const psxgte_state *s)
     return vld1_dup_s16((const int16_t *)(const void *)&s->reg[PSXGTE_IR0]);
 }
 
+/* t + (IR * IR0 >> sh) from packed IR, for the general-purpose
+ * interpolations (t = 0, or t = MAC): it equals (t << sh + IR * IR0) >> sh,
+ * t << sh having no bits below sh; the product is at most 2^30. */
+PSXGTE_INLINE vreg vscale_ir0(vreg t, vpack packed, vpack ir0, const vctx *c)
+{
+    return vaddq_s32(t, vshlq_s32(vmull_s16(packed, ir0), c->nsh));
+}
+
 /* The bytes of a word in u8 lanes 0..3. */
 PSXGTE_INLINE uint8x8_t vbytes8(uint32_t w)
 {

@@ -19,7 +19,7 @@
  * architecture's set, e.g. arm/, provides the same roles): vctx and
  * vctx_init (fields, dirt, full-path mark), vmat and vload_matrix[_z],
  * vload_tr, vload_fc_bytes, vload_vector, vload_ir, vload_ir_packed,
- * vpairs, vbytes, vmatvec, vshift_tr, vlimit_c, vcolour_times,
+ * vpairs, vbytes, vmatvec, vshift_tr, vlimit_c, vscale_ir0, vcolour_times,
  * vdepthcue[_a], vcolour, vcolour_code, vlane, vstore3, vstore_mac_ir,
  * vpush, vpush_at, vneed_full, vstore_flag; the bodies also use the
  * 128-bit integer vector type and a few plain lane operations.
@@ -219,6 +219,16 @@ PSXGTE_INLINE __m128i vshl12(__m128i v)
 PSXGTE_INLINE __m128i vir0(const psxgte_state *s)
 {
     return _mm_shuffle_epi32(_mm_cvtsi32_si128((int)s->reg[PSXGTE_IR0]), 0x40);
+}
+
+/* t + (IR * IR0 >> sh) from packed IR, for the general-purpose
+ * interpolations (t = 0, or t = MAC): it equals (t << sh + IR * IR0) >> sh,
+ * t << sh having no bits below sh. The IR words' upper halves are zero,
+ * so pmaddwd is one product, at most 2^30. */
+PSXGTE_INLINE __m128i vscale_ir0(__m128i t, __m128i packed, __m128i ir0x2, const vctx *c)
+{
+    __m128i prod = _mm_madd_epi16(_mm_unpacklo_epi16(packed, _mm_setzero_si128()), ir0x2);
+    return _mm_add_epi32(t, _mm_sra_epi32(prod, c->sh));
 }
 
 /* (C * IR) << 4: C16 has zero upper halves, so pmaddwd is one product. */
