@@ -38,37 +38,106 @@ typedef struct rtp_out {
     int64_t q;    /* the divide result, for the depth cue */
 } rtp_out;
 
-/* The rotation matrix as 64-bit elements (no widening at each product),
- * and TR. */
-PSXGTE_INLINE void frtp_load(const psxgte_state *s, int64_t m[9], int64_t tr[3])
+/* RT, loaded once per command, and the rows of RT times Vk:
+ * dot[r] = RTr1 * VXk + RTr2 * VYk + RTr3 * VZk. frtp1_: nine 64-bit
+ * elements (RTPS, and RTPT without lanes). frtp3_: with lanes (lanes.h),
+ * for RTPT, the matrix in vector registers and a row two pmaddwd-style
+ * products, exact while a row sum stays within 32 bits: always when
+ * vmat_fits, else vmatvec checks it (the command then declines). For
+ * one vertex the vector set-up costs more than it saves. */
+typedef struct rtp_mat1 {
+    int64_t m[9];
+} rtp_mat1;
+
+PSXGTE_INLINE void frtp1_load(const psxgte_state *s, rtp_mat1 *rt)
 {
     const uint32_t *w = &s->reg[PSXGTE_RT11RT12];
     PSXGTE_UNROLL
     for (unsigned i = 0; i < 4; i++) {
-        m[2 * i] = lo16(w[i]);
-        m[2 * i + 1] = fhi16(w[i]);
+        rt->m[2 * i] = lo16(w[i]);
+        rt->m[2 * i + 1] = fhi16(w[i]);
     }
-    m[8] = lo16(w[4]);
+    rt->m[8] = lo16(w[4]);
+}
+
+/* Always 1: 64-bit rows cannot overflow. */
+PSXGTE_INLINE int frtp1_dots(const psxgte_state *s, const rtp_mat1 *rt, unsigned k,
+                             int64_t dot[3])
+{
+    uint32_t xy = s->reg[PSXGTE_VXY0 + 2 * k];
+    int64_t vx = lo16(xy), vy = fhi16(xy), vz = lo16(s->reg[PSXGTE_VZ0 + 2 * k]);
+    const int64_t *m = rt->m;
+    PSXGTE_UNROLL
+    for (unsigned r = 0; r < 3; r++)
+        dot[r] = m[3 * r] * vx + m[3 * r + 1] * vy + m[3 * r + 2] * vz;
+    return 1;
+}
+
+#if PSXGTE_I_LANES
+typedef struct rtp_mat3 {
+    vmat m;
+    vctx c;
+    int fits; /* vmat_fits: no row can leave 32 bits, nothing to check */
+} rtp_mat3;
+
+PSXGTE_INLINE void frtp3_load(const psxgte_state *s, uint32_t cmd, rtp_mat3 *rt)
+{
+    vctx_init(&rt->c, cmd);
+    rt->m = vload_matrix(s, PSXGTE_RT11RT12);
+    rt->fits = vmat_fits(&rt->m);
+}
+
+/* 0 when a row left 32 bits (dot is then not set). */
+PSXGTE_INLINE int frtp3_dots(const psxgte_state *s, rtp_mat3 *rt, unsigned k, int64_t dot[3])
+{
+    vpack xy, z;
+    vreg sum;
+    vload_vector(s, k, &xy, &z);
+    if (rt->fits) {
+        sum = vmatvec_fits(&rt->m, xy, z);
+    } else {
+        sum = vmatvec(&rt->m, xy, z, &rt->c);
+        if (vneed_full(&rt->c))
+            return 0;
+    }
+    PSXGTE_UNROLL
+    for (unsigned r = 0; r < 3; r++)
+        dot[r] = vlane(sum, (int)r);
+    return 1;
+}
+#else
+typedef rtp_mat1 rtp_mat3;
+
+PSXGTE_INLINE void frtp3_load(const psxgte_state *s, uint32_t cmd, rtp_mat3 *rt)
+{
+    (void)cmd;
+    frtp1_load(s, rt);
+}
+
+PSXGTE_INLINE int frtp3_dots(const psxgte_state *s, rtp_mat3 *rt, unsigned k, int64_t dot[3])
+{
+    return frtp1_dots(s, rt, k, dot);
+}
+#endif
+
+PSXGTE_INLINE void frtp_load_tr(const psxgte_state *s, int64_t tr[3])
+{
     PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++)
         tr[r] = s32(s->reg[PSXGTE_TRX + r]);
 }
 
-/* MAC and IR of vertex k into o, nothing stored; returns 0 (decline) when
+/* MAC and IR of a vertex from its rows into o, nothing stored; returns 0 (decline) when
  * a limiter of IR1, IR2 or SZ3 took its slow branch in an exact tier with
  * sf = 1 and TR does not fit (the 44-bit argument above does not hold). */
-PSXGTE_INLINE int frtp_ir(const psxgte_state *s, const int64_t m[9], const int64_t tr[3],
-                          unsigned k, unsigned sh, int32_t lo, unsigned mode, rtp_out *o,
-                          uint32_t *fl)
+PSXGTE_INLINE int frtp_ir(const int64_t dot[3], const int64_t tr[3], unsigned sh, int32_t lo,
+                          unsigned mode, rtp_out *o, uint32_t *fl)
 {
-    uint32_t xy = s->reg[PSXGTE_VXY0 + 2 * k];
-    int64_t vx = lo16(xy), vy = fhi16(xy), vz = lo16(s->reg[PSXGTE_VZ0 + 2 * k]);
     int64_t w[3]; /* TR + (row >> 12), exact */
     PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++) {
-        int64_t dot = m[3 * r] * vx + m[3 * r + 1] * vy + m[3 * r + 2] * vz;
-        w[r] = tr[r] + asr64(dot, 12);
-        o->mac[r] = sh ? (uint32_t)w[r] : ((uint32_t)tr[r] << 12) + (uint32_t)dot;
+        w[r] = tr[r] + asr64(dot[r], 12);
+        o->mac[r] = sh ? (uint32_t)w[r] : ((uint32_t)tr[r] << 12) + (uint32_t)dot[r];
     }
     /* in range: MAC1, MAC2 (and MAC3 with sf = 0) in lo..0x7FFF, z in
      * 0..0xFFFF; IR = MAC then, IR3 (sf = 1) is min(z, 0x7FFF) and only
@@ -164,10 +233,13 @@ PSXGTE_INLINE int fast_rtps(psxgte_state *s, uint32_t cmd, unsigned mode)
     if (!frtp_ok(s, sh, mode))
         return 0;
     uint32_t fl = 0;
-    int64_t m[9], tr[3];
+    int64_t tr[3], dot[3];
+    rtp_mat1 rt;
     rtp_out o;
-    frtp_load(s, m, tr);
-    if (!frtp_ir(s, m, tr, 0, sh, PSXGTE_CMD_LM(cmd) ? 0 : -0x8000, mode, &o, &fl))
+    frtp1_load(s, &rt);
+    frtp_load_tr(s, tr);
+    (void)frtp1_dots(s, &rt, 0, dot);
+    if (!frtp_ir(dot, tr, sh, PSXGTE_CMD_LM(cmd) ? 0 : -0x8000, mode, &o, &fl))
         return 0;
     frtp_store(s, &o);
     fshift2(&s->reg[PSXGTE_SZ0]);
@@ -192,18 +264,20 @@ PSXGTE_INLINE int fast_rtpt(psxgte_state *s, uint32_t cmd, unsigned mode)
     if (!frtp_ok(s, sh, mode))
         return 0;
     uint32_t fl = 0;
-    int64_t m[9], tr[3];
+    int64_t tr[3], dot[3];
     int32_t lo = PSXGTE_CMD_LM(cmd) ? 0 : -0x8000;
+    rtp_mat3 rt;
     rtp_out o0, o1, o2;
-    frtp_load(s, m, tr);
+    frtp3_load(s, cmd, &rt);
+    frtp_load_tr(s, tr);
     /* written out: a loop would keep the outputs in memory */
-    if (!frtp_ir(s, m, tr, 0, sh, lo, mode, &o0, &fl))
+    if (!frtp3_dots(s, &rt, 0, dot) || !frtp_ir(dot, tr, sh, lo, mode, &o0, &fl))
         return 0;
     frtp_project(s, &o0, &fl);
-    if (!frtp_ir(s, m, tr, 1, sh, lo, mode, &o1, &fl))
+    if (!frtp3_dots(s, &rt, 1, dot) || !frtp_ir(dot, tr, sh, lo, mode, &o1, &fl))
         return 0;
     frtp_project(s, &o1, &fl);
-    if (!frtp_ir(s, m, tr, 2, sh, lo, mode, &o2, &fl))
+    if (!frtp3_dots(s, &rt, 2, dot) || !frtp_ir(dot, tr, sh, lo, mode, &o2, &fl))
         return 0;
     frtp_store(s, &o2);
     s->reg[PSXGTE_SZ0] = s->reg[PSXGTE_SZ3];

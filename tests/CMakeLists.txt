@@ -602,7 +602,7 @@ foreach(tier noflags precise)
            COMMAND psxgte_cli check --quiet --tier ${tier} ${VEC_FILES} ${SPEC_VEC})
   add_test(NAME tiers.${tier}.replay
            COMMAND psxgte_cli replay --quiet --tier ${tier} ${VEC_FILES} ${SPEC_VEC})
-  set_tests_properties(tiers.${tier}.replay PROPERTIES PASS_REGULAR_EXPRESSION "^1376 passed, 0 failed")
+  set_tests_properties(tiers.${tier}.replay PROPERTIES PASS_REGULAR_EXPRESSION "^1378 passed, 0 failed")
 endforeach()
 
 # A second configuration of this source tree, built as the test NAME.build

@@ -135,6 +135,25 @@ PSXGTE_INLINE vreg vmatvec(const vmat *m, vpack xy, vpack z, vctx *c)
     return sum;
 }
 
+/* 1 when every entry of m is within +-0x5555: then no sum of three s16
+ * products with it leaves 32 bits (3 * 0x5555 * 0x8000 < 2^31) and
+ * vmatvec_fits may be used. Lane 3 is left out. */
+PSXGTE_INLINE int vmat_fits(const vmat *m)
+{
+    int16x4_t lim = vdup_n_s16(0x5555);
+    uint16x4_t out = vorr_u16(vorr_u16(vcgt_s16(vqabs_s16(m->c1), lim), vcgt_s16(vqabs_s16(m->c2), lim)),
+                              vcgt_s16(vqabs_s16(m->c3), lim));
+    return (vget_lane_u64(vreinterpret_u64_u16(out), 0) & 0xFFFFFFFFFFFFull) == 0;
+}
+
+/* vmatvec for a matrix that vmat_fits: the sum, with no check. */
+PSXGTE_INLINE vreg vmatvec_fits(const vmat *m, vpack xy, vpack z)
+{
+    (void)z;
+    return vaddq_s32(vmlal_lane_s16(vmull_lane_s16(m->c1, xy, 0), m->c2, xy, 1),
+                     vmull_lane_s16(m->c3, xy, 2));
+}
+
 /* (T << 12 + sum) >> sh, as 32-bit lanes. */
 PSXGTE_INLINE vreg vshift_tr(vreg t, vreg sum, const vctx *c)
 {

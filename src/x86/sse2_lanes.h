@@ -19,7 +19,7 @@
  * architecture's set, e.g. arm/, provides the same roles): vctx and
  * vctx_init (fields, dirt, full-path mark), vmat and vload_matrix[_z],
  * vload_tr, vload_fc_bytes, vload_vector, vload_ir, vload_ir_packed,
- * vpairs, vbytes, vmatvec, vshift_tr, vlimit_c, vscale_ir0, vcolour_times,
+ * vpairs, vbytes, vmatvec, vmat_fits, vmatvec_fits, vshift_tr, vlimit_c, vscale_ir0, vcolour_times,
  * vdepthcue[_a], vcolour, vcolour_code, vlane, vstore3, vstore_mac_ir,
  * vpush, vpush_at, vneed_full, vstore_flag; the bodies also use the
  * 128-bit integer vector type and a few plain lane operations.
@@ -131,6 +131,23 @@ PSXGTE_INLINE __m128i vmatvec(const vmat *m, __m128i xy, __m128i z, vctx *c)
     o = _mm_or_si128(o, _mm_cmpeq_epi32(q, _mm_set1_epi32(INT32_MIN)));
     c->ov = _mm_or_si128(c->ov, o);
     return sum;
+}
+
+/* 1 when every entry of m is within +-0x5555: then no sum of three s16
+ * products with it leaves 32 bits (3 * 0x5555 * 0x8000 < 2^31) and
+ * vmatvec_fits may be used. Lane 3 is left out. */
+PSXGTE_INLINE int vmat_fits(const vmat *m)
+{
+    __m128i hi = _mm_set1_epi16(0x5555), lo = _mm_set1_epi16(-0x5555);
+    __m128i out = _mm_or_si128(_mm_or_si128(_mm_cmpgt_epi16(m->a, hi), _mm_cmplt_epi16(m->a, lo)),
+                               _mm_or_si128(_mm_cmpgt_epi16(m->c, hi), _mm_cmplt_epi16(m->c, lo)));
+    return (_mm_movemask_epi8(out) & 0x0FFF) == 0;
+}
+
+/* vmatvec for a matrix that vmat_fits: the sum, with no check. */
+PSXGTE_INLINE __m128i vmatvec_fits(const vmat *m, __m128i xy, __m128i z)
+{
+    return _mm_add_epi32(_mm_madd_epi16(m->a, xy), _mm_madd_epi16(m->c, z));
 }
 
 /* (T << 12 + sum) >> sh, as 32-bit lanes. */

@@ -8,7 +8,7 @@ endif()
 set(ORACLE ${CMAKE_CURRENT_SOURCE_DIR}/gte_oracle.py)
 
 add_test(NAME oracle.vectors COMMAND ${Python3_EXECUTABLE} ${ORACLE} vectors ${VEC_FILES} ${SPEC_VEC})
-set_tests_properties(oracle.vectors PROPERTIES PASS_REGULAR_EXPRESSION "^1376 passed, 0 failed\n$")
+set_tests_properties(oracle.vectors PROPERTIES PASS_REGULAR_EXPRESSION "^1378 passed, 0 failed\n$")
 
 # The checker must notice a wrong library result (one register, one FLAG
 # bit, one precise colour changed in lines the library once wrote).
