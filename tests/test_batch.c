@@ -167,6 +167,54 @@ static void check_triangles(const psxgte_state *base, uint32_t rtpt, uint32_t co
     }
 }
 
+/* Colours written over the tail of the inputs: the n * 3 output words
+ * start at word 11 * n of the 12 * n, so with n = 13 the first colour
+ * lands in the last word of triangle 11, which a 16-lane block reads
+ * together with triangle 0. The result must be the plain sequence's,
+ * where each triangle reads its words after the earlier colours are in. */
+static void check_triangles_tail(const psxgte_state *base, uint32_t rtpt, uint32_t colour,
+                                 size_t n, const uint32_t *in)
+{
+    uint32_t want[MAXN * 14], buf[MAXN * 14];
+    size_t words = 14 * n, out = 11 * n;
+    if (!psxgte_opcode_built(rtpt & 0x3Fu) || !psxgte_opcode_built(colour & 0x3Fu))
+        return;
+    for (unsigned t = 0; t < PSXGTE_NUM_TIERS; t++) {
+        psxgte_state a = *base;
+        psxgte_set_tier(&a, (psxgte_tier)t);
+        memset(want, 0, sizeof want);
+        memcpy(want, in, 12 * n * sizeof want[0]);
+        for (size_t e = 0; e < n; e++) {
+            const uint32_t *w = want + 12 * e;
+            for (unsigned v = 0; v < 3; v++) {
+                psxgte_write(&a, PSXGTE_VXY0 + 2 * v, w[2 * v]);
+                psxgte_write(&a, PSXGTE_VZ0 + 2 * v, w[2 * v + 1]);
+            }
+            psxgte_execute(&a, rtpt);
+            for (unsigned v = 0; v < 3; v++) {
+                psxgte_write(&a, PSXGTE_VXY0 + 2 * v, w[6 + 2 * v]);
+                psxgte_write(&a, PSXGTE_VZ0 + 2 * v, w[6 + 2 * v + 1]);
+            }
+            psxgte_execute(&a, colour);
+            for (unsigned k = 0; k < 3; k++)
+                want[out + 3 * e + k] = psxgte_read(&a, PSXGTE_RGB0 + k);
+        }
+        for (unsigned impl = 0; impl <= PSXGTE_BATCH_NEON; impl++) {
+            if (!psxgte_batch_impl_available((psxgte_batch_impl)impl))
+                continue;
+            psxgte_state b = *base;
+            psxgte_set_tier(&b, (psxgte_tier)t);
+            memset(buf, 0, sizeof buf);
+            memcpy(buf, in, 12 * n * sizeof buf[0]);
+            int rc = psxgte_triangle_batch(&b, rtpt, colour, n, buf, NULL, buf + out, NULL,
+                                           (psxgte_batch_impl)impl);
+            check_batch(rc == 0 && test_same_state(&a, &b) &&
+                            !memcmp(buf, want, words * sizeof buf[0]),
+                        "triangle over the inputs' tail", colour, n, t, impl);
+        }
+    }
+}
+
 static void check_state(test_rng *r, const psxgte_state *base, int small)
 {
     uint32_t in[MAXN * 12];
@@ -181,8 +229,11 @@ static void check_state(test_rng *r, const psxgte_state *base, int small)
     size_t n = small ? 1 + test_rng_below(r, 10) : test_rng_below(r, MAXN + 1);
     gen_inputs(r, 12, n, in);
     static const unsigned triples[] = {PSXGTE_OP_NCT, PSXGTE_OP_NCCT, PSXGTE_OP_NCDT};
-    check_triangles(base, PSXGTE_CMD(PSXGTE_OP_RTPT, f & 1, 0, 0, 0, (f >> 1) & 1),
-                    PSXGTE_CMD(triples[test_rng_below(r, 3)], (f >> 2) & 1, 0, 0, 0, f >> 3), n, in);
+    uint32_t rtpt = PSXGTE_CMD(PSXGTE_OP_RTPT, f & 1, 0, 0, 0, (f >> 1) & 1);
+    uint32_t colour = PSXGTE_CMD(triples[test_rng_below(r, 3)], (f >> 2) & 1, 0, 0, 0, f >> 3);
+    check_triangles(base, rtpt, colour, n, in);
+    gen_inputs(r, 12, 13, in);
+    check_triangles_tail(base, rtpt, colour, 13, in);
 }
 
 /* A scene-like state: realistic geometry and lighting together, so both
