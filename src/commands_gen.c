@@ -2869,75 +2869,134 @@ static void d_sqr_fl(psxgte_state *s, uint32_t cmd)
 }
 #endif
 
-/* ---- OP: opcode 0x0C, 6 cycles; exact_op (exact_geometry.h) */
+/* ---- OP: opcode 0x0C, 6 cycles; exact_op (exact_geometry.h); fast: lanes */
 #if PSXGTE_HAVE_OP
+static PSXGTE_I_COLD void cold_op(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    exact_op(s, cmd, mode);
+}
 #if PSXGTE_I_SPECIALISED
 PSXGTE_I_NOINLINE static int x_op_s00(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_op(s, 0x000000Cu, MODE_FLAGS);
+#if PSXGTE_I_LANES
+    if (!lanes_op(s, 0x000000Cu, MODE_FLAGS))
+#else
+    if (1)
+#endif
+        cold_op(s, 0x000000Cu, MODE_FLAGS);
     return 6;
 }
 PSXGTE_I_NOINLINE static int x_op_s01(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_op(s, 0x000040Cu, MODE_FLAGS);
+#if PSXGTE_I_LANES
+    if (!lanes_op(s, 0x000040Cu, MODE_FLAGS))
+#else
+    if (1)
+#endif
+        cold_op(s, 0x000040Cu, MODE_FLAGS);
     return 6;
 }
 PSXGTE_I_NOINLINE static int x_op_s10(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_op(s, 0x008000Cu, MODE_FLAGS);
+#if PSXGTE_I_LANES
+    if (!lanes_op(s, 0x008000Cu, MODE_FLAGS))
+#else
+    if (1)
+#endif
+        cold_op(s, 0x008000Cu, MODE_FLAGS);
     return 6;
 }
 PSXGTE_I_NOINLINE static int x_op_s11(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_op(s, 0x008040Cu, MODE_FLAGS);
+#if PSXGTE_I_LANES
+    if (!lanes_op(s, 0x008040Cu, MODE_FLAGS))
+#else
+    if (1)
+#endif
+        cold_op(s, 0x008040Cu, MODE_FLAGS);
     return 6;
 }
 PSXGTE_I_NOINLINE static int x_op_s00_nf(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_op(s, 0x000000Cu, 0);
+#if PSXGTE_I_LANES
+    if (!lanes_op(s, 0x000000Cu, 0))
+#else
+    if (1)
+#endif
+        cold_op(s, 0x000000Cu, 0);
     return 6;
 }
 PSXGTE_I_NOINLINE static int x_op_s01_nf(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_op(s, 0x000040Cu, 0);
+#if PSXGTE_I_LANES
+    if (!lanes_op(s, 0x000040Cu, 0))
+#else
+    if (1)
+#endif
+        cold_op(s, 0x000040Cu, 0);
     return 6;
 }
 PSXGTE_I_NOINLINE static int x_op_s10_nf(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_op(s, 0x008000Cu, 0);
+#if PSXGTE_I_LANES
+    if (!lanes_op(s, 0x008000Cu, 0))
+#else
+    if (1)
+#endif
+        cold_op(s, 0x008000Cu, 0);
     return 6;
 }
 PSXGTE_I_NOINLINE static int x_op_s11_nf(psxgte_state *s, uint32_t cmd)
 {
     (void)cmd;
-    exact_op(s, 0x008040Cu, 0);
+#if PSXGTE_I_LANES
+    if (!lanes_op(s, 0x008040Cu, 0))
+#else
+    if (1)
+#endif
+        cold_op(s, 0x008040Cu, 0);
     return 6;
 }
 #else
 static int x_op(psxgte_state *s, uint32_t cmd)
 {
     cmd &= 0x1FFFFFFu;
-    exact_op(s, cmd, MODE_FLAGS);
+#if PSXGTE_I_LANES
+    if (!lanes_op(s, cmd, MODE_FLAGS))
+#else
+    if (1)
+#endif
+        cold_op(s, cmd, MODE_FLAGS);
     return 6;
 }
 static int x_op_nf(psxgte_state *s, uint32_t cmd)
 {
     cmd &= 0x1FFFFFFu;
-    exact_op(s, cmd, 0);
+#if PSXGTE_I_LANES
+    if (!lanes_op(s, cmd, 0))
+#else
+    if (1)
+#endif
+        cold_op(s, cmd, 0);
     return 6;
 }
 #endif
 static int x_op_pr(psxgte_state *s, uint32_t cmd)
 {
     cmd &= 0x1FFFFFFu;
-    exact_op(s, cmd, MODE_FLAGS | MODE_PRECISE);
+#if PSXGTE_I_LANES
+    if (!lanes_op(s, cmd, MODE_FLAGS | MODE_PRECISE))
+#else
+    if (1)
+#endif
+        cold_op(s, cmd, MODE_FLAGS | MODE_PRECISE);
     return 6;
 }
 PSXGTE_INTERNAL void psxgte_i_float_op(psxgte_state *s, uint32_t cmd);
@@ -8789,7 +8848,7 @@ PSXGTE_INTERNAL const int8_t psxgte_i_batch_shape[64] = {
 #endif
 };
 
-#if PSXGTE_I_LANES && !PSXGTE_I_NEON && (PSXGTE_HAVE_MVMVA || PSXGTE_HAVE_NCS || PSXGTE_HAVE_NCT || PSXGTE_HAVE_NCCS || PSXGTE_HAVE_NCCT || PSXGTE_HAVE_NCDS || PSXGTE_HAVE_NCDT || PSXGTE_HAVE_CC || PSXGTE_HAVE_CDP || PSXGTE_HAVE_DCPL || PSXGTE_HAVE_DPCS || PSXGTE_HAVE_DPCT || PSXGTE_HAVE_INTPL || PSXGTE_HAVE_GPF || PSXGTE_HAVE_GPL)
+#if PSXGTE_I_LANES && !PSXGTE_I_NEON && (PSXGTE_HAVE_MVMVA || PSXGTE_HAVE_OP || PSXGTE_HAVE_NCS || PSXGTE_HAVE_NCT || PSXGTE_HAVE_NCCS || PSXGTE_HAVE_NCCT || PSXGTE_HAVE_NCDS || PSXGTE_HAVE_NCDT || PSXGTE_HAVE_CC || PSXGTE_HAVE_CDP || PSXGTE_HAVE_DCPL || PSXGTE_HAVE_DPCS || PSXGTE_HAVE_DPCT || PSXGTE_HAVE_INTPL || PSXGTE_HAVE_GPF || PSXGTE_HAVE_GPL)
 /* FLAG from the clean-lane mask of the lane helpers (x86/sse2_lanes.h,
  * vstore_flag): bits 0..2 = IR1..3 clean, bits 4..6 = R, G, B clean, 3 and 7
  * ignored. Each dirty channel sets its saturation bit (IR: 24..22, colour:

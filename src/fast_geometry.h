@@ -370,6 +370,21 @@ PSXGTE_INLINE int fast_mvmva(psxgte_state *s, uint32_t cmd, unsigned mode, unsig
 }
 
 #if PSXGTE_I_LANES
+/* Equals exact_op, in lanes (vcross_diag says why no lane overflows);
+ * never declines. */
+PSXGTE_INLINE int lanes_op(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    vctx c;
+    vctx_init(&c, cmd);
+    vpack p;
+    vreg ir = vload_ir(s, &p);
+    vreg mac = vcross_diag(s, ir, p, &c);
+    ir = vlimit_c(mac, &c, &p);
+    vstore_mac_ir(s, mac, ir);
+    vstore_flag(s, &c, mode);
+    return 1;
+}
+
 /* The same in three-channel lanes (lanes.h); equals exact_mvmva. Also
  * declines when a sum with sf = 1 leaves 32 bits. */
 PSXGTE_INLINE int lanes_mvmva(psxgte_state *s, uint32_t cmd, unsigned mode, unsigned mx,

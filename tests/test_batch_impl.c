@@ -38,8 +38,8 @@ static int cpu_has(psxgte_batch_impl impl)
 int main(void)
 {
     static const char *const names[] = {"auto", "scalar", "sse4.1", "avx2", "avx512", "neon"};
-    CHECK(psxgte_batch_impl_available(PSXGTE_BATCH_AUTO), "auto is always available");
-    CHECK(psxgte_batch_impl_available(PSXGTE_BATCH_SCALAR), "scalar is always available");
+    CHECK(psxgte_batch_impl_available(PSXGTE_BATCH_AUTO) == 1, "auto is always available (1)");
+    CHECK(psxgte_batch_impl_available(PSXGTE_BATCH_SCALAR) == 1, "scalar is always available (1)");
     for (unsigned i = PSXGTE_BATCH_SSE41; i <= PSXGTE_BATCH_AVX512; i++)
         CHECK(psxgte_batch_impl_available((psxgte_batch_impl)i) == cpu_has((psxgte_batch_impl)i),
               "%s available %d, the CPU says %d", names[i],

@@ -226,6 +226,24 @@ PSXGTE_INLINE vreg vscale_ir0(vreg t, vpack packed, vpack ir0, const vctx *c)
     return vaddq_s32(t, vshlq_s32(vmull_s16(packed, ir0), c->nsh));
 }
 
+/* (IR x D) >> sh, D the diagonal RT11, RT22, RT33: lanes IR3*D2 - IR2*D3,
+ * IR1*D3 - IR3*D1, IR2*D1 - IR1*D2. A product of two s16 is within
+ * -2^30 + 2^15 .. 2^30, so the difference never leaves 32 bits. */
+PSXGTE_INLINE vreg vcross_diag(const psxgte_state *s, vreg ir, vpack packed, const vctx *c)
+{
+    (void)ir;
+    int16_t d1 = (int16_t)lo16(s->reg[PSXGTE_RT11RT12]);
+    int16_t d2 = (int16_t)lo16(s->reg[PSXGTE_RT22RT23]);
+    int16_t d3 = (int16_t)lo16(s->reg[PSXGTE_RT33]);
+    int16_t i1 = vget_lane_s16(packed, 0), i2 = vget_lane_s16(packed, 1);
+    int16_t i3 = vget_lane_s16(packed, 2);
+    const int16_t x[4] = {i3, i1, i2, 0}, dx[4] = {d2, d3, d1, 0};
+    const int16_t y[4] = {i2, i3, i1, 0}, dy[4] = {d3, d1, d2, 0};
+    vreg a = vmull_s16(vld1_s16(x), vld1_s16(dx));
+    vreg b = vmull_s16(vld1_s16(y), vld1_s16(dy));
+    return vshlq_s32(vsubq_s32(a, b), c->nsh);
+}
+
 /* The bytes of a word in u8 lanes 0..3. */
 PSXGTE_INLINE uint8x8_t vbytes8(uint32_t w)
 {

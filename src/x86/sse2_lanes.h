@@ -19,7 +19,8 @@
  * architecture's set, e.g. arm/, provides the same roles): vctx and
  * vctx_init (fields, dirt, full-path mark), vmat and vload_matrix[_z],
  * vload_tr, vload_fc_bytes, vload_vector, vload_ir, vload_ir_packed,
- * vpairs, vbytes, vmatvec, vmat_fits, vmatvec_fits, vshift_tr, vlimit_c, vscale_ir0, vcolour_times,
+ * vpairs, vbytes, vmatvec, vmat_fits, vmatvec_fits, vshift_tr, vlimit_c, vscale_ir0,
+ * vcross_diag, vcolour_times,
  * vdepthcue[_a], vcolour, vcolour_code, vlane, vstore3, vstore_mac_ir,
  * vpush, vpush_at, vneed_full, vstore_flag; the bodies also use the
  * 128-bit integer vector type and a few plain lane operations.
@@ -246,6 +247,25 @@ PSXGTE_INLINE __m128i vscale_ir0(__m128i t, __m128i packed, __m128i ir0x2, const
 {
     __m128i prod = _mm_madd_epi16(_mm_unpacklo_epi16(packed, _mm_setzero_si128()), ir0x2);
     return _mm_add_epi32(t, _mm_sra_epi32(prod, c->sh));
+}
+
+/* (IR x D) >> sh, D the diagonal RT11, RT22, RT33: lanes IR3*D2 - IR2*D3,
+ * IR1*D3 - IR3*D1, IR2*D1 - IR1*D2. D's upper halves are cleared, so each
+ * pmaddwd lane is one product; a product of two s16 is within
+ * -2^30 + 2^15 .. 2^30, so the difference never leaves 32 bits. */
+PSXGTE_INLINE __m128i vcross_diag(const psxgte_state *s, __m128i ir, __m128i packed,
+                                  const vctx *c)
+{
+    (void)packed;
+    __m128i d1 = _mm_cvtsi32_si128((int)s->reg[PSXGTE_RT11RT12]);
+    __m128i d2 = _mm_cvtsi32_si128((int)s->reg[PSXGTE_RT22RT23]);
+    __m128i d3 = _mm_cvtsi32_si128((int)s->reg[PSXGTE_RT33]);
+    __m128i d = _mm_unpacklo_epi64(_mm_unpacklo_epi32(d1, d2), d3);
+    d = _mm_and_si128(d, _mm_set1_epi32(0xFFFF));
+    /* lanes (2, 0, 1) and (1, 2, 0) of a vector */
+    __m128i a = _mm_madd_epi16(_mm_shuffle_epi32(ir, 0xD2), _mm_shuffle_epi32(d, 0xC9));
+    __m128i b = _mm_madd_epi16(_mm_shuffle_epi32(ir, 0xC9), _mm_shuffle_epi32(d, 0xD2));
+    return _mm_sra_epi32(_mm_sub_epi32(a, b), c->sh);
 }
 
 /* (C * IR) << 4: C16 has zero upper halves, so pmaddwd is one product. */

@@ -115,6 +115,14 @@ def enumerate_mutants(relpath, text):
     line_start = [0]
     for ln in lines:
         line_start.append(line_start[-1] + len(ln) + 1)
+    # Lines whose text (whitespace collapsed) occurs more than once in the
+    # file get " (#j of this line)" in their mutants' names from the
+    # second occurrence on, so each name belongs to one line.
+    norms = [" ".join(ln.split()) for ln in lines]
+    seen, nth = {}, []
+    for n in norms:
+        seen[n] = seen.get(n, 0) + 1
+        nth.append(seen[n])
     mutants = []
     prev = None  # previous significant token (kind, text)
     count = {}   # (line, old, new) -> occurrences so far, for stable ids
@@ -143,8 +151,9 @@ def enumerate_mutants(relpath, text):
             key = (lineno, desc)
             k = count.get(key, 0) + 1
             count[key] = k
-            norm = " ".join(line.split())
-            mid = "%s: `%s`: %s%s" % (relpath, norm, desc, "" if k == 1 else " (#%d)" % k)
+            which = "" if nth[lineno] == 1 else " (#%d of this line)" % nth[lineno]
+            mid = "%s: `%s`%s: %s%s" % (relpath, norms[lineno], which, desc,
+                                         "" if k == 1 else " (#%d)" % k)
             mutants.append({"id": mid, "offset": off, "old": tok, "new": new,
                             "line": lineno + 1, "file": relpath})
         prev = (kind, tok)
