@@ -22,6 +22,11 @@ produced here from a command of the repository:
     ir.batch      tools/callgrind_table.py --batch avx2        (within 2 %)
     ir.batch.sse41 tools/callgrind_table.py --batch sse4.1     (within 2 %)
     ir.batch.light, ir.batch.triangle   the AVX2 ratios, inline (within 2 %)
+    qemu          tools/qemu_count.py: guest instructions of an aarch64
+                  NO_SIMD build and the default (NEON) one, --qemu-drivers
+                  SCALAR,NEON (within 5 %, qemu's count varies by a few;
+                  skipped without the drivers or
+                  qemu-aarch64; in no group, named on its own)
 
 docs/report.md, report.csv and report.svg are written by `psxgte report`
 as a whole; --check compares them too, leaving out what the report marks
@@ -29,7 +34,7 @@ as timing. Sizes depend on the compiler: the committed ones name theirs,
 and under another compiler or flags they are skipped with a message.
 
 usage: tools/figures.py [--psxgte build/psxgte] [--check] [--only GROUP,...]
-                        [--callgrind-cache DIR]
+                        [--callgrind-cache DIR] [--qemu-drivers SCALAR,NEON]
   GROUP: cheap (vectors savestate scenes errors sizes peers report), callgrind (the ir.*
   regions, slow), or region names. Without --check the files are
   rewritten in place. Exit 0 all match (or written), 1 a figure differs,
@@ -56,6 +61,8 @@ CHEAP = ["vectors", "savestate", "scenes", "errors", "sizes", "peers", "report"]
 CALLGRIND = ["ir.execute", "ir.decoded", "ir.goals", "ir.batch", "ir.batch.sse41",
              "ir.batch.light", "ir.batch.triangle"]
 TOLERANCE = {name: 0.02 for name in CALLGRIND}
+TOLERANCE["qemu"] = 0.05
+QEMU_DRIVERS = ["build-a64p/tests/qemu_count_driver", "build-aarch64/tests/qemu_count_driver"]
 
 
 class Skip(Exception):
@@ -347,6 +354,22 @@ def gen_ir_batch_triangle(src):
                                               ratio_range(rows, "ratio_noflags"))
 
 
+def gen_qemu(src):
+    drivers = [d if os.path.isabs(d) else os.path.join(ROOT, d) for d in QEMU_DRIVERS]
+    missing = [d for d in drivers if not os.access(d, os.X_OK)]
+    if missing:
+        raise Skip("no aarch64 driver %s (build qemu_count_driver there)" % missing[0])
+    if not any(os.access(os.path.join(p, "qemu-aarch64"), os.X_OK)
+               for p in os.environ.get("PATH", "").split(os.pathsep)):
+        raise Skip("qemu-aarch64 is not on PATH")
+    cmd = [sys.executable, os.path.join(ROOT, "tools", "qemu_count.py"), "--k", "64",
+           "scalar=" + drivers[0], "neon=" + drivers[1]]
+    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if r.returncode != 0:
+        raise Failed("%s: exit %d: %s" % (" ".join(cmd), r.returncode, r.stderr.strip()))
+    return r.stdout.strip("\n")
+
+
 GENERATORS = {
     "vectors": gen_vectors,
     "scenes": gen_scenes,
@@ -361,6 +384,7 @@ GENERATORS = {
     "ir.batch.sse41": gen_ir_batch_sse41,
     "ir.batch.light": gen_ir_batch_light,
     "ir.batch.triangle": gen_ir_batch_triangle,
+    "qemu": gen_qemu,
 }
 
 
@@ -457,7 +481,14 @@ def main():
     ap.add_argument("--only", default="cheap,callgrind")
     ap.add_argument("--callgrind-cache", metavar="DIR",
                     help="keep (and reuse) callgrind_table.py's output in DIR")
+    ap.add_argument("--qemu-drivers", metavar="SCALAR,NEON",
+                    help="the two aarch64 qemu_count_driver builds of the qemu region")
     a = ap.parse_args()
+    if a.qemu_drivers:
+        QEMU_DRIVERS[:] = a.qemu_drivers.split(",")
+        if len(QEMU_DRIVERS) != 2:
+            print("figures: --qemu-drivers takes SCALAR,NEON", file=sys.stderr)
+            return 2
     a.psxgte = os.path.abspath(a.psxgte)
     selected = []
     for g in a.only.split(","):
@@ -489,7 +520,11 @@ def main():
                     return m.group(0)
                 if name not in selected:
                     return m.group(0)
-                new = GENERATORS[name](src)
+                try:
+                    new = GENERATORS[name](src)
+                except Skip as e:
+                    skipped.append("%s: region %s skipped: %s" % (rel, name, e))
+                    return m.group(0)
                 if path == SUBSETS:
                     pass
                 elif body.startswith("\n"):
