@@ -121,16 +121,6 @@ PSXGTE_INLINE int fcolour_plain(const int32_t mac[3])
     return ((uint32_t)mac[0] | (uint32_t)mac[1] | (uint32_t)mac[2]) <= 0xFFFu;
 }
 
-/* Every MAC in lo..0x7FFF (lo 0 or -0x8000, so the span is 2^15 - 1 or
- * 2^16 - 1 and an OR of the offsets is below it exactly when each is):
- * IR = MAC and no IR bit of FLAG. */
-PSXGTE_INLINE int fir_plain(const int32_t mac[3], int32_t lo)
-{
-    uint32_t l = (uint32_t)lo;
-    uint32_t t = ((uint32_t)mac[0] - l) | ((uint32_t)mac[1] - l) | ((uint32_t)mac[2] - l);
-    return t <= 0x7FFFu - l;
-}
-
 /* One colour FIFO push of the colour word c (made of MAC1..3). */
 PSXGTE_INLINE void fpush_word(psxgte_state *s, uint32_t c, const int32_t mac[3], unsigned mode)
 {
