@@ -107,13 +107,16 @@ static void check_rounding(const psxgte_state *s, const recorder *r, uint32_t cm
 #endif
 
 static uint32_t digest = 2166136261u;
+static void digest_word(uint32_t v)
+{
+    for (int b = 0; b < 4; b++)
+        digest = (digest ^ ((v >> (8 * b)) & 0xFFu)) * 16777619u;
+}
+
 static void digest_state(const psxgte_state *s)
 {
-    for (unsigned r = 0; r < PSXGTE_NUM_REGS; r++) {
-        uint32_t v = psxgte_get_raw(s, r);
-        for (int b = 0; b < 4; b++)
-            digest = (digest ^ ((v >> (8 * b)) & 0xFFu)) * 16777619u;
-    }
+    for (unsigned r = 0; r < PSXGTE_NUM_REGS; r++)
+        digest_word(psxgte_get_raw(s, r));
 }
 
 /* Run one command on s (hooks registered when compiled in) and check. */
@@ -135,6 +138,50 @@ static void run(psxgte_state *s, uint32_t cmd)
 #else
     psxgte_execute(s, cmd);
 #endif
+}
+
+/* A lighting batch in a build with hooks: with a colour hook set, each
+ * element's push calls it, as the single command does (the lanes compute
+ * no hook values, so the batch must not use them then); the colours are
+ * the single commands' either way and go into the digest. */
+static void batch_hooks(void)
+{
+    enum { N = 24 };
+    test_rng r = {0x484F4F4B42415443ull};
+    for (int round = 0; round < 8; round++) {
+        uint32_t w[64], in[N * 2], rgb[N];
+        psxgte_state s;
+        for (int k = 0; k < 64; k++)
+            w[k] = test_rng_word(&r);
+        test_gen_lighting(&r, w);
+        psxgte_reset(&s);
+        for (unsigned k = 0; k < 64; k++)
+            psxgte_set_raw(&s, k, w[k]);
+        psxgte_set_tier(&s, (round & 1) ? PSXGTE_TIER_NOFLAGS : PSXGTE_TIER_EXACT);
+        for (size_t e = 0; e < N; e++) {
+            int32_t u[3];
+            test_rng_unit(&r, u);
+            in[2 * e] = test_pack16(u[0], u[1]);
+            in[2 * e + 1] = (uint32_t)u[2] & 0xFFFFu;
+        }
+        recorder rec = {0};
+#if WITH_HOOKS
+        psxgte_set_hooks(&s, on_sxy, on_colour, &rec);
+#endif
+        uint32_t cmd = PSXGTE_CMD(PSXGTE_OP_NCDS, 1, 0, 0, 0, (round >> 1) & 1);
+        int rc = psxgte_light_batch(&s, cmd, N, in, rgb, NULL, PSXGTE_BATCH_AUTO);
+        CHECK(rc == 0, "light batch round %d: %d", round, rc);
+#if WITH_HOOKS
+        psxgte_set_hooks(&s, NULL, NULL, NULL);
+        CHECK(rec.ncolour == N, "light batch round %d: %d colour hook calls for %d elements",
+              round, rec.ncolour, (int)N);
+#else
+        (void)rec;
+#endif
+        for (size_t e = 0; e < N; e++)
+            digest_word(rgb[e]);
+        digest_state(&s);
+    }
 }
 
 int main(int argc, char **argv)
@@ -175,6 +222,7 @@ int main(int argc, char **argv)
             digest_state(&s);
         }
     }
+    batch_hooks();
     test_free_vectors(&tv);
     printf("%lu vector cases, digest %08x\n", cases, (unsigned)digest);
     return test_summary();

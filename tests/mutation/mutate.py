@@ -33,7 +33,7 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 # tests that do not exist in this tree are not run.
 GROUPS = [
     [r"vectors\.all", r"spec\.boundaries", r"tiers\..*", r"unit\..*",
-     r"api\.(timing|version|savestate)", r"trace\.(vec\.all|fifo|ncdt_mesh|run)",
+     r"api\.(timing|version|savestate)", r"hooks\..*", r"trace\.(vec\.all|fifo|ncdt_mesh|run)",
      r"scene\.(unit|replay\..*)"],
     [r"diff\.decode.*", r"api\..*"],
     [r"batch\..*", r"diff\..*", r"oracle\..*"],
