@@ -2,8 +2,8 @@
  * The widescreen correction (psxgte_set_aspect_ratio):
  *  - off (0/0) and 4:3 are the hardware: every vector passes with the ratio
  *    set to 4:3, and 4:3 is stored as off;
- *  - at 16:9, 21:9 and a custom ratio, SX of RTPS and RTPT is the scaled
- *    formula computed here: SX = limG((OFX + trunc(q*IR1 * 4*den / (3*num)))
+ *  - at 16:9, 21:9 and a custom ratio, in the exact and the no-flags
+ *    tier, SX of RTPS and RTPT is the scaled formula computed here: SX = limG((OFX + trunc(q*IR1 * 4*den / (3*num)))
  *    >> 16), with q read back through the depth cue (DQA = 1, DQB = 0 makes
  *    MAC0 = q); SY, SZ, IR and MAC1..3 are those of the unscaled run;
  *  - the MAC0 overflow and SX2 saturation flags follow the scaled value;
@@ -94,6 +94,10 @@ static void check_ratio(unsigned num, unsigned den)
     for (unsigned i = 0; i < 2000; i++) {
         psxgte_state base, wide;
         projection_state(&r, &base);
+        /* half of the cases (i & 4) in the no-flags tier, whose widescreen
+         * path is a handler of its own */
+        int flags = !(i & 4);
+        psxgte_set_tier(&base, flags ? PSXGTE_TIER_EXACT : PSXGTE_TIER_NOFLAGS);
         wide = base;
         CHECK(psxgte_set_aspect_ratio(&wide, num, den) == 0, "%u:%u accepted", num, den);
         uint32_t cmd = i & 1 ? PSXGTE_CMD(PSXGTE_OP_RTPT, 1, 0, 0, 0, 0)
@@ -122,7 +126,7 @@ static void check_ratio(unsigned num, unsigned den)
         CHECK((diff & ~(PSXGTE_FLAG_SX2_SAT | PSXGTE_FLAG_MAC0_POS | PSXGTE_FLAG_MAC0_NEG |
                         PSXGTE_FLAG_ERROR)) == 0,
               "%u:%u case %u: FLAG differs in %08x", num, den, i, (unsigned)diff);
-        if (!(i & 1)) {
+        if (!(i & 1) && flags) {
             /* RTPS projects one vertex: its SX2 flag is that of the scaled x */
             int64_t p = q * ir1 * 4 * (int64_t)den;
             int64_t t = p >= 0 ? p / (3 * (int64_t)num) : -(-p / (3 * (int64_t)num));
