@@ -420,40 +420,35 @@ PSXGTE_INLINE int lanes_ncdt(psxgte_state *s, uint32_t cmd, unsigned mode)
 }
 
 
-/* GPF: MAC = IR * IR0 >> sh, never an overflow. */
-PSXGTE_INLINE int lanes_gpf(psxgte_state *s, uint32_t cmd, unsigned mode)
+/* GPF (with_mac 0): MAC = IR * IR0 >> sh, never an overflow. GPL (1):
+ * MAC = (MAC << sh + IR * IR0) >> sh, MAC << 12 being a translation
+ * (vload_tr asks for the full path where a 44-bit overflow could occur). */
+PSXGTE_INLINE int lanes_gp(psxgte_state *s, uint32_t cmd, unsigned mode, int with_mac)
 {
     vctx c;
     vctx_init(&c, cmd);
     vpack p;
+    vreg t = with_mac ? vload_tr(s, PSXGTE_MAC1, &c, mode) : vzero();
     (void)vload_ir(s, &p);
-    vreg mac = vscale_ir0(vzero(), p, vir0(s), &c);
+    vreg mac = vscale_ir0(t, p, vir0(s), &c);
     vreg ir = vlimit_c(mac, &c, &p);
     uint32_t col = vcolour(mac, s->reg[PSXGTE_RGBC], &c);
+    if (with_mac && vneed_full(&c))
+        return 0;
     vstore_mac_ir(s, mac, ir);
     vpush(s, mac, col, mode);
     vstore_flag(s, &c, mode);
     return 1;
 }
 
-/* GPL: MAC = (MAC << sh + IR * IR0) >> sh; MAC << 12 is a translation
- * (vload_tr asks for the full path where a 44-bit overflow could occur). */
+PSXGTE_INLINE int lanes_gpf(psxgte_state *s, uint32_t cmd, unsigned mode)
+{
+    return lanes_gp(s, cmd, mode, 0);
+}
+
 PSXGTE_INLINE int lanes_gpl(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
-    vctx c;
-    vctx_init(&c, cmd);
-    vpack p;
-    vreg t = vload_tr(s, PSXGTE_MAC1, &c, mode);
-    (void)vload_ir(s, &p);
-    vreg mac = vscale_ir0(t, p, vir0(s), &c);
-    vreg ir = vlimit_c(mac, &c, &p);
-    uint32_t col = vcolour(mac, s->reg[PSXGTE_RGBC], &c);
-    if (vneed_full(&c))
-        return 0;
-    vstore_mac_ir(s, mac, ir);
-    vpush(s, mac, col, mode);
-    vstore_flag(s, &c, mode);
-    return 1;
+    return lanes_gp(s, cmd, mode, 1);
 }
 
 PSXGTE_INLINE int lanes_cc(psxgte_state *s, uint32_t cmd, unsigned mode)
