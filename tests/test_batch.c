@@ -117,6 +117,28 @@ static void check_light(const psxgte_state *base, uint32_t cmd, size_t n, const 
     }
 }
 
+/* The plain sequence for one triangle of 12 input words: its vertices, the
+ * projection, its normals, the colour command. */
+static void run_triangle(psxgte_state *a, uint32_t rtpt, uint32_t colour, const uint32_t *w,
+                         uint32_t geometry[7])
+{
+    for (unsigned v = 0; v < 3; v++) {
+        psxgte_write(a, PSXGTE_VXY0 + 2 * v, w[2 * v]);
+        psxgte_write(a, PSXGTE_VZ0 + 2 * v, w[2 * v + 1]);
+    }
+    psxgte_execute(a, rtpt);
+    for (unsigned i = 0; i < 3; i++) {
+        geometry[i] = psxgte_read(a, PSXGTE_SXY0 + i);
+        geometry[3 + i] = psxgte_read(a, PSXGTE_SZ1 + i);
+    }
+    geometry[6] = psxgte_read(a, PSXGTE_FLAG);
+    for (unsigned v = 0; v < 3; v++) {
+        psxgte_write(a, PSXGTE_VXY0 + 2 * v, w[6 + 2 * v]);
+        psxgte_write(a, PSXGTE_VZ0 + 2 * v, w[6 + 2 * v + 1]);
+    }
+    psxgte_execute(a, colour);
+}
+
 static void check_triangles(const psxgte_state *base, uint32_t rtpt, uint32_t colour, size_t n,
                             const uint32_t *in)
 {
@@ -131,22 +153,7 @@ static void check_triangles(const psxgte_state *base, uint32_t rtpt, uint32_t co
         psxgte_state a = *base;
         psxgte_set_tier(&a, (psxgte_tier)t);
         for (size_t e = 0; e < n; e++) {
-            const uint32_t *w = in + 12 * e;
-            for (unsigned v = 0; v < 3; v++) {
-                psxgte_write(&a, PSXGTE_VXY0 + 2 * v, w[2 * v]);
-                psxgte_write(&a, PSXGTE_VZ0 + 2 * v, w[2 * v + 1]);
-            }
-            psxgte_execute(&a, rtpt);
-            for (unsigned i = 0; i < 3; i++) {
-                want_g[7 * e + i] = psxgte_read(&a, PSXGTE_SXY0 + i);
-                want_g[7 * e + 3 + i] = psxgte_read(&a, PSXGTE_SZ1 + i);
-            }
-            want_g[7 * e + 6] = psxgte_read(&a, PSXGTE_FLAG);
-            for (unsigned v = 0; v < 3; v++) {
-                psxgte_write(&a, PSXGTE_VXY0 + 2 * v, w[6 + 2 * v]);
-                psxgte_write(&a, PSXGTE_VZ0 + 2 * v, w[6 + 2 * v + 1]);
-            }
-            psxgte_execute(&a, colour);
+            run_triangle(&a, rtpt, colour, in + 12 * e, want_g + 7 * e);
             for (unsigned k = 0; k < 3; k++)
                 want_rgb[3 * e + k] = psxgte_read(&a, PSXGTE_RGB0 + k);
             want_flag[e] = psxgte_read(&a, PSXGTE_FLAG);
@@ -185,17 +192,8 @@ static void check_triangles_tail(const psxgte_state *base, uint32_t rtpt, uint32
         memset(want, 0, sizeof want);
         memcpy(want, in, 12 * n * sizeof want[0]);
         for (size_t e = 0; e < n; e++) {
-            const uint32_t *w = want + 12 * e;
-            for (unsigned v = 0; v < 3; v++) {
-                psxgte_write(&a, PSXGTE_VXY0 + 2 * v, w[2 * v]);
-                psxgte_write(&a, PSXGTE_VZ0 + 2 * v, w[2 * v + 1]);
-            }
-            psxgte_execute(&a, rtpt);
-            for (unsigned v = 0; v < 3; v++) {
-                psxgte_write(&a, PSXGTE_VXY0 + 2 * v, w[6 + 2 * v]);
-                psxgte_write(&a, PSXGTE_VZ0 + 2 * v, w[6 + 2 * v + 1]);
-            }
-            psxgte_execute(&a, colour);
+            uint32_t g[7];
+            run_triangle(&a, rtpt, colour, want + 12 * e, g);
             for (unsigned k = 0; k < 3; k++)
                 want[out + 3 * e + k] = psxgte_read(&a, PSXGTE_RGB0 + k);
         }

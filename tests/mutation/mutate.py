@@ -369,16 +369,23 @@ def main():
     print("%d tests in %d groups (%s s unmutated), first build %.0f s" %
           (len(keep), len(groups), " + ".join("%.1f" % b for b in base), t1 - t0), flush=True)
 
-    def run_tests():
-        """0 if every group passes, else the failing test's name."""
+    def run_groups(in_build, slowdown, floor, env=None):
+        """0 if every group passes in in_build, else the failing test's name; a
+        group may take slowdown times its unmutated time (at least floor s)."""
         for g, b in zip(groups, base):
-            rc, out = run(ctest_cmd(g), timeout=max(60.0, 10 * b))
+            cmd = ctest_cmd(g)
+            cmd[2] = in_build
+            rc, out = run(cmd, timeout=max(floor, slowdown * b), env=env)
             if rc == "timeout":
                 return "timeout"
             if rc != 0:
                 failed = re.findall(r"\d+ - (\S+) \(", out)
                 return failed[0] if failed else "exit %s" % rc
         return 0
+
+    def run_tests():
+        """0 if every group passes, else the failing test's name."""
+        return run_groups(build, 10, 60.0)
 
     # A survivor whose change reads or writes out of bounds (a loop bound
     # one too far) may leave every result right by luck: it is run again in
@@ -408,16 +415,7 @@ def main():
         rc, out = run(["ninja", "-C", san, "-j%d" % args.jobs] + targets)
         if rc != 0:
             return "sanitizer build: exit %s" % rc
-        for g, b in zip(groups, base):
-            cmd = ctest_cmd(g)
-            cmd[2] = san
-            rc, out = run(cmd, timeout=max(180.0, 40 * b), env=san_env)
-            if rc == "timeout":
-                return "timeout"
-            if rc != 0:
-                failed = re.findall(r"\d+ - (\S+) \(", out)
-                return failed[0] if failed else "exit %s" % rc
-        return 0
+        return run_groups(san, 40, 180.0, san_env)
 
     t0 = time.time()  # --seconds counts the mutants only, not the first build
     digest = library_digest(build)
