@@ -79,9 +79,20 @@ static void scene(psxgte_state *s)
 
 /* Element inputs for the batches: unit normals around one direction and
  * vertices around the origin. */
+/* Every buffer and the state start on a 64-byte boundary: the library's and
+ * libc's copies take alignment-dependent paths, and a stack or heap address
+ * that moves with the environment's size would move the count with it. */
+static void *buffer(size_t bytes)
+{
+    unsigned char *raw = malloc(bytes + 64);
+    if (!raw)
+        exit(2);
+    return raw + (64 - (uintptr_t)raw % 64);
+}
+
 static uint32_t *inputs(size_t n, size_t words)
 {
-    uint32_t *in = malloc((n ? n : 1) * words * sizeof *in);
+    uint32_t *in = buffer((n ? n : 1) * words * sizeof *in);
     if (!in)
         exit(2);
     for (size_t i = 0; i < n * words; i++) {
@@ -105,15 +116,14 @@ int main(int argc, char **argv)
             op = ops[i].op;
     if (op == 64)
         return 2;
-    psxgte_state s;
-    scene(&s);
+    psxgte_state *s = buffer(sizeof *s);
+    scene(s);
     /* sf = 1, lm = 0 (the usual lighting form); MVMVA: RT * V0 + TR */
     uint32_t cmd = PSXGTE_CMD(op, 1, 0, 0, 0, 0);
     uint32_t sum = 0;
     if (tri) {
-        uint32_t *in = inputs(k, 12), *g = malloc((k + 1) * 7 * 4), *rgb = malloc((k + 1) * 12);
-        if (!g || !rgb ||
-            psxgte_triangle_batch(&s, PSXGTE_CMD(PSXGTE_OP_RTPT, 1, 0, 0, 0, 0), cmd, k, in, g,
+        uint32_t *in = inputs(k, 12), *g = buffer((k + 1) * 7 * 4), *rgb = buffer((k + 1) * 12);
+        if (psxgte_triangle_batch(s, PSXGTE_CMD(PSXGTE_OP_RTPT, 1, 0, 0, 0, 0), cmd, k, in, g,
                                   rgb, NULL, PSXGTE_BATCH_AUTO) != 0)
             return 1;
         sum = k ? rgb[0] : 0;
@@ -121,16 +131,16 @@ int main(int argc, char **argv)
         size_t words = op == PSXGTE_OP_CC || op == PSXGTE_OP_CDP ? 3
                        : op == PSXGTE_OP_NCT || op == PSXGTE_OP_NCCT || op == PSXGTE_OP_NCDT ? 6
                                                                                           : 2;
-        uint32_t *in = inputs(k, words), *rgb = malloc((k + 1) * 12);
+        uint32_t *in = inputs(k, words), *rgb = buffer((k + 1) * 12);
         if (words == 3)
             for (size_t i = 0; i < 3 * k; i++)
                 in[i] = (uint32_t)(int)(i * 53 % 4001) - 300u;
-        if (!rgb || psxgte_light_batch(&s, cmd, k, in, rgb, NULL, PSXGTE_BATCH_AUTO) != 0)
+        if (psxgte_light_batch(s, cmd, k, in, rgb, NULL, PSXGTE_BATCH_AUTO) != 0)
             return 1;
         sum = k ? rgb[0] : 0;
     } else {
         for (size_t i = 0; i < k; i++)
-            sum += (uint32_t)psxgte_execute(&s, cmd);
+            sum += (uint32_t)psxgte_execute(s, cmd);
     }
     printf("%u\n", (unsigned)sum);
     return 0;

@@ -24,8 +24,8 @@ produced here from a command of the repository:
     ir.batch.light, ir.batch.triangle   the AVX2 ratios, inline (within 2 %)
     qemu          tools/qemu_count.py: guest instructions of an aarch64
                   NO_SIMD build and the default (NEON) one, --qemu-drivers
-                  SCALAR,NEON (within 5 %, qemu's count varies by a few;
-                  skipped without the drivers or
+                  SCALAR,NEON (within 5 %: one binary counts the same on
+                  every run, another build of it may not; skipped without the drivers or
                   qemu-aarch64; in no group, named on its own)
 
 docs/report.md, report.csv and report.svg are written by `psxgte report`
@@ -409,8 +409,12 @@ def differences(old, new, tol):
                 if k % 2 == 0:
                     same = same and p == q
                 else:
+                    # a number printed with decimals is rounded to them: one unit
+                    # of its last digit is allowed beyond the tolerance
                     u, v = float(p), float(q)
-                    same = same and abs(u - v) <= tol * max(abs(u), abs(v))
+                    digits = max(len(p.partition(".")[2]), len(q.partition(".")[2]))
+                    unit = 10.0 ** -digits if digits else 0.0
+                    same = same and abs(u - v) <= tol * max(abs(u), abs(v)) + unit
         if not same:
             out.append("line %d\n    committed: %s\n    measured:  %s" % (i + 1, x, y))
     return out

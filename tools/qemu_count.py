@@ -16,6 +16,7 @@ first column to the last.
 import argparse
 import os
 import shlex
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -27,10 +28,16 @@ BATCH = ["batch-ncs", "batch-nct", "batch-nccs", "batch-ncct", "batch-ncds", "ba
 
 
 def count(qemu, driver, what, k):
-    with tempfile.TemporaryDirectory() as tmp:
+    # The guest's stack holds its environment and its program's path, so their
+    # lengths move the stack's alignment, and libc's copies count differently
+    # with it: run a copy at a path of fixed length with an empty environment.
+    with tempfile.TemporaryDirectory(dir="/tmp", prefix="qc") as tmp:
         log = os.path.join(tmp, "exec.log")
-        cmd = qemu + ["-singlestep", "-d", "nochain,exec", "-D", log, driver, what, str(k)]
-        r = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        exe = os.path.join(tmp, "driver")
+        shutil.copyfile(driver, exe)
+        os.chmod(exe, 0o755)
+        cmd = qemu + ["-singlestep", "-d", "nochain,exec", "-D", log, exe, what, str(k)]
+        r = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env={})
         if r.returncode != 0:
             sys.exit("%s: exit %d: %s" % (" ".join(cmd), r.returncode, r.stderr.decode()))
         n = 0
