@@ -54,18 +54,18 @@ PSXGTE_INLINE void frtp1_load(const psxgte_state *s, rtp_mat1 *rt)
     const uint32_t *w = &s->reg[PSXGTE_RT11RT12];
     PSXGTE_UNROLL
     for (unsigned i = 0; i < 4; i++) {
-        rt->m[2 * i] = lo16(w[i]);
-        rt->m[2 * i + 1] = fhi16(w[i]);
+        rt->m[2 * i] = lo16_at(&w[i]);
+        rt->m[2 * i + 1] = hi16_at(&w[i]);
     }
-    rt->m[8] = lo16(w[4]);
+    rt->m[8] = lo16_at(&w[4]);
 }
 
 /* Always 1: 64-bit rows cannot overflow. */
 PSXGTE_INLINE int frtp1_dots(const psxgte_state *s, const rtp_mat1 *rt, unsigned k,
                              int64_t dot[3])
 {
-    uint32_t xy = s->reg[PSXGTE_VXY0 + 2 * k];
-    int64_t vx = lo16(xy), vy = fhi16(xy), vz = lo16(s->reg[PSXGTE_VZ0 + 2 * k]);
+    const uint32_t *xy = &s->reg[PSXGTE_VXY0 + 2 * k];
+    int64_t vx = lo16_at(xy), vy = hi16_at(xy), vz = lo16(s->reg[PSXGTE_VZ0 + 2 * k]);
     const int64_t *m = rt->m;
     PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++)
@@ -300,9 +300,9 @@ PSXGTE_INLINE int fast_rtpt(psxgte_state *s, uint32_t cmd, unsigned mode)
 PSXGTE_INLINE int fast_nclip(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     (void)cmd;
-    uint32_t w0 = s->reg[PSXGTE_SXY0], w1 = s->reg[PSXGTE_SXY1], w2 = s->reg[PSXGTE_SXY2];
-    int64_t y0 = fhi16(w0), y1 = fhi16(w1), y2 = fhi16(w2);
-    int64_t m = lo16(w0) * (y1 - y2) + lo16(w1) * (y2 - y0) + lo16(w2) * (y0 - y1);
+    const uint32_t *w = &s->reg[PSXGTE_SXY0];
+    int64_t y0 = hi16_at(w), y1 = hi16_at(w + 1), y2 = hi16_at(w + 2);
+    int64_t m = lo16_at(w) * (y1 - y2) + lo16_at(w + 1) * (y2 - y0) + lo16_at(w + 2) * (y0 - y1);
     if ((int64_t)s32(m) != m)
         return 0;
     s->reg[PSXGTE_MAC0] = (uint32_t)m;

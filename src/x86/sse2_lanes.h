@@ -92,12 +92,19 @@ typedef struct vmat {
 PSXGTE_INLINE vmat vload_matrix_z(const psxgte_state *s, unsigned base, int z_high_zero)
 {
     vmat m;
-    /* words: (m11,m12) (m13,m21) (m22,m23) (m31,m32) (m33,-) */
-    __m128i w = _mm_loadu_si128((const __m128i *)(const void *)&s->reg[base]);
-    __m128i t = _mm_srli_si128(w, 2); /* dword 1 = (m21,m22), dword 2 = (m23,m31) */
-    m.a = _mm_unpacklo_epi32(_mm_shuffle_epi32(w, 0xCC), _mm_shuffle_epi32(t, 0x55));
-    __m128i x = _mm_unpacklo_epi32(_mm_shuffle_epi32(w, 1), _mm_shuffle_epi32(t, 2));
-    x = _mm_unpacklo_epi64(x, _mm_cvtsi32_si128((int)s->reg[base + 4]));
+    /* halves h0..h8 = m11 m12 m13 m21 m22 m23 m31 m32 m33. Loads at byte
+     * offsets 0, 6, 8 and 12 put each row's pairs in dword 0 or 1 of one
+     * register, so two unpacks place them (no word shuffles); the last
+     * load ends 28 bytes past base, within the register file for every
+     * matrix base (32, 40, 48; 56 at most). */
+    const unsigned char *p = (const unsigned char *)&s->reg[base];
+    __m128i w0 = _mm_loadu_si128((const __m128i *)(const void *)p);       /* (h0,h1) (h2,h3) */
+    __m128i w6 = _mm_loadu_si128((const __m128i *)(const void *)(p + 6)); /* (h3,h4) (h5,h6) */
+    __m128i w8 = _mm_loadu_si128((const __m128i *)(const void *)(p + 8)); /* dword 2: (h8,-) */
+    __m128i w12 = _mm_loadu_si128((const __m128i *)(const void *)(p + 12)); /* (h6,h7) */
+    __m128i x = _mm_unpacklo_epi32(w0, w6); /* (h0,h1) (h3,h4) (h2,h3) (h5,h6) */
+    m.a = _mm_unpacklo_epi64(x, w12);
+    x = _mm_unpackhi_epi64(x, w8); /* (h2,h3) (h5,h6) (h8,-) (-,-) */
     /* The upper halves of c meet the upper halves of the z pairs; they
      * need clearing only where those are not zero. */
     m.c = z_high_zero ? x : _mm_and_si128(x, _mm_set1_epi32(0xFFFF));
