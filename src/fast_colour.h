@@ -429,9 +429,9 @@ PSXGTE_INLINE int lanes_gp(psxgte_state *s, uint32_t cmd, unsigned mode, int wit
     vctx_init(&c, cmd);
     vpack p;
     vreg t = with_mac ? vload_tr(s, PSXGTE_MAC1, &c, mode) : vzero();
-    (void)vload_ir(s, &p);
-    vreg mac = vscale_ir0(t, p, vir0(s), &c);
-    vreg ir = vlimit_c(mac, &c, &p);
+    vreg ir = vload_ir(s, &p);
+    vreg mac = vscale_ir0(t, ir, p, vir0(s), &c);
+    ir = vlimit_c(mac, &c, &p);
     uint32_t col = vcolour(mac, s->reg[PSXGTE_RGBC], &c);
     if (with_mac && vneed_full(&c))
         return 0;

@@ -218,11 +218,12 @@ PSXGTE_INLINE vpack vir0(const psxgte_state *s)
     return vld1_dup_s16((const int16_t *)(const void *)&s->reg[PSXGTE_IR0]);
 }
 
-/* t + (IR * IR0 >> sh) from packed IR, for the general-purpose
- * interpolations (t = 0, or t = MAC): it equals (t << sh + IR * IR0) >> sh,
- * t << sh having no bits below sh; the product is at most 2^30. */
-PSXGTE_INLINE vreg vscale_ir0(vreg t, vpack packed, vpack ir0, const vctx *c)
+/* t + (IR * IR0 >> sh), for the general-purpose interpolations (t = 0,
+ * or t = MAC): it equals (t << sh + IR * IR0) >> sh, t << sh having no
+ * bits below sh; the product is at most 2^30. From the packed form. */
+PSXGTE_INLINE vreg vscale_ir0(vreg t, vreg ir, vpack packed, vpack ir0, const vctx *c)
 {
+    (void)ir;
     return vaddq_s32(t, vshlq_s32(vmull_s16(packed, ir0), c->nsh));
 }
 

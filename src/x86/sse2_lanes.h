@@ -246,13 +246,15 @@ PSXGTE_INLINE __m128i vir0(const psxgte_state *s)
     return _mm_shuffle_epi32(_mm_cvtsi32_si128((int)s->reg[PSXGTE_IR0]), 0x40);
 }
 
-/* t + (IR * IR0 >> sh) from packed IR, for the general-purpose
- * interpolations (t = 0, or t = MAC): it equals (t << sh + IR * IR0) >> sh,
- * t << sh having no bits below sh. The IR words' upper halves are zero,
- * so pmaddwd is one product, at most 2^30. */
-PSXGTE_INLINE __m128i vscale_ir0(__m128i t, __m128i packed, __m128i ir0x2, const vctx *c)
+/* t + (IR * IR0 >> sh), for the general-purpose interpolations (t = 0,
+ * or t = MAC): it equals (t << sh + IR * IR0) >> sh, t << sh having no
+ * bits below sh. From the lanes: IR is within s16, so masking each lane
+ * to its low word leaves one product per pmaddwd lane (at most 2^30). */
+PSXGTE_INLINE __m128i vscale_ir0(__m128i t, __m128i ir, __m128i packed, __m128i ir0x2,
+                                 const vctx *c)
 {
-    __m128i prod = _mm_madd_epi16(_mm_unpacklo_epi16(packed, _mm_setzero_si128()), ir0x2);
+    (void)packed;
+    __m128i prod = _mm_madd_epi16(_mm_and_si128(ir, _mm_set1_epi32(0xFFFF)), ir0x2);
     return _mm_add_epi32(t, _mm_sra_epi32(prod, c->sh));
 }
 
