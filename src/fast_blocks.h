@@ -49,36 +49,28 @@ PSXGTE_INLINE int64_t fhi16(uint32_t w)
  * word costs three instructions per pair. The high half's bytes sit at
  * offset 2 on a little-endian target, 0 on a big-endian one; with the byte
  * order unknown the word forms are used. */
+PSXGTE_INLINE int64_t half_at(const uint32_t *w, int hi)
+{
 #if defined(__BYTE_ORDER__) && defined(__ORDER_LITTLE_ENDIAN__) && \
-    __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
-#  define PSXGTE_I_HALF_LO 0
-#  define PSXGTE_I_HALF_HI 2
-#elif defined(__BYTE_ORDER__) && defined(__ORDER_BIG_ENDIAN__) && \
-    __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
-#  define PSXGTE_I_HALF_LO 2
-#  define PSXGTE_I_HALF_HI 0
+    defined(__ORDER_BIG_ENDIAN__) && \
+    (__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__ || __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__)
+    int16_t h;
+    size_t at = (__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__) == (hi != 0) ? 2 : 0;
+    memcpy(&h, (const unsigned char *)w + at, sizeof h);
+    return h;
+#else
+    return hi ? fhi16(*w) : lo16(*w);
 #endif
+}
 
 PSXGTE_INLINE int64_t lo16_at(const uint32_t *w)
 {
-#if defined(PSXGTE_I_HALF_LO)
-    int16_t h;
-    memcpy(&h, (const unsigned char *)w + PSXGTE_I_HALF_LO, sizeof h);
-    return h;
-#else
-    return lo16(*w);
-#endif
+    return half_at(w, 0);
 }
 
 PSXGTE_INLINE int64_t hi16_at(const uint32_t *w)
 {
-#if defined(PSXGTE_I_HALF_HI)
-    int16_t h;
-    memcpy(&h, (const unsigned char *)w + PSXGTE_I_HALF_HI, sizeof h);
-    return h;
-#else
-    return fhi16(*w);
-#endif
+    return half_at(w, 1);
 }
 
 /* w[0], w[1] = w[1], w[2]: one 8-byte move, as bytes, so the same on
