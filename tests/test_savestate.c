@@ -206,6 +206,7 @@ static void test_invariants(void)
     rich_state(&s);
     psxgte_write(&s, PSXGTE_VZ0, 0x1234u);
     psxgte_write(&s, PSXGTE_LZCS, 0x0000F000u);
+    psxgte_set_aspect_ratio(&s, 16, 9);
     psxgte_save(&s, blob, SIZE);
     uint32_t sxy2 = get_le(blob + 12 + 4 * PSXGTE_SXY2);
     uint32_t orgb = get_le(blob + 12 + 4 * PSXGTE_ORGB);
@@ -226,6 +227,12 @@ static void test_invariants(void)
         {PSXGTE_LZCR, 5u, "LZCR not from LZCS"},
         {64, PSXGTE_NUM_TIERS, "tier out of range"},
         {64, 0xFFFFFFFFu, "tier -1"},
+        /* words 74 and 75 (after the tier and the nine precise colours):
+         * the aspect ratio, each term 16 bits, both zero or neither */
+        {74, 0x10000u, "aspect numerator above 16 bits"},
+        {75, 0x10000u, "aspect denominator above 16 bits"},
+        {74, 0, "aspect numerator 0, denominator 9"},
+        {75, 0, "aspect denominator 0, numerator 16"},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         forge(blob, bad, cases[i].word, cases[i].value);
@@ -237,6 +244,22 @@ static void test_invariants(void)
     expect_refused(bad, SIZE, PSXGTE_LOAD_BAD_STATE, "IRGB differs from ORGB");
     forge(blob, bad, PSXGTE_ORGB, orgb | 0x8000u);
     expect_refused(bad, SIZE, PSXGTE_LOAD_BAD_STATE, "ORGB bit 15");
+
+    /* The largest terms load as they are. */
+    CHECK(get_le(blob + 12 + 4 * 74) == 16 && get_le(blob + 12 + 4 * 75) == 9,
+          "aspect words 74, 75: %u:%u", get_le(blob + 12 + 4 * 74), get_le(blob + 12 + 4 * 75));
+    forge(blob, bad, 74, 0xFFFFu);
+    memcpy(blob, bad, SIZE);
+    forge(blob, bad, 75, 0xFFFFu);
+    {
+        psxgte_state t;
+        unsigned num = 0, den = 0;
+        psxgte_reset(&t);
+        CHECK(psxgte_load(&t, bad, SIZE) == PSXGTE_LOAD_OK, "aspect 0xFFFF:0xFFFF refused");
+        psxgte_get_aspect_ratio(&t, &num, &den);
+        CHECK(num == 0xFFFFu && den == 0xFFFFu, "aspect 0xFFFF:0xFFFF loaded as %u:%u", num, den);
+    }
+    psxgte_save(&s, blob, SIZE);
 
     /* Version and size mismatches with a valid checksum. */
     memcpy(bad, blob, SIZE);
@@ -253,7 +276,7 @@ static void test_invariants(void)
      * same bytes). */
     unsigned long accepted = 0;
     for (int i = 0; i < 20000; i++) {
-        unsigned word = test_rand() % (64 + 1 + 9);
+        unsigned word = test_rand() % (64 + 1 + 9 + 2);
         forge(blob, bad, word, test_rng_word(&test_default_rng));
         psxgte_state t, before;
         test_random_state(&t);

@@ -178,8 +178,11 @@ int main(int argc, char **argv)
             printf("%s: %ld bytes, expected %u\n", argv[2], n, PSXGTE_SAVESTATE_SIZE);
             return 1;
         }
-        /* a state unlike the recipe's, so a load that writes nothing fails */
+        /* a state unlike the recipe's, so a load that writes nothing fails;
+         * its aspect ratio (5:4) is neither the recipe's 16:9 nor the 0/0 a
+         * version 1 blob loads as, so a load must set both terms */
         psxgte_reset(&s);
+        psxgte_set_aspect_ratio(&s, 5, 4);
         int rc = psxgte_load(&s, other, (size_t)n);
         if (rc != PSXGTE_LOAD_OK) {
             printf("%s: psxgte_load returned %d\n", argv[2], rc);
