@@ -77,8 +77,6 @@ static void scene(psxgte_state *s)
     psxgte_write(s, PSXGTE_IR3, 900);
 }
 
-/* Element inputs for the batches: unit normals around one direction and
- * vertices around the origin. */
 /* Every buffer and the state start on a 64-byte boundary: the library's and
  * libc's copies take alignment-dependent paths, and a stack or heap address
  * that moves with the environment's size would move the count with it. */
@@ -90,11 +88,11 @@ static void *buffer(size_t bytes)
     return raw + (64 - (uintptr_t)raw % 64);
 }
 
+/* Element inputs for the batches: unit normals around one direction and
+ * vertices around the origin. */
 static uint32_t *inputs(size_t n, size_t words)
 {
     uint32_t *in = buffer((n ? n : 1) * words * sizeof *in);
-    if (!in)
-        exit(2);
     for (size_t i = 0; i < n * words; i++) {
         int a = (int)(i * 37 % 601) - 300;
         in[i] = (i & 1) ? (uint32_t)(2600 + a) : pair(2000 + a, -1500 + 2 * a);

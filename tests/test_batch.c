@@ -268,9 +268,7 @@ static void scene_state(test_rng *r, psxgte_state *s, unsigned variant)
         w[PSXGTE_TRZ] = test_rng_below(r, 0x20000) - 0x8000;
         break;
     }
-    psxgte_reset(s);
-    for (unsigned i = 0; i < 64; i++)
-        psxgte_set_raw(s, i, w[i]);
+    test_state_from_words(s, w);
 }
 
 /* Vertices spread over depths and the screen edges, normals unit length. */

@@ -54,20 +54,9 @@ int main(void)
     enum { N = 37 };
     uint32_t in[N * 2], want[N], got[N];
     for (int round = 0; round < 20; round++) {
-        uint32_t w[64];
         psxgte_state base;
-        for (int k = 0; k < 64; k++)
-            w[k] = test_rng_word(&r);
-        test_gen_lighting(&r, w);
-        psxgte_reset(&base);
-        for (unsigned k = 0; k < 64; k++)
-            psxgte_set_raw(&base, k, w[k]);
-        for (size_t e = 0; e < N; e++) {
-            int32_t u[3];
-            test_rng_unit(&r, u);
-            in[2 * e] = test_pack16(u[0], u[1]);
-            in[2 * e + 1] = (uint32_t)u[2] & 0xFFFFu;
-        }
+        test_lighting_state(&r, &base);
+        test_normal_inputs(&r, in, N);
         uint32_t cmd = PSXGTE_CMD(PSXGTE_OP_NCDS, round & 1, 0, 0, 0, (round >> 1) & 1);
         psxgte_state a = base;
         for (size_t e = 0; e < N; e++) {

@@ -149,21 +149,11 @@ static void batch_hooks(void)
     enum { N = 24 };
     test_rng r = {0x484F4F4B42415443ull};
     for (int round = 0; round < 8; round++) {
-        uint32_t w[64], in[N * 2], rgb[N];
+        uint32_t in[N * 2], rgb[N];
         psxgte_state s;
-        for (int k = 0; k < 64; k++)
-            w[k] = test_rng_word(&r);
-        test_gen_lighting(&r, w);
-        psxgte_reset(&s);
-        for (unsigned k = 0; k < 64; k++)
-            psxgte_set_raw(&s, k, w[k]);
+        test_lighting_state(&r, &s);
         psxgte_set_tier(&s, (round & 1) ? PSXGTE_TIER_NOFLAGS : PSXGTE_TIER_EXACT);
-        for (size_t e = 0; e < N; e++) {
-            int32_t u[3];
-            test_rng_unit(&r, u);
-            in[2 * e] = test_pack16(u[0], u[1]);
-            in[2 * e + 1] = (uint32_t)u[2] & 0xFFFFu;
-        }
+        test_normal_inputs(&r, in, N);
         recorder rec = {0};
 #if WITH_HOOKS
         psxgte_set_hooks(&s, on_sxy, on_colour, &rec);

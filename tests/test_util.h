@@ -245,15 +245,44 @@ static inline void test_gen_words(test_rng *r, uint32_t w[64])
     }
 }
 
+/* A reset state holding the words w as raw register values (store form
+ * applied). */
+static inline void test_state_from_words(psxgte_state *s, const uint32_t w[64])
+{
+    psxgte_reset(s);
+    for (unsigned i = 0; i < 64; i++)
+        psxgte_set_raw(s, i, w[i]);
+}
+
+/* A lighting state: random words, test_gen_lighting over them. */
+static inline void test_lighting_state(test_rng *r, psxgte_state *s)
+{
+    uint32_t w[64];
+    for (int i = 0; i < 64; i++)
+        w[i] = test_rng_word(r);
+    test_gen_lighting(r, w);
+    test_state_from_words(s, w);
+}
+
+/* n unit normals as the inputs of a single-vector light batch: VXY, VZ
+ * word pairs. */
+static inline void test_normal_inputs(test_rng *r, uint32_t *in, size_t n)
+{
+    for (size_t e = 0; e < n; e++) {
+        int32_t u[3];
+        test_rng_unit(r, u);
+        in[2 * e] = test_pack16(u[0], u[1]);
+        in[2 * e + 1] = (uint32_t)u[2] & 0xFFFFu;
+    }
+}
+
 /* A random state: test_gen_words as raw register values (store form
  * applied), and random precise-colour entries. */
 static inline void test_gen_state(test_rng *r, psxgte_state *s)
 {
     uint32_t w[64];
     test_gen_words(r, w);
-    psxgte_reset(s);
-    for (unsigned i = 0; i < 64; i++)
-        psxgte_set_raw(s, i, w[i]);
+    test_state_from_words(s, w);
     for (unsigned f = 0; f < 3; f++)
         for (unsigned c = 0; c < 3; c++)
             s->precise_rgb[f][c] = (int32_t)test_rng_u32(r);

@@ -14,6 +14,7 @@ Prints a Markdown table, one column per driver build, and the ratio of the
 first column to the last.
 """
 import argparse
+import contextlib
 import os
 import shlex
 import shutil
@@ -27,25 +28,31 @@ BATCH = ["batch-ncs", "batch-nct", "batch-nccs", "batch-ncct", "batch-ncds", "ba
          "batch-cc", "batch-cdp", "tri-nct", "tri-ncct", "tri-ncdt"]
 
 
-def count(qemu, driver, what, k):
-    # The guest's stack holds its environment and its program's path, so their
-    # lengths move the stack's alignment, and libc's copies count differently
-    # with it: run a copy at a path of fixed length with an empty environment.
-    with tempfile.TemporaryDirectory(dir="/tmp", prefix="qc") as tmp:
-        log = os.path.join(tmp, "exec.log")
-        exe = os.path.join(tmp, "driver")
-        shutil.copyfile(driver, exe)
-        os.chmod(exe, 0o755)
-        cmd = qemu + ["-singlestep", "-d", "nochain,exec", "-D", log, exe, what, str(k)]
-        r = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env={})
-        if r.returncode != 0:
-            sys.exit("%s: exit %d: %s" % (" ".join(cmd), r.returncode, r.stderr.decode()))
-        n = 0
-        with open(log, "rb") as f:
-            for line in f:
-                if line.startswith(b"Trace"):
-                    n += 1
-        return n
+def staged(driver, tmp):
+    """A copy of driver in tmp, the directory of the runs' logs too.
+
+    The guest's stack holds its environment and its program's path, so their
+    lengths move the stack's alignment, and libc's copies count differently
+    with it: every run is of such a copy (a path of fixed length) with an
+    empty environment."""
+    exe = os.path.join(tmp, "driver")
+    shutil.copyfile(driver, exe)
+    os.chmod(exe, 0o755)
+    return exe
+
+
+def count(qemu, exe, what, k):
+    log = os.path.join(os.path.dirname(exe), "exec.log")
+    cmd = qemu + ["-singlestep", "-d", "nochain,exec", "-D", log, exe, what, str(k)]
+    r = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env={})
+    if r.returncode != 0:
+        sys.exit("%s: exit %d: %s" % (" ".join(cmd), r.returncode, r.stderr.decode()))
+    n = 0
+    with open(log, "rb") as f:
+        for line in f:
+            if line.startswith(b"Trace"):
+                n += 1
+    return n
 
 
 def main():
@@ -64,15 +71,19 @@ def main():
     print("| workload | " + " | ".join(l for l, _ in builds) +
           (" | %s / %s |" % (builds[-1][0], builds[0][0]) if len(builds) > 1 else " |"))
     print("|---" * (len(builds) + 1 + (len(builds) > 1)) + "|")
-    for what in SINGLE + BATCH:
-        per = []
-        for _, path in builds:
-            base = count(qemu, path, what, 0)
-            per.append((count(qemu, path, what, a.k) - base) / a.k)
-        row = "| %s | " % what + " | ".join("%.1f" % p for p in per)
-        if len(per) > 1:
-            row += " | %.2f" % (per[-1] / per[0])
-        print(row + " |")
+    with contextlib.ExitStack() as stack:
+        exes = [staged(path, stack.enter_context(tempfile.TemporaryDirectory(dir="/tmp",
+                                                                             prefix="qc")))
+                for _, path in builds]
+        for what in SINGLE + BATCH:
+            per = []
+            for exe in exes:
+                base = count(qemu, exe, what, 0)
+                per.append((count(qemu, exe, what, a.k) - base) / a.k)
+            row = "| %s | " % what + " | ".join("%.1f" % p for p in per)
+            if len(per) > 1:
+                row += " | %.2f" % (per[-1] / per[0])
+            print(row + " |", flush=True)
 
 
 if __name__ == "__main__":
