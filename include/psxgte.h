@@ -169,7 +169,7 @@ typedef void (*psxgte_colour_hook)(void *user, const struct psxgte_state *s, int
  * are computed when read. An all-zero struct is a valid power-on state. */
 typedef struct psxgte_state {
     uint32_t reg[64];
-    uint32_t tier;              /* psxgte_tier used by psxgte_execute */
+    uint32_t tier_bits;         /* psxgte_tier used by psxgte_execute, << 8 (its dispatch's form) */
     int32_t precise_rgb[3][3];  /* PRECISE tier: MAC1..3 behind RGB0..2 */
     uint32_t aspect[2];         /* display aspect ratio (psxgte_set_aspect_ratio); 0/0: the hardware's */
     struct {                    /* not saved; psxgte_reset clears them */

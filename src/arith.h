@@ -34,6 +34,17 @@
 #  define PSXGTE_UNROLL
 #endif
 
+/* c, marked as the usual case: the fast bodies' common branch then falls
+ * through (gcc otherwise lays some of them out of line, two jumps more). */
+PSXGTE_INLINE int usually(int c)
+{
+#if defined(__GNUC__)
+    return __builtin_expect(c != 0, 1);
+#else
+    return c != 0;
+#endif
+}
+
 #define MAC44_MAX ((int64_t)0x7FFFFFFFFFF)    /* 2^43 - 1 */
 #define MAC44_MIN (-(int64_t)0x80000000000)   /* -2^43 */
 

@@ -5764,1289 +5764,1289 @@ static void d_gpl_fl(psxgte_state *s, uint32_t cmd)
 }
 #endif
 
-/* Handlers by psxgte_i_exec_index (lm in bit 0, sf in bit 1, opcode in 2..7), then tier. */
-PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = {
+/* Handlers by psxgte_i_exec_slot: 4 * (lm + 2 sf + 4 opcode) + tier. */
+PSXGTE_INTERNAL int (*const psxgte_i_exec[256 * PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = {
 #if PSXGTE_I_SPECIALISED
 #if PSXGTE_HAVE_RTPS
-    {x_rtps_s00, x_rtps_s00_nf, x_rtps_pr, x_rtps_fl}, /* 0x00: RTPS sf=0 lm=0 */
+    x_rtps_s00, x_rtps_s00_nf, x_rtps_pr, x_rtps_fl, /* 0x00: RTPS sf=0 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x00 */
 #endif
 #if PSXGTE_HAVE_RTPS
-    {x_rtps_s01, x_rtps_s01_nf, x_rtps_pr, x_rtps_fl}, /* 0x01: RTPS sf=0 lm=1 */
+    x_rtps_s01, x_rtps_s01_nf, x_rtps_pr, x_rtps_fl, /* 0x01: RTPS sf=0 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x01 */
 #endif
 #if PSXGTE_HAVE_RTPS
-    {x_rtps_s10, x_rtps_s10_nf, x_rtps_pr, x_rtps_fl}, /* 0x02: RTPS sf=1 lm=0 */
+    x_rtps_s10, x_rtps_s10_nf, x_rtps_pr, x_rtps_fl, /* 0x02: RTPS sf=1 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x02 */
 #endif
 #if PSXGTE_HAVE_RTPS
-    {x_rtps_s11, x_rtps_s11_nf, x_rtps_pr, x_rtps_fl}, /* 0x03: RTPS sf=1 lm=1 */
+    x_rtps_s11, x_rtps_s11_nf, x_rtps_pr, x_rtps_fl, /* 0x03: RTPS sf=1 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x03 */
 #endif
 #if PSXGTE_HAVE_RTPS
-    {x_rtps_s00, x_rtps_s00_nf, x_rtps_pr, x_rtps_fl}, /* 0x04: RTPS sf=0 lm=0 */
+    x_rtps_s00, x_rtps_s00_nf, x_rtps_pr, x_rtps_fl, /* 0x04: RTPS sf=0 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x04 */
 #endif
 #if PSXGTE_HAVE_RTPS
-    {x_rtps_s01, x_rtps_s01_nf, x_rtps_pr, x_rtps_fl}, /* 0x05: RTPS sf=0 lm=1 */
+    x_rtps_s01, x_rtps_s01_nf, x_rtps_pr, x_rtps_fl, /* 0x05: RTPS sf=0 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x05 */
 #endif
 #if PSXGTE_HAVE_RTPS
-    {x_rtps_s10, x_rtps_s10_nf, x_rtps_pr, x_rtps_fl}, /* 0x06: RTPS sf=1 lm=0 */
+    x_rtps_s10, x_rtps_s10_nf, x_rtps_pr, x_rtps_fl, /* 0x06: RTPS sf=1 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x06 */
 #endif
 #if PSXGTE_HAVE_RTPS
-    {x_rtps_s11, x_rtps_s11_nf, x_rtps_pr, x_rtps_fl}, /* 0x07: RTPS sf=1 lm=1 */
+    x_rtps_s11, x_rtps_s11_nf, x_rtps_pr, x_rtps_fl, /* 0x07: RTPS sf=1 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x07 */
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x08 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x09 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0A */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0B */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0C */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0D */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0E */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0F */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x10 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x11 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x12 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x13 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x14 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x15 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x16 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x17 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x08 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x09 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x0A */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x0B */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x0C */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x0D */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x0E */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x0F */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x10 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x11 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x12 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x13 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x14 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x15 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x16 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x17 */
 #if PSXGTE_HAVE_NCLIP
-    {x_nclip_s00, x_nclip_s00_nf, x_nclip_pr, x_nclip_fl}, /* 0x18: NCLIP sf=0 lm=0 */
+    x_nclip_s00, x_nclip_s00_nf, x_nclip_pr, x_nclip_fl, /* 0x18: NCLIP sf=0 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCLIP
-    {x_nclip_s01, x_nclip_s01_nf, x_nclip_pr, x_nclip_fl}, /* 0x19: NCLIP sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x18 */
 #endif
 #if PSXGTE_HAVE_NCLIP
-    {x_nclip_s10, x_nclip_s10_nf, x_nclip_pr, x_nclip_fl}, /* 0x1A: NCLIP sf=1 lm=0 */
+    x_nclip_s01, x_nclip_s01_nf, x_nclip_pr, x_nclip_fl, /* 0x19: NCLIP sf=0 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x19 */
 #endif
 #if PSXGTE_HAVE_NCLIP
-    {x_nclip_s11, x_nclip_s11_nf, x_nclip_pr, x_nclip_fl}, /* 0x1B: NCLIP sf=1 lm=1 */
+    x_nclip_s10, x_nclip_s10_nf, x_nclip_pr, x_nclip_fl, /* 0x1A: NCLIP sf=1 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x1C */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x1D */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x1E */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x1F */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x20 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x21 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x22 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x23 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x24 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x25 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x26 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x27 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x28 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x29 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2A */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2B */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2C */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2D */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2E */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2F */
-#if PSXGTE_HAVE_OP
-    {x_op_s00, x_op_s00_nf, x_op_pr, x_op_fl}, /* 0x30: OP sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_OP
-    {x_op_s01, x_op_s01_nf, x_op_pr, x_op_fl}, /* 0x31: OP sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_OP
-    {x_op_s10, x_op_s10_nf, x_op_pr, x_op_fl}, /* 0x32: OP sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_OP
-    {x_op_s11, x_op_s11_nf, x_op_pr, x_op_fl}, /* 0x33: OP sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x34 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x35 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x36 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x37 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x38 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x39 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3A */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3B */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3C */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3D */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3E */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3F */
-#if PSXGTE_HAVE_DPCS
-    {x_dpcs_s00, x_dpcs_s00_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x40: DPCS sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_DPCS
-    {x_dpcs_s01, x_dpcs_s01_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x41: DPCS sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_DPCS
-    {x_dpcs_s10, x_dpcs_s10_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x42: DPCS sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_DPCS
-    {x_dpcs_s11, x_dpcs_s11_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x43: DPCS sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_INTPL
-    {x_intpl_s00, x_intpl_s00_nf, x_intpl_pr, x_intpl_fl}, /* 0x44: INTPL sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_INTPL
-    {x_intpl_s01, x_intpl_s01_nf, x_intpl_pr, x_intpl_fl}, /* 0x45: INTPL sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_INTPL
-    {x_intpl_s10, x_intpl_s10_nf, x_intpl_pr, x_intpl_fl}, /* 0x46: INTPL sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_INTPL
-    {x_intpl_s11, x_intpl_s11_nf, x_intpl_pr, x_intpl_fl}, /* 0x47: INTPL sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_MVMVA
-    {x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl}, /* 0x48: MVMVA sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_MVMVA
-    {x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl}, /* 0x49: MVMVA sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_MVMVA
-    {x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl}, /* 0x4A: MVMVA sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_MVMVA
-    {x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl}, /* 0x4B: MVMVA sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCDS
-    {x_ncds_s00, x_ncds_s00_nf, x_ncds_pr, x_ncds_fl}, /* 0x4C: NCDS sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCDS
-    {x_ncds_s01, x_ncds_s01_nf, x_ncds_pr, x_ncds_fl}, /* 0x4D: NCDS sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCDS
-    {x_ncds_s10, x_ncds_s10_nf, x_ncds_pr, x_ncds_fl}, /* 0x4E: NCDS sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCDS
-    {x_ncds_s11, x_ncds_s11_nf, x_ncds_pr, x_ncds_fl}, /* 0x4F: NCDS sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_CDP
-    {x_cdp_s00, x_cdp_s00_nf, x_cdp_pr, x_cdp_fl}, /* 0x50: CDP sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_CDP
-    {x_cdp_s01, x_cdp_s01_nf, x_cdp_pr, x_cdp_fl}, /* 0x51: CDP sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_CDP
-    {x_cdp_s10, x_cdp_s10_nf, x_cdp_pr, x_cdp_fl}, /* 0x52: CDP sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_CDP
-    {x_cdp_s11, x_cdp_s11_nf, x_cdp_pr, x_cdp_fl}, /* 0x53: CDP sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x54 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x55 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x56 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x57 */
-#if PSXGTE_HAVE_NCDT
-    {x_ncdt_s00, x_ncdt_s00_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x58: NCDT sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCDT
-    {x_ncdt_s01, x_ncdt_s01_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x59: NCDT sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCDT
-    {x_ncdt_s10, x_ncdt_s10_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x5A: NCDT sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCDT
-    {x_ncdt_s11, x_ncdt_s11_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x5B: NCDT sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x5C */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x5D */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x5E */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x5F */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x60 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x61 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x62 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x63 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x64 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x65 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x66 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x67 */
-#if PSXGTE_HAVE_DCPL
-    {x_dcpl_s00, x_dcpl_s00_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x68: DCPL sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_DCPL
-    {x_dcpl_s01, x_dcpl_s01_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x69: DCPL sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_DCPL
-    {x_dcpl_s10, x_dcpl_s10_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x6A: DCPL sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_DCPL
-    {x_dcpl_s11, x_dcpl_s11_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x6B: DCPL sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCCS
-    {x_nccs_s00, x_nccs_s00_nf, x_nccs_pr, x_nccs_fl}, /* 0x6C: NCCS sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCCS
-    {x_nccs_s01, x_nccs_s01_nf, x_nccs_pr, x_nccs_fl}, /* 0x6D: NCCS sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCCS
-    {x_nccs_s10, x_nccs_s10_nf, x_nccs_pr, x_nccs_fl}, /* 0x6E: NCCS sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCCS
-    {x_nccs_s11, x_nccs_s11_nf, x_nccs_pr, x_nccs_fl}, /* 0x6F: NCCS sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_CC
-    {x_cc_s00, x_cc_s00_nf, x_cc_pr, x_cc_fl}, /* 0x70: CC sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_CC
-    {x_cc_s01, x_cc_s01_nf, x_cc_pr, x_cc_fl}, /* 0x71: CC sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_CC
-    {x_cc_s10, x_cc_s10_nf, x_cc_pr, x_cc_fl}, /* 0x72: CC sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_CC
-    {x_cc_s11, x_cc_s11_nf, x_cc_pr, x_cc_fl}, /* 0x73: CC sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x74 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x75 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x76 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x77 */
-#if PSXGTE_HAVE_NCS
-    {x_ncs_s00, x_ncs_s00_nf, x_ncs_pr, x_ncs_fl}, /* 0x78: NCS sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCS
-    {x_ncs_s01, x_ncs_s01_nf, x_ncs_pr, x_ncs_fl}, /* 0x79: NCS sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCS
-    {x_ncs_s10, x_ncs_s10_nf, x_ncs_pr, x_ncs_fl}, /* 0x7A: NCS sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCS
-    {x_ncs_s11, x_ncs_s11_nf, x_ncs_pr, x_ncs_fl}, /* 0x7B: NCS sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x7C */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x7D */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x7E */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x7F */
-#if PSXGTE_HAVE_NCT
-    {x_nct_s00, x_nct_s00_nf, x_nct_pr, x_nct_fl}, /* 0x80: NCT sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCT
-    {x_nct_s01, x_nct_s01_nf, x_nct_pr, x_nct_fl}, /* 0x81: NCT sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCT
-    {x_nct_s10, x_nct_s10_nf, x_nct_pr, x_nct_fl}, /* 0x82: NCT sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCT
-    {x_nct_s11, x_nct_s11_nf, x_nct_pr, x_nct_fl}, /* 0x83: NCT sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x84 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x85 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x86 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x87 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x88 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x89 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8A */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8B */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8C */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8D */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8E */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8F */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x90 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x91 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x92 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x93 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x94 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x95 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x96 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x97 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x98 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x99 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9A */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9B */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9C */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9D */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9E */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9F */
-#if PSXGTE_HAVE_SQR
-    {x_sqr_s00, x_sqr_s00_nf, x_sqr_pr, x_sqr_fl}, /* 0xA0: SQR sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_SQR
-    {x_sqr_s01, x_sqr_s01_nf, x_sqr_pr, x_sqr_fl}, /* 0xA1: SQR sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_SQR
-    {x_sqr_s10, x_sqr_s10_nf, x_sqr_pr, x_sqr_fl}, /* 0xA2: SQR sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_SQR
-    {x_sqr_s11, x_sqr_s11_nf, x_sqr_pr, x_sqr_fl}, /* 0xA3: SQR sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_DCPL
-    {x_dcpl_s00, x_dcpl_s00_nf, x_dcpl_pr, x_dcpl_fl}, /* 0xA4: DCPL sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_DCPL
-    {x_dcpl_s01, x_dcpl_s01_nf, x_dcpl_pr, x_dcpl_fl}, /* 0xA5: DCPL sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_DCPL
-    {x_dcpl_s10, x_dcpl_s10_nf, x_dcpl_pr, x_dcpl_fl}, /* 0xA6: DCPL sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_DCPL
-    {x_dcpl_s11, x_dcpl_s11_nf, x_dcpl_pr, x_dcpl_fl}, /* 0xA7: DCPL sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_DPCT
-    {x_dpct_s00, x_dpct_s00_nf, x_dpct_pr, x_dpct_fl}, /* 0xA8: DPCT sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_DPCT
-    {x_dpct_s01, x_dpct_s01_nf, x_dpct_pr, x_dpct_fl}, /* 0xA9: DPCT sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_DPCT
-    {x_dpct_s10, x_dpct_s10_nf, x_dpct_pr, x_dpct_fl}, /* 0xAA: DPCT sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_DPCT
-    {x_dpct_s11, x_dpct_s11_nf, x_dpct_pr, x_dpct_fl}, /* 0xAB: DPCT sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xAC */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xAD */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xAE */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xAF */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB0 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB1 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB2 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB3 */
-#if PSXGTE_HAVE_AVSZ3
-    {x_avsz3_s00, x_avsz3_s00_nf, x_avsz3_pr, x_avsz3_fl}, /* 0xB4: AVSZ3 sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_AVSZ3
-    {x_avsz3_s01, x_avsz3_s01_nf, x_avsz3_pr, x_avsz3_fl}, /* 0xB5: AVSZ3 sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_AVSZ3
-    {x_avsz3_s10, x_avsz3_s10_nf, x_avsz3_pr, x_avsz3_fl}, /* 0xB6: AVSZ3 sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_AVSZ3
-    {x_avsz3_s11, x_avsz3_s11_nf, x_avsz3_pr, x_avsz3_fl}, /* 0xB7: AVSZ3 sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_AVSZ4
-    {x_avsz4_s00, x_avsz4_s00_nf, x_avsz4_pr, x_avsz4_fl}, /* 0xB8: AVSZ4 sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_AVSZ4
-    {x_avsz4_s01, x_avsz4_s01_nf, x_avsz4_pr, x_avsz4_fl}, /* 0xB9: AVSZ4 sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_AVSZ4
-    {x_avsz4_s10, x_avsz4_s10_nf, x_avsz4_pr, x_avsz4_fl}, /* 0xBA: AVSZ4 sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_AVSZ4
-    {x_avsz4_s11, x_avsz4_s11_nf, x_avsz4_pr, x_avsz4_fl}, /* 0xBB: AVSZ4 sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xBC */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xBD */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xBE */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xBF */
-#if PSXGTE_HAVE_RTPT
-    {x_rtpt_s00, x_rtpt_s00_nf, x_rtpt_pr, x_rtpt_fl}, /* 0xC0: RTPT sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_RTPT
-    {x_rtpt_s01, x_rtpt_s01_nf, x_rtpt_pr, x_rtpt_fl}, /* 0xC1: RTPT sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_RTPT
-    {x_rtpt_s10, x_rtpt_s10_nf, x_rtpt_pr, x_rtpt_fl}, /* 0xC2: RTPT sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_RTPT
-    {x_rtpt_s11, x_rtpt_s11_nf, x_rtpt_pr, x_rtpt_fl}, /* 0xC3: RTPT sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC4 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC5 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC6 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC7 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC8 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC9 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCA */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCB */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCC */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCD */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCE */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCF */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD0 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD1 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD2 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD3 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD4 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD5 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD6 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD7 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD8 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD9 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDA */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDB */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDC */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDD */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDE */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDF */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE0 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE1 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE2 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE3 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE4 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE5 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE6 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE7 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE8 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE9 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xEA */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xEB */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xEC */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xED */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xEE */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xEF */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF0 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF1 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF2 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF3 */
-#if PSXGTE_HAVE_GPF
-    {x_gpf_s00, x_gpf_s00_nf, x_gpf_pr, x_gpf_fl}, /* 0xF4: GPF sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_GPF
-    {x_gpf_s01, x_gpf_s01_nf, x_gpf_pr, x_gpf_fl}, /* 0xF5: GPF sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_GPF
-    {x_gpf_s10, x_gpf_s10_nf, x_gpf_pr, x_gpf_fl}, /* 0xF6: GPF sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_GPF
-    {x_gpf_s11, x_gpf_s11_nf, x_gpf_pr, x_gpf_fl}, /* 0xF7: GPF sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_GPL
-    {x_gpl_s00, x_gpl_s00_nf, x_gpl_pr, x_gpl_fl}, /* 0xF8: GPL sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_GPL
-    {x_gpl_s01, x_gpl_s01_nf, x_gpl_pr, x_gpl_fl}, /* 0xF9: GPL sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_GPL
-    {x_gpl_s10, x_gpl_s10_nf, x_gpl_pr, x_gpl_fl}, /* 0xFA: GPL sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_GPL
-    {x_gpl_s11, x_gpl_s11_nf, x_gpl_pr, x_gpl_fl}, /* 0xFB: GPL sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCCT
-    {x_ncct_s00, x_ncct_s00_nf, x_ncct_pr, x_ncct_fl}, /* 0xFC: NCCT sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCCT
-    {x_ncct_s01, x_ncct_s01_nf, x_ncct_pr, x_ncct_fl}, /* 0xFD: NCCT sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCCT
-    {x_ncct_s10, x_ncct_s10_nf, x_ncct_pr, x_ncct_fl}, /* 0xFE: NCCT sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCCT
-    {x_ncct_s11, x_ncct_s11_nf, x_ncct_pr, x_ncct_fl}, /* 0xFF: NCCT sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#else
-#if PSXGTE_HAVE_RTPS
-    {x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl}, /* 0x00: RTPS sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_RTPS
-    {x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl}, /* 0x01: RTPS sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_RTPS
-    {x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl}, /* 0x02: RTPS sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_RTPS
-    {x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl}, /* 0x03: RTPS sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_RTPS
-    {x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl}, /* 0x04: RTPS sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_RTPS
-    {x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl}, /* 0x05: RTPS sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_RTPS
-    {x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl}, /* 0x06: RTPS sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_RTPS
-    {x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl}, /* 0x07: RTPS sf=1 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x08 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x09 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0A */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0B */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0C */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0D */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0E */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x0F */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x10 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x11 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x12 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x13 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x14 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x15 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x16 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x17 */
-#if PSXGTE_HAVE_NCLIP
-    {x_nclip, x_nclip_nf, x_nclip_pr, x_nclip_fl}, /* 0x18: NCLIP sf=0 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x1A */
 #endif
 #if PSXGTE_HAVE_NCLIP
-    {x_nclip, x_nclip_nf, x_nclip_pr, x_nclip_fl}, /* 0x19: NCLIP sf=0 lm=1 */
+    x_nclip_s11, x_nclip_s11_nf, x_nclip_pr, x_nclip_fl, /* 0x1B: NCLIP sf=1 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x1B */
+#endif
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x1C */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x1D */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x1E */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x1F */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x20 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x21 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x22 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x23 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x24 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x25 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x26 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x27 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x28 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x29 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x2A */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x2B */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x2C */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x2D */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x2E */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x2F */
+#if PSXGTE_HAVE_OP
+    x_op_s00, x_op_s00_nf, x_op_pr, x_op_fl, /* 0x30: OP sf=0 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x30 */
+#endif
+#if PSXGTE_HAVE_OP
+    x_op_s01, x_op_s01_nf, x_op_pr, x_op_fl, /* 0x31: OP sf=0 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x31 */
+#endif
+#if PSXGTE_HAVE_OP
+    x_op_s10, x_op_s10_nf, x_op_pr, x_op_fl, /* 0x32: OP sf=1 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x32 */
+#endif
+#if PSXGTE_HAVE_OP
+    x_op_s11, x_op_s11_nf, x_op_pr, x_op_fl, /* 0x33: OP sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x33 */
+#endif
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x34 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x35 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x36 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x37 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x38 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x39 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x3A */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x3B */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x3C */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x3D */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x3E */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x3F */
+#if PSXGTE_HAVE_DPCS
+    x_dpcs_s00, x_dpcs_s00_nf, x_dpcs_pr, x_dpcs_fl, /* 0x40: DPCS sf=0 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x40 */
+#endif
+#if PSXGTE_HAVE_DPCS
+    x_dpcs_s01, x_dpcs_s01_nf, x_dpcs_pr, x_dpcs_fl, /* 0x41: DPCS sf=0 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x41 */
+#endif
+#if PSXGTE_HAVE_DPCS
+    x_dpcs_s10, x_dpcs_s10_nf, x_dpcs_pr, x_dpcs_fl, /* 0x42: DPCS sf=1 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x42 */
+#endif
+#if PSXGTE_HAVE_DPCS
+    x_dpcs_s11, x_dpcs_s11_nf, x_dpcs_pr, x_dpcs_fl, /* 0x43: DPCS sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x43 */
+#endif
+#if PSXGTE_HAVE_INTPL
+    x_intpl_s00, x_intpl_s00_nf, x_intpl_pr, x_intpl_fl, /* 0x44: INTPL sf=0 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x44 */
+#endif
+#if PSXGTE_HAVE_INTPL
+    x_intpl_s01, x_intpl_s01_nf, x_intpl_pr, x_intpl_fl, /* 0x45: INTPL sf=0 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x45 */
+#endif
+#if PSXGTE_HAVE_INTPL
+    x_intpl_s10, x_intpl_s10_nf, x_intpl_pr, x_intpl_fl, /* 0x46: INTPL sf=1 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x46 */
+#endif
+#if PSXGTE_HAVE_INTPL
+    x_intpl_s11, x_intpl_s11_nf, x_intpl_pr, x_intpl_fl, /* 0x47: INTPL sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x47 */
+#endif
+#if PSXGTE_HAVE_MVMVA
+    x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl, /* 0x48: MVMVA sf=0 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x48 */
+#endif
+#if PSXGTE_HAVE_MVMVA
+    x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl, /* 0x49: MVMVA sf=0 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x49 */
+#endif
+#if PSXGTE_HAVE_MVMVA
+    x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl, /* 0x4A: MVMVA sf=1 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x4A */
+#endif
+#if PSXGTE_HAVE_MVMVA
+    x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl, /* 0x4B: MVMVA sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x4B */
+#endif
+#if PSXGTE_HAVE_NCDS
+    x_ncds_s00, x_ncds_s00_nf, x_ncds_pr, x_ncds_fl, /* 0x4C: NCDS sf=0 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x4C */
+#endif
+#if PSXGTE_HAVE_NCDS
+    x_ncds_s01, x_ncds_s01_nf, x_ncds_pr, x_ncds_fl, /* 0x4D: NCDS sf=0 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x4D */
+#endif
+#if PSXGTE_HAVE_NCDS
+    x_ncds_s10, x_ncds_s10_nf, x_ncds_pr, x_ncds_fl, /* 0x4E: NCDS sf=1 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x4E */
+#endif
+#if PSXGTE_HAVE_NCDS
+    x_ncds_s11, x_ncds_s11_nf, x_ncds_pr, x_ncds_fl, /* 0x4F: NCDS sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x4F */
+#endif
+#if PSXGTE_HAVE_CDP
+    x_cdp_s00, x_cdp_s00_nf, x_cdp_pr, x_cdp_fl, /* 0x50: CDP sf=0 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x50 */
+#endif
+#if PSXGTE_HAVE_CDP
+    x_cdp_s01, x_cdp_s01_nf, x_cdp_pr, x_cdp_fl, /* 0x51: CDP sf=0 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x51 */
+#endif
+#if PSXGTE_HAVE_CDP
+    x_cdp_s10, x_cdp_s10_nf, x_cdp_pr, x_cdp_fl, /* 0x52: CDP sf=1 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x52 */
+#endif
+#if PSXGTE_HAVE_CDP
+    x_cdp_s11, x_cdp_s11_nf, x_cdp_pr, x_cdp_fl, /* 0x53: CDP sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x53 */
+#endif
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x54 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x55 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x56 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x57 */
+#if PSXGTE_HAVE_NCDT
+    x_ncdt_s00, x_ncdt_s00_nf, x_ncdt_pr, x_ncdt_fl, /* 0x58: NCDT sf=0 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x58 */
+#endif
+#if PSXGTE_HAVE_NCDT
+    x_ncdt_s01, x_ncdt_s01_nf, x_ncdt_pr, x_ncdt_fl, /* 0x59: NCDT sf=0 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x59 */
+#endif
+#if PSXGTE_HAVE_NCDT
+    x_ncdt_s10, x_ncdt_s10_nf, x_ncdt_pr, x_ncdt_fl, /* 0x5A: NCDT sf=1 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x5A */
+#endif
+#if PSXGTE_HAVE_NCDT
+    x_ncdt_s11, x_ncdt_s11_nf, x_ncdt_pr, x_ncdt_fl, /* 0x5B: NCDT sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x5B */
+#endif
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x5C */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x5D */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x5E */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x5F */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x60 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x61 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x62 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x63 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x64 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x65 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x66 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x67 */
+#if PSXGTE_HAVE_DCPL
+    x_dcpl_s00, x_dcpl_s00_nf, x_dcpl_pr, x_dcpl_fl, /* 0x68: DCPL sf=0 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x68 */
+#endif
+#if PSXGTE_HAVE_DCPL
+    x_dcpl_s01, x_dcpl_s01_nf, x_dcpl_pr, x_dcpl_fl, /* 0x69: DCPL sf=0 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x69 */
+#endif
+#if PSXGTE_HAVE_DCPL
+    x_dcpl_s10, x_dcpl_s10_nf, x_dcpl_pr, x_dcpl_fl, /* 0x6A: DCPL sf=1 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x6A */
+#endif
+#if PSXGTE_HAVE_DCPL
+    x_dcpl_s11, x_dcpl_s11_nf, x_dcpl_pr, x_dcpl_fl, /* 0x6B: DCPL sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x6B */
+#endif
+#if PSXGTE_HAVE_NCCS
+    x_nccs_s00, x_nccs_s00_nf, x_nccs_pr, x_nccs_fl, /* 0x6C: NCCS sf=0 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x6C */
+#endif
+#if PSXGTE_HAVE_NCCS
+    x_nccs_s01, x_nccs_s01_nf, x_nccs_pr, x_nccs_fl, /* 0x6D: NCCS sf=0 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x6D */
+#endif
+#if PSXGTE_HAVE_NCCS
+    x_nccs_s10, x_nccs_s10_nf, x_nccs_pr, x_nccs_fl, /* 0x6E: NCCS sf=1 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x6E */
+#endif
+#if PSXGTE_HAVE_NCCS
+    x_nccs_s11, x_nccs_s11_nf, x_nccs_pr, x_nccs_fl, /* 0x6F: NCCS sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x6F */
+#endif
+#if PSXGTE_HAVE_CC
+    x_cc_s00, x_cc_s00_nf, x_cc_pr, x_cc_fl, /* 0x70: CC sf=0 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x70 */
+#endif
+#if PSXGTE_HAVE_CC
+    x_cc_s01, x_cc_s01_nf, x_cc_pr, x_cc_fl, /* 0x71: CC sf=0 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x71 */
+#endif
+#if PSXGTE_HAVE_CC
+    x_cc_s10, x_cc_s10_nf, x_cc_pr, x_cc_fl, /* 0x72: CC sf=1 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x72 */
+#endif
+#if PSXGTE_HAVE_CC
+    x_cc_s11, x_cc_s11_nf, x_cc_pr, x_cc_fl, /* 0x73: CC sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x73 */
+#endif
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x74 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x75 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x76 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x77 */
+#if PSXGTE_HAVE_NCS
+    x_ncs_s00, x_ncs_s00_nf, x_ncs_pr, x_ncs_fl, /* 0x78: NCS sf=0 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x78 */
+#endif
+#if PSXGTE_HAVE_NCS
+    x_ncs_s01, x_ncs_s01_nf, x_ncs_pr, x_ncs_fl, /* 0x79: NCS sf=0 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x79 */
+#endif
+#if PSXGTE_HAVE_NCS
+    x_ncs_s10, x_ncs_s10_nf, x_ncs_pr, x_ncs_fl, /* 0x7A: NCS sf=1 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x7A */
+#endif
+#if PSXGTE_HAVE_NCS
+    x_ncs_s11, x_ncs_s11_nf, x_ncs_pr, x_ncs_fl, /* 0x7B: NCS sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x7B */
+#endif
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x7C */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x7D */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x7E */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x7F */
+#if PSXGTE_HAVE_NCT
+    x_nct_s00, x_nct_s00_nf, x_nct_pr, x_nct_fl, /* 0x80: NCT sf=0 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x80 */
+#endif
+#if PSXGTE_HAVE_NCT
+    x_nct_s01, x_nct_s01_nf, x_nct_pr, x_nct_fl, /* 0x81: NCT sf=0 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x81 */
+#endif
+#if PSXGTE_HAVE_NCT
+    x_nct_s10, x_nct_s10_nf, x_nct_pr, x_nct_fl, /* 0x82: NCT sf=1 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x82 */
+#endif
+#if PSXGTE_HAVE_NCT
+    x_nct_s11, x_nct_s11_nf, x_nct_pr, x_nct_fl, /* 0x83: NCT sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x83 */
+#endif
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x84 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x85 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x86 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x87 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x88 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x89 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x8A */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x8B */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x8C */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x8D */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x8E */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x8F */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x90 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x91 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x92 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x93 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x94 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x95 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x96 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x97 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x98 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x99 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x9A */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x9B */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x9C */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x9D */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x9E */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x9F */
+#if PSXGTE_HAVE_SQR
+    x_sqr_s00, x_sqr_s00_nf, x_sqr_pr, x_sqr_fl, /* 0xA0: SQR sf=0 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xA0 */
+#endif
+#if PSXGTE_HAVE_SQR
+    x_sqr_s01, x_sqr_s01_nf, x_sqr_pr, x_sqr_fl, /* 0xA1: SQR sf=0 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xA1 */
+#endif
+#if PSXGTE_HAVE_SQR
+    x_sqr_s10, x_sqr_s10_nf, x_sqr_pr, x_sqr_fl, /* 0xA2: SQR sf=1 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xA2 */
+#endif
+#if PSXGTE_HAVE_SQR
+    x_sqr_s11, x_sqr_s11_nf, x_sqr_pr, x_sqr_fl, /* 0xA3: SQR sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xA3 */
+#endif
+#if PSXGTE_HAVE_DCPL
+    x_dcpl_s00, x_dcpl_s00_nf, x_dcpl_pr, x_dcpl_fl, /* 0xA4: DCPL sf=0 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xA4 */
+#endif
+#if PSXGTE_HAVE_DCPL
+    x_dcpl_s01, x_dcpl_s01_nf, x_dcpl_pr, x_dcpl_fl, /* 0xA5: DCPL sf=0 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xA5 */
+#endif
+#if PSXGTE_HAVE_DCPL
+    x_dcpl_s10, x_dcpl_s10_nf, x_dcpl_pr, x_dcpl_fl, /* 0xA6: DCPL sf=1 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xA6 */
+#endif
+#if PSXGTE_HAVE_DCPL
+    x_dcpl_s11, x_dcpl_s11_nf, x_dcpl_pr, x_dcpl_fl, /* 0xA7: DCPL sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xA7 */
+#endif
+#if PSXGTE_HAVE_DPCT
+    x_dpct_s00, x_dpct_s00_nf, x_dpct_pr, x_dpct_fl, /* 0xA8: DPCT sf=0 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xA8 */
+#endif
+#if PSXGTE_HAVE_DPCT
+    x_dpct_s01, x_dpct_s01_nf, x_dpct_pr, x_dpct_fl, /* 0xA9: DPCT sf=0 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xA9 */
+#endif
+#if PSXGTE_HAVE_DPCT
+    x_dpct_s10, x_dpct_s10_nf, x_dpct_pr, x_dpct_fl, /* 0xAA: DPCT sf=1 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xAA */
+#endif
+#if PSXGTE_HAVE_DPCT
+    x_dpct_s11, x_dpct_s11_nf, x_dpct_pr, x_dpct_fl, /* 0xAB: DPCT sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xAB */
+#endif
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xAC */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xAD */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xAE */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xAF */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xB0 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xB1 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xB2 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xB3 */
+#if PSXGTE_HAVE_AVSZ3
+    x_avsz3_s00, x_avsz3_s00_nf, x_avsz3_pr, x_avsz3_fl, /* 0xB4: AVSZ3 sf=0 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xB4 */
+#endif
+#if PSXGTE_HAVE_AVSZ3
+    x_avsz3_s01, x_avsz3_s01_nf, x_avsz3_pr, x_avsz3_fl, /* 0xB5: AVSZ3 sf=0 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xB5 */
+#endif
+#if PSXGTE_HAVE_AVSZ3
+    x_avsz3_s10, x_avsz3_s10_nf, x_avsz3_pr, x_avsz3_fl, /* 0xB6: AVSZ3 sf=1 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xB6 */
+#endif
+#if PSXGTE_HAVE_AVSZ3
+    x_avsz3_s11, x_avsz3_s11_nf, x_avsz3_pr, x_avsz3_fl, /* 0xB7: AVSZ3 sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xB7 */
+#endif
+#if PSXGTE_HAVE_AVSZ4
+    x_avsz4_s00, x_avsz4_s00_nf, x_avsz4_pr, x_avsz4_fl, /* 0xB8: AVSZ4 sf=0 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xB8 */
+#endif
+#if PSXGTE_HAVE_AVSZ4
+    x_avsz4_s01, x_avsz4_s01_nf, x_avsz4_pr, x_avsz4_fl, /* 0xB9: AVSZ4 sf=0 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xB9 */
+#endif
+#if PSXGTE_HAVE_AVSZ4
+    x_avsz4_s10, x_avsz4_s10_nf, x_avsz4_pr, x_avsz4_fl, /* 0xBA: AVSZ4 sf=1 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xBA */
+#endif
+#if PSXGTE_HAVE_AVSZ4
+    x_avsz4_s11, x_avsz4_s11_nf, x_avsz4_pr, x_avsz4_fl, /* 0xBB: AVSZ4 sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xBB */
+#endif
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xBC */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xBD */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xBE */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xBF */
+#if PSXGTE_HAVE_RTPT
+    x_rtpt_s00, x_rtpt_s00_nf, x_rtpt_pr, x_rtpt_fl, /* 0xC0: RTPT sf=0 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xC0 */
+#endif
+#if PSXGTE_HAVE_RTPT
+    x_rtpt_s01, x_rtpt_s01_nf, x_rtpt_pr, x_rtpt_fl, /* 0xC1: RTPT sf=0 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xC1 */
+#endif
+#if PSXGTE_HAVE_RTPT
+    x_rtpt_s10, x_rtpt_s10_nf, x_rtpt_pr, x_rtpt_fl, /* 0xC2: RTPT sf=1 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xC2 */
+#endif
+#if PSXGTE_HAVE_RTPT
+    x_rtpt_s11, x_rtpt_s11_nf, x_rtpt_pr, x_rtpt_fl, /* 0xC3: RTPT sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xC3 */
+#endif
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xC4 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xC5 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xC6 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xC7 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xC8 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xC9 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xCA */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xCB */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xCC */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xCD */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xCE */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xCF */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xD0 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xD1 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xD2 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xD3 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xD4 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xD5 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xD6 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xD7 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xD8 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xD9 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xDA */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xDB */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xDC */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xDD */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xDE */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xDF */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xE0 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xE1 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xE2 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xE3 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xE4 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xE5 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xE6 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xE7 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xE8 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xE9 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xEA */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xEB */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xEC */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xED */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xEE */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xEF */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xF0 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xF1 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xF2 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xF3 */
+#if PSXGTE_HAVE_GPF
+    x_gpf_s00, x_gpf_s00_nf, x_gpf_pr, x_gpf_fl, /* 0xF4: GPF sf=0 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xF4 */
+#endif
+#if PSXGTE_HAVE_GPF
+    x_gpf_s01, x_gpf_s01_nf, x_gpf_pr, x_gpf_fl, /* 0xF5: GPF sf=0 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xF5 */
+#endif
+#if PSXGTE_HAVE_GPF
+    x_gpf_s10, x_gpf_s10_nf, x_gpf_pr, x_gpf_fl, /* 0xF6: GPF sf=1 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xF6 */
+#endif
+#if PSXGTE_HAVE_GPF
+    x_gpf_s11, x_gpf_s11_nf, x_gpf_pr, x_gpf_fl, /* 0xF7: GPF sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xF7 */
+#endif
+#if PSXGTE_HAVE_GPL
+    x_gpl_s00, x_gpl_s00_nf, x_gpl_pr, x_gpl_fl, /* 0xF8: GPL sf=0 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xF8 */
+#endif
+#if PSXGTE_HAVE_GPL
+    x_gpl_s01, x_gpl_s01_nf, x_gpl_pr, x_gpl_fl, /* 0xF9: GPL sf=0 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xF9 */
+#endif
+#if PSXGTE_HAVE_GPL
+    x_gpl_s10, x_gpl_s10_nf, x_gpl_pr, x_gpl_fl, /* 0xFA: GPL sf=1 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xFA */
+#endif
+#if PSXGTE_HAVE_GPL
+    x_gpl_s11, x_gpl_s11_nf, x_gpl_pr, x_gpl_fl, /* 0xFB: GPL sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xFB */
+#endif
+#if PSXGTE_HAVE_NCCT
+    x_ncct_s00, x_ncct_s00_nf, x_ncct_pr, x_ncct_fl, /* 0xFC: NCCT sf=0 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xFC */
+#endif
+#if PSXGTE_HAVE_NCCT
+    x_ncct_s01, x_ncct_s01_nf, x_ncct_pr, x_ncct_fl, /* 0xFD: NCCT sf=0 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xFD */
+#endif
+#if PSXGTE_HAVE_NCCT
+    x_ncct_s10, x_ncct_s10_nf, x_ncct_pr, x_ncct_fl, /* 0xFE: NCCT sf=1 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xFE */
+#endif
+#if PSXGTE_HAVE_NCCT
+    x_ncct_s11, x_ncct_s11_nf, x_ncct_pr, x_ncct_fl, /* 0xFF: NCCT sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xFF */
+#endif
+#else
+#if PSXGTE_HAVE_RTPS
+    x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl, /* 0x00: RTPS sf=0 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x00 */
+#endif
+#if PSXGTE_HAVE_RTPS
+    x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl, /* 0x01: RTPS sf=0 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x01 */
+#endif
+#if PSXGTE_HAVE_RTPS
+    x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl, /* 0x02: RTPS sf=1 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x02 */
+#endif
+#if PSXGTE_HAVE_RTPS
+    x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl, /* 0x03: RTPS sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x03 */
+#endif
+#if PSXGTE_HAVE_RTPS
+    x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl, /* 0x04: RTPS sf=0 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x04 */
+#endif
+#if PSXGTE_HAVE_RTPS
+    x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl, /* 0x05: RTPS sf=0 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x05 */
+#endif
+#if PSXGTE_HAVE_RTPS
+    x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl, /* 0x06: RTPS sf=1 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x06 */
+#endif
+#if PSXGTE_HAVE_RTPS
+    x_rtps, x_rtps_nf, x_rtps_pr, x_rtps_fl, /* 0x07: RTPS sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x07 */
+#endif
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x08 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x09 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x0A */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x0B */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x0C */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x0D */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x0E */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x0F */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x10 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x11 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x12 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x13 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x14 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x15 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x16 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x17 */
+#if PSXGTE_HAVE_NCLIP
+    x_nclip, x_nclip_nf, x_nclip_pr, x_nclip_fl, /* 0x18: NCLIP sf=0 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x18 */
 #endif
 #if PSXGTE_HAVE_NCLIP
-    {x_nclip, x_nclip_nf, x_nclip_pr, x_nclip_fl}, /* 0x1A: NCLIP sf=1 lm=0 */
+    x_nclip, x_nclip_nf, x_nclip_pr, x_nclip_fl, /* 0x19: NCLIP sf=0 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x19 */
 #endif
 #if PSXGTE_HAVE_NCLIP
-    {x_nclip, x_nclip_nf, x_nclip_pr, x_nclip_fl}, /* 0x1B: NCLIP sf=1 lm=1 */
+    x_nclip, x_nclip_nf, x_nclip_pr, x_nclip_fl, /* 0x1A: NCLIP sf=1 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x1A */
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x1C */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x1D */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x1E */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x1F */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x20 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x21 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x22 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x23 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x24 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x25 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x26 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x27 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x28 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x29 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2A */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2B */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2C */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2D */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2E */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x2F */
-#if PSXGTE_HAVE_OP
-    {x_op, x_op_nf, x_op_pr, x_op_fl}, /* 0x30: OP sf=0 lm=0 */
+#if PSXGTE_HAVE_NCLIP
+    x_nclip, x_nclip_nf, x_nclip_pr, x_nclip_fl, /* 0x1B: NCLIP sf=1 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x1B */
 #endif
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x1C */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x1D */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x1E */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x1F */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x20 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x21 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x22 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x23 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x24 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x25 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x26 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x27 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x28 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x29 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x2A */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x2B */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x2C */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x2D */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x2E */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x2F */
 #if PSXGTE_HAVE_OP
-    {x_op, x_op_nf, x_op_pr, x_op_fl}, /* 0x31: OP sf=0 lm=1 */
+    x_op, x_op_nf, x_op_pr, x_op_fl, /* 0x30: OP sf=0 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_OP
-    {x_op, x_op_nf, x_op_pr, x_op_fl}, /* 0x32: OP sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x30 */
 #endif
 #if PSXGTE_HAVE_OP
-    {x_op, x_op_nf, x_op_pr, x_op_fl}, /* 0x33: OP sf=1 lm=1 */
+    x_op, x_op_nf, x_op_pr, x_op_fl, /* 0x31: OP sf=0 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x31 */
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x34 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x35 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x36 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x37 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x38 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x39 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3A */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3B */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3C */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3D */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3E */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x3F */
-#if PSXGTE_HAVE_DPCS
-    {x_dpcs, x_dpcs_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x40: DPCS sf=0 lm=0 */
+#if PSXGTE_HAVE_OP
+    x_op, x_op_nf, x_op_pr, x_op_fl, /* 0x32: OP sf=1 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x32 */
+#endif
+#if PSXGTE_HAVE_OP
+    x_op, x_op_nf, x_op_pr, x_op_fl, /* 0x33: OP sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x33 */
+#endif
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x34 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x35 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x36 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x37 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x38 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x39 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x3A */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x3B */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x3C */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x3D */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x3E */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x3F */
+#if PSXGTE_HAVE_DPCS
+    x_dpcs, x_dpcs_nf, x_dpcs_pr, x_dpcs_fl, /* 0x40: DPCS sf=0 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x40 */
 #endif
 #if PSXGTE_HAVE_DPCS
-    {x_dpcs, x_dpcs_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x41: DPCS sf=0 lm=1 */
+    x_dpcs, x_dpcs_nf, x_dpcs_pr, x_dpcs_fl, /* 0x41: DPCS sf=0 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x41 */
 #endif
 #if PSXGTE_HAVE_DPCS
-    {x_dpcs, x_dpcs_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x42: DPCS sf=1 lm=0 */
+    x_dpcs, x_dpcs_nf, x_dpcs_pr, x_dpcs_fl, /* 0x42: DPCS sf=1 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x42 */
 #endif
 #if PSXGTE_HAVE_DPCS
-    {x_dpcs, x_dpcs_nf, x_dpcs_pr, x_dpcs_fl}, /* 0x43: DPCS sf=1 lm=1 */
+    x_dpcs, x_dpcs_nf, x_dpcs_pr, x_dpcs_fl, /* 0x43: DPCS sf=1 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x43 */
 #endif
 #if PSXGTE_HAVE_INTPL
-    {x_intpl, x_intpl_nf, x_intpl_pr, x_intpl_fl}, /* 0x44: INTPL sf=0 lm=0 */
+    x_intpl, x_intpl_nf, x_intpl_pr, x_intpl_fl, /* 0x44: INTPL sf=0 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x44 */
 #endif
 #if PSXGTE_HAVE_INTPL
-    {x_intpl, x_intpl_nf, x_intpl_pr, x_intpl_fl}, /* 0x45: INTPL sf=0 lm=1 */
+    x_intpl, x_intpl_nf, x_intpl_pr, x_intpl_fl, /* 0x45: INTPL sf=0 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x45 */
 #endif
 #if PSXGTE_HAVE_INTPL
-    {x_intpl, x_intpl_nf, x_intpl_pr, x_intpl_fl}, /* 0x46: INTPL sf=1 lm=0 */
+    x_intpl, x_intpl_nf, x_intpl_pr, x_intpl_fl, /* 0x46: INTPL sf=1 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x46 */
 #endif
 #if PSXGTE_HAVE_INTPL
-    {x_intpl, x_intpl_nf, x_intpl_pr, x_intpl_fl}, /* 0x47: INTPL sf=1 lm=1 */
+    x_intpl, x_intpl_nf, x_intpl_pr, x_intpl_fl, /* 0x47: INTPL sf=1 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x47 */
 #endif
 #if PSXGTE_HAVE_MVMVA
-    {x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl}, /* 0x48: MVMVA sf=0 lm=0 */
+    x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl, /* 0x48: MVMVA sf=0 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x48 */
 #endif
 #if PSXGTE_HAVE_MVMVA
-    {x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl}, /* 0x49: MVMVA sf=0 lm=1 */
+    x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl, /* 0x49: MVMVA sf=0 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x49 */
 #endif
 #if PSXGTE_HAVE_MVMVA
-    {x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl}, /* 0x4A: MVMVA sf=1 lm=0 */
+    x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl, /* 0x4A: MVMVA sf=1 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x4A */
 #endif
 #if PSXGTE_HAVE_MVMVA
-    {x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl}, /* 0x4B: MVMVA sf=1 lm=1 */
+    x_mvmva, x_mvmva_nf, x_mvmva_pr, x_mvmva_fl, /* 0x4B: MVMVA sf=1 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x4B */
 #endif
 #if PSXGTE_HAVE_NCDS
-    {x_ncds, x_ncds_nf, x_ncds_pr, x_ncds_fl}, /* 0x4C: NCDS sf=0 lm=0 */
+    x_ncds, x_ncds_nf, x_ncds_pr, x_ncds_fl, /* 0x4C: NCDS sf=0 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x4C */
 #endif
 #if PSXGTE_HAVE_NCDS
-    {x_ncds, x_ncds_nf, x_ncds_pr, x_ncds_fl}, /* 0x4D: NCDS sf=0 lm=1 */
+    x_ncds, x_ncds_nf, x_ncds_pr, x_ncds_fl, /* 0x4D: NCDS sf=0 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x4D */
 #endif
 #if PSXGTE_HAVE_NCDS
-    {x_ncds, x_ncds_nf, x_ncds_pr, x_ncds_fl}, /* 0x4E: NCDS sf=1 lm=0 */
+    x_ncds, x_ncds_nf, x_ncds_pr, x_ncds_fl, /* 0x4E: NCDS sf=1 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x4E */
 #endif
 #if PSXGTE_HAVE_NCDS
-    {x_ncds, x_ncds_nf, x_ncds_pr, x_ncds_fl}, /* 0x4F: NCDS sf=1 lm=1 */
+    x_ncds, x_ncds_nf, x_ncds_pr, x_ncds_fl, /* 0x4F: NCDS sf=1 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x4F */
 #endif
 #if PSXGTE_HAVE_CDP
-    {x_cdp, x_cdp_nf, x_cdp_pr, x_cdp_fl}, /* 0x50: CDP sf=0 lm=0 */
+    x_cdp, x_cdp_nf, x_cdp_pr, x_cdp_fl, /* 0x50: CDP sf=0 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x50 */
 #endif
 #if PSXGTE_HAVE_CDP
-    {x_cdp, x_cdp_nf, x_cdp_pr, x_cdp_fl}, /* 0x51: CDP sf=0 lm=1 */
+    x_cdp, x_cdp_nf, x_cdp_pr, x_cdp_fl, /* 0x51: CDP sf=0 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x51 */
 #endif
 #if PSXGTE_HAVE_CDP
-    {x_cdp, x_cdp_nf, x_cdp_pr, x_cdp_fl}, /* 0x52: CDP sf=1 lm=0 */
+    x_cdp, x_cdp_nf, x_cdp_pr, x_cdp_fl, /* 0x52: CDP sf=1 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x52 */
 #endif
 #if PSXGTE_HAVE_CDP
-    {x_cdp, x_cdp_nf, x_cdp_pr, x_cdp_fl}, /* 0x53: CDP sf=1 lm=1 */
+    x_cdp, x_cdp_nf, x_cdp_pr, x_cdp_fl, /* 0x53: CDP sf=1 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x53 */
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x54 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x55 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x56 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x57 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x54 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x55 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x56 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x57 */
 #if PSXGTE_HAVE_NCDT
-    {x_ncdt, x_ncdt_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x58: NCDT sf=0 lm=0 */
+    x_ncdt, x_ncdt_nf, x_ncdt_pr, x_ncdt_fl, /* 0x58: NCDT sf=0 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCDT
-    {x_ncdt, x_ncdt_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x59: NCDT sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x58 */
 #endif
 #if PSXGTE_HAVE_NCDT
-    {x_ncdt, x_ncdt_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x5A: NCDT sf=1 lm=0 */
+    x_ncdt, x_ncdt_nf, x_ncdt_pr, x_ncdt_fl, /* 0x59: NCDT sf=0 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x59 */
 #endif
 #if PSXGTE_HAVE_NCDT
-    {x_ncdt, x_ncdt_nf, x_ncdt_pr, x_ncdt_fl}, /* 0x5B: NCDT sf=1 lm=1 */
+    x_ncdt, x_ncdt_nf, x_ncdt_pr, x_ncdt_fl, /* 0x5A: NCDT sf=1 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x5A */
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x5C */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x5D */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x5E */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x5F */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x60 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x61 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x62 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x63 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x64 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x65 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x66 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x67 */
-#if PSXGTE_HAVE_DCPL
-    {x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x68: DCPL sf=0 lm=0 */
+#if PSXGTE_HAVE_NCDT
+    x_ncdt, x_ncdt_nf, x_ncdt_pr, x_ncdt_fl, /* 0x5B: NCDT sf=1 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x5B */
 #endif
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x5C */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x5D */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x5E */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x5F */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x60 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x61 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x62 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x63 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x64 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x65 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x66 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x67 */
 #if PSXGTE_HAVE_DCPL
-    {x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x69: DCPL sf=0 lm=1 */
+    x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl, /* 0x68: DCPL sf=0 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_DCPL
-    {x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x6A: DCPL sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x68 */
 #endif
 #if PSXGTE_HAVE_DCPL
-    {x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl}, /* 0x6B: DCPL sf=1 lm=1 */
+    x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl, /* 0x69: DCPL sf=0 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x69 */
+#endif
+#if PSXGTE_HAVE_DCPL
+    x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl, /* 0x6A: DCPL sf=1 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x6A */
+#endif
+#if PSXGTE_HAVE_DCPL
+    x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl, /* 0x6B: DCPL sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x6B */
 #endif
 #if PSXGTE_HAVE_NCCS
-    {x_nccs, x_nccs_nf, x_nccs_pr, x_nccs_fl}, /* 0x6C: NCCS sf=0 lm=0 */
+    x_nccs, x_nccs_nf, x_nccs_pr, x_nccs_fl, /* 0x6C: NCCS sf=0 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x6C */
 #endif
 #if PSXGTE_HAVE_NCCS
-    {x_nccs, x_nccs_nf, x_nccs_pr, x_nccs_fl}, /* 0x6D: NCCS sf=0 lm=1 */
+    x_nccs, x_nccs_nf, x_nccs_pr, x_nccs_fl, /* 0x6D: NCCS sf=0 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x6D */
 #endif
 #if PSXGTE_HAVE_NCCS
-    {x_nccs, x_nccs_nf, x_nccs_pr, x_nccs_fl}, /* 0x6E: NCCS sf=1 lm=0 */
+    x_nccs, x_nccs_nf, x_nccs_pr, x_nccs_fl, /* 0x6E: NCCS sf=1 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x6E */
 #endif
 #if PSXGTE_HAVE_NCCS
-    {x_nccs, x_nccs_nf, x_nccs_pr, x_nccs_fl}, /* 0x6F: NCCS sf=1 lm=1 */
+    x_nccs, x_nccs_nf, x_nccs_pr, x_nccs_fl, /* 0x6F: NCCS sf=1 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x6F */
 #endif
 #if PSXGTE_HAVE_CC
-    {x_cc, x_cc_nf, x_cc_pr, x_cc_fl}, /* 0x70: CC sf=0 lm=0 */
+    x_cc, x_cc_nf, x_cc_pr, x_cc_fl, /* 0x70: CC sf=0 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x70 */
 #endif
 #if PSXGTE_HAVE_CC
-    {x_cc, x_cc_nf, x_cc_pr, x_cc_fl}, /* 0x71: CC sf=0 lm=1 */
+    x_cc, x_cc_nf, x_cc_pr, x_cc_fl, /* 0x71: CC sf=0 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x71 */
 #endif
 #if PSXGTE_HAVE_CC
-    {x_cc, x_cc_nf, x_cc_pr, x_cc_fl}, /* 0x72: CC sf=1 lm=0 */
+    x_cc, x_cc_nf, x_cc_pr, x_cc_fl, /* 0x72: CC sf=1 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x72 */
 #endif
 #if PSXGTE_HAVE_CC
-    {x_cc, x_cc_nf, x_cc_pr, x_cc_fl}, /* 0x73: CC sf=1 lm=1 */
+    x_cc, x_cc_nf, x_cc_pr, x_cc_fl, /* 0x73: CC sf=1 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x73 */
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x74 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x75 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x76 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x77 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x74 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x75 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x76 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x77 */
 #if PSXGTE_HAVE_NCS
-    {x_ncs, x_ncs_nf, x_ncs_pr, x_ncs_fl}, /* 0x78: NCS sf=0 lm=0 */
+    x_ncs, x_ncs_nf, x_ncs_pr, x_ncs_fl, /* 0x78: NCS sf=0 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCS
-    {x_ncs, x_ncs_nf, x_ncs_pr, x_ncs_fl}, /* 0x79: NCS sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x78 */
 #endif
 #if PSXGTE_HAVE_NCS
-    {x_ncs, x_ncs_nf, x_ncs_pr, x_ncs_fl}, /* 0x7A: NCS sf=1 lm=0 */
+    x_ncs, x_ncs_nf, x_ncs_pr, x_ncs_fl, /* 0x79: NCS sf=0 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x79 */
 #endif
 #if PSXGTE_HAVE_NCS
-    {x_ncs, x_ncs_nf, x_ncs_pr, x_ncs_fl}, /* 0x7B: NCS sf=1 lm=1 */
+    x_ncs, x_ncs_nf, x_ncs_pr, x_ncs_fl, /* 0x7A: NCS sf=1 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x7A */
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x7C */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x7D */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x7E */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x7F */
-#if PSXGTE_HAVE_NCT
-    {x_nct, x_nct_nf, x_nct_pr, x_nct_fl}, /* 0x80: NCT sf=0 lm=0 */
+#if PSXGTE_HAVE_NCS
+    x_ncs, x_ncs_nf, x_ncs_pr, x_ncs_fl, /* 0x7B: NCS sf=1 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x7B */
 #endif
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x7C */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x7D */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x7E */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x7F */
 #if PSXGTE_HAVE_NCT
-    {x_nct, x_nct_nf, x_nct_pr, x_nct_fl}, /* 0x81: NCT sf=0 lm=1 */
+    x_nct, x_nct_nf, x_nct_pr, x_nct_fl, /* 0x80: NCT sf=0 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_NCT
-    {x_nct, x_nct_nf, x_nct_pr, x_nct_fl}, /* 0x82: NCT sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x80 */
 #endif
 #if PSXGTE_HAVE_NCT
-    {x_nct, x_nct_nf, x_nct_pr, x_nct_fl}, /* 0x83: NCT sf=1 lm=1 */
+    x_nct, x_nct_nf, x_nct_pr, x_nct_fl, /* 0x81: NCT sf=0 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x81 */
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x84 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x85 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x86 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x87 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x88 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x89 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8A */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8B */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8C */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8D */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8E */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x8F */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x90 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x91 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x92 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x93 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x94 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x95 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x96 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x97 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x98 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x99 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9A */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9B */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9C */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9D */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9E */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0x9F */
-#if PSXGTE_HAVE_SQR
-    {x_sqr, x_sqr_nf, x_sqr_pr, x_sqr_fl}, /* 0xA0: SQR sf=0 lm=0 */
+#if PSXGTE_HAVE_NCT
+    x_nct, x_nct_nf, x_nct_pr, x_nct_fl, /* 0x82: NCT sf=1 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x82 */
+#endif
+#if PSXGTE_HAVE_NCT
+    x_nct, x_nct_nf, x_nct_pr, x_nct_fl, /* 0x83: NCT sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0x83 */
+#endif
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x84 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x85 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x86 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x87 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x88 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x89 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x8A */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x8B */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x8C */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x8D */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x8E */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x8F */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x90 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x91 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x92 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x93 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x94 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x95 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x96 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x97 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x98 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x99 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x9A */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x9B */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x9C */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x9D */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x9E */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0x9F */
+#if PSXGTE_HAVE_SQR
+    x_sqr, x_sqr_nf, x_sqr_pr, x_sqr_fl, /* 0xA0: SQR sf=0 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xA0 */
 #endif
 #if PSXGTE_HAVE_SQR
-    {x_sqr, x_sqr_nf, x_sqr_pr, x_sqr_fl}, /* 0xA1: SQR sf=0 lm=1 */
+    x_sqr, x_sqr_nf, x_sqr_pr, x_sqr_fl, /* 0xA1: SQR sf=0 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xA1 */
 #endif
 #if PSXGTE_HAVE_SQR
-    {x_sqr, x_sqr_nf, x_sqr_pr, x_sqr_fl}, /* 0xA2: SQR sf=1 lm=0 */
+    x_sqr, x_sqr_nf, x_sqr_pr, x_sqr_fl, /* 0xA2: SQR sf=1 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xA2 */
 #endif
 #if PSXGTE_HAVE_SQR
-    {x_sqr, x_sqr_nf, x_sqr_pr, x_sqr_fl}, /* 0xA3: SQR sf=1 lm=1 */
+    x_sqr, x_sqr_nf, x_sqr_pr, x_sqr_fl, /* 0xA3: SQR sf=1 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xA3 */
 #endif
 #if PSXGTE_HAVE_DCPL
-    {x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl}, /* 0xA4: DCPL sf=0 lm=0 */
+    x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl, /* 0xA4: DCPL sf=0 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xA4 */
 #endif
 #if PSXGTE_HAVE_DCPL
-    {x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl}, /* 0xA5: DCPL sf=0 lm=1 */
+    x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl, /* 0xA5: DCPL sf=0 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xA5 */
 #endif
 #if PSXGTE_HAVE_DCPL
-    {x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl}, /* 0xA6: DCPL sf=1 lm=0 */
+    x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl, /* 0xA6: DCPL sf=1 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xA6 */
 #endif
 #if PSXGTE_HAVE_DCPL
-    {x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl}, /* 0xA7: DCPL sf=1 lm=1 */
+    x_dcpl, x_dcpl_nf, x_dcpl_pr, x_dcpl_fl, /* 0xA7: DCPL sf=1 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xA7 */
 #endif
 #if PSXGTE_HAVE_DPCT
-    {x_dpct, x_dpct_nf, x_dpct_pr, x_dpct_fl}, /* 0xA8: DPCT sf=0 lm=0 */
+    x_dpct, x_dpct_nf, x_dpct_pr, x_dpct_fl, /* 0xA8: DPCT sf=0 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xA8 */
 #endif
 #if PSXGTE_HAVE_DPCT
-    {x_dpct, x_dpct_nf, x_dpct_pr, x_dpct_fl}, /* 0xA9: DPCT sf=0 lm=1 */
+    x_dpct, x_dpct_nf, x_dpct_pr, x_dpct_fl, /* 0xA9: DPCT sf=0 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xA9 */
 #endif
 #if PSXGTE_HAVE_DPCT
-    {x_dpct, x_dpct_nf, x_dpct_pr, x_dpct_fl}, /* 0xAA: DPCT sf=1 lm=0 */
+    x_dpct, x_dpct_nf, x_dpct_pr, x_dpct_fl, /* 0xAA: DPCT sf=1 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xAA */
 #endif
 #if PSXGTE_HAVE_DPCT
-    {x_dpct, x_dpct_nf, x_dpct_pr, x_dpct_fl}, /* 0xAB: DPCT sf=1 lm=1 */
+    x_dpct, x_dpct_nf, x_dpct_pr, x_dpct_fl, /* 0xAB: DPCT sf=1 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xAB */
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xAC */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xAD */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xAE */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xAF */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB0 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB1 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB2 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xB3 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xAC */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xAD */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xAE */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xAF */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xB0 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xB1 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xB2 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xB3 */
 #if PSXGTE_HAVE_AVSZ3
-    {x_avsz3, x_avsz3_nf, x_avsz3_pr, x_avsz3_fl}, /* 0xB4: AVSZ3 sf=0 lm=0 */
+    x_avsz3, x_avsz3_nf, x_avsz3_pr, x_avsz3_fl, /* 0xB4: AVSZ3 sf=0 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_AVSZ3
-    {x_avsz3, x_avsz3_nf, x_avsz3_pr, x_avsz3_fl}, /* 0xB5: AVSZ3 sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xB4 */
 #endif
 #if PSXGTE_HAVE_AVSZ3
-    {x_avsz3, x_avsz3_nf, x_avsz3_pr, x_avsz3_fl}, /* 0xB6: AVSZ3 sf=1 lm=0 */
+    x_avsz3, x_avsz3_nf, x_avsz3_pr, x_avsz3_fl, /* 0xB5: AVSZ3 sf=0 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xB5 */
 #endif
 #if PSXGTE_HAVE_AVSZ3
-    {x_avsz3, x_avsz3_nf, x_avsz3_pr, x_avsz3_fl}, /* 0xB7: AVSZ3 sf=1 lm=1 */
+    x_avsz3, x_avsz3_nf, x_avsz3_pr, x_avsz3_fl, /* 0xB6: AVSZ3 sf=1 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xB6 */
+#endif
+#if PSXGTE_HAVE_AVSZ3
+    x_avsz3, x_avsz3_nf, x_avsz3_pr, x_avsz3_fl, /* 0xB7: AVSZ3 sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xB7 */
 #endif
 #if PSXGTE_HAVE_AVSZ4
-    {x_avsz4, x_avsz4_nf, x_avsz4_pr, x_avsz4_fl}, /* 0xB8: AVSZ4 sf=0 lm=0 */
+    x_avsz4, x_avsz4_nf, x_avsz4_pr, x_avsz4_fl, /* 0xB8: AVSZ4 sf=0 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xB8 */
 #endif
 #if PSXGTE_HAVE_AVSZ4
-    {x_avsz4, x_avsz4_nf, x_avsz4_pr, x_avsz4_fl}, /* 0xB9: AVSZ4 sf=0 lm=1 */
+    x_avsz4, x_avsz4_nf, x_avsz4_pr, x_avsz4_fl, /* 0xB9: AVSZ4 sf=0 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xB9 */
 #endif
 #if PSXGTE_HAVE_AVSZ4
-    {x_avsz4, x_avsz4_nf, x_avsz4_pr, x_avsz4_fl}, /* 0xBA: AVSZ4 sf=1 lm=0 */
+    x_avsz4, x_avsz4_nf, x_avsz4_pr, x_avsz4_fl, /* 0xBA: AVSZ4 sf=1 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xBA */
 #endif
 #if PSXGTE_HAVE_AVSZ4
-    {x_avsz4, x_avsz4_nf, x_avsz4_pr, x_avsz4_fl}, /* 0xBB: AVSZ4 sf=1 lm=1 */
+    x_avsz4, x_avsz4_nf, x_avsz4_pr, x_avsz4_fl, /* 0xBB: AVSZ4 sf=1 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xBB */
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xBC */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xBD */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xBE */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xBF */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xBC */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xBD */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xBE */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xBF */
 #if PSXGTE_HAVE_RTPT
-    {x_rtpt, x_rtpt_nf, x_rtpt_pr, x_rtpt_fl}, /* 0xC0: RTPT sf=0 lm=0 */
+    x_rtpt, x_rtpt_nf, x_rtpt_pr, x_rtpt_fl, /* 0xC0: RTPT sf=0 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_RTPT
-    {x_rtpt, x_rtpt_nf, x_rtpt_pr, x_rtpt_fl}, /* 0xC1: RTPT sf=0 lm=1 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xC0 */
 #endif
 #if PSXGTE_HAVE_RTPT
-    {x_rtpt, x_rtpt_nf, x_rtpt_pr, x_rtpt_fl}, /* 0xC2: RTPT sf=1 lm=0 */
+    x_rtpt, x_rtpt_nf, x_rtpt_pr, x_rtpt_fl, /* 0xC1: RTPT sf=0 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xC1 */
 #endif
 #if PSXGTE_HAVE_RTPT
-    {x_rtpt, x_rtpt_nf, x_rtpt_pr, x_rtpt_fl}, /* 0xC3: RTPT sf=1 lm=1 */
+    x_rtpt, x_rtpt_nf, x_rtpt_pr, x_rtpt_fl, /* 0xC2: RTPT sf=1 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xC2 */
 #endif
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC4 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC5 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC6 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC7 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC8 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xC9 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCA */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCB */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCC */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCD */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCE */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xCF */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD0 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD1 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD2 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD3 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD4 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD5 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD6 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD7 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD8 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xD9 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDA */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDB */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDC */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDD */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDE */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xDF */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE0 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE1 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE2 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE3 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE4 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE5 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE6 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE7 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE8 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xE9 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xEA */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xEB */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xEC */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xED */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xEE */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xEF */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF0 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF1 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF2 */
-    {x_unknown, x_unknown_nf, x_unknown, x_unknown_fl}, /* 0xF3 */
-#if PSXGTE_HAVE_GPF
-    {x_gpf, x_gpf_nf, x_gpf_pr, x_gpf_fl}, /* 0xF4: GPF sf=0 lm=0 */
+#if PSXGTE_HAVE_RTPT
+    x_rtpt, x_rtpt_nf, x_rtpt_pr, x_rtpt_fl, /* 0xC3: RTPT sf=1 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xC3 */
 #endif
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xC4 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xC5 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xC6 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xC7 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xC8 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xC9 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xCA */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xCB */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xCC */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xCD */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xCE */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xCF */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xD0 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xD1 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xD2 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xD3 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xD4 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xD5 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xD6 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xD7 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xD8 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xD9 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xDA */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xDB */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xDC */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xDD */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xDE */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xDF */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xE0 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xE1 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xE2 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xE3 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xE4 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xE5 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xE6 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xE7 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xE8 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xE9 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xEA */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xEB */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xEC */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xED */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xEE */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xEF */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xF0 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xF1 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xF2 */
+    x_unknown, x_unknown_nf, x_unknown, x_unknown_fl, /* 0xF3 */
 #if PSXGTE_HAVE_GPF
-    {x_gpf, x_gpf_nf, x_gpf_pr, x_gpf_fl}, /* 0xF5: GPF sf=0 lm=1 */
+    x_gpf, x_gpf_nf, x_gpf_pr, x_gpf_fl, /* 0xF4: GPF sf=0 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
-#endif
-#if PSXGTE_HAVE_GPF
-    {x_gpf, x_gpf_nf, x_gpf_pr, x_gpf_fl}, /* 0xF6: GPF sf=1 lm=0 */
-#else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xF4 */
 #endif
 #if PSXGTE_HAVE_GPF
-    {x_gpf, x_gpf_nf, x_gpf_pr, x_gpf_fl}, /* 0xF7: GPF sf=1 lm=1 */
+    x_gpf, x_gpf_nf, x_gpf_pr, x_gpf_fl, /* 0xF5: GPF sf=0 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xF5 */
+#endif
+#if PSXGTE_HAVE_GPF
+    x_gpf, x_gpf_nf, x_gpf_pr, x_gpf_fl, /* 0xF6: GPF sf=1 lm=0 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xF6 */
+#endif
+#if PSXGTE_HAVE_GPF
+    x_gpf, x_gpf_nf, x_gpf_pr, x_gpf_fl, /* 0xF7: GPF sf=1 lm=1 */
+#else
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xF7 */
 #endif
 #if PSXGTE_HAVE_GPL
-    {x_gpl, x_gpl_nf, x_gpl_pr, x_gpl_fl}, /* 0xF8: GPL sf=0 lm=0 */
+    x_gpl, x_gpl_nf, x_gpl_pr, x_gpl_fl, /* 0xF8: GPL sf=0 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xF8 */
 #endif
 #if PSXGTE_HAVE_GPL
-    {x_gpl, x_gpl_nf, x_gpl_pr, x_gpl_fl}, /* 0xF9: GPL sf=0 lm=1 */
+    x_gpl, x_gpl_nf, x_gpl_pr, x_gpl_fl, /* 0xF9: GPL sf=0 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xF9 */
 #endif
 #if PSXGTE_HAVE_GPL
-    {x_gpl, x_gpl_nf, x_gpl_pr, x_gpl_fl}, /* 0xFA: GPL sf=1 lm=0 */
+    x_gpl, x_gpl_nf, x_gpl_pr, x_gpl_fl, /* 0xFA: GPL sf=1 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xFA */
 #endif
 #if PSXGTE_HAVE_GPL
-    {x_gpl, x_gpl_nf, x_gpl_pr, x_gpl_fl}, /* 0xFB: GPL sf=1 lm=1 */
+    x_gpl, x_gpl_nf, x_gpl_pr, x_gpl_fl, /* 0xFB: GPL sf=1 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xFB */
 #endif
 #if PSXGTE_HAVE_NCCT
-    {x_ncct, x_ncct_nf, x_ncct_pr, x_ncct_fl}, /* 0xFC: NCCT sf=0 lm=0 */
+    x_ncct, x_ncct_nf, x_ncct_pr, x_ncct_fl, /* 0xFC: NCCT sf=0 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xFC */
 #endif
 #if PSXGTE_HAVE_NCCT
-    {x_ncct, x_ncct_nf, x_ncct_pr, x_ncct_fl}, /* 0xFD: NCCT sf=0 lm=1 */
+    x_ncct, x_ncct_nf, x_ncct_pr, x_ncct_fl, /* 0xFD: NCCT sf=0 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xFD */
 #endif
 #if PSXGTE_HAVE_NCCT
-    {x_ncct, x_ncct_nf, x_ncct_pr, x_ncct_fl}, /* 0xFE: NCCT sf=1 lm=0 */
+    x_ncct, x_ncct_nf, x_ncct_pr, x_ncct_fl, /* 0xFE: NCCT sf=1 lm=0 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xFE */
 #endif
 #if PSXGTE_HAVE_NCCT
-    {x_ncct, x_ncct_nf, x_ncct_pr, x_ncct_fl}, /* 0xFF: NCCT sf=1 lm=1 */
+    x_ncct, x_ncct_nf, x_ncct_pr, x_ncct_fl, /* 0xFF: NCCT sf=1 lm=1 */
 #else
-    {psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built},
+    psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, psxgte_i_not_built, /* 0xFF */
 #endif
 #endif
 };
@@ -7057,42 +7057,42 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #if PSXGTE_HAVE_RTPS
     {d_rtps_s00, d_rtps_s00_nf, d_rtps_pr, d_rtps_fl}, /* 0x00: RTPS sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x00 */
 #endif
 #if PSXGTE_HAVE_RTPS
     {d_rtps_s01, d_rtps_s01_nf, d_rtps_pr, d_rtps_fl}, /* 0x01: RTPS sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x01 */
 #endif
 #if PSXGTE_HAVE_RTPS
     {d_rtps_s10, d_rtps_s10_nf, d_rtps_pr, d_rtps_fl}, /* 0x02: RTPS sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x02 */
 #endif
 #if PSXGTE_HAVE_RTPS
     {d_rtps_s11, d_rtps_s11_nf, d_rtps_pr, d_rtps_fl}, /* 0x03: RTPS sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x03 */
 #endif
 #if PSXGTE_HAVE_RTPS
     {d_rtps_s00, d_rtps_s00_nf, d_rtps_pr, d_rtps_fl}, /* 0x04: RTPS sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x04 */
 #endif
 #if PSXGTE_HAVE_RTPS
     {d_rtps_s01, d_rtps_s01_nf, d_rtps_pr, d_rtps_fl}, /* 0x05: RTPS sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x05 */
 #endif
 #if PSXGTE_HAVE_RTPS
     {d_rtps_s10, d_rtps_s10_nf, d_rtps_pr, d_rtps_fl}, /* 0x06: RTPS sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x06 */
 #endif
 #if PSXGTE_HAVE_RTPS
     {d_rtps_s11, d_rtps_s11_nf, d_rtps_pr, d_rtps_fl}, /* 0x07: RTPS sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x07 */
 #endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x08 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x09 */
@@ -7113,22 +7113,22 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #if PSXGTE_HAVE_NCLIP
     {d_nclip_s00, d_nclip_s00_nf, d_nclip_pr, d_nclip_fl}, /* 0x18: NCLIP sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x18 */
 #endif
 #if PSXGTE_HAVE_NCLIP
     {d_nclip_s01, d_nclip_s01_nf, d_nclip_pr, d_nclip_fl}, /* 0x19: NCLIP sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x19 */
 #endif
 #if PSXGTE_HAVE_NCLIP
     {d_nclip_s10, d_nclip_s10_nf, d_nclip_pr, d_nclip_fl}, /* 0x1A: NCLIP sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x1A */
 #endif
 #if PSXGTE_HAVE_NCLIP
     {d_nclip_s11, d_nclip_s11_nf, d_nclip_pr, d_nclip_fl}, /* 0x1B: NCLIP sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x1B */
 #endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x1C */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x1D */
@@ -7153,22 +7153,22 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #if PSXGTE_HAVE_OP
     {d_op_s00, d_op_s00_nf, d_op_pr, d_op_fl}, /* 0x30: OP sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x30 */
 #endif
 #if PSXGTE_HAVE_OP
     {d_op_s01, d_op_s01_nf, d_op_pr, d_op_fl}, /* 0x31: OP sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x31 */
 #endif
 #if PSXGTE_HAVE_OP
     {d_op_s10, d_op_s10_nf, d_op_pr, d_op_fl}, /* 0x32: OP sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x32 */
 #endif
 #if PSXGTE_HAVE_OP
     {d_op_s11, d_op_s11_nf, d_op_pr, d_op_fl}, /* 0x33: OP sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x33 */
 #endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x34 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x35 */
@@ -7185,102 +7185,102 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #if PSXGTE_HAVE_DPCS
     {d_dpcs_s00, d_dpcs_s00_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x40: DPCS sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x40 */
 #endif
 #if PSXGTE_HAVE_DPCS
     {d_dpcs_s01, d_dpcs_s01_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x41: DPCS sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x41 */
 #endif
 #if PSXGTE_HAVE_DPCS
     {d_dpcs_s10, d_dpcs_s10_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x42: DPCS sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x42 */
 #endif
 #if PSXGTE_HAVE_DPCS
     {d_dpcs_s11, d_dpcs_s11_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x43: DPCS sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x43 */
 #endif
 #if PSXGTE_HAVE_INTPL
     {d_intpl_s00, d_intpl_s00_nf, d_intpl_pr, d_intpl_fl}, /* 0x44: INTPL sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x44 */
 #endif
 #if PSXGTE_HAVE_INTPL
     {d_intpl_s01, d_intpl_s01_nf, d_intpl_pr, d_intpl_fl}, /* 0x45: INTPL sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x45 */
 #endif
 #if PSXGTE_HAVE_INTPL
     {d_intpl_s10, d_intpl_s10_nf, d_intpl_pr, d_intpl_fl}, /* 0x46: INTPL sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x46 */
 #endif
 #if PSXGTE_HAVE_INTPL
     {d_intpl_s11, d_intpl_s11_nf, d_intpl_pr, d_intpl_fl}, /* 0x47: INTPL sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x47 */
 #endif
 #if PSXGTE_HAVE_MVMVA
     {d_mvmva, d_mvmva_nf, d_mvmva_pr, d_mvmva_fl}, /* 0x48: MVMVA sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x48 */
 #endif
 #if PSXGTE_HAVE_MVMVA
     {d_mvmva, d_mvmva_nf, d_mvmva_pr, d_mvmva_fl}, /* 0x49: MVMVA sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x49 */
 #endif
 #if PSXGTE_HAVE_MVMVA
     {d_mvmva, d_mvmva_nf, d_mvmva_pr, d_mvmva_fl}, /* 0x4A: MVMVA sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x4A */
 #endif
 #if PSXGTE_HAVE_MVMVA
     {d_mvmva, d_mvmva_nf, d_mvmva_pr, d_mvmva_fl}, /* 0x4B: MVMVA sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x4B */
 #endif
 #if PSXGTE_HAVE_NCDS
     {d_ncds_s00, d_ncds_s00_nf, d_ncds_pr, d_ncds_fl}, /* 0x4C: NCDS sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x4C */
 #endif
 #if PSXGTE_HAVE_NCDS
     {d_ncds_s01, d_ncds_s01_nf, d_ncds_pr, d_ncds_fl}, /* 0x4D: NCDS sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x4D */
 #endif
 #if PSXGTE_HAVE_NCDS
     {d_ncds_s10, d_ncds_s10_nf, d_ncds_pr, d_ncds_fl}, /* 0x4E: NCDS sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x4E */
 #endif
 #if PSXGTE_HAVE_NCDS
     {d_ncds_s11, d_ncds_s11_nf, d_ncds_pr, d_ncds_fl}, /* 0x4F: NCDS sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x4F */
 #endif
 #if PSXGTE_HAVE_CDP
     {d_cdp_s00, d_cdp_s00_nf, d_cdp_pr, d_cdp_fl}, /* 0x50: CDP sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x50 */
 #endif
 #if PSXGTE_HAVE_CDP
     {d_cdp_s01, d_cdp_s01_nf, d_cdp_pr, d_cdp_fl}, /* 0x51: CDP sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x51 */
 #endif
 #if PSXGTE_HAVE_CDP
     {d_cdp_s10, d_cdp_s10_nf, d_cdp_pr, d_cdp_fl}, /* 0x52: CDP sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x52 */
 #endif
 #if PSXGTE_HAVE_CDP
     {d_cdp_s11, d_cdp_s11_nf, d_cdp_pr, d_cdp_fl}, /* 0x53: CDP sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x53 */
 #endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x54 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x55 */
@@ -7289,22 +7289,22 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #if PSXGTE_HAVE_NCDT
     {d_ncdt_s00, d_ncdt_s00_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x58: NCDT sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x58 */
 #endif
 #if PSXGTE_HAVE_NCDT
     {d_ncdt_s01, d_ncdt_s01_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x59: NCDT sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x59 */
 #endif
 #if PSXGTE_HAVE_NCDT
     {d_ncdt_s10, d_ncdt_s10_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x5A: NCDT sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x5A */
 #endif
 #if PSXGTE_HAVE_NCDT
     {d_ncdt_s11, d_ncdt_s11_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x5B: NCDT sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x5B */
 #endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x5C */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x5D */
@@ -7321,62 +7321,62 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #if PSXGTE_HAVE_DCPL
     {d_dcpl_s00, d_dcpl_s00_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x68: DCPL sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x68 */
 #endif
 #if PSXGTE_HAVE_DCPL
     {d_dcpl_s01, d_dcpl_s01_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x69: DCPL sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x69 */
 #endif
 #if PSXGTE_HAVE_DCPL
     {d_dcpl_s10, d_dcpl_s10_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x6A: DCPL sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x6A */
 #endif
 #if PSXGTE_HAVE_DCPL
     {d_dcpl_s11, d_dcpl_s11_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x6B: DCPL sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x6B */
 #endif
 #if PSXGTE_HAVE_NCCS
     {d_nccs_s00, d_nccs_s00_nf, d_nccs_pr, d_nccs_fl}, /* 0x6C: NCCS sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x6C */
 #endif
 #if PSXGTE_HAVE_NCCS
     {d_nccs_s01, d_nccs_s01_nf, d_nccs_pr, d_nccs_fl}, /* 0x6D: NCCS sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x6D */
 #endif
 #if PSXGTE_HAVE_NCCS
     {d_nccs_s10, d_nccs_s10_nf, d_nccs_pr, d_nccs_fl}, /* 0x6E: NCCS sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x6E */
 #endif
 #if PSXGTE_HAVE_NCCS
     {d_nccs_s11, d_nccs_s11_nf, d_nccs_pr, d_nccs_fl}, /* 0x6F: NCCS sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x6F */
 #endif
 #if PSXGTE_HAVE_CC
     {d_cc_s00, d_cc_s00_nf, d_cc_pr, d_cc_fl}, /* 0x70: CC sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x70 */
 #endif
 #if PSXGTE_HAVE_CC
     {d_cc_s01, d_cc_s01_nf, d_cc_pr, d_cc_fl}, /* 0x71: CC sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x71 */
 #endif
 #if PSXGTE_HAVE_CC
     {d_cc_s10, d_cc_s10_nf, d_cc_pr, d_cc_fl}, /* 0x72: CC sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x72 */
 #endif
 #if PSXGTE_HAVE_CC
     {d_cc_s11, d_cc_s11_nf, d_cc_pr, d_cc_fl}, /* 0x73: CC sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x73 */
 #endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x74 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x75 */
@@ -7385,22 +7385,22 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #if PSXGTE_HAVE_NCS
     {d_ncs_s00, d_ncs_s00_nf, d_ncs_pr, d_ncs_fl}, /* 0x78: NCS sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x78 */
 #endif
 #if PSXGTE_HAVE_NCS
     {d_ncs_s01, d_ncs_s01_nf, d_ncs_pr, d_ncs_fl}, /* 0x79: NCS sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x79 */
 #endif
 #if PSXGTE_HAVE_NCS
     {d_ncs_s10, d_ncs_s10_nf, d_ncs_pr, d_ncs_fl}, /* 0x7A: NCS sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x7A */
 #endif
 #if PSXGTE_HAVE_NCS
     {d_ncs_s11, d_ncs_s11_nf, d_ncs_pr, d_ncs_fl}, /* 0x7B: NCS sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x7B */
 #endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x7C */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x7D */
@@ -7409,22 +7409,22 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #if PSXGTE_HAVE_NCT
     {d_nct_s00, d_nct_s00_nf, d_nct_pr, d_nct_fl}, /* 0x80: NCT sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x80 */
 #endif
 #if PSXGTE_HAVE_NCT
     {d_nct_s01, d_nct_s01_nf, d_nct_pr, d_nct_fl}, /* 0x81: NCT sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x81 */
 #endif
 #if PSXGTE_HAVE_NCT
     {d_nct_s10, d_nct_s10_nf, d_nct_pr, d_nct_fl}, /* 0x82: NCT sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x82 */
 #endif
 #if PSXGTE_HAVE_NCT
     {d_nct_s11, d_nct_s11_nf, d_nct_pr, d_nct_fl}, /* 0x83: NCT sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x83 */
 #endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x84 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x85 */
@@ -7457,62 +7457,62 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #if PSXGTE_HAVE_SQR
     {d_sqr_s00, d_sqr_s00_nf, d_sqr_pr, d_sqr_fl}, /* 0xA0: SQR sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xA0 */
 #endif
 #if PSXGTE_HAVE_SQR
     {d_sqr_s01, d_sqr_s01_nf, d_sqr_pr, d_sqr_fl}, /* 0xA1: SQR sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xA1 */
 #endif
 #if PSXGTE_HAVE_SQR
     {d_sqr_s10, d_sqr_s10_nf, d_sqr_pr, d_sqr_fl}, /* 0xA2: SQR sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xA2 */
 #endif
 #if PSXGTE_HAVE_SQR
     {d_sqr_s11, d_sqr_s11_nf, d_sqr_pr, d_sqr_fl}, /* 0xA3: SQR sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xA3 */
 #endif
 #if PSXGTE_HAVE_DCPL
     {d_dcpl_s00, d_dcpl_s00_nf, d_dcpl_pr, d_dcpl_fl}, /* 0xA4: DCPL sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xA4 */
 #endif
 #if PSXGTE_HAVE_DCPL
     {d_dcpl_s01, d_dcpl_s01_nf, d_dcpl_pr, d_dcpl_fl}, /* 0xA5: DCPL sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xA5 */
 #endif
 #if PSXGTE_HAVE_DCPL
     {d_dcpl_s10, d_dcpl_s10_nf, d_dcpl_pr, d_dcpl_fl}, /* 0xA6: DCPL sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xA6 */
 #endif
 #if PSXGTE_HAVE_DCPL
     {d_dcpl_s11, d_dcpl_s11_nf, d_dcpl_pr, d_dcpl_fl}, /* 0xA7: DCPL sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xA7 */
 #endif
 #if PSXGTE_HAVE_DPCT
     {d_dpct_s00, d_dpct_s00_nf, d_dpct_pr, d_dpct_fl}, /* 0xA8: DPCT sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xA8 */
 #endif
 #if PSXGTE_HAVE_DPCT
     {d_dpct_s01, d_dpct_s01_nf, d_dpct_pr, d_dpct_fl}, /* 0xA9: DPCT sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xA9 */
 #endif
 #if PSXGTE_HAVE_DPCT
     {d_dpct_s10, d_dpct_s10_nf, d_dpct_pr, d_dpct_fl}, /* 0xAA: DPCT sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xAA */
 #endif
 #if PSXGTE_HAVE_DPCT
     {d_dpct_s11, d_dpct_s11_nf, d_dpct_pr, d_dpct_fl}, /* 0xAB: DPCT sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xAB */
 #endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xAC */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xAD */
@@ -7525,42 +7525,42 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #if PSXGTE_HAVE_AVSZ3
     {d_avsz3_s00, d_avsz3_s00_nf, d_avsz3_pr, d_avsz3_fl}, /* 0xB4: AVSZ3 sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xB4 */
 #endif
 #if PSXGTE_HAVE_AVSZ3
     {d_avsz3_s01, d_avsz3_s01_nf, d_avsz3_pr, d_avsz3_fl}, /* 0xB5: AVSZ3 sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xB5 */
 #endif
 #if PSXGTE_HAVE_AVSZ3
     {d_avsz3_s10, d_avsz3_s10_nf, d_avsz3_pr, d_avsz3_fl}, /* 0xB6: AVSZ3 sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xB6 */
 #endif
 #if PSXGTE_HAVE_AVSZ3
     {d_avsz3_s11, d_avsz3_s11_nf, d_avsz3_pr, d_avsz3_fl}, /* 0xB7: AVSZ3 sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xB7 */
 #endif
 #if PSXGTE_HAVE_AVSZ4
     {d_avsz4_s00, d_avsz4_s00_nf, d_avsz4_pr, d_avsz4_fl}, /* 0xB8: AVSZ4 sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xB8 */
 #endif
 #if PSXGTE_HAVE_AVSZ4
     {d_avsz4_s01, d_avsz4_s01_nf, d_avsz4_pr, d_avsz4_fl}, /* 0xB9: AVSZ4 sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xB9 */
 #endif
 #if PSXGTE_HAVE_AVSZ4
     {d_avsz4_s10, d_avsz4_s10_nf, d_avsz4_pr, d_avsz4_fl}, /* 0xBA: AVSZ4 sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xBA */
 #endif
 #if PSXGTE_HAVE_AVSZ4
     {d_avsz4_s11, d_avsz4_s11_nf, d_avsz4_pr, d_avsz4_fl}, /* 0xBB: AVSZ4 sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xBB */
 #endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xBC */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xBD */
@@ -7569,22 +7569,22 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #if PSXGTE_HAVE_RTPT
     {d_rtpt_s00, d_rtpt_s00_nf, d_rtpt_pr, d_rtpt_fl}, /* 0xC0: RTPT sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xC0 */
 #endif
 #if PSXGTE_HAVE_RTPT
     {d_rtpt_s01, d_rtpt_s01_nf, d_rtpt_pr, d_rtpt_fl}, /* 0xC1: RTPT sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xC1 */
 #endif
 #if PSXGTE_HAVE_RTPT
     {d_rtpt_s10, d_rtpt_s10_nf, d_rtpt_pr, d_rtpt_fl}, /* 0xC2: RTPT sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xC2 */
 #endif
 #if PSXGTE_HAVE_RTPT
     {d_rtpt_s11, d_rtpt_s11_nf, d_rtpt_pr, d_rtpt_fl}, /* 0xC3: RTPT sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xC3 */
 #endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC4 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC5 */
@@ -7637,103 +7637,103 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #if PSXGTE_HAVE_GPF
     {d_gpf_s00, d_gpf_s00_nf, d_gpf_pr, d_gpf_fl}, /* 0xF4: GPF sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xF4 */
 #endif
 #if PSXGTE_HAVE_GPF
     {d_gpf_s01, d_gpf_s01_nf, d_gpf_pr, d_gpf_fl}, /* 0xF5: GPF sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xF5 */
 #endif
 #if PSXGTE_HAVE_GPF
     {d_gpf_s10, d_gpf_s10_nf, d_gpf_pr, d_gpf_fl}, /* 0xF6: GPF sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xF6 */
 #endif
 #if PSXGTE_HAVE_GPF
     {d_gpf_s11, d_gpf_s11_nf, d_gpf_pr, d_gpf_fl}, /* 0xF7: GPF sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xF7 */
 #endif
 #if PSXGTE_HAVE_GPL
     {d_gpl_s00, d_gpl_s00_nf, d_gpl_pr, d_gpl_fl}, /* 0xF8: GPL sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xF8 */
 #endif
 #if PSXGTE_HAVE_GPL
     {d_gpl_s01, d_gpl_s01_nf, d_gpl_pr, d_gpl_fl}, /* 0xF9: GPL sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xF9 */
 #endif
 #if PSXGTE_HAVE_GPL
     {d_gpl_s10, d_gpl_s10_nf, d_gpl_pr, d_gpl_fl}, /* 0xFA: GPL sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xFA */
 #endif
 #if PSXGTE_HAVE_GPL
     {d_gpl_s11, d_gpl_s11_nf, d_gpl_pr, d_gpl_fl}, /* 0xFB: GPL sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xFB */
 #endif
 #if PSXGTE_HAVE_NCCT
     {d_ncct_s00, d_ncct_s00_nf, d_ncct_pr, d_ncct_fl}, /* 0xFC: NCCT sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xFC */
 #endif
 #if PSXGTE_HAVE_NCCT
     {d_ncct_s01, d_ncct_s01_nf, d_ncct_pr, d_ncct_fl}, /* 0xFD: NCCT sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xFD */
 #endif
 #if PSXGTE_HAVE_NCCT
     {d_ncct_s10, d_ncct_s10_nf, d_ncct_pr, d_ncct_fl}, /* 0xFE: NCCT sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xFE */
 #endif
 #if PSXGTE_HAVE_NCCT
     {d_ncct_s11, d_ncct_s11_nf, d_ncct_pr, d_ncct_fl}, /* 0xFF: NCCT sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xFF */
 #endif
 #else
 #if PSXGTE_HAVE_RTPS
     {d_rtps, d_rtps_nf, d_rtps_pr, d_rtps_fl}, /* 0x00: RTPS sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x00 */
 #endif
 #if PSXGTE_HAVE_RTPS
     {d_rtps, d_rtps_nf, d_rtps_pr, d_rtps_fl}, /* 0x01: RTPS sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x01 */
 #endif
 #if PSXGTE_HAVE_RTPS
     {d_rtps, d_rtps_nf, d_rtps_pr, d_rtps_fl}, /* 0x02: RTPS sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x02 */
 #endif
 #if PSXGTE_HAVE_RTPS
     {d_rtps, d_rtps_nf, d_rtps_pr, d_rtps_fl}, /* 0x03: RTPS sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x03 */
 #endif
 #if PSXGTE_HAVE_RTPS
     {d_rtps, d_rtps_nf, d_rtps_pr, d_rtps_fl}, /* 0x04: RTPS sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x04 */
 #endif
 #if PSXGTE_HAVE_RTPS
     {d_rtps, d_rtps_nf, d_rtps_pr, d_rtps_fl}, /* 0x05: RTPS sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x05 */
 #endif
 #if PSXGTE_HAVE_RTPS
     {d_rtps, d_rtps_nf, d_rtps_pr, d_rtps_fl}, /* 0x06: RTPS sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x06 */
 #endif
 #if PSXGTE_HAVE_RTPS
     {d_rtps, d_rtps_nf, d_rtps_pr, d_rtps_fl}, /* 0x07: RTPS sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x07 */
 #endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x08 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x09 */
@@ -7754,22 +7754,22 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #if PSXGTE_HAVE_NCLIP
     {d_nclip, d_nclip_nf, d_nclip_pr, d_nclip_fl}, /* 0x18: NCLIP sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x18 */
 #endif
 #if PSXGTE_HAVE_NCLIP
     {d_nclip, d_nclip_nf, d_nclip_pr, d_nclip_fl}, /* 0x19: NCLIP sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x19 */
 #endif
 #if PSXGTE_HAVE_NCLIP
     {d_nclip, d_nclip_nf, d_nclip_pr, d_nclip_fl}, /* 0x1A: NCLIP sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x1A */
 #endif
 #if PSXGTE_HAVE_NCLIP
     {d_nclip, d_nclip_nf, d_nclip_pr, d_nclip_fl}, /* 0x1B: NCLIP sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x1B */
 #endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x1C */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x1D */
@@ -7794,22 +7794,22 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #if PSXGTE_HAVE_OP
     {d_op, d_op_nf, d_op_pr, d_op_fl}, /* 0x30: OP sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x30 */
 #endif
 #if PSXGTE_HAVE_OP
     {d_op, d_op_nf, d_op_pr, d_op_fl}, /* 0x31: OP sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x31 */
 #endif
 #if PSXGTE_HAVE_OP
     {d_op, d_op_nf, d_op_pr, d_op_fl}, /* 0x32: OP sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x32 */
 #endif
 #if PSXGTE_HAVE_OP
     {d_op, d_op_nf, d_op_pr, d_op_fl}, /* 0x33: OP sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x33 */
 #endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x34 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x35 */
@@ -7826,102 +7826,102 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #if PSXGTE_HAVE_DPCS
     {d_dpcs, d_dpcs_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x40: DPCS sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x40 */
 #endif
 #if PSXGTE_HAVE_DPCS
     {d_dpcs, d_dpcs_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x41: DPCS sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x41 */
 #endif
 #if PSXGTE_HAVE_DPCS
     {d_dpcs, d_dpcs_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x42: DPCS sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x42 */
 #endif
 #if PSXGTE_HAVE_DPCS
     {d_dpcs, d_dpcs_nf, d_dpcs_pr, d_dpcs_fl}, /* 0x43: DPCS sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x43 */
 #endif
 #if PSXGTE_HAVE_INTPL
     {d_intpl, d_intpl_nf, d_intpl_pr, d_intpl_fl}, /* 0x44: INTPL sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x44 */
 #endif
 #if PSXGTE_HAVE_INTPL
     {d_intpl, d_intpl_nf, d_intpl_pr, d_intpl_fl}, /* 0x45: INTPL sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x45 */
 #endif
 #if PSXGTE_HAVE_INTPL
     {d_intpl, d_intpl_nf, d_intpl_pr, d_intpl_fl}, /* 0x46: INTPL sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x46 */
 #endif
 #if PSXGTE_HAVE_INTPL
     {d_intpl, d_intpl_nf, d_intpl_pr, d_intpl_fl}, /* 0x47: INTPL sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x47 */
 #endif
 #if PSXGTE_HAVE_MVMVA
     {d_mvmva, d_mvmva_nf, d_mvmva_pr, d_mvmva_fl}, /* 0x48: MVMVA sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x48 */
 #endif
 #if PSXGTE_HAVE_MVMVA
     {d_mvmva, d_mvmva_nf, d_mvmva_pr, d_mvmva_fl}, /* 0x49: MVMVA sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x49 */
 #endif
 #if PSXGTE_HAVE_MVMVA
     {d_mvmva, d_mvmva_nf, d_mvmva_pr, d_mvmva_fl}, /* 0x4A: MVMVA sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x4A */
 #endif
 #if PSXGTE_HAVE_MVMVA
     {d_mvmva, d_mvmva_nf, d_mvmva_pr, d_mvmva_fl}, /* 0x4B: MVMVA sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x4B */
 #endif
 #if PSXGTE_HAVE_NCDS
     {d_ncds, d_ncds_nf, d_ncds_pr, d_ncds_fl}, /* 0x4C: NCDS sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x4C */
 #endif
 #if PSXGTE_HAVE_NCDS
     {d_ncds, d_ncds_nf, d_ncds_pr, d_ncds_fl}, /* 0x4D: NCDS sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x4D */
 #endif
 #if PSXGTE_HAVE_NCDS
     {d_ncds, d_ncds_nf, d_ncds_pr, d_ncds_fl}, /* 0x4E: NCDS sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x4E */
 #endif
 #if PSXGTE_HAVE_NCDS
     {d_ncds, d_ncds_nf, d_ncds_pr, d_ncds_fl}, /* 0x4F: NCDS sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x4F */
 #endif
 #if PSXGTE_HAVE_CDP
     {d_cdp, d_cdp_nf, d_cdp_pr, d_cdp_fl}, /* 0x50: CDP sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x50 */
 #endif
 #if PSXGTE_HAVE_CDP
     {d_cdp, d_cdp_nf, d_cdp_pr, d_cdp_fl}, /* 0x51: CDP sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x51 */
 #endif
 #if PSXGTE_HAVE_CDP
     {d_cdp, d_cdp_nf, d_cdp_pr, d_cdp_fl}, /* 0x52: CDP sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x52 */
 #endif
 #if PSXGTE_HAVE_CDP
     {d_cdp, d_cdp_nf, d_cdp_pr, d_cdp_fl}, /* 0x53: CDP sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x53 */
 #endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x54 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x55 */
@@ -7930,22 +7930,22 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #if PSXGTE_HAVE_NCDT
     {d_ncdt, d_ncdt_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x58: NCDT sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x58 */
 #endif
 #if PSXGTE_HAVE_NCDT
     {d_ncdt, d_ncdt_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x59: NCDT sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x59 */
 #endif
 #if PSXGTE_HAVE_NCDT
     {d_ncdt, d_ncdt_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x5A: NCDT sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x5A */
 #endif
 #if PSXGTE_HAVE_NCDT
     {d_ncdt, d_ncdt_nf, d_ncdt_pr, d_ncdt_fl}, /* 0x5B: NCDT sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x5B */
 #endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x5C */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x5D */
@@ -7962,62 +7962,62 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #if PSXGTE_HAVE_DCPL
     {d_dcpl, d_dcpl_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x68: DCPL sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x68 */
 #endif
 #if PSXGTE_HAVE_DCPL
     {d_dcpl, d_dcpl_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x69: DCPL sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x69 */
 #endif
 #if PSXGTE_HAVE_DCPL
     {d_dcpl, d_dcpl_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x6A: DCPL sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x6A */
 #endif
 #if PSXGTE_HAVE_DCPL
     {d_dcpl, d_dcpl_nf, d_dcpl_pr, d_dcpl_fl}, /* 0x6B: DCPL sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x6B */
 #endif
 #if PSXGTE_HAVE_NCCS
     {d_nccs, d_nccs_nf, d_nccs_pr, d_nccs_fl}, /* 0x6C: NCCS sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x6C */
 #endif
 #if PSXGTE_HAVE_NCCS
     {d_nccs, d_nccs_nf, d_nccs_pr, d_nccs_fl}, /* 0x6D: NCCS sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x6D */
 #endif
 #if PSXGTE_HAVE_NCCS
     {d_nccs, d_nccs_nf, d_nccs_pr, d_nccs_fl}, /* 0x6E: NCCS sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x6E */
 #endif
 #if PSXGTE_HAVE_NCCS
     {d_nccs, d_nccs_nf, d_nccs_pr, d_nccs_fl}, /* 0x6F: NCCS sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x6F */
 #endif
 #if PSXGTE_HAVE_CC
     {d_cc, d_cc_nf, d_cc_pr, d_cc_fl}, /* 0x70: CC sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x70 */
 #endif
 #if PSXGTE_HAVE_CC
     {d_cc, d_cc_nf, d_cc_pr, d_cc_fl}, /* 0x71: CC sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x71 */
 #endif
 #if PSXGTE_HAVE_CC
     {d_cc, d_cc_nf, d_cc_pr, d_cc_fl}, /* 0x72: CC sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x72 */
 #endif
 #if PSXGTE_HAVE_CC
     {d_cc, d_cc_nf, d_cc_pr, d_cc_fl}, /* 0x73: CC sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x73 */
 #endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x74 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x75 */
@@ -8026,22 +8026,22 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #if PSXGTE_HAVE_NCS
     {d_ncs, d_ncs_nf, d_ncs_pr, d_ncs_fl}, /* 0x78: NCS sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x78 */
 #endif
 #if PSXGTE_HAVE_NCS
     {d_ncs, d_ncs_nf, d_ncs_pr, d_ncs_fl}, /* 0x79: NCS sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x79 */
 #endif
 #if PSXGTE_HAVE_NCS
     {d_ncs, d_ncs_nf, d_ncs_pr, d_ncs_fl}, /* 0x7A: NCS sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x7A */
 #endif
 #if PSXGTE_HAVE_NCS
     {d_ncs, d_ncs_nf, d_ncs_pr, d_ncs_fl}, /* 0x7B: NCS sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x7B */
 #endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x7C */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x7D */
@@ -8050,22 +8050,22 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #if PSXGTE_HAVE_NCT
     {d_nct, d_nct_nf, d_nct_pr, d_nct_fl}, /* 0x80: NCT sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x80 */
 #endif
 #if PSXGTE_HAVE_NCT
     {d_nct, d_nct_nf, d_nct_pr, d_nct_fl}, /* 0x81: NCT sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x81 */
 #endif
 #if PSXGTE_HAVE_NCT
     {d_nct, d_nct_nf, d_nct_pr, d_nct_fl}, /* 0x82: NCT sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x82 */
 #endif
 #if PSXGTE_HAVE_NCT
     {d_nct, d_nct_nf, d_nct_pr, d_nct_fl}, /* 0x83: NCT sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0x83 */
 #endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x84 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0x85 */
@@ -8098,62 +8098,62 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #if PSXGTE_HAVE_SQR
     {d_sqr, d_sqr_nf, d_sqr_pr, d_sqr_fl}, /* 0xA0: SQR sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xA0 */
 #endif
 #if PSXGTE_HAVE_SQR
     {d_sqr, d_sqr_nf, d_sqr_pr, d_sqr_fl}, /* 0xA1: SQR sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xA1 */
 #endif
 #if PSXGTE_HAVE_SQR
     {d_sqr, d_sqr_nf, d_sqr_pr, d_sqr_fl}, /* 0xA2: SQR sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xA2 */
 #endif
 #if PSXGTE_HAVE_SQR
     {d_sqr, d_sqr_nf, d_sqr_pr, d_sqr_fl}, /* 0xA3: SQR sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xA3 */
 #endif
 #if PSXGTE_HAVE_DCPL
     {d_dcpl, d_dcpl_nf, d_dcpl_pr, d_dcpl_fl}, /* 0xA4: DCPL sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xA4 */
 #endif
 #if PSXGTE_HAVE_DCPL
     {d_dcpl, d_dcpl_nf, d_dcpl_pr, d_dcpl_fl}, /* 0xA5: DCPL sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xA5 */
 #endif
 #if PSXGTE_HAVE_DCPL
     {d_dcpl, d_dcpl_nf, d_dcpl_pr, d_dcpl_fl}, /* 0xA6: DCPL sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xA6 */
 #endif
 #if PSXGTE_HAVE_DCPL
     {d_dcpl, d_dcpl_nf, d_dcpl_pr, d_dcpl_fl}, /* 0xA7: DCPL sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xA7 */
 #endif
 #if PSXGTE_HAVE_DPCT
     {d_dpct, d_dpct_nf, d_dpct_pr, d_dpct_fl}, /* 0xA8: DPCT sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xA8 */
 #endif
 #if PSXGTE_HAVE_DPCT
     {d_dpct, d_dpct_nf, d_dpct_pr, d_dpct_fl}, /* 0xA9: DPCT sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xA9 */
 #endif
 #if PSXGTE_HAVE_DPCT
     {d_dpct, d_dpct_nf, d_dpct_pr, d_dpct_fl}, /* 0xAA: DPCT sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xAA */
 #endif
 #if PSXGTE_HAVE_DPCT
     {d_dpct, d_dpct_nf, d_dpct_pr, d_dpct_fl}, /* 0xAB: DPCT sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xAB */
 #endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xAC */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xAD */
@@ -8166,42 +8166,42 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #if PSXGTE_HAVE_AVSZ3
     {d_avsz3, d_avsz3_nf, d_avsz3_pr, d_avsz3_fl}, /* 0xB4: AVSZ3 sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xB4 */
 #endif
 #if PSXGTE_HAVE_AVSZ3
     {d_avsz3, d_avsz3_nf, d_avsz3_pr, d_avsz3_fl}, /* 0xB5: AVSZ3 sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xB5 */
 #endif
 #if PSXGTE_HAVE_AVSZ3
     {d_avsz3, d_avsz3_nf, d_avsz3_pr, d_avsz3_fl}, /* 0xB6: AVSZ3 sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xB6 */
 #endif
 #if PSXGTE_HAVE_AVSZ3
     {d_avsz3, d_avsz3_nf, d_avsz3_pr, d_avsz3_fl}, /* 0xB7: AVSZ3 sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xB7 */
 #endif
 #if PSXGTE_HAVE_AVSZ4
     {d_avsz4, d_avsz4_nf, d_avsz4_pr, d_avsz4_fl}, /* 0xB8: AVSZ4 sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xB8 */
 #endif
 #if PSXGTE_HAVE_AVSZ4
     {d_avsz4, d_avsz4_nf, d_avsz4_pr, d_avsz4_fl}, /* 0xB9: AVSZ4 sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xB9 */
 #endif
 #if PSXGTE_HAVE_AVSZ4
     {d_avsz4, d_avsz4_nf, d_avsz4_pr, d_avsz4_fl}, /* 0xBA: AVSZ4 sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xBA */
 #endif
 #if PSXGTE_HAVE_AVSZ4
     {d_avsz4, d_avsz4_nf, d_avsz4_pr, d_avsz4_fl}, /* 0xBB: AVSZ4 sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xBB */
 #endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xBC */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xBD */
@@ -8210,22 +8210,22 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #if PSXGTE_HAVE_RTPT
     {d_rtpt, d_rtpt_nf, d_rtpt_pr, d_rtpt_fl}, /* 0xC0: RTPT sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xC0 */
 #endif
 #if PSXGTE_HAVE_RTPT
     {d_rtpt, d_rtpt_nf, d_rtpt_pr, d_rtpt_fl}, /* 0xC1: RTPT sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xC1 */
 #endif
 #if PSXGTE_HAVE_RTPT
     {d_rtpt, d_rtpt_nf, d_rtpt_pr, d_rtpt_fl}, /* 0xC2: RTPT sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xC2 */
 #endif
 #if PSXGTE_HAVE_RTPT
     {d_rtpt, d_rtpt_nf, d_rtpt_pr, d_rtpt_fl}, /* 0xC3: RTPT sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xC3 */
 #endif
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC4 */
     {d_unknown, d_unknown_nf, d_unknown, d_unknown_fl}, /* 0xC5 */
@@ -8278,62 +8278,62 @@ static void (*const decoded[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = 
 #if PSXGTE_HAVE_GPF
     {d_gpf, d_gpf_nf, d_gpf_pr, d_gpf_fl}, /* 0xF4: GPF sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xF4 */
 #endif
 #if PSXGTE_HAVE_GPF
     {d_gpf, d_gpf_nf, d_gpf_pr, d_gpf_fl}, /* 0xF5: GPF sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xF5 */
 #endif
 #if PSXGTE_HAVE_GPF
     {d_gpf, d_gpf_nf, d_gpf_pr, d_gpf_fl}, /* 0xF6: GPF sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xF6 */
 #endif
 #if PSXGTE_HAVE_GPF
     {d_gpf, d_gpf_nf, d_gpf_pr, d_gpf_fl}, /* 0xF7: GPF sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xF7 */
 #endif
 #if PSXGTE_HAVE_GPL
     {d_gpl, d_gpl_nf, d_gpl_pr, d_gpl_fl}, /* 0xF8: GPL sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xF8 */
 #endif
 #if PSXGTE_HAVE_GPL
     {d_gpl, d_gpl_nf, d_gpl_pr, d_gpl_fl}, /* 0xF9: GPL sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xF9 */
 #endif
 #if PSXGTE_HAVE_GPL
     {d_gpl, d_gpl_nf, d_gpl_pr, d_gpl_fl}, /* 0xFA: GPL sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xFA */
 #endif
 #if PSXGTE_HAVE_GPL
     {d_gpl, d_gpl_nf, d_gpl_pr, d_gpl_fl}, /* 0xFB: GPL sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xFB */
 #endif
 #if PSXGTE_HAVE_NCCT
     {d_ncct, d_ncct_nf, d_ncct_pr, d_ncct_fl}, /* 0xFC: NCCT sf=0 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xFC */
 #endif
 #if PSXGTE_HAVE_NCCT
     {d_ncct, d_ncct_nf, d_ncct_pr, d_ncct_fl}, /* 0xFD: NCCT sf=0 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xFD */
 #endif
 #if PSXGTE_HAVE_NCCT
     {d_ncct, d_ncct_nf, d_ncct_pr, d_ncct_fl}, /* 0xFE: NCCT sf=1 lm=0 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xFE */
 #endif
 #if PSXGTE_HAVE_NCCT
     {d_ncct, d_ncct_nf, d_ncct_pr, d_ncct_fl}, /* 0xFF: NCCT sf=1 lm=1 */
 #else
-    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d},
+    {psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d, psxgte_i_not_built_d}, /* 0xFF */
 #endif
 #endif
 };
@@ -8904,13 +8904,13 @@ PSXGTE_INTERNAL const uint32_t psxgte_i_lane_flag[256] = {
  * the sf and lm bits select the handler, which returns the cycle count. */
 int psxgte_execute(psxgte_state *s, uint32_t command)
 {
-    return psxgte_i_exec[psxgte_i_exec_index(command)][s->tier](s, command);
+    return psxgte_i_exec[psxgte_i_exec_slot(command, s->tier_bits)](s, command);
 }
 
 int psxgte_execute_tier(psxgte_state *s, uint32_t command, psxgte_tier tier)
 {
     unsigned t = (unsigned)tier < PSXGTE_NUM_TIERS ? (unsigned)tier : PSXGTE_TIER_EXACT;
-    return psxgte_i_exec[psxgte_i_exec_index(command)][t](s, command);
+    return psxgte_i_exec[psxgte_i_exec_slot(command, (uint32_t)t << 8)](s, command);
 }
 
 /* Decode once: the handler psxgte_execute would reach, with the fields

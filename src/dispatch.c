@@ -8,12 +8,13 @@
 
 void psxgte_set_tier(psxgte_state *s, psxgte_tier tier)
 {
-    s->tier = (unsigned)tier < PSXGTE_NUM_TIERS ? (uint32_t)tier : PSXGTE_TIER_EXACT;
+    uint32_t t = (unsigned)tier < PSXGTE_NUM_TIERS ? (uint32_t)tier : PSXGTE_TIER_EXACT;
+    s->tier_bits = t << 8;
 }
 
 psxgte_tier psxgte_get_tier(const psxgte_state *s)
 {
-    return (psxgte_tier)s->tier;
+    return (psxgte_tier)(s->tier_bits >> 8);
 }
 
 static unsigned gcd(unsigned a, unsigned b)
@@ -80,7 +81,7 @@ int psxgte_cop2(psxgte_state *s, uint32_t instruction, uint32_t *gpr)
     if ((instruction >> 26) != 0x12u)
         return PSXGTE_NOT_HANDLED;
     if (instruction & (1u << 25)) /* psxgte_execute, inline */
-        return psxgte_i_exec[psxgte_i_exec_index(instruction)][s->tier](s, instruction);
+        return psxgte_i_exec[psxgte_i_exec_slot(instruction, s->tier_bits)](s, instruction);
     /* the header's inline moves: no second call for a plain register */
     unsigned rd = (instruction >> 11) & 31u;
     switch ((instruction >> 21) & 31u) {

@@ -370,7 +370,7 @@ PSXGTE_INLINE int nc_family_lanes(psxgte_state *s, uint32_t cmd, unsigned mode, 
         macs[k] = mac;
         cols[k] = vcolour(mac, rgbc, &c);
     }
-    if (vneed_full(&c)) {
+    if (vneed_full(s, &c, mode)) {
         return 0;
     }
     if (passes == 3)
@@ -422,18 +422,21 @@ PSXGTE_INLINE int lanes_ncdt(psxgte_state *s, uint32_t cmd, unsigned mode)
 
 /* GPF (with_mac 0): MAC = IR * IR0 >> sh, never an overflow. GPL (1):
  * MAC = (MAC << sh + IR * IR0) >> sh, MAC << 12 being a translation
- * (vload_tr asks for the full path where a 44-bit overflow could occur). */
+ * (vload_tr asks for the full path where a 44-bit overflow could occur);
+ * with sf = 0, MAC + IR * IR0 stays within 2^32, so nothing is checked. */
 PSXGTE_INLINE int lanes_gp(psxgte_state *s, uint32_t cmd, unsigned mode, int with_mac)
 {
     vctx c;
     vctx_init(&c, cmd);
     vpack p;
-    vreg t = with_mac ? vload_tr(s, PSXGTE_MAC1, &c, mode) : vzero();
+    vreg t = with_mac ? vload_tr_late(s, PSXGTE_MAC1, &c, c.sf ? mode : 0u) : vzero();
     vreg ir = vload_ir(s, &p);
     vreg mac = vscale_ir0(t, ir, p, vir0(s), &c);
     ir = vlimit_c(mac, &c, &p);
-    uint32_t col = vcolour(mac, s->reg[PSXGTE_RGBC], &c);
-    if (with_mac && vneed_full(&c))
+    /* GPF: t and IR's lane 3 are zero, so MAC's is */
+    uint32_t rgbc = s->reg[PSXGTE_RGBC];
+    uint32_t col = with_mac ? vcolour(mac, rgbc, &c) : vcolour_z(mac, rgbc, &c);
+    if (with_mac && vneed_full(s, &c, mode))
         return 0;
     vstore_mac_ir(s, mac, ir);
     vpush(s, mac, col, mode);
@@ -459,12 +462,12 @@ PSXGTE_INLINE int lanes_cc(psxgte_state *s, uint32_t cmd, unsigned mode)
     vpack p;
     (void)p;
     vmat lcm = vload_matrix_z(s, PSXGTE_LR1LR2, 1);
-    vreg bk = vload_tr(s, PSXGTE_RBK, &c, mode);
+    vreg bk = vload_tr_late(s, PSXGTE_RBK, &c, mode);
     uint32_t rgbc = s->reg[PSXGTE_RGBC];
     (void)vlight_colour(s, &lcm, bk, &c, &ir, &p);
     mac = vcolmul(rgbc, &c, &ir, &p);
     uint32_t col = vcolour(mac, rgbc, &c);
-    if (vneed_full(&c))
+    if (vneed_full(s, &c, mode))
         return 0;
     vstore_mac_ir(s, mac, ir);
     vpush(s, mac, col, mode);
@@ -480,13 +483,13 @@ PSXGTE_INLINE int lanes_cdp(psxgte_state *s, uint32_t cmd, unsigned mode)
     vpack p;
     (void)p;
     vmat lcm = vload_matrix_z(s, PSXGTE_LR1LR2, 1);
-    vreg bk = vload_tr(s, PSXGTE_RBK, &c, mode);
-    vreg fc = vload_tr(s, PSXGTE_RFC, &c, mode);
+    vreg bk = vload_tr_late(s, PSXGTE_RBK, &c, mode);
+    vreg fc = vload_tr_late(s, PSXGTE_RFC, &c, mode);
     uint32_t rgbc = s->reg[PSXGTE_RGBC];
     (void)vlight_colour(s, &lcm, bk, &c, &ir, &p);
     mac = vdepthcue(fc, vcolour_times(rgbc, ir), vir0(s), &c, &ir, &p);
     uint32_t col = vcolour(mac, rgbc, &c);
-    if (vneed_full(&c))
+    if (vneed_full(s, &c, mode))
         return 0;
     vstore_mac_ir(s, mac, ir);
     vpush(s, mac, col, mode);
@@ -501,12 +504,12 @@ PSXGTE_INLINE int lanes_dcpl(psxgte_state *s, uint32_t cmd, unsigned mode)
     vreg mac, ir;
     vpack p;
     (void)p;
-    vreg fc = vload_tr(s, PSXGTE_RFC, &c, mode);
+    vreg fc = vload_tr_late(s, PSXGTE_RFC, &c, mode);
     uint32_t rgbc = s->reg[PSXGTE_RGBC];
     ir = vload_ir(s, &p);
     mac = vdepthcue(fc, vcolour_times(rgbc, ir), vir0(s), &c, &ir, &p);
-    uint32_t col = vcolour(mac, rgbc, &c);
-    if (vneed_full(&c))
+    uint32_t col = vcolour_z(mac, rgbc, &c); /* IR's and IR0's lane 3 are zero */
+    if (vneed_full(s, &c, mode))
         return 0;
     vstore_mac_ir(s, mac, ir);
     vpush(s, mac, col, mode);
@@ -525,7 +528,7 @@ PSXGTE_INLINE int lanes_dpcs(psxgte_state *s, uint32_t cmd, unsigned mode)
     uint32_t rgbc = s->reg[PSXGTE_RGBC];
     mac = vdepthcue_a(fc, vbytes16(rgbc), 1, vir0(s), &c, &ir, &p);
     uint32_t col = vcolour_code(mac, rgbc, &c);
-    if (vneed_full(&c))
+    if (vneed_full(s, &c, mode))
         return 0;
     vstore_mac_ir(s, mac, ir);
     vpush(s, mac, col, mode);
@@ -551,7 +554,7 @@ PSXGTE_INLINE int lanes_dpct(psxgte_state *s, uint32_t cmd, unsigned mode)
         macs[k] = mac = vdepthcue_a(fc, base, 1, ir0, &c, &ir, &p);
         cols[k] = vcolour(mac, rgbc, &c);
     }
-    if (vneed_full(&c))
+    if (vneed_full(s, &c, mode))
         return 0;
     for (unsigned k = 0; k < 3; k++)
         vpush_at(s, k, macs[k], cols[k], mode);
@@ -567,11 +570,11 @@ PSXGTE_INLINE int lanes_intpl(psxgte_state *s, uint32_t cmd, unsigned mode)
     vreg mac, ir;
     vpack p;
     (void)p;
-    vreg fc = vload_tr(s, PSXGTE_RFC, &c, mode);
+    vreg fc = vload_tr_late(s, PSXGTE_RFC, &c, mode);
     ir = vload_ir(s, &p);
     mac = vdepthcue(fc, vshl12(ir), vir0(s), &c, &ir, &p);
-    uint32_t col = vcolour(mac, s->reg[PSXGTE_RGBC], &c);
-    if (vneed_full(&c))
+    uint32_t col = vcolour_z(mac, s->reg[PSXGTE_RGBC], &c); /* as in DCPL */
+    if (vneed_full(s, &c, mode))
         return 0;
     vstore_mac_ir(s, mac, ir);
     vpush(s, mac, col, mode);

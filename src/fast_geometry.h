@@ -38,13 +38,21 @@ typedef struct rtp_out {
     int64_t q;    /* the divide result, for the depth cue */
 } rtp_out;
 
-/* RT, loaded once per command, and the rows of RT times Vk:
- * dot[r] = RTr1 * VXk + RTr2 * VYk + RTr3 * VZk. frtp1_: nine 64-bit
- * elements (RTPS, and RTPT without lanes). frtp3_: with lanes (lanes.h),
- * for RTPT, the matrix in vector registers and a row two pmaddwd-style
- * products, exact while a row sum stays within 32 bits: always when
- * vmat_fits, else vmatvec checks it (the command then declines). For
- * one vertex the vector set-up costs more than it saves. */
+/* The MAC words of a vertex and z = TRZ + (row 3 >> 12), modulo 2^32 as
+ * the registers and limiters see them: MAC = TR + (row >> 12) with sf = 1,
+ * (TR << 12) + row with sf = 0 (row r = RTr1 * VXk + RTr2 * VYk + RTr3 * VZk). */
+typedef struct rtp_mac {
+    uint32_t mac[3];
+    uint32_t z;
+    int64_t ir[2]; /* s32(mac[0]) and s32(mac[1]), or (sf = 1) any value equal to them when they are in range */
+} rtp_mac;
+
+/* RT, loaded once per command. frtp1_: nine 64-bit elements (RTPS, and
+ * RTPT without lanes). frtp3_: with lanes (lanes.h), for RTPT, the matrix
+ * and TR in vector registers and a row two pmaddwd-style products, exact
+ * while a row sum stays within 32 bits: always when vmat_fits, else
+ * vmatvec checks it (the command then declines). For one vertex the
+ * vector set-up costs more than it saves. */
 typedef struct rtp_mat1 {
     int64_t m[9];
 } rtp_mat1;
@@ -61,21 +69,29 @@ PSXGTE_INLINE void frtp1_load(const psxgte_state *s, rtp_mat1 *rt)
 }
 
 /* Always 1: 64-bit rows cannot overflow. */
-PSXGTE_INLINE int frtp1_dots(const psxgte_state *s, const rtp_mat1 *rt, unsigned k,
-                             int64_t dot[3])
+PSXGTE_INLINE int frtp1_macs(const psxgte_state *s, const rtp_mat1 *rt, unsigned k, unsigned sh,
+                             rtp_mac *o)
 {
     const uint32_t *xy = &s->reg[PSXGTE_VXY0 + 2 * k];
     int64_t vx = lo16_at(xy), vy = hi16_at(xy), vz = lo16(s->reg[PSXGTE_VZ0 + 2 * k]);
     const int64_t *m = rt->m;
     PSXGTE_UNROLL
-    for (unsigned r = 0; r < 3; r++)
-        dot[r] = m[3 * r] * vx + m[3 * r + 1] * vy + m[3 * r + 2] * vz;
+    for (unsigned r = 0; r < 3; r++) {
+        int64_t dot = m[3 * r] * vx + m[3 * r + 1] * vy + m[3 * r + 2] * vz;
+        int64_t w = s32(s->reg[PSXGTE_TRX + r]) + asr64(dot, 12); /* exact */
+        o->mac[r] = sh ? (uint32_t)w : (s->reg[PSXGTE_TRX + r] << 12) + (uint32_t)dot;
+        if (r < 2)
+            o->ir[r] = sh ? w : s32(o->mac[r]);
+        else
+            o->z = (uint32_t)w;
+    }
     return 1;
 }
 
 #if PSXGTE_I_LANES
 typedef struct rtp_mat3 {
     vmat m;
+    vreg tr;
     vctx c;
     int fits; /* vmat_fits: no row can leave 32 bits, nothing to check */
 } rtp_mat3;
@@ -84,11 +100,14 @@ PSXGTE_INLINE void frtp3_load(const psxgte_state *s, uint32_t cmd, rtp_mat3 *rt)
 {
     vctx_init(&rt->c, cmd);
     rt->m = vload_matrix(s, PSXGTE_RT11RT12);
+    rt->tr = vload_tr(s, PSXGTE_TRX, &rt->c, 0); /* no check: frtp_ir's */
     rt->fits = vmat_fits(&rt->m);
 }
 
-/* 0 when a row left 32 bits (dot is then not set). */
-PSXGTE_INLINE int frtp3_dots(const psxgte_state *s, rtp_mat3 *rt, unsigned k, int64_t dot[3])
+/* 0 when a row left 32 bits (o is then not set). The MAC lanes are
+ * vshift_tr's; with sf = 0, z is added apart. */
+PSXGTE_INLINE int frtp3_macs(const psxgte_state *s, rtp_mat3 *rt, unsigned k, unsigned sh,
+                             rtp_mac *o)
 {
     vpack xy, z;
     vreg sum;
@@ -97,12 +116,16 @@ PSXGTE_INLINE int frtp3_dots(const psxgte_state *s, rtp_mat3 *rt, unsigned k, in
         sum = vmatvec_fits(&rt->m, xy, z);
     } else {
         sum = vmatvec(&rt->m, xy, z, &rt->c);
-        if (vneed_full(&rt->c))
+        if (vov_set(&rt->c))
             return 0;
     }
+    vreg mac = vshift_tr(rt->tr, sum, &rt->c);
     PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++)
-        dot[r] = vlane(sum, (int)r);
+        o->mac[r] = (uint32_t)vlane(mac, (int)r);
+    o->ir[0] = s32(o->mac[0]);
+    o->ir[1] = s32(o->mac[1]);
+    o->z = sh ? o->mac[2] : s->reg[PSXGTE_TRZ] + (uint32_t)asr64(vlane(sum, 2), 12);
     return 1;
 }
 #else
@@ -114,62 +137,51 @@ PSXGTE_INLINE void frtp3_load(const psxgte_state *s, uint32_t cmd, rtp_mat3 *rt)
     frtp1_load(s, rt);
 }
 
-PSXGTE_INLINE int frtp3_dots(const psxgte_state *s, rtp_mat3 *rt, unsigned k, int64_t dot[3])
+PSXGTE_INLINE int frtp3_macs(const psxgte_state *s, rtp_mat3 *rt, unsigned k, unsigned sh,
+                             rtp_mac *o)
 {
-    return frtp1_dots(s, rt, k, dot);
+    return frtp1_macs(s, rt, k, sh, o);
 }
 #endif
 
-PSXGTE_INLINE void frtp_load_tr(const psxgte_state *s, int64_t tr[3])
+/* MAC and IR of a vertex into o, nothing stored; returns 0 (decline) when
+ * a limiter of IR1, IR2 or SZ3 took its slow branch in an exact tier with
+ * sf = 1 and TR does not fit (the 44-bit argument above does not hold).
+ * A word in range modulo 2^32 is the true sum: |TR| < 2^31 and
+ * |row >> 12| < 2^20 keep the sum within 2^32 of every in-range value. */
+PSXGTE_INLINE int frtp_ir(const psxgte_state *s, const rtp_mac *m, unsigned sh, int32_t lo,
+                          unsigned mode, rtp_out *o, uint32_t *fl)
 {
     PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++)
-        tr[r] = s32(s->reg[PSXGTE_TRX + r]);
-}
-
-/* MAC and IR of a vertex from its rows into o, nothing stored; returns 0 (decline) when
- * a limiter of IR1, IR2 or SZ3 took its slow branch in an exact tier with
- * sf = 1 and TR does not fit (the 44-bit argument above does not hold). */
-PSXGTE_INLINE int frtp_ir(const int64_t dot[3], const int64_t tr[3], unsigned sh, int32_t lo,
-                          unsigned mode, rtp_out *o, uint32_t *fl)
-{
-    int64_t w[3]; /* TR + (row >> 12), exact */
-    PSXGTE_UNROLL
-    for (unsigned r = 0; r < 3; r++) {
-        w[r] = tr[r] + asr64(dot[r], 12);
-        o->mac[r] = sh ? (uint32_t)w[r] : ((uint32_t)tr[r] << 12) + (uint32_t)dot[r];
-    }
+        o->mac[r] = m->mac[r];
     /* in range: MAC1, MAC2 (and MAC3 with sf = 0) in lo..0x7FFF, z in
      * 0..0xFFFF; IR = MAC then, IR3 (sf = 1) is min(z, 0x7FFF) and only
      * FLAG[22] can be set (z >= 0x8000) */
-    uint64_t span = 0x7FFFu - (uint64_t)(int64_t)lo;
-    uint64_t t = sh ? (uint64_t)(w[0] - lo) | (uint64_t)(w[1] - lo)
-                    : (uint32_t)(o->mac[0] - (uint32_t)lo) | (uint32_t)(o->mac[1] - (uint32_t)lo) |
-                          (uint32_t)(o->mac[2] - (uint32_t)lo);
-    if (t <= span && (uint64_t)w[2] <= 0xFFFFu) {
-        o->ir[0] = sh ? w[0] : s32(o->mac[0]);
-        o->ir[1] = sh ? w[1] : s32(o->mac[1]);
-        o->ir[2] = sh ? (w[2] > 0x7FFF ? 0x7FFF : w[2]) : s32(o->mac[2]);
-        *fl |= (uint32_t)(w[2] >> 15) * PSXGTE_FLAG_IR3_SAT;
-        o->sz = (uint32_t)w[2];
+    uint32_t span = 0x7FFFu - (uint32_t)lo;
+    uint32_t t = (m->mac[0] - (uint32_t)lo) | (m->mac[1] - (uint32_t)lo);
+    if (!sh)
+        t |= m->mac[2] - (uint32_t)lo;
+    int64_t ir3 = sh ? (m->z > 0x7FFFu ? 0x7FFF : (int64_t)m->z) : s32(m->mac[2]);
+    if (usually(t <= span && m->z <= 0xFFFFu)) {
+        o->ir[0] = m->ir[0];
+        o->ir[1] = m->ir[1];
+        o->ir[2] = ir3;
+        *fl |= (m->z >> 15) * PSXGTE_FLAG_IR3_SAT;
+        o->sz = m->z;
         return 1;
     }
     uint32_t d1 = 0, d2 = 0, d3 = 0, f;
-    int32_t z = s32(w[2]);
-    o->ir[0] = fclamp(s32(o->mac[0]), lo, &d1);
-    o->ir[1] = fclamp(s32(o->mac[1]), lo, &d2);
-    o->ir[2] = fclamp(s32(o->mac[2]), lo, &d3);
+    int32_t z = s32(m->z);
+    o->ir[0] = fclamp(s32(m->mac[0]), lo, &d1);
+    o->ir[1] = fclamp(s32(m->mac[1]), lo, &d2);
+    o->ir[2] = fclamp(s32(m->mac[2]), lo, &d3);
     f = (d1 ? PSXGTE_FLAG_IR1_SAT : 0u) | (d2 ? PSXGTE_FLAG_IR2_SAT : 0u) |
         (z < -0x8000 || z > 0x7FFF ? PSXGTE_FLAG_IR3_SAT : 0u) |
         (z < 0 || z > 0xFFFF ? PSXGTE_FLAG_SZ3_OTZ_SAT : 0u);
     *fl |= flag_final(f);
     o->sz = z < 0 ? 0u : z > 0xFFFF ? 0xFFFFu : (uint32_t)z;
-    /* tr_fits on the loaded words: every TR in -2^31 + 2^20 .. 2^31 - 2^20 - 1 */
-    int fits = 1;
-    PSXGTE_UNROLL
-    for (unsigned r = 0; r < 3; r++)
-        fits &= (uint64_t)(tr[r] + 0x7FF00000) < 0xFFE00000u;
-    return !((mode & MODE_FLAGS) && sh && !fits);
+    return !((mode & MODE_FLAGS) && sh && !tr_fits(s, PSXGTE_TRX));
 }
 
 /* The divide and SXY of the vertex in o (after frtp_ir). */
@@ -233,13 +245,12 @@ PSXGTE_INLINE int fast_rtps(psxgte_state *s, uint32_t cmd, unsigned mode)
     if (!frtp_ok(s, sh, mode))
         return 0;
     uint32_t fl = 0;
-    int64_t tr[3], dot[3];
     rtp_mat1 rt;
+    rtp_mac m;
     rtp_out o;
     frtp1_load(s, &rt);
-    frtp_load_tr(s, tr);
-    (void)frtp1_dots(s, &rt, 0, dot);
-    if (!frtp_ir(dot, tr, sh, PSXGTE_CMD_LM(cmd) ? 0 : -0x8000, mode, &o, &fl))
+    (void)frtp1_macs(s, &rt, 0, sh, &m);
+    if (!frtp_ir(s, &m, sh, PSXGTE_CMD_LM(cmd) ? 0 : -0x8000, mode, &o, &fl))
         return 0;
     frtp_store(s, &o);
     fshift2(&s->reg[PSXGTE_SZ0]);
@@ -264,20 +275,19 @@ PSXGTE_INLINE int fast_rtpt(psxgte_state *s, uint32_t cmd, unsigned mode)
     if (!frtp_ok(s, sh, mode))
         return 0;
     uint32_t fl = 0;
-    int64_t tr[3], dot[3];
     int32_t lo = PSXGTE_CMD_LM(cmd) ? 0 : -0x8000;
     rtp_mat3 rt;
+    rtp_mac m;
     rtp_out o0, o1, o2;
     frtp3_load(s, cmd, &rt);
-    frtp_load_tr(s, tr);
     /* written out: a loop would keep the outputs in memory */
-    if (!frtp3_dots(s, &rt, 0, dot) || !frtp_ir(dot, tr, sh, lo, mode, &o0, &fl))
+    if (!frtp3_macs(s, &rt, 0, sh, &m) || !frtp_ir(s, &m, sh, lo, mode, &o0, &fl))
         return 0;
     frtp_project(s, &o0, &fl);
-    if (!frtp3_dots(s, &rt, 1, dot) || !frtp_ir(dot, tr, sh, lo, mode, &o1, &fl))
+    if (!frtp3_macs(s, &rt, 1, sh, &m) || !frtp_ir(s, &m, sh, lo, mode, &o1, &fl))
         return 0;
     frtp_project(s, &o1, &fl);
-    if (!frtp3_dots(s, &rt, 2, dot) || !frtp_ir(dot, tr, sh, lo, mode, &o2, &fl))
+    if (!frtp3_macs(s, &rt, 2, sh, &m) || !frtp_ir(s, &m, sh, lo, mode, &o2, &fl))
         return 0;
     frtp_store(s, &o2);
     s->reg[PSXGTE_SZ0] = s->reg[PSXGTE_SZ3];
@@ -409,7 +419,7 @@ PSXGTE_INLINE int lanes_mvmva(psxgte_state *s, uint32_t cmd, unsigned mode, unsi
     else
         mac = vshift_tr(vload_tr(s, cv == PSXGTE_CV_TR ? PSXGTE_TRX : PSXGTE_RBK, &c, mode), sum, &c);
     vreg ir = vlimit_c(mac, &c, &p);
-    if (vneed_full(&c)) {
+    if (vneed_full(s, &c, mode)) {
         return 0;
     }
     vstore_mac_ir(s, mac, ir);

@@ -39,19 +39,27 @@ enum {
 #  define PSXGTE_I_SPECIALISED 1
 #endif
 
-/* commands_gen.c: psxgte_execute's handlers, indexed by psxgte_i_exec_index
- * of the command and then by tier; each runs the command and returns its
- * cycle count, so the entry is one indirect tail jump. The index is lm in
- * bit 0, sf in bit 1 and the opcode in bits 2..7: one multiply by 2^26 +
- * 2^14 + 2^6 moves bits 0..5 to 26..31, bit 10 to 24 and bit 19 to 25; the
- * other products land in bits 6..11, 14..19 and 16 (summing below 2^21,
- * so nothing carries into bit 24) or beyond 32 bits. */
+/* commands_gen.c: psxgte_execute's handlers, at psxgte_i_exec_slot of the
+ * command and the tier; each runs the command and returns its cycle count,
+ * so the entry is one indirect tail jump. The index is lm in bit 0, sf in
+ * bit 1 and the opcode in bits 2..7: one multiply by 2^26 + 2^14 + 2^6
+ * moves bits 0..5 to 26..31, bit 10 to 24 and bit 19 to 25; the other
+ * products land in bits 6..11, 14..19 and 16 (summing below 2^21, so
+ * nothing carries into bit 24) or beyond 32 bits. */
 PSXGTE_INLINE uint32_t psxgte_i_exec_index(uint32_t cmd)
 {
     return (uint32_t)((cmd & 0x8043Fu) * 0x04004040u) >> 24;
 }
-PSXGTE_INTERNAL extern int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *s,
-                                                                          uint32_t cmd);
+
+/* 4 * index + tier in the same multiply: tier_bits (tier << 8, the state's
+ * form) goes to bits 22..23, which are otherwise empty, and adds below
+ * 2^16 to the low products (their sum stays below 2^21). */
+PSXGTE_INLINE uint32_t psxgte_i_exec_slot(uint32_t cmd, uint32_t tier_bits)
+{
+    return (uint32_t)(((cmd & 0x8043Fu) | tier_bits) * 0x04004040u) >> 22;
+}
+PSXGTE_INTERNAL extern int (*const psxgte_i_exec[256 * PSXGTE_NUM_TIERS])(psxgte_state *s,
+                                                                        uint32_t cmd);
 
 /* commands_gen.c: register liveness by opcode; `fields` adds
  * psxgte_i_field_reads of command bits 13..18 (mx, v, cv). */

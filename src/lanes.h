@@ -33,4 +33,41 @@
 #  define PSXGTE_I_LANES 0
 #endif
 
+#if PSXGTE_I_LANES
+/* The range checks vload_tr and vload_fc_bytes leave for later, on the
+ * registers themselves (nothing is stored before vneed_full). */
+PSXGTE_INLINE int vlate_fails(const psxgte_state *s, const vctx *c)
+{
+    static const unsigned bases[4] = {PSXGTE_MAC1, PSXGTE_TRX, PSXGTE_RBK, PSXGTE_RFC};
+    int fails = 0;
+    PSXGTE_UNROLL
+    for (unsigned i = 0; i < 4; i++)
+        if ((c->late >> bases[i]) & 1u)
+            fails |= !tr_fits(s, bases[i]);
+    if (c->late_fc_bytes) {
+        PSXGTE_UNROLL
+        for (unsigned r = 0; r < 3; r++)
+            fails |= s32(s->reg[PSXGTE_RFC + r]) < INT32_MIN + 4096;
+    }
+    return fails;
+}
+
+/* 1 when the command must take its full path: a sum left 32 bits or a
+ * translation failed its range check (ov). With sf = 1 the range checks
+ * wait for a saturated IR, because a failing word saturates its lane:
+ * MAC = T + (S >> 12) with |S >> 12| <= 2^19 (S is a 32-bit lane sum; for
+ * a depth cue S is -base, |base >> 12| < 2^16), and |T| >= 2^31 - 2^20
+ * (FC < -2^31 + 4096 for colour bytes) leaves MAC, wrapped or not, far
+ * outside s16, so that lane's limiter (IR, or the depth cue's first one)
+ * is dirty and FLAG has its IR bit. */
+PSXGTE_INLINE int vneed_full(const psxgte_state *s, const vctx *c, unsigned mode)
+{
+    const uint32_t ir_sat = PSXGTE_FLAG_IR1_SAT | PSXGTE_FLAG_IR2_SAT | PSXGTE_FLAG_IR3_SAT;
+    if (vov_set(c))
+        return 1;
+    return (mode & MODE_FLAGS) && (c->late || c->late_fc_bytes) && (vflag(c) & ir_sat) &&
+           vlate_fails(s, c);
+}
+#endif
+
 #endif

@@ -98,7 +98,9 @@ static void walk_fields(stream *io, psxgte_state *s)
 {
     for (unsigned reg = 0; reg < PSXGTE_NUM_REGS; reg++)
         io_reg(io, s, reg);
-    io_word(io, &s->tier, PSXGTE_NUM_TIERS);
+    uint32_t tier = s->tier_bits >> 8; /* saved as the psxgte_tier value */
+    io_word(io, &tier, PSXGTE_NUM_TIERS);
+    s->tier_bits = tier << 8; /* out of range: io->bad, the copy is dropped */
     for (unsigned fifo = 0; fifo < 3; fifo++)
         for (unsigned c = 0; c < 3; c++)
             io_sword(io, &s->precise_rgb[fifo][c]);

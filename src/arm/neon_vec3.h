@@ -49,6 +49,8 @@ typedef struct vctx {
     int32x4_t dir;  /* IR1..3 limiter dirt */
     int32x4_t dcol; /* colour limiter dirt */
     uint32x4_t ov;  /* non-zero in lanes 0..2: take the full path */
+    uint64_t late;  /* bit n: the range check of the translation at register n waits (lanes.h) */
+    int late_fc_bytes; /* vload_fc_bytes' check waits */
     unsigned sf, lm; /* the fields as scalars (constants in the sf/lm variants) */
 } vctx;
 
@@ -69,6 +71,8 @@ PSXGTE_INLINE void vctx_init(vctx *c, uint32_t cmd)
     c->dir = vdupq_n_s32(0);
     c->dcol = vdupq_n_s32(0);
     c->ov = vdupq_n_u32(0);
+    c->late = 0;
+    c->late_fc_bytes = 0;
     c->sf = PSXGTE_CMD_SF(cmd);
     c->lm = PSXGTE_CMD_LM(cmd);
 }
@@ -119,6 +123,16 @@ PSXGTE_INLINE vreg vload_tr(const psxgte_state *s, unsigned base, vctx *c, unsig
         c->ov = vorrq_u32(c->ov, vcgtq_s32(a, vdupq_n_s32(0x7FEFFFFF)));
     }
     return t;
+}
+
+/* vload_tr whose check, with sf = 1 known, waits for vneed_full (lanes.h):
+ * for a translation whose limiter seldom saturates. */
+PSXGTE_INLINE vreg vload_tr_late(const psxgte_state *s, unsigned base, vctx *c, unsigned mode)
+{
+    if (!((mode & MODE_FLAGS) && VKNOWN(c->sf, 1u)))
+        return vload_tr(s, base, c, mode);
+    c->late |= (uint64_t)1 << base;
+    return vreinterpretq_s32_u32(vld1q_u32(&s->reg[base]));
 }
 
 /* Sum of M * v (exact modulo 2^32); ov records a sum that left 32 bits.
@@ -304,7 +318,9 @@ PSXGTE_INLINE vreg vdepthcue(vreg fc, vreg base, vpack ir0, vctx *c, vreg *ir, v
 PSXGTE_INLINE vreg vload_fc_bytes(const psxgte_state *s, vctx *c, unsigned mode)
 {
     vreg t = vreinterpretq_s32_u32(vld1q_u32(&s->reg[PSXGTE_RFC]));
-    if (mode & MODE_FLAGS)
+    if ((mode & MODE_FLAGS) && VKNOWN(c->sf, 1u))
+        c->late_fc_bytes = 1;
+    else if (mode & MODE_FLAGS)
         c->ov = vorrq_u32(c->ov, vcgtq_s32(vdupq_n_s32(INT32_MIN + 4096), t));
     return t;
 }
@@ -318,6 +334,13 @@ PSXGTE_INLINE uint32_t vcolour(vreg mac, uint32_t rgbc, vctx *c)
     /* outside 0..255 exactly when col >> 8 is not zero */
     c->dcol = vorrq_s32(c->dcol, vshrq_n_s32(col, 8));
     return (vget_lane_u32(vreinterpret_u32_u8(b), 0) & 0xFFFFFFu) | (rgbc & 0xFF000000u);
+}
+
+/* vcolour for MAC lanes whose lane 3 is zero on SSE2; here lane 3 holds
+ * what the loads brought, so byte 3 is cleared as vcolour does. */
+PSXGTE_INLINE uint32_t vcolour_z(vreg mac, uint32_t rgbc, vctx *c)
+{
+    return vcolour(mac, rgbc, c);
 }
 
 /* The SSE2 form takes CODE from a lane for the single colour-byte depth
@@ -371,7 +394,7 @@ PSXGTE_INLINE void vpush_at(psxgte_state *s, unsigned k, vreg mac, uint32_t colo
 }
 
 /* 1 when some lane 0..2 of ov asks for the full path. */
-PSXGTE_INLINE int vneed_full(const vctx *c)
+PSXGTE_INLINE int vov_set(const vctx *c)
 {
     uint64_t lo = vgetq_lane_u64(vreinterpretq_u64_u32(c->ov), 0);
     return (lo | vgetq_lane_u32(c->ov, 2)) != 0;
@@ -381,12 +404,10 @@ PSXGTE_INLINE int vneed_full(const vctx *c)
  * bits 24..22, R, G, B: 21..19; lane 3 none). The bits are distinct, so a
  * lane sum is their OR; bit 31 follows from IR1 or IR2 (24, 23), the only
  * ones of these inside PSXGTE_FLAG_ERROR_MASK. */
-PSXGTE_INLINE void vstore_flag(psxgte_state *s, const vctx *c, unsigned mode)
+PSXGTE_INLINE uint32_t vflag(const vctx *c)
 {
     static const uint32_t irbits[4] = {1u << 24, 1u << 23, 1u << 22, 0};
     static const uint32_t colbits[4] = {1u << 21, 1u << 20, 1u << 19, 0};
-    if (!(mode & MODE_FLAGS))
-        return;
     uint32x4_t b = vorrq_u32(vandq_u32(vtstq_s32(c->dir, c->dir), vld1q_u32(irbits)),
                              vandq_u32(vtstq_s32(c->dcol, c->dcol), vld1q_u32(colbits)));
 #if defined(__aarch64__)
@@ -395,7 +416,13 @@ PSXGTE_INLINE void vstore_flag(psxgte_state *s, const vctx *c, unsigned mode)
     uint32x2_t h = vadd_u32(vget_low_u32(b), vget_high_u32(b));
     uint32_t f = vget_lane_u32(vpadd_u32(h, h), 0);
 #endif
-    s->reg[PSXGTE_FLAG] = (f & ((1u << 24) | (1u << 23))) ? f | PSXGTE_FLAG_ERROR : f;
+    return (f & ((1u << 24) | (1u << 23))) ? f | PSXGTE_FLAG_ERROR : f;
+}
+
+PSXGTE_INLINE void vstore_flag(psxgte_state *s, const vctx *c, unsigned mode)
+{
+    if (mode & MODE_FLAGS)
+        s->reg[PSXGTE_FLAG] = vflag(c);
 }
 
 #endif

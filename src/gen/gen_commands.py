@@ -396,25 +396,26 @@ def generate(rows, fields, byop, regs):
 
     # the two handler tables, psxgte_execute's and psxgte_decode's
     def table(kind, specialised):
+        # exec is one flat array (psxgte_i_exec_slot), decoded one row per index
         pre = "x" if kind == "exec" else "d"
+        row = "    %s, /* 0x%02X%s */" if kind == "exec" else "    {%s}, /* 0x%02X%s */"
         for i in range(256):
             block, opc = i & 3, i >> 2
             r = byop.get(opc)
             if r is None:
-                o("    {%s_unknown, %s_unknown_nf, %s_unknown, %s_unknown_fl}, /* 0x%02X */" % (
-                    pre, pre, pre, pre, i))
+                o(row % ("%s_unknown, %s_unknown_nf, %s_unknown, %s_unknown_fl" % (pre, pre, pre, pre),
+                         i, ""))
                 continue
             hs = [pre + h[1:] for h in handler_names(r, block, specialised)]
             o("#if PSXGTE_HAVE_%s" % r["name"])
-            o("    {%s}, /* 0x%02X: %s sf=%d lm=%d */" % (", ".join(hs), i, r["name"], block >> 1,
-                                                        block & 1))
+            o(row % (", ".join(hs), i, ": %s sf=%d lm=%d" % (r["name"], block >> 1, block & 1)))
             o("#else")
             nb = "psxgte_i_not_built" + ("" if kind == "exec" else "_d")
-            o("    {%s, %s, %s, %s}," % (nb, nb, nb, nb))
+            o(row % (", ".join([nb] * 4), i, ""))
             o("#endif")
 
-    o("/* Handlers by psxgte_i_exec_index (lm in bit 0, sf in bit 1, opcode in 2..7), then tier. */")
-    o("PSXGTE_INTERNAL int (*const psxgte_i_exec[256][PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = {")
+    o("/* Handlers by psxgte_i_exec_slot: 4 * (lm + 2 sf + 4 opcode) + tier. */")
+    o("PSXGTE_INTERNAL int (*const psxgte_i_exec[256 * PSXGTE_NUM_TIERS])(psxgte_state *, uint32_t) = {")
     o("#if PSXGTE_I_SPECIALISED")
     table("exec", True)
     o("#else")
@@ -509,13 +510,13 @@ def generate(rows, fields, byop, regs):
  * the sf and lm bits select the handler, which returns the cycle count. */
 int psxgte_execute(psxgte_state *s, uint32_t command)
 {
-    return psxgte_i_exec[psxgte_i_exec_index(command)][s->tier](s, command);
+    return psxgte_i_exec[psxgte_i_exec_slot(command, s->tier_bits)](s, command);
 }
 
 int psxgte_execute_tier(psxgte_state *s, uint32_t command, psxgte_tier tier)
 {
     unsigned t = (unsigned)tier < PSXGTE_NUM_TIERS ? (unsigned)tier : PSXGTE_TIER_EXACT;
-    return psxgte_i_exec[psxgte_i_exec_index(command)][t](s, command);
+    return psxgte_i_exec[psxgte_i_exec_slot(command, (uint32_t)t << 8)](s, command);
 }
 
 /* Decode once: the handler psxgte_execute would reach, with the fields

@@ -18,11 +18,11 @@
  * The helper set (what fast_geometry.h and fast_colour.h call; another
  * architecture's set, e.g. arm/, provides the same roles): vctx and
  * vctx_init (fields, dirt, full-path mark), vmat and vload_matrix[_z],
- * vload_tr, vload_fc_bytes, vload_vector, vload_ir, vload_ir_packed,
+ * vload_tr[_late], vload_fc_bytes, vload_vector, vload_ir, vload_ir_packed,
  * vpairs, vbytes, vmatvec, vmat_fits, vmatvec_fits, vshift_tr, vlimit_c, vscale_ir0,
  * vcross_diag, vcolour_times,
- * vdepthcue[_a], vcolour, vcolour_code, vlane, vstore3, vstore_mac_ir,
- * vpush, vpush_at, vneed_full, vstore_flag; the bodies also use the
+ * vdepthcue[_a], vcolour, vcolour_z, vcolour_code, vlane, vstore3, vstore_mac_ir,
+ * vpush, vpush_at, vov_set, vflag, vstore_flag (lanes.h adds vneed_full); the bodies also use the
  * 128-bit integer vector type and a few plain lane operations.
  * SPDX-License-Identifier: MIT
  */
@@ -45,6 +45,8 @@ typedef struct vctx {
     __m128i dir;  /* IR1..3 limiter dirt */
     __m128i dcol; /* colour limiter dirt */
     __m128i ov;   /* sign bit set: take the full path */
+    uint64_t late;   /* bit n: the range check of the translation at register n waits (lanes.h) */
+    int late_fc_bytes; /* vload_fc_bytes' check waits */
     unsigned sf, lm; /* the fields as scalars (constants in the sf/lm variants) */
 } vctx;
 
@@ -69,6 +71,8 @@ PSXGTE_INLINE void vctx_init(vctx *c, uint32_t cmd)
     c->dir = _mm_setzero_si128();
     c->dcol = _mm_setzero_si128();
     c->ov = _mm_setzero_si128();
+    c->late = 0;
+    c->late_fc_bytes = 0;
     c->sf = PSXGTE_CMD_SF(cmd);
     c->lm = PSXGTE_CMD_LM(cmd);
 }
@@ -127,6 +131,16 @@ PSXGTE_INLINE __m128i vload_tr(const psxgte_state *s, unsigned base, vctx *c, un
         c->ov = _mm_or_si128(c->ov, _mm_cmpgt_epi32(a, _mm_set1_epi32(0x7FEFFFFF)));
     }
     return t;
+}
+
+/* vload_tr whose check, with sf = 1 known, waits for vneed_full (lanes.h):
+ * for a translation whose limiter seldom saturates. */
+PSXGTE_INLINE __m128i vload_tr_late(const psxgte_state *s, unsigned base, vctx *c, unsigned mode)
+{
+    if (!((mode & MODE_FLAGS) && VKNOWN(c->sf, 1u)))
+        return vload_tr(s, base, c, mode);
+    c->late |= (uint64_t)1 << base;
+    return _mm_loadu_si128((const __m128i *)(const void *)&s->reg[base]);
 }
 
 /* Sum of M * v (exact modulo 2^32); ov records a sum that left 32 bits. */
@@ -314,7 +328,9 @@ PSXGTE_INLINE __m128i vdepthcue(__m128i fc, __m128i base, __m128i ir0x2, vctx *c
 PSXGTE_INLINE __m128i vload_fc_bytes(const psxgte_state *s, vctx *c, unsigned mode)
 {
     __m128i t = _mm_loadu_si128((const __m128i *)(const void *)&s->reg[PSXGTE_RFC]);
-    if (mode & MODE_FLAGS)
+    if ((mode & MODE_FLAGS) && VKNOWN(c->sf, 1u))
+        c->late_fc_bytes = 1;
+    else if (mode & MODE_FLAGS)
         c->ov = _mm_or_si128(c->ov, _mm_cmpgt_epi32(_mm_set1_epi32(INT32_MIN + 4096), t));
     return t;
 }
@@ -327,6 +343,16 @@ PSXGTE_INLINE uint32_t vcolour(__m128i mac, uint32_t rgbc, vctx *c)
     /* outside 0..255 exactly when col >> 8 is not zero */
     c->dcol = _mm_or_si128(c->dcol, _mm_srai_epi32(col, 8));
     return ((uint32_t)_mm_cvtsi128_si32(b) & 0xFFFFFFu) | (rgbc & 0xFF000000u);
+}
+
+/* vcolour for MAC lanes whose lane 3 is zero: byte 3 of the packed word
+ * is then zero already. */
+PSXGTE_INLINE uint32_t vcolour_z(__m128i mac, uint32_t rgbc, vctx *c)
+{
+    __m128i col = _mm_srai_epi32(mac, 4);
+    __m128i b = _mm_packus_epi16(_mm_packs_epi32(col, col), _mm_setzero_si128());
+    c->dcol = _mm_or_si128(c->dcol, _mm_srai_epi32(col, 8));
+    return (uint32_t)_mm_cvtsi128_si32(b) | (rgbc & 0xFF000000u);
 }
 
 /* Colour word of MAC lanes whose lane 3 is CODE << 4 when sf = 1 (the
@@ -388,7 +414,7 @@ PSXGTE_INLINE void vpush_at(psxgte_state *s, unsigned k, __m128i mac, uint32_t c
 }
 
 /* 1 when some lane of ov asks for the full path. */
-PSXGTE_INLINE int vneed_full(const vctx *c)
+PSXGTE_INLINE int vov_set(const vctx *c)
 {
     return (_mm_movemask_ps(_mm_castsi128_ps(c->ov)) & 7) != 0;
 }
@@ -397,15 +423,19 @@ PSXGTE_INLINE int vneed_full(const vctx *c)
  * R, G, B clean (packs keeps non-zero lanes non-zero); bits 3 and 7 come
  * from the unused lane and are ignored. psxgte_i_lane_flag (internal.h)
  * maps the mask to FLAG by the rule stated in src/gen/gen_commands.py. */
-PSXGTE_INLINE void vstore_flag(psxgte_state *s, const vctx *c, unsigned mode)
+PSXGTE_INLINE uint32_t vflag(const vctx *c)
 {
-    if (!(mode & MODE_FLAGS))
-        return;
     __m128i z = _mm_setzero_si128();
     __m128i clean = _mm_cmpeq_epi16(_mm_packs_epi32(c->dir, c->dcol), z);
     /* packing with zero leaves bits 8..15 of the mask clear: m < 256 */
     int m = _mm_movemask_epi8(_mm_packs_epi16(clean, z));
-    s->reg[PSXGTE_FLAG] = psxgte_i_lane_flag[m];
+    return psxgte_i_lane_flag[m];
+}
+
+PSXGTE_INLINE void vstore_flag(psxgte_state *s, const vctx *c, unsigned mode)
+{
+    if (mode & MODE_FLAGS)
+        s->reg[PSXGTE_FLAG] = vflag(c);
 }
 
 #endif
