@@ -149,27 +149,32 @@ uint32_t psxgte_cfc2(const psxgte_state *s, unsigned n)
     return s->reg[32u + (n & 31u)];
 }
 
-void psxgte_mtc2(psxgte_state *s, unsigned n, uint32_t value)
+/* OTZ, SZ0..3 and the derived registers (n is 0..31). */
+static PSXGTE_I_NOINLINE void write_data_rest(psxgte_state *s, unsigned n, uint32_t value)
 {
-    n &= 31u;
-    uint32_t bit = 1u << n;
-    if (!(bit & DATA_NOT_WORD))
-        s->reg[n] = value;
-    else if (bit & DATA_SIGNED)
-        s->reg[n] = sext16(value);
-    else if (bit & DATA_UNSIGNED)
+    if ((DATA_UNSIGNED >> n) & 1u)
         s->reg[n] = value & 0xFFFFu;
     else
         write_derived(s, n, value);
 }
 
+void psxgte_mtc2(psxgte_state *s, unsigned n, uint32_t value)
+{
+    n &= 31u;
+    if (!((DATA_NOT_WORD >> n) & 1u))
+        s->reg[n] = value;
+    else if ((DATA_SIGNED >> n) & 1u)
+        s->reg[n] = sext16(value);
+    else
+        write_data_rest(s, n, value);
+}
+
 void psxgte_ctc2(psxgte_state *s, unsigned n, uint32_t value)
 {
     n &= 31u;
-    uint32_t bit = 1u << n;
-    if (!(bit & CTRL_NOT_WORD))
+    if (!((CTRL_NOT_WORD >> n) & 1u))
         s->reg[32u + n] = value;
-    else if (bit & CTRL_SIGNED)
+    else if ((CTRL_SIGNED >> n) & 1u)
         s->reg[32u + n] = sext16(value);
     else
         write_derived(s, PSXGTE_FLAG, value);

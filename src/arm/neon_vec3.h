@@ -49,6 +49,7 @@ typedef struct vctx {
     int32x4_t dir;  /* IR1..3 limiter dirt */
     int32x4_t dcol; /* colour limiter dirt */
     uint32x4_t ov;  /* non-zero in lanes 0..2: take the full path */
+    int fits;        /* the body's matrices vmat_fits: vmatvec checks nothing */
     uint64_t late;  /* bit n: the range check of the translation at register n waits (lanes.h) */
     int late_fc_bytes; /* vload_fc_bytes' check waits */
     unsigned sf, lm; /* the fields as scalars (constants in the sf/lm variants) */
@@ -71,6 +72,7 @@ PSXGTE_INLINE void vctx_init(vctx *c, uint32_t cmd)
     c->dir = vdupq_n_s32(0);
     c->dcol = vdupq_n_s32(0);
     c->ov = vdupq_n_u32(0);
+    c->fits = 0;
     c->late = 0;
     c->late_fc_bytes = 0;
     c->sf = PSXGTE_CMD_SF(cmd);
@@ -140,6 +142,9 @@ PSXGTE_INLINE vreg vload_tr_late(const psxgte_state *s, unsigned base, vctx *c, 
 PSXGTE_INLINE vreg vmatvec(const vmat *m, vpack xy, vpack z, vctx *c)
 {
     (void)z;
+    if (c->fits)
+        return vaddq_s32(vmlal_lane_s16(vmull_lane_s16(m->c1, xy, 0), m->c2, xy, 1),
+                         vmull_lane_s16(m->c3, xy, 2));
     int32x4_t s12 = vmlal_lane_s16(vmull_lane_s16(m->c1, xy, 0), m->c2, xy, 1);
     int32x4_t p3 = vmull_lane_s16(m->c3, xy, 2);
     int32x4_t sum = vaddq_s32(s12, p3);

@@ -45,6 +45,7 @@ typedef struct vctx {
     __m128i dir;  /* IR1..3 limiter dirt */
     __m128i dcol; /* colour limiter dirt */
     __m128i ov;   /* sign bit set: take the full path */
+    int fits;        /* the body's matrices vmat_fits: vmatvec checks nothing */
     uint64_t late;   /* bit n: the range check of the translation at register n waits (lanes.h) */
     int late_fc_bytes; /* vload_fc_bytes' check waits */
     unsigned sf, lm; /* the fields as scalars (constants in the sf/lm variants) */
@@ -71,6 +72,7 @@ PSXGTE_INLINE void vctx_init(vctx *c, uint32_t cmd)
     c->dir = _mm_setzero_si128();
     c->dcol = _mm_setzero_si128();
     c->ov = _mm_setzero_si128();
+    c->fits = 0;
     c->late = 0;
     c->late_fc_bytes = 0;
     c->sf = PSXGTE_CMD_SF(cmd);
@@ -143,9 +145,12 @@ PSXGTE_INLINE __m128i vload_tr_late(const psxgte_state *s, unsigned base, vctx *
     return _mm_loadu_si128((const __m128i *)(const void *)&s->reg[base]);
 }
 
-/* Sum of M * v (exact modulo 2^32); ov records a sum that left 32 bits. */
+/* Sum of M * v (exact modulo 2^32); ov records a sum that left 32 bits
+ * (none can when c->fits). */
 PSXGTE_INLINE __m128i vmatvec(const vmat *m, __m128i xy, __m128i z, vctx *c)
 {
+    if (c->fits)
+        return _mm_add_epi32(_mm_madd_epi16(m->a, xy), _mm_madd_epi16(m->c, z));
     __m128i q = _mm_madd_epi16(m->a, xy);
     __m128i p = _mm_madd_epi16(m->c, z);
     __m128i sum = _mm_add_epi32(q, p);
