@@ -358,7 +358,7 @@ PSXGTE_INLINE int nc_family_lanes(psxgte_state *s, uint32_t cmd, unsigned mode, 
     uint32_t cols[3];
     vmat llm = vload_matrix(s, PSXGTE_L11L12), lcm = vload_matrix(s, PSXGTE_LR1LR2);
     /* one test instead of six checked products; for two it costs more */
-    c.fits = passes == 3 && vmat_fits(&llm) && vmat_fits(&lcm);
+    c.fits = passes == 3 && vmats_fit(&llm, &lcm);
     vreg bk = vload_tr(s, PSXGTE_RBK, &c, mode);
     vreg fc = kind == NC_DEPTH ? vload_tr(s, PSXGTE_RFC, &c, mode) : vzero();
     vpack ir0 = vir0(s); /* unused (and not loaded) unless kind is NC_DEPTH */

@@ -165,6 +165,12 @@ PSXGTE_INLINE int vmat_fits(const vmat *m)
     return (vget_lane_u64(vreinterpret_u64_u16(out), 0) & 0xFFFFFFFFFFFFull) == 0;
 }
 
+/* vmat_fits of both. */
+PSXGTE_INLINE int vmats_fit(const vmat *m1, const vmat *m2)
+{
+    return vmat_fits(m1) && vmat_fits(m2);
+}
+
 /* vmatvec for a matrix that vmat_fits: the sum, with no check. */
 PSXGTE_INLINE vreg vmatvec_fits(const vmat *m, vpack xy, vpack z)
 {

@@ -19,7 +19,7 @@
  * architecture's set, e.g. arm/, provides the same roles): vctx and
  * vctx_init (fields, dirt, full-path mark), vmat and vload_matrix[_z],
  * vload_tr[_late], vload_fc_bytes, vload_vector, vload_ir, vload_ir_packed,
- * vpairs, vbytes, vmatvec, vmat_fits, vmatvec_fits, vshift_tr, vlimit_c, vscale_ir0,
+ * vpairs, vbytes, vmatvec, vmat_fits, vmats_fit, vmatvec_fits, vshift_tr, vlimit_c, vscale_ir0,
  * vcross_diag, vcolour_times,
  * vdepthcue[_a], vcolour, vcolour_z, vcolour_code, vlane, vstore3, vstore_mac_ir,
  * vpush, vpush_at, vov_set, vflag, vstore_flag (lanes.h adds vneed_full); the bodies also use the
@@ -160,15 +160,34 @@ PSXGTE_INLINE __m128i vmatvec(const vmat *m, __m128i xy, __m128i z, vctx *c)
     return sum;
 }
 
+/* The entries of m outside +-0x5555 as non-zero words: e + 0x5555
+ * (modulo 2^16) is above 0xAAAA exactly then, and the saturating
+ * subtraction of 0xAAAA leaves only that excess. */
+PSXGTE_INLINE __m128i vmat_outside(const vmat *m)
+{
+    __m128i k = _mm_set1_epi16(0x5555), top = _mm_set1_epi16(-0x5556); /* 0xAAAA */
+    return _mm_or_si128(_mm_subs_epu16(_mm_add_epi16(m->a, k), top),
+                        _mm_subs_epu16(_mm_add_epi16(m->c, k), top));
+}
+
+/* 1 when no word of lanes 0..2 of out is set. */
+PSXGTE_INLINE int vnone_outside(__m128i out)
+{
+    return (_mm_movemask_epi8(_mm_cmpeq_epi16(out, _mm_setzero_si128())) & 0x0FFF) == 0x0FFF;
+}
+
 /* 1 when every entry of m is within +-0x5555: then no sum of three s16
  * products with it leaves 32 bits (3 * 0x5555 * 0x8000 < 2^31) and
  * vmatvec_fits may be used. Lane 3 is left out. */
 PSXGTE_INLINE int vmat_fits(const vmat *m)
 {
-    __m128i hi = _mm_set1_epi16(0x5555), lo = _mm_set1_epi16(-0x5555);
-    __m128i out = _mm_or_si128(_mm_or_si128(_mm_cmpgt_epi16(m->a, hi), _mm_cmplt_epi16(m->a, lo)),
-                               _mm_or_si128(_mm_cmpgt_epi16(m->c, hi), _mm_cmplt_epi16(m->c, lo)));
-    return (_mm_movemask_epi8(out) & 0x0FFF) == 0;
+    return vnone_outside(vmat_outside(m));
+}
+
+/* vmat_fits of both, in one test. */
+PSXGTE_INLINE int vmats_fit(const vmat *m1, const vmat *m2)
+{
+    return vnone_outside(_mm_or_si128(vmat_outside(m1), vmat_outside(m2)));
 }
 
 /* vmatvec for a matrix that vmat_fits: the sum, with no check. */

@@ -141,6 +141,22 @@ static void gen_state(writes *w)
         add(w, PSXGTE_TRZ, z);
         add(w, PSXGTE_H, h);
     }
+    if (below(16) == 0) {
+        /* A matrix on the edge of the fast paths' no-overflow test (every
+         * entry +-0x5555 or +-0x5556) and vectors at the s16 ends: three
+         * products of 0x5556 and 0x8000 leave 32 bits, of 0x5555 not. */
+        static const uint32_t entry[] = {0x5555, 0x5556, 0xAAAA, 0xAAAB};
+        static const unsigned base[] = {PSXGTE_RT11RT12, PSXGTE_L11L12, PSXGTE_LR1LR2};
+        uint32_t e = entry[below(4)];
+        unsigned b = base[below(3)];
+        for (unsigned k = 0; k < 5; k++)
+            add(w, b + k, k == 4 ? e : e | e << 16);
+        for (unsigned v = 0; v < 3; v++) {
+            uint32_t x = below(4) ? 0x8000u : 0x7FFFu, y = below(4) ? 0x8000u : 0x7FFFu;
+            add(w, PSXGTE_VXY0 + 2 * v, x | y << 16);
+            add(w, PSXGTE_VZ0 + 2 * v, below(4) ? 0xFFFF8000u : 0x7FFFu);
+        }
+    }
 }
 
 /* Register moves only: random registers in random order, each possibly
