@@ -220,7 +220,8 @@ static int small_matrix(const uint32_t *r, unsigned base)
 static int prepare(const psxgte_state *s, uint32_t cmd, psxgte_i_bconst *k)
 {
     const uint32_t *r = s->reg;
-    k->flags = psxgte_get_tier(s) == PSXGTE_TIER_EXACT;
+    psxgte_tier tier = psxgte_get_tier(s);
+    k->flags = tier == PSXGTE_TIER_EXACT;
     k->sh = (int)PSXGTE_CMD_SF(cmd) * 12;
     k->lo = PSXGTE_CMD_LM(cmd) ? 0 : -0x8000;
     unsigned tsh = 12u - (unsigned)k->sh;
@@ -239,9 +240,9 @@ static int prepare(const psxgte_state *s, uint32_t cmd, psxgte_i_bconst *k)
     k->code = r[PSXGTE_RGBC] & 0xFF000000u;
     k->ir0 = r[PSXGTE_IR0] & 0xFFFFu;
     k->flagval = r[PSXGTE_FLAG];
-    if (psxgte_get_tier(s) == PSXGTE_TIER_NOFLAGS)
+    if (tier == PSXGTE_TIER_NOFLAGS)
         return 1;
-    return psxgte_get_tier(s) == PSXGTE_TIER_EXACT && fits;
+    return k->flags && fits;
 }
 
 /* Element inputs into the registers a single call reads. */

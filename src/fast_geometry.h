@@ -92,8 +92,7 @@ PSXGTE_INLINE int frtp1_macs(const psxgte_state *s, const rtp_mat1 *rt, unsigned
 typedef struct rtp_mat3 {
     vmat m;
     vreg tr;
-    vctx c;
-    int fits; /* vmat_fits: no row can leave 32 bits, nothing to check */
+    vctx c; /* c.fits: vmat_fits, no row can leave 32 bits, nothing to check */
 } rtp_mat3;
 
 PSXGTE_INLINE void frtp3_load(const psxgte_state *s, uint32_t cmd, rtp_mat3 *rt)
@@ -101,7 +100,7 @@ PSXGTE_INLINE void frtp3_load(const psxgte_state *s, uint32_t cmd, rtp_mat3 *rt)
     vctx_init(&rt->c, cmd);
     rt->m = vload_matrix(s, PSXGTE_RT11RT12);
     rt->tr = vload_tr(s, PSXGTE_TRX, &rt->c, 0); /* no check: frtp_ir's */
-    rt->fits = vmat_fits(&rt->m);
+    rt->c.fits = vmat_fits(&rt->m);
 }
 
 /* 0 when a row left 32 bits (o is then not set). The MAC lanes are
@@ -112,13 +111,9 @@ PSXGTE_INLINE int frtp3_macs(const psxgte_state *s, rtp_mat3 *rt, unsigned k, un
     vpack xy, z;
     vreg sum;
     vload_vector(s, k, &xy, &z);
-    if (rt->fits) {
-        sum = vmatvec_fits(&rt->m, xy, z);
-    } else {
-        sum = vmatvec(&rt->m, xy, z, &rt->c);
-        if (vov_set(&rt->c))
-            return 0;
-    }
+    sum = vmatvec(&rt->m, xy, z, &rt->c);
+    if (!rt->c.fits && vov_set(&rt->c))
+        return 0;
     vreg mac = vshift_tr(rt->tr, sum, &rt->c);
     PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++)

@@ -34,7 +34,18 @@
 #endif
 
 #if PSXGTE_I_LANES
-/* The range checks vload_tr and vload_fc_bytes leave for later, on the
+/* vload_tr whose check, with sf = 1 known, waits for vneed_full: for a
+ * translation whose limiter seldom saturates. */
+PSXGTE_INLINE vreg vload_tr_late(const psxgte_state *s, unsigned base, vctx *c, unsigned mode)
+{
+    if ((mode & MODE_FLAGS) && VKNOWN(c->sf, 1u)) {
+        c->late |= (uint64_t)1 << base;
+        mode = 0; /* the load alone */
+    }
+    return vload_tr(s, base, c, mode);
+}
+
+/* The range checks vload_tr_late and vload_fc_bytes leave for later, on the
  * registers themselves (nothing is stored before vneed_full). */
 PSXGTE_INLINE int vlate_fails(const psxgte_state *s, const vctx *c)
 {
@@ -67,6 +78,12 @@ PSXGTE_INLINE int vneed_full(const psxgte_state *s, const vctx *c, unsigned mode
         return 1;
     return (mode & MODE_FLAGS) && (c->late || c->late_fc_bytes) && (vflag(c) & ir_sat) &&
            vlate_fails(s, c);
+}
+
+PSXGTE_INLINE void vstore_flag(psxgte_state *s, const vctx *c, unsigned mode)
+{
+    if (mode & MODE_FLAGS)
+        s->reg[PSXGTE_FLAG] = vflag(c);
 }
 #endif
 

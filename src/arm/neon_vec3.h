@@ -127,14 +127,12 @@ PSXGTE_INLINE vreg vload_tr(const psxgte_state *s, unsigned base, vctx *c, unsig
     return t;
 }
 
-/* vload_tr whose check, with sf = 1 known, waits for vneed_full (lanes.h):
- * for a translation whose limiter seldom saturates. */
-PSXGTE_INLINE vreg vload_tr_late(const psxgte_state *s, unsigned base, vctx *c, unsigned mode)
+/* vmatvec for a matrix that vmat_fits: the sum, with no check. */
+PSXGTE_INLINE vreg vmatvec_fits(const vmat *m, vpack xy, vpack z)
 {
-    if (!((mode & MODE_FLAGS) && VKNOWN(c->sf, 1u)))
-        return vload_tr(s, base, c, mode);
-    c->late |= (uint64_t)1 << base;
-    return vreinterpretq_s32_u32(vld1q_u32(&s->reg[base]));
+    (void)z;
+    return vaddq_s32(vmlal_lane_s16(vmull_lane_s16(m->c1, xy, 0), m->c2, xy, 1),
+                     vmull_lane_s16(m->c3, xy, 2));
 }
 
 /* Sum of M * v (exact modulo 2^32); ov records a sum that left 32 bits.
@@ -143,8 +141,7 @@ PSXGTE_INLINE vreg vmatvec(const vmat *m, vpack xy, vpack z, vctx *c)
 {
     (void)z;
     if (c->fits)
-        return vaddq_s32(vmlal_lane_s16(vmull_lane_s16(m->c1, xy, 0), m->c2, xy, 1),
-                         vmull_lane_s16(m->c3, xy, 2));
+        return vmatvec_fits(m, xy, z);
     int32x4_t s12 = vmlal_lane_s16(vmull_lane_s16(m->c1, xy, 0), m->c2, xy, 1);
     int32x4_t p3 = vmull_lane_s16(m->c3, xy, 2);
     int32x4_t sum = vaddq_s32(s12, p3);
@@ -169,14 +166,6 @@ PSXGTE_INLINE int vmat_fits(const vmat *m)
 PSXGTE_INLINE int vmats_fit(const vmat *m1, const vmat *m2)
 {
     return vmat_fits(m1) && vmat_fits(m2);
-}
-
-/* vmatvec for a matrix that vmat_fits: the sum, with no check. */
-PSXGTE_INLINE vreg vmatvec_fits(const vmat *m, vpack xy, vpack z)
-{
-    (void)z;
-    return vaddq_s32(vmlal_lane_s16(vmull_lane_s16(m->c1, xy, 0), m->c2, xy, 1),
-                     vmull_lane_s16(m->c3, xy, 2));
 }
 
 /* (T << 12 + sum) >> sh, as 32-bit lanes. */
@@ -428,12 +417,6 @@ PSXGTE_INLINE uint32_t vflag(const vctx *c)
     uint32_t f = vget_lane_u32(vpadd_u32(h, h), 0);
 #endif
     return (f & ((1u << 24) | (1u << 23))) ? f | PSXGTE_FLAG_ERROR : f;
-}
-
-PSXGTE_INLINE void vstore_flag(psxgte_state *s, const vctx *c, unsigned mode)
-{
-    if (mode & MODE_FLAGS)
-        s->reg[PSXGTE_FLAG] = vflag(c);
 }
 
 #endif

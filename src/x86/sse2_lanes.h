@@ -18,11 +18,12 @@
  * The helper set (what fast_geometry.h and fast_colour.h call; another
  * architecture's set, e.g. arm/, provides the same roles): vctx and
  * vctx_init (fields, dirt, full-path mark), vmat and vload_matrix[_z],
- * vload_tr[_late], vload_fc_bytes, vload_vector, vload_ir, vload_ir_packed,
+ * vload_tr, vload_fc_bytes, vload_vector, vload_ir, vload_ir_packed,
  * vpairs, vbytes, vmatvec, vmat_fits, vmats_fit, vmatvec_fits, vshift_tr, vlimit_c, vscale_ir0,
  * vcross_diag, vcolour_times,
  * vdepthcue[_a], vcolour, vcolour_z, vcolour_code, vlane, vstore3, vstore_mac_ir,
- * vpush, vpush_at, vov_set, vflag, vstore_flag (lanes.h adds vneed_full); the bodies also use the
+ * vpush, vpush_at, vov_set, vflag (lanes.h adds vload_tr_late, vneed_full and
+ * vstore_flag); the bodies also use the
  * 128-bit integer vector type and a few plain lane operations.
  * SPDX-License-Identifier: MIT
  */
@@ -135,14 +136,10 @@ PSXGTE_INLINE __m128i vload_tr(const psxgte_state *s, unsigned base, vctx *c, un
     return t;
 }
 
-/* vload_tr whose check, with sf = 1 known, waits for vneed_full (lanes.h):
- * for a translation whose limiter seldom saturates. */
-PSXGTE_INLINE __m128i vload_tr_late(const psxgte_state *s, unsigned base, vctx *c, unsigned mode)
+/* vmatvec for a matrix that vmat_fits: the sum, with no check. */
+PSXGTE_INLINE __m128i vmatvec_fits(const vmat *m, __m128i xy, __m128i z)
 {
-    if (!((mode & MODE_FLAGS) && VKNOWN(c->sf, 1u)))
-        return vload_tr(s, base, c, mode);
-    c->late |= (uint64_t)1 << base;
-    return _mm_loadu_si128((const __m128i *)(const void *)&s->reg[base]);
+    return _mm_add_epi32(_mm_madd_epi16(m->a, xy), _mm_madd_epi16(m->c, z));
 }
 
 /* Sum of M * v (exact modulo 2^32); ov records a sum that left 32 bits
@@ -150,7 +147,7 @@ PSXGTE_INLINE __m128i vload_tr_late(const psxgte_state *s, unsigned base, vctx *
 PSXGTE_INLINE __m128i vmatvec(const vmat *m, __m128i xy, __m128i z, vctx *c)
 {
     if (c->fits)
-        return _mm_add_epi32(_mm_madd_epi16(m->a, xy), _mm_madd_epi16(m->c, z));
+        return vmatvec_fits(m, xy, z);
     __m128i q = _mm_madd_epi16(m->a, xy);
     __m128i p = _mm_madd_epi16(m->c, z);
     __m128i sum = _mm_add_epi32(q, p);
@@ -188,12 +185,6 @@ PSXGTE_INLINE int vmat_fits(const vmat *m)
 PSXGTE_INLINE int vmats_fit(const vmat *m1, const vmat *m2)
 {
     return vnone_outside(_mm_or_si128(vmat_outside(m1), vmat_outside(m2)));
-}
-
-/* vmatvec for a matrix that vmat_fits: the sum, with no check. */
-PSXGTE_INLINE __m128i vmatvec_fits(const vmat *m, __m128i xy, __m128i z)
-{
-    return _mm_add_epi32(_mm_madd_epi16(m->a, xy), _mm_madd_epi16(m->c, z));
 }
 
 /* (T << 12 + sum) >> sh, as 32-bit lanes. */
@@ -454,12 +445,6 @@ PSXGTE_INLINE uint32_t vflag(const vctx *c)
     /* packing with zero leaves bits 8..15 of the mask clear: m < 256 */
     int m = _mm_movemask_epi8(_mm_packs_epi16(clean, z));
     return psxgte_i_lane_flag[m];
-}
-
-PSXGTE_INLINE void vstore_flag(psxgte_state *s, const vctx *c, unsigned mode)
-{
-    if (mode & MODE_FLAGS)
-        s->reg[PSXGTE_FLAG] = vflag(c);
 }
 
 #endif
