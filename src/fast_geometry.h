@@ -32,7 +32,7 @@
 /* Results of one fast RTP vertex, kept in locals until the command stores. */
 typedef struct rtp_out {
     uint32_t mac[3];
-    int64_t ir[3];
+    int32_t ir[3];
     uint32_t sz, sxy;
     int64_t x, y; /* the sums behind SX2 / SY2 (the precision hook) */
     int64_t q;    /* the divide result, for the depth cue */
@@ -44,7 +44,6 @@ typedef struct rtp_out {
 typedef struct rtp_mac {
     uint32_t mac[3];
     uint32_t z;
-    int64_t ir[2]; /* s32(mac[0]) and s32(mac[1]), or (sf = 1) any value equal to them when they are in range */
 } rtp_mac;
 
 /* RT, loaded once per command. frtp1_: nine 64-bit elements (RTPS, and
@@ -80,9 +79,7 @@ PSXGTE_INLINE int frtp1_macs(const psxgte_state *s, const rtp_mat1 *rt, unsigned
         int64_t dot = m[3 * r] * vx + m[3 * r + 1] * vy + m[3 * r + 2] * vz;
         int64_t w = s32(s->reg[PSXGTE_TRX + r]) + asr64(dot, 12); /* exact */
         o->mac[r] = sh ? (uint32_t)w : (s->reg[PSXGTE_TRX + r] << 12) + (uint32_t)dot;
-        if (r < 2)
-            o->ir[r] = sh ? w : s32(o->mac[r]);
-        else
+        if (r == 2)
             o->z = (uint32_t)w;
     }
     return 1;
@@ -118,8 +115,6 @@ PSXGTE_INLINE int frtp3_macs(const psxgte_state *s, rtp_mat3 *rt, unsigned k, un
     PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++)
         o->mac[r] = (uint32_t)vlane(mac, (int)r);
-    o->ir[0] = s32(o->mac[0]);
-    o->ir[1] = s32(o->mac[1]);
     o->z = sh ? o->mac[2] : s->reg[PSXGTE_TRZ] + (uint32_t)asr64(vlane(sum, 2), 12);
     return 1;
 }
@@ -157,10 +152,10 @@ PSXGTE_INLINE int frtp_ir(const psxgte_state *s, const rtp_mac *m, unsigned sh, 
     uint32_t t = (m->mac[0] - (uint32_t)lo) | (m->mac[1] - (uint32_t)lo);
     if (!sh)
         t |= m->mac[2] - (uint32_t)lo;
-    int64_t ir3 = sh ? (m->z > 0x7FFFu ? 0x7FFF : (int64_t)m->z) : s32(m->mac[2]);
+    int32_t ir3 = sh ? (m->z > 0x7FFFu ? 0x7FFF : (int32_t)m->z) : s32(m->mac[2]);
     if (usually(t <= span && m->z <= 0xFFFFu)) {
-        o->ir[0] = m->ir[0];
-        o->ir[1] = m->ir[1];
+        o->ir[0] = s32(m->mac[0]);
+        o->ir[1] = s32(m->mac[1]);
         o->ir[2] = ir3;
         *fl |= (m->z >> 15) * PSXGTE_FLAG_IR3_SAT;
         o->sz = m->z;
@@ -179,13 +174,34 @@ PSXGTE_INLINE int frtp_ir(const psxgte_state *s, const rtp_mac *m, unsigned sh, 
     return !((mode & MODE_FLAGS) && sh && !tr_fits(s, PSXGTE_TRX));
 }
 
+/* unr_quotient (h < 2z) with the seed and its + 0x101 in one 16-bit load
+ * (psxgte_i_unr_seed). Every step stays non-negative: d * u < 2^25, so the
+ * arithmetic shifts of exact_geometry.h are plain ones here. */
+PSXGTE_INLINE uint32_t funr_quotient(uint32_t h, uint32_t z)
+{
+#if defined(__GNUC__)
+    unsigned shift = (unsigned)__builtin_clz(z) ^ 16u;
+#else
+    unsigned shift = 0;
+    while (!(z & (0x8000u >> shift)))
+        shift++;
+#endif
+    /* 64-bit, so that the - 0x200 folds into the load's address */
+    uint64_t d = (uint64_t)(z << shift);
+    uint64_t u = psxgte_i_unr_seed[(d >> 6) - 0x200];
+    d = (0x2000080u - d * u) >> 8;
+    d = (0x80u + d * u) >> 8;
+    uint64_t q = (((uint64_t)h << shift) * d + 0x8000u) >> 16;
+    return q > 0x1FFFF ? 0x1FFFFu : (uint32_t)q;
+}
+
 /* The divide and SXY of the vertex in o (after frtp_ir). */
 PSXGTE_INLINE void frtp_project(const psxgte_state *s, rtp_out *o, uint32_t *fl)
 {
     uint32_t h = s->reg[PSXGTE_H] & 0xFFFFu;
     int64_t q = 0x1FFFF;
     if (h < 2 * o->sz)
-        q = unr_quotient(h, o->sz);
+        q = funr_quotient(h, o->sz);
     else
         *fl |= PSXGTE_FLAG_DIV_OVF | PSXGTE_FLAG_ERROR;
     int64_t x = q * o->ir[0] + s32(s->reg[PSXGTE_OFX]);
@@ -260,10 +276,10 @@ PSXGTE_INLINE int fast_rtps(psxgte_state *s, uint32_t cmd, unsigned mode)
     return 1;
 }
 
-/* Equals exact_rtpt; declines as fast_rtps does, before anything is stored
- * (the vertices read no register RTPT writes). The FIFOs end holding SZ3
+/* Equals exact_rtpt; declines as fast_rtps does. The FIFOs end holding SZ3
  * (old) and the three new SZ, and the three new SXY, so each is stored in
- * its final place. */
+ * its final place, as soon as it is known: a decline after that is still
+ * exact, since exact_rtpt reads none of them but SZ3, stored last. */
 PSXGTE_INLINE int fast_rtpt(psxgte_state *s, uint32_t cmd, unsigned mode)
 {
     unsigned sh = cmd_sh(cmd);
@@ -279,18 +295,18 @@ PSXGTE_INLINE int fast_rtpt(psxgte_state *s, uint32_t cmd, unsigned mode)
     if (!frtp3_macs(s, &rt, 0, sh, &m) || !frtp_ir(s, &m, sh, lo, mode, &o0, &fl))
         return 0;
     frtp_project(s, &o0, &fl);
+    s->reg[PSXGTE_SXY0] = o0.sxy;
+    s->reg[PSXGTE_SZ1] = o0.sz;
     if (!frtp3_macs(s, &rt, 1, sh, &m) || !frtp_ir(s, &m, sh, lo, mode, &o1, &fl))
         return 0;
     frtp_project(s, &o1, &fl);
+    s->reg[PSXGTE_SXY1] = o1.sxy;
+    s->reg[PSXGTE_SZ2] = o1.sz;
     if (!frtp3_macs(s, &rt, 2, sh, &m) || !frtp_ir(s, &m, sh, lo, mode, &o2, &fl))
         return 0;
     frtp_store(s, &o2);
     s->reg[PSXGTE_SZ0] = s->reg[PSXGTE_SZ3];
-    s->reg[PSXGTE_SZ1] = o0.sz;
-    s->reg[PSXGTE_SZ2] = o1.sz;
     s->reg[PSXGTE_SZ3] = o2.sz;
-    s->reg[PSXGTE_SXY0] = o0.sxy;
-    s->reg[PSXGTE_SXY1] = o1.sxy;
     PSXGTE_HOOK_SXY(s, o0.x, o0.y);
     PSXGTE_HOOK_SXY(s, o1.x, o1.y);
     frtp_project(s, &o2, &fl);

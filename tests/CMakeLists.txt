@@ -121,6 +121,19 @@ endif()
 # Library integration: savestates, timing, liveness, hooks, packaging, docs.
 include(${CMAKE_CURRENT_SOURCE_DIR}/integration.cmake)
 
+# The fast divide's seed table against the UNR rule, where RTPS or RTPT is
+# built; static linking as for unit.lane_flag below.
+file(READ ${PSXGTE_CONFIG_DIR}/psxgte_config.h psxgte_config_text)
+if(psxgte_config_text MATCHES "PSXGTE_HAVE_RTPS 1" OR psxgte_config_text MATCHES "PSXGTE_HAVE_RTPT 1")
+  get_target_property(PSXGTE_LIB_TYPE psxgte TYPE)
+  if(PSXGTE_LIB_TYPE STREQUAL "STATIC_LIBRARY")
+    psxgte_c_test(test_unr_seed SOURCES test_unr_seed.c LIBS psxgte_tools)
+  else()
+    psxgte_c_test(test_unr_seed SOURCES test_unr_seed.c LIBS psxgte_hooks_tools)
+  endif()
+  add_test(NAME unit.unr_seed COMMAND test_unr_seed)
+endif()
+
 # The SSE2 lanes' FLAG table against the FLAG layout: it reads an internal
 # symbol, so it links a static build of the library (psxgte_hooks when
 # psxgte itself is shared).

@@ -199,6 +199,24 @@ def lane_flag_table(o, regs):
     o("};")
 
 
+def unr_seed(j):
+    """The divider's seed plus 0x101 for a normalised divisor d with
+    d >> 6 = 0x200 + j: docs/gte-spec.md 4 E indexes UNR by (d - 0x7FC0) >> 7,
+    which is (j + 1) >> 1 for every d of that group of 64."""
+    i = (j + 1) >> 1
+    return max(0, (0x40000 // (i + 0x100) + 1) // 2 - 0x101) + 0x101
+
+
+def unr_seed_table(o):
+    o("/* The UNR divider's seed u = UNR[(d - 0x7FC0) >> 7] + 0x101 of a normalised")
+    o(" * divisor d (0x8000..0xFFFF), indexed by (d >> 6) - 0x200: one load where")
+    o(" * the byte table needs an offset, a shift and an add (fast_blocks.h). */")
+    o("PSXGTE_INTERNAL const uint16_t psxgte_i_unr_seed[512] = {")
+    for k in range(0, 512, 10):
+        o("    " + " ".join("0x%03X," % unr_seed(j) for j in range(k, min(k + 10, 512))))
+    o("};")
+
+
 def generate(rows, fields, byop, regs):
     o = Out()
     o("/*")
@@ -504,6 +522,10 @@ def generate(rows, fields, byop, regs):
     lanes = " || ".join("PSXGTE_HAVE_%s" % r["name"] for r in rows if "lanes" in r["fast"])
     o("#if PSXGTE_I_LANES && !PSXGTE_I_NEON && (%s)" % lanes)
     lane_flag_table(o, regs)
+    o("#endif")
+    o()
+    o("#if PSXGTE_HAVE_RTPS || PSXGTE_HAVE_RTPT")
+    unr_seed_table(o)
     o("#endif")
     o()
     o("""/* One indirect tail jump: the tier (validated when set), the opcode and
