@@ -44,6 +44,8 @@ typedef struct rtp_out {
 typedef struct rtp_mac {
     uint32_t mac[3];
     uint32_t z;
+    int64_t w[2]; /* frtp1_macs only: s32(mac[0]) and s32(mac[1]), or (sf = 1)
+                   * any values equal to them when they are in range */
 } rtp_mac;
 
 /* RT, loaded once per command. frtp1_: nine 64-bit elements (RTPS, and
@@ -79,7 +81,9 @@ PSXGTE_INLINE int frtp1_macs(const psxgte_state *s, const rtp_mat1 *rt, unsigned
         int64_t dot = m[3 * r] * vx + m[3 * r + 1] * vy + m[3 * r + 2] * vz;
         int64_t w = s32(s->reg[PSXGTE_TRX + r]) + asr64(dot, 12); /* exact */
         o->mac[r] = sh ? (uint32_t)w : (s->reg[PSXGTE_TRX + r] << 12) + (uint32_t)dot;
-        if (r == 2)
+        if (r < 2)
+            o->w[r] = sh ? w : s32(o->mac[r]);
+        else
             o->z = (uint32_t)w;
     }
     return 1;
@@ -138,9 +142,12 @@ PSXGTE_INLINE int frtp3_macs(const psxgte_state *s, rtp_mat3 *rt, unsigned k, un
  * a limiter of IR1, IR2 or SZ3 took its slow branch in an exact tier with
  * sf = 1 and TR does not fit (the 44-bit argument above does not hold).
  * A word in range modulo 2^32 is the true sum: |TR| < 2^31 and
- * |row >> 12| < 2^20 keep the sum within 2^32 of every in-range value. */
+ * |row >> 12| < 2^20 keep the sum within 2^32 of every in-range value.
+ * wide (RTPS, from frtp1_macs' w) receives IR1 and IR2 as 64-bit values for
+ * the projection; RTPT passes NULL, so that both branches end in 32-bit IR
+ * (its lane words): one sign extension after them instead of one in each. */
 PSXGTE_INLINE int frtp_ir(const psxgte_state *s, const rtp_mac *m, unsigned sh, int32_t lo,
-                          unsigned mode, rtp_out *o, uint32_t *fl)
+                          unsigned mode, rtp_out *o, int64_t *wide, uint32_t *fl)
 {
     PSXGTE_UNROLL
     for (unsigned r = 0; r < 3; r++)
@@ -157,6 +164,10 @@ PSXGTE_INLINE int frtp_ir(const psxgte_state *s, const rtp_mac *m, unsigned sh, 
         o->ir[0] = s32(m->mac[0]);
         o->ir[1] = s32(m->mac[1]);
         o->ir[2] = ir3;
+        if (wide) {
+            wide[0] = m->w[0];
+            wide[1] = m->w[1];
+        }
         *fl |= (m->z >> 15) * PSXGTE_FLAG_IR3_SAT;
         o->sz = m->z;
         return 1;
@@ -166,6 +177,10 @@ PSXGTE_INLINE int frtp_ir(const psxgte_state *s, const rtp_mac *m, unsigned sh, 
     o->ir[0] = fclamp(s32(m->mac[0]), lo, &d1);
     o->ir[1] = fclamp(s32(m->mac[1]), lo, &d2);
     o->ir[2] = fclamp(s32(m->mac[2]), lo, &d3);
+    if (wide) {
+        wide[0] = o->ir[0];
+        wide[1] = o->ir[1];
+    }
     f = (d1 ? PSXGTE_FLAG_IR1_SAT : 0u) | (d2 ? PSXGTE_FLAG_IR2_SAT : 0u) |
         (z < -0x8000 || z > 0x7FFF ? PSXGTE_FLAG_IR3_SAT : 0u) |
         (z < 0 || z > 0xFFFF ? PSXGTE_FLAG_SZ3_OTZ_SAT : 0u);
@@ -195,8 +210,9 @@ PSXGTE_INLINE uint32_t funr_quotient(uint32_t h, uint32_t z)
     return q > 0x1FFFF ? 0x1FFFFu : (uint32_t)q;
 }
 
-/* The divide and SXY of the vertex in o (after frtp_ir). */
-PSXGTE_INLINE void frtp_project(const psxgte_state *s, rtp_out *o, uint32_t *fl)
+/* The divide and SXY of the vertex in o (after frtp_ir; wide as there). */
+PSXGTE_INLINE void frtp_project(const psxgte_state *s, rtp_out *o, const int64_t *wide,
+                                uint32_t *fl)
 {
     uint32_t h = s->reg[PSXGTE_H] & 0xFFFFu;
     int64_t q = 0x1FFFF;
@@ -204,8 +220,8 @@ PSXGTE_INLINE void frtp_project(const psxgte_state *s, rtp_out *o, uint32_t *fl)
         q = funr_quotient(h, o->sz);
     else
         *fl |= PSXGTE_FLAG_DIV_OVF | PSXGTE_FLAG_ERROR;
-    int64_t x = q * o->ir[0] + s32(s->reg[PSXGTE_OFX]);
-    int64_t y = q * o->ir[1] + s32(s->reg[PSXGTE_OFY]);
+    int64_t x = q * (wide ? wide[0] : o->ir[0]) + s32(s->reg[PSXGTE_OFX]);
+    int64_t y = q * (wide ? wide[1] : o->ir[1]) + s32(s->reg[PSXGTE_OFY]);
     o->x = x;
     o->y = y;
     /* SX2 and SY2 in range (x and y in -2^26..2^26 - 1): no MAC0 overflow */
@@ -261,13 +277,14 @@ PSXGTE_INLINE int fast_rtps(psxgte_state *s, uint32_t cmd, unsigned mode)
     rtp_out o;
     frtp1_load(s, &rt);
     (void)frtp1_macs(s, &rt, 0, sh, &m);
-    if (!frtp_ir(s, &m, sh, PSXGTE_CMD_LM(cmd) ? 0 : -0x8000, mode, &o, &fl))
+    int64_t wide[2];
+    if (!frtp_ir(s, &m, sh, PSXGTE_CMD_LM(cmd) ? 0 : -0x8000, mode, &o, wide, &fl))
         return 0;
     frtp_store(s, &o);
     fshift2(&s->reg[PSXGTE_SZ0]);
     s->reg[PSXGTE_SZ2] = s->reg[PSXGTE_SZ3];
     s->reg[PSXGTE_SZ3] = o.sz;
-    frtp_project(s, &o, &fl);
+    frtp_project(s, &o, wide, &fl);
     PSXGTE_HOOK_SXY(s, o.x, o.y);
     fshift2(&s->reg[PSXGTE_SXY0]);
     s->reg[PSXGTE_SXY2] = o.sxy;
@@ -292,24 +309,24 @@ PSXGTE_INLINE int fast_rtpt(psxgte_state *s, uint32_t cmd, unsigned mode)
     rtp_out o0, o1, o2;
     frtp3_load(s, cmd, &rt);
     /* written out: a loop would keep the outputs in memory */
-    if (!frtp3_macs(s, &rt, 0, sh, &m) || !frtp_ir(s, &m, sh, lo, mode, &o0, &fl))
+    if (!frtp3_macs(s, &rt, 0, sh, &m) || !frtp_ir(s, &m, sh, lo, mode, &o0, NULL, &fl))
         return 0;
-    frtp_project(s, &o0, &fl);
+    frtp_project(s, &o0, NULL, &fl);
     s->reg[PSXGTE_SXY0] = o0.sxy;
     s->reg[PSXGTE_SZ1] = o0.sz;
-    if (!frtp3_macs(s, &rt, 1, sh, &m) || !frtp_ir(s, &m, sh, lo, mode, &o1, &fl))
+    if (!frtp3_macs(s, &rt, 1, sh, &m) || !frtp_ir(s, &m, sh, lo, mode, &o1, NULL, &fl))
         return 0;
-    frtp_project(s, &o1, &fl);
+    frtp_project(s, &o1, NULL, &fl);
     s->reg[PSXGTE_SXY1] = o1.sxy;
     s->reg[PSXGTE_SZ2] = o1.sz;
-    if (!frtp3_macs(s, &rt, 2, sh, &m) || !frtp_ir(s, &m, sh, lo, mode, &o2, &fl))
+    if (!frtp3_macs(s, &rt, 2, sh, &m) || !frtp_ir(s, &m, sh, lo, mode, &o2, NULL, &fl))
         return 0;
     frtp_store(s, &o2);
     s->reg[PSXGTE_SZ0] = s->reg[PSXGTE_SZ3];
     s->reg[PSXGTE_SZ3] = o2.sz;
     PSXGTE_HOOK_SXY(s, o0.x, o0.y);
     PSXGTE_HOOK_SXY(s, o1.x, o1.y);
-    frtp_project(s, &o2, &fl);
+    frtp_project(s, &o2, NULL, &fl);
     PSXGTE_HOOK_SXY(s, o2.x, o2.y);
     s->reg[PSXGTE_SXY2] = o2.sxy;
     frtp_depth(s, o2.q, &fl);

@@ -121,10 +121,19 @@ endif()
 # Library integration: savestates, timing, liveness, hooks, packaging, docs.
 include(${CMAKE_CURRENT_SOURCE_DIR}/integration.cmake)
 
-# The fast divide's seed table against the UNR rule, where RTPS or RTPT is
-# built; static linking as for unit.lane_flag below.
+# The fast divide's seed table against the UNR rule, where a command that
+# divides is built (the table is then in the library); static linking as
+# for unit.lane_flag below.
 file(READ ${PSXGTE_CONFIG_DIR}/psxgte_config.h psxgte_config_text)
-if(psxgte_config_text MATCHES "PSXGTE_HAVE_RTPS 1" OR psxgte_config_text MATCHES "PSXGTE_HAVE_RTPT 1")
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/../src/commands_gen.c psxgte_gen_text)
+string(REGEX MATCH "#if ([A-Z_0-9| ]+)\n/\\* The UNR divider's seed" psxgte_seed_if "${psxgte_gen_text}")
+set(psxgte_divides OFF)
+foreach(name ${PSXGTE_COMMANDS})
+  if(CMAKE_MATCH_1 MATCHES "PSXGTE_HAVE_${name}( |$)" AND psxgte_config_text MATCHES "PSXGTE_HAVE_${name} 1")
+    set(psxgte_divides ON)
+  endif()
+endforeach()
+if(psxgte_divides)
   get_target_property(PSXGTE_LIB_TYPE psxgte TYPE)
   if(PSXGTE_LIB_TYPE STREQUAL "STATIC_LIBRARY")
     psxgte_c_test(test_unr_seed SOURCES test_unr_seed.c LIBS psxgte_tools)

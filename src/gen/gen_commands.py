@@ -524,7 +524,10 @@ def generate(rows, fields, byop, regs):
     lane_flag_table(o, regs)
     o("#endif")
     o()
-    o("#if PSXGTE_HAVE_RTPS || PSXGTE_HAVE_RTPT")
+    # the commands that read H are the ones that divide
+    divides = " || ".join("PSXGTE_HAVE_%s" % r["name"] for r in rows
+                          if r["reads"] >> regs["H"] & 1)
+    o("#if %s" % divides)
     unr_seed_table(o)
     o("#endif")
     o()
