@@ -16,19 +16,26 @@
 #include "exact_blocks.h"
 #include "unr_table.h"
 
-/* 4 E, for h < 2z (so z >= 1): the UNR reciprocal divide H / SZ3 (17-bit
- * result, 16 fraction bits). */
-PSXGTE_INLINE uint32_t unr_quotient(uint32_t h, uint32_t z)
+/* 4 E: s = leading_zeros_16(z), for 1 <= z <= 0xFFFF. */
+PSXGTE_INLINE unsigned unr_shift(uint32_t z)
 {
-    /* s = leading_zeros_16(z); z <= 0xFFFF, so clz is 16..31 and - 16 is ^ 16
-     * (which folds into the xor that turns bsr into clz) */
+    /* clz is 16..31 and - 16 is ^ 16 (which folds into the xor that turns
+     * bsr into clz) */
 #if defined(__GNUC__)
-    unsigned shift = (unsigned)__builtin_clz(z) ^ 16u;
+    return (unsigned)__builtin_clz(z) ^ 16u;
 #else
     unsigned shift = 0;
     while (!(z & (0x8000u >> shift)))
         shift++;
+    return shift;
 #endif
+}
+
+/* 4 E, for h < 2z (so z >= 1): the UNR reciprocal divide H / SZ3 (17-bit
+ * result, 16 fraction bits). */
+PSXGTE_INLINE uint32_t unr_quotient(uint32_t h, uint32_t z)
+{
+    unsigned shift = unr_shift(z);
     /* n = h << s; d = z << s */
     uint64_t n = (uint64_t)h << shift;
     int64_t d = (int64_t)(z << shift);

@@ -194,13 +194,7 @@ PSXGTE_INLINE int frtp_ir(const psxgte_state *s, const rtp_mac *m, unsigned sh, 
  * arithmetic shifts of exact_geometry.h are plain ones here. */
 PSXGTE_INLINE uint32_t funr_quotient(uint32_t h, uint32_t z)
 {
-#if defined(__GNUC__)
-    unsigned shift = (unsigned)__builtin_clz(z) ^ 16u;
-#else
-    unsigned shift = 0;
-    while (!(z & (0x8000u >> shift)))
-        shift++;
-#endif
+    unsigned shift = unr_shift(z);
     /* 64-bit, so that the - 0x200 folds into the load's address */
     uint64_t d = (uint64_t)(z << shift);
     uint64_t u = psxgte_i_unr_seed[(d >> 6) - 0x200];
