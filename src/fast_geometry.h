@@ -122,6 +122,13 @@ PSXGTE_INLINE int frtp3_macs(const psxgte_state *s, rtp_mat3 *rt, unsigned k, un
     o->z = sh ? o->mac[2] : s->reg[PSXGTE_TRZ] + (uint32_t)asr64(vlane(sum, 2), 12);
     return 1;
 }
+
+/* frtp_ir's wide output for RTPT: none, the lane words are 32-bit. */
+PSXGTE_INLINE int64_t *frtp3_wide(int64_t *buf)
+{
+    (void)buf;
+    return NULL;
+}
 #else
 typedef rtp_mat1 rtp_mat3;
 
@@ -136,6 +143,12 @@ PSXGTE_INLINE int frtp3_macs(const psxgte_state *s, rtp_mat3 *rt, unsigned k, un
 {
     return frtp1_macs(s, rt, k, sh, o);
 }
+
+/* frtp_ir's wide output for RTPT: frtp1_macs' 64-bit IR, as for RTPS. */
+PSXGTE_INLINE int64_t *frtp3_wide(int64_t *buf)
+{
+    return buf;
+}
 #endif
 
 /* MAC and IR of a vertex into o, nothing stored; returns 0 (decline) when
@@ -143,9 +156,10 @@ PSXGTE_INLINE int frtp3_macs(const psxgte_state *s, rtp_mat3 *rt, unsigned k, un
  * sf = 1 and TR does not fit (the 44-bit argument above does not hold).
  * A word in range modulo 2^32 is the true sum: |TR| < 2^31 and
  * |row >> 12| < 2^20 keep the sum within 2^32 of every in-range value.
- * wide (RTPS, from frtp1_macs' w) receives IR1 and IR2 as 64-bit values for
- * the projection; RTPT passes NULL, so that both branches end in 32-bit IR
- * (its lane words): one sign extension after them instead of one in each. */
+ * wide (rows from frtp1_macs, whose w it copies) receives IR1 and IR2 as
+ * 64-bit values for the projection; RTPT with lanes passes NULL, so that
+ * both branches end in 32-bit IR (its lane words): one sign extension after
+ * them instead of one in each. */
 PSXGTE_INLINE int frtp_ir(const psxgte_state *s, const rtp_mac *m, unsigned sh, int32_t lo,
                           unsigned mode, rtp_out *o, int64_t *wide, uint32_t *fl)
 {
@@ -301,26 +315,27 @@ PSXGTE_INLINE int fast_rtpt(psxgte_state *s, uint32_t cmd, unsigned mode)
     rtp_mat3 rt;
     rtp_mac m;
     rtp_out o0, o1, o2;
+    int64_t buf[2], *wide = frtp3_wide(buf); /* each vertex's, until its projection */
     frtp3_load(s, cmd, &rt);
     /* written out: a loop would keep the outputs in memory */
-    if (!frtp3_macs(s, &rt, 0, sh, &m) || !frtp_ir(s, &m, sh, lo, mode, &o0, NULL, &fl))
+    if (!frtp3_macs(s, &rt, 0, sh, &m) || !frtp_ir(s, &m, sh, lo, mode, &o0, wide, &fl))
         return 0;
-    frtp_project(s, &o0, NULL, &fl);
+    frtp_project(s, &o0, wide, &fl);
     s->reg[PSXGTE_SXY0] = o0.sxy;
     s->reg[PSXGTE_SZ1] = o0.sz;
-    if (!frtp3_macs(s, &rt, 1, sh, &m) || !frtp_ir(s, &m, sh, lo, mode, &o1, NULL, &fl))
+    if (!frtp3_macs(s, &rt, 1, sh, &m) || !frtp_ir(s, &m, sh, lo, mode, &o1, wide, &fl))
         return 0;
-    frtp_project(s, &o1, NULL, &fl);
+    frtp_project(s, &o1, wide, &fl);
     s->reg[PSXGTE_SXY1] = o1.sxy;
     s->reg[PSXGTE_SZ2] = o1.sz;
-    if (!frtp3_macs(s, &rt, 2, sh, &m) || !frtp_ir(s, &m, sh, lo, mode, &o2, NULL, &fl))
+    if (!frtp3_macs(s, &rt, 2, sh, &m) || !frtp_ir(s, &m, sh, lo, mode, &o2, wide, &fl))
         return 0;
     frtp_store(s, &o2);
     s->reg[PSXGTE_SZ0] = s->reg[PSXGTE_SZ3];
     s->reg[PSXGTE_SZ3] = o2.sz;
     PSXGTE_HOOK_SXY(s, o0.x, o0.y);
     PSXGTE_HOOK_SXY(s, o1.x, o1.y);
-    frtp_project(s, &o2, NULL, &fl);
+    frtp_project(s, &o2, wide, &fl);
     PSXGTE_HOOK_SXY(s, o2.x, o2.y);
     s->reg[PSXGTE_SXY2] = o2.sxy;
     frtp_depth(s, o2.q, &fl);
