@@ -121,9 +121,9 @@ endif()
 # Library integration: savestates, timing, liveness, hooks, packaging, docs.
 include(${CMAKE_CURRENT_SOURCE_DIR}/integration.cmake)
 
-# The fast divide's seed table against the UNR rule, where a command that
-# divides is built (the table is then in the library); static linking as
-# for unit.lane_flag below.
+# The divide of RTPS/RTPT against the spec's UNR rule, and the fast divide's
+# seed table, where a command that divides is built (the table is then in
+# the library); static linking as for unit.lane_flag below.
 file(READ ${PSXGTE_CONFIG_DIR}/psxgte_config.h psxgte_config_text)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/../src/commands_gen.c psxgte_gen_text)
 string(REGEX MATCH "#if ([A-Z_0-9| ]+)\n/\\* The UNR divider's seed" psxgte_seed_if "${psxgte_gen_text}")
@@ -136,11 +136,11 @@ endforeach()
 if(psxgte_divides)
   get_target_property(PSXGTE_LIB_TYPE psxgte TYPE)
   if(PSXGTE_LIB_TYPE STREQUAL "STATIC_LIBRARY")
-    psxgte_c_test(test_unr_seed SOURCES test_unr_seed.c LIBS psxgte_tools)
+    psxgte_c_test(test_divide SOURCES test_divide.c LIBS psxgte_tools)
   else()
-    psxgte_c_test(test_unr_seed SOURCES test_unr_seed.c LIBS psxgte_hooks_tools)
+    psxgte_c_test(test_divide SOURCES test_divide.c LIBS psxgte_hooks_tools)
   endif()
-  add_test(NAME unit.unr_seed COMMAND test_unr_seed)
+  add_test(NAME unit.divide COMMAND test_divide)
 endif()
 
 # The SSE2 lanes' FLAG table against the FLAG layout: it reads an internal
