@@ -5,7 +5,9 @@
  * + 0x8000 carries or not), just below and at 2 * SZ3, and a few others.
  * With V = 0, RT = 0, TR = (0, 0, SZ3), DQA = 1 and DQB = 0, MAC0 is the
  * quotient itself. Every tier with the exact divide (exact, noflags,
- * precise). Then the fast divide's seed table (psxgte_i_unr_seed, indexed
+ * precise), with sf = 1 (the fast bodies) and with sf = 0 and TRX =
+ * 0x7FFFFFFF, too large for their 44-bit argument, so that the tiers with
+ * FLAG run the step-by-step body (exact_geometry.h) instead. Then the fast divide's seed table (psxgte_i_unr_seed, indexed
  * by (d >> 6) - 0x200 of the normalised divisor d) against the UNR rule for
  * every d from 0x8000 to 0xFFFF.
  * SPDX-License-Identifier: MIT
@@ -56,6 +58,7 @@ static uint32_t h_for_low_bits(uint64_t d, uint32_t want)
 
 static void check(psxgte_state *s, uint32_t cmd, uint32_t h, uint32_t z, const char *tier)
 {
+    psxgte_write(s, PSXGTE_TRX, cmd & 0x80000u ? 0u : 0x7FFFFFFFu);
     psxgte_write(s, PSXGTE_H, h);
     psxgte_write(s, PSXGTE_TRZ, z);
     psxgte_execute(s, cmd);
@@ -69,12 +72,13 @@ int main(void)
     static const psxgte_tier tiers[] = {PSXGTE_TIER_EXACT, PSXGTE_TIER_NOFLAGS,
                                         PSXGTE_TIER_PRECISE};
     static const char *const names[] = {"exact", "noflags", "precise"};
-    static const uint32_t cmds[] = {0x0180001u, 0x0280030u}; /* RTPS, RTPT (sf = 1) */
+    /* RTPS and RTPT, sf = 1 and sf = 0 */
+    static const uint32_t cmds[] = {0x0180001u, 0x0280030u, 0x0100001u, 0x0200030u};
     test_rng r = {0x554E522D44495631ull};
     for (unsigned t = 0; t < 3; t++) {
         if (!psxgte_tier_built(tiers[t]))
             continue;
-        for (unsigned c = 0; c < 2; c++) {
+        for (unsigned c = 0; c < 4; c++) {
             if (!psxgte_opcode_built(cmds[c] & 0x3Fu))
                 continue;
             psxgte_state s;
