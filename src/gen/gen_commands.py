@@ -210,7 +210,7 @@ def unr_seed(j):
 def unr_seed_table(o):
     o("/* The UNR divider's seed u = UNR[(d - 0x7FC0) >> 7] + 0x101 of a normalised")
     o(" * divisor d (0x8000..0xFFFF), indexed by (d >> 6) - 0x200: one load where")
-    o(" * the byte table needs an offset, a shift and an add (fast_blocks.h). */")
+    o(" * the byte table needs an offset, a shift and an add (fast_geometry.h). */")
     o("PSXGTE_INTERNAL const uint16_t psxgte_i_unr_seed[512] = {")
     for k in range(0, 512, 10):
         o("    " + " ".join("0x%03X," % unr_seed(j) for j in range(k, min(k + 10, 512))))
