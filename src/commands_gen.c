@@ -8903,7 +8903,8 @@ PSXGTE_INTERNAL const uint32_t psxgte_i_lane_flag[256] = {
 #if PSXGTE_HAVE_RTPS || PSXGTE_HAVE_RTPT
 /* The UNR divider's seed u = UNR[(d - 0x7FC0) >> 7] + 0x101 of a normalised
  * divisor d (0x8000..0xFFFF), indexed by (d >> 6) - 0x200: one load where
- * the byte table needs an offset, a shift and an add (fast_geometry.h). */
+ * the spec's 257-byte table needs an offset, a shift and an add
+ * (unr_quotient, exact_geometry.h). */
 PSXGTE_INTERNAL const uint16_t psxgte_i_unr_seed[512] = {
     0x200, 0x1FE, 0x1FE, 0x1FC, 0x1FC, 0x1FA, 0x1FA, 0x1F8, 0x1F8, 0x1F6,
     0x1F6, 0x1F4, 0x1F4, 0x1F2, 0x1F2, 0x1F0, 0x1F0, 0x1EF, 0x1EF, 0x1ED,

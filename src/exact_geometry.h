@@ -14,7 +14,6 @@
 #define PSXGTE_EXACT_GEOMETRY_H
 
 #include "exact_blocks.h"
-#include "unr_table.h"
 
 /* 4 E: s = leading_zeros_16(z), for 1 <= z <= 0xFFFF. */
 PSXGTE_INLINE unsigned unr_shift(uint32_t z)
@@ -32,20 +31,21 @@ PSXGTE_INLINE unsigned unr_shift(uint32_t z)
 }
 
 /* 4 E, for h < 2z (so z >= 1): the UNR reciprocal divide H / SZ3 (17-bit
- * result, 16 fraction bits). */
+ * result, 16 fraction bits). Every step stays non-negative (d * u < 2^25),
+ * so the spec's arithmetic shifts are plain ones here. */
 PSXGTE_INLINE uint32_t unr_quotient(uint32_t h, uint32_t z)
 {
     unsigned shift = unr_shift(z);
-    /* n = h << s; d = z << s */
-    uint64_t n = (uint64_t)h << shift;
-    int64_t d = (int64_t)(z << shift);
-    /* u = UNR[(d - 0x7FC0) >> 7] + 0x101 */
-    int64_t u = (int64_t)psxgte_unr_table[(d - 0x7FC0) >> 7] + 0x101;
+    /* d = z << s (64-bit, so that the - 0x200 below folds into the load's
+     * address) */
+    uint64_t d = (uint64_t)(z << shift);
+    /* u = UNR[(d - 0x7FC0) >> 7] + 0x101: psxgte_i_unr_seed holds it by d >> 6 */
+    uint64_t u = psxgte_i_unr_seed[(d >> 6) - 0x200];
     /* d = (0x2000080 - d*u) >> 8; d = (0x0000080 + d*u) >> 8 */
-    d = asr64(0x2000080 - d * u, 8);
-    d = asr64(0x0000080 + d * u, 8);
-    /* q = min(0x1FFFF, (n*d + 0x8000) >> 16), no flag */
-    uint64_t q = (n * (uint64_t)d + 0x8000u) >> 16;
+    d = (0x2000080u - d * u) >> 8;
+    d = (0x80u + d * u) >> 8;
+    /* q = min(0x1FFFF, (n*d + 0x8000) >> 16) with n = h << s, no flag */
+    uint64_t q = (((uint64_t)h << shift) * d + 0x8000u) >> 16;
     return q > 0x1FFFF ? 0x1FFFFu : (uint32_t)q;
 }
 

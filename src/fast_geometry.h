@@ -203,21 +203,6 @@ PSXGTE_INLINE int frtp_ir(const psxgte_state *s, const rtp_mac *m, unsigned sh, 
     return !((mode & MODE_FLAGS) && sh && !tr_fits(s, PSXGTE_TRX));
 }
 
-/* unr_quotient (h < 2z) with the seed and its + 0x101 in one 16-bit load
- * (psxgte_i_unr_seed). Every step stays non-negative: d * u < 2^25, so the
- * arithmetic shifts of exact_geometry.h are plain ones here. */
-PSXGTE_INLINE uint32_t funr_quotient(uint32_t h, uint32_t z)
-{
-    unsigned shift = unr_shift(z);
-    /* 64-bit, so that the - 0x200 folds into the load's address */
-    uint64_t d = (uint64_t)(z << shift);
-    uint64_t u = psxgte_i_unr_seed[(d >> 6) - 0x200];
-    d = (0x2000080u - d * u) >> 8;
-    d = (0x80u + d * u) >> 8;
-    uint64_t q = (((uint64_t)h << shift) * d + 0x8000u) >> 16;
-    return q > 0x1FFFF ? 0x1FFFFu : (uint32_t)q;
-}
-
 /* The divide and SXY of the vertex in o (after frtp_ir; wide as there). */
 PSXGTE_INLINE void frtp_project(const psxgte_state *s, rtp_out *o, const int64_t *wide,
                                 uint32_t *fl)
@@ -225,7 +210,7 @@ PSXGTE_INLINE void frtp_project(const psxgte_state *s, rtp_out *o, const int64_t
     uint32_t h = s->reg[PSXGTE_H] & 0xFFFFu;
     int64_t q = 0x1FFFF;
     if (h < 2 * o->sz)
-        q = funr_quotient(h, o->sz);
+        q = unr_quotient(h, o->sz);
     else
         *fl |= PSXGTE_FLAG_DIV_OVF | PSXGTE_FLAG_ERROR;
     int64_t x = q * (wide ? wide[0] : o->ir[0]) + s32(s->reg[PSXGTE_OFX]);

@@ -75,7 +75,7 @@ PSXGTE_INTERNAL extern const uint64_t psxgte_i_field_reads[64];
 PSXGTE_INTERNAL extern const uint32_t psxgte_i_lane_flag[256];
 
 /* commands_gen.c: the UNR divider's seed plus 0x101 by (d >> 6) - 0x200 of a
- * normalised divisor d (the rule is in src/gen/gen_commands.py). */
+ * normalised divisor d (unr_quotient; the rule is in src/gen/gen_commands.py). */
 PSXGTE_INTERNAL extern const uint16_t psxgte_i_unr_seed[512];
 
 /* commands_gen.c: lane-batch shape of each opcode (BATCH_SHAPE_* of

@@ -121,10 +121,22 @@ endif()
 # Library integration: savestates, timing, liveness, hooks, packaging, docs.
 include(${CMAKE_CURRENT_SOURCE_DIR}/integration.cmake)
 
-# The divide of RTPS/RTPT against the spec's UNR rule, and the fast divide's
-# seed table, where a command that divides is built (the table is then in
-# the library); static linking as for unit.lane_flag below.
+# Tests that read an internal symbol of the library link a static build of
+# it (psxgte_hooks when psxgte itself is shared).
+function(psxgte_internal_test name test)
+  get_target_property(lib_type psxgte TYPE)
+  if(lib_type STREQUAL "STATIC_LIBRARY")
+    psxgte_c_test(${name} SOURCES ${name}.c LIBS psxgte_tools)
+  else()
+    psxgte_c_test(${name} SOURCES ${name}.c LIBS psxgte_hooks_tools)
+  endif()
+  add_test(NAME ${test} COMMAND ${name})
+endfunction()
 file(READ ${PSXGTE_CONFIG_DIR}/psxgte_config.h psxgte_config_text)
+
+# The divide of RTPS/RTPT against the spec's UNR rule, and its seed table,
+# where a command that divides is built (the table is then in the library:
+# commands_gen.c says under which #if).
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/../src/commands_gen.c psxgte_gen_text)
 string(REGEX MATCH "#if ([A-Z_0-9| ]+)\n/\\* The UNR divider's seed" psxgte_seed_if "${psxgte_gen_text}")
 set(psxgte_divides OFF)
@@ -134,23 +146,14 @@ foreach(name ${PSXGTE_COMMANDS})
   endif()
 endforeach()
 if(psxgte_divides)
-  get_target_property(PSXGTE_LIB_TYPE psxgte TYPE)
-  if(PSXGTE_LIB_TYPE STREQUAL "STATIC_LIBRARY")
-    psxgte_c_test(test_divide SOURCES test_divide.c LIBS psxgte_tools)
-  else()
-    psxgte_c_test(test_divide SOURCES test_divide.c LIBS psxgte_hooks_tools)
-  endif()
-  add_test(NAME unit.divide COMMAND test_divide)
+  psxgte_internal_test(test_divide unit.divide)
 endif()
 
-# The SSE2 lanes' FLAG table against the FLAG layout: it reads an internal
-# symbol, so it links a static build of the library (psxgte_hooks when
-# psxgte itself is shared).
-# The table exists where the SSE2 lane helpers do: x86-64 with SIMD and a
-# built command that has a lanes body (the fast column of src/commands.tbl).
+# The SSE2 lanes' FLAG table against the FLAG layout. The table exists where
+# the SSE2 lane helpers do: x86-64 with SIMD and a built command that has a
+# lanes body (the fast column of src/commands.tbl).
 set(psxgte_lane_commands OFF)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND NOT PSXGTE_NO_SIMD)
-  file(READ ${PSXGTE_CONFIG_DIR}/psxgte_config.h psxgte_config_text)
   foreach(row ${psxgte_rows})
     string(REGEX REPLACE "[ \t]+" ";" cols "${row}")
     list(GET cols 0 name)
@@ -161,13 +164,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND NOT PSXGTE_NO_SIM
   endforeach()
 endif()
 if(psxgte_lane_commands)
-  get_target_property(PSXGTE_LIB_TYPE psxgte TYPE)
-  if(PSXGTE_LIB_TYPE STREQUAL "STATIC_LIBRARY")
-    psxgte_c_test(test_lane_flag SOURCES test_lane_flag.c LIBS psxgte_tools)
-  else()
-    psxgte_c_test(test_lane_flag SOURCES test_lane_flag.c LIBS psxgte_hooks_tools)
-  endif()
-  add_test(NAME unit.lane_flag COMMAND test_lane_flag)
+  psxgte_internal_test(test_lane_flag unit.lane_flag)
 endif()
 
 # Batch implementations against the CPU's own feature report, on this CPU

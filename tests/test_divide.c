@@ -7,9 +7,10 @@
  * quotient itself. Every tier with the exact divide (exact, noflags,
  * precise), with sf = 1 (the fast bodies) and with sf = 0 and TRX =
  * 0x7FFFFFFF, too large for their 44-bit argument, so that the tiers with
- * FLAG run the step-by-step body (exact_geometry.h) instead. Then the fast divide's seed table (psxgte_i_unr_seed, indexed
- * by (d >> 6) - 0x200 of the normalised divisor d) against the UNR rule for
- * every d from 0x8000 to 0xFFFF.
+ * FLAG run the step-by-step body (exact_geometry.h) instead. Then the
+ * divider's seed table (psxgte_i_unr_seed, indexed by (d >> 6) - 0x200 of
+ * the normalised divisor d) against the UNR rule for every d from 0x8000
+ * to 0xFFFF.
  * SPDX-License-Identifier: MIT
  */
 #include "test_util.h"

@@ -193,28 +193,35 @@ def lane_flag_table(o, regs):
     o(" * vstore_flag): bits 0..2 = IR1..3 clean, bits 4..6 = R, G, B clean, 3 and 7")
     o(" * ignored. Each dirty channel sets its saturation bit (IR: 24..22, colour:")
     o(" * 21..19) and bit 31 follows the error summary (IR1 and IR2 only). */")
-    o("PSXGTE_INTERNAL const uint32_t psxgte_i_lane_flag[256] = {")
-    for k in range(0, 256, 6):
-        o("    " + " ".join("0x%08Xu," % lane_flag(m) for m in range(k, min(k + 6, 256))))
-    o("};")
+    c_array(o, "uint32_t psxgte_i_lane_flag[256]", [lane_flag(m) for m in range(256)], 6,
+            "0x%08Xu,")
+
+
+def unr(i):
+    """UNR[i] of docs/gte-spec.md 4 E, i = 0..0x100."""
+    return max(0, (0x40000 // (i + 0x100) + 1) // 2 - 0x101)
 
 
 def unr_seed(j):
-    """The divider's seed plus 0x101 for a normalised divisor d with
-    d >> 6 = 0x200 + j: docs/gte-spec.md 4 E indexes UNR by (d - 0x7FC0) >> 7,
-    which is (j + 1) >> 1 for every d of that group of 64."""
-    i = (j + 1) >> 1
-    return max(0, (0x40000 // (i + 0x100) + 1) // 2 - 0x101) + 0x101
+    """The divider's seed UNR[(d - 0x7FC0) >> 7] + 0x101 for a normalised
+    divisor d with d >> 6 = 0x200 + j: (d - 0x7FC0) >> 7 is (j + 1) >> 1 for
+    every d of that group of 64."""
+    return unr((j + 1) >> 1) + 0x101
+
+
+def c_array(o, decl, values, per_line, fmt):
+    o("PSXGTE_INTERNAL const %s = {" % decl)
+    for k in range(0, len(values), per_line):
+        o("    " + " ".join(fmt % v for v in values[k:k + per_line]))
+    o("};")
 
 
 def unr_seed_table(o):
     o("/* The UNR divider's seed u = UNR[(d - 0x7FC0) >> 7] + 0x101 of a normalised")
     o(" * divisor d (0x8000..0xFFFF), indexed by (d >> 6) - 0x200: one load where")
-    o(" * the byte table needs an offset, a shift and an add (fast_geometry.h). */")
-    o("PSXGTE_INTERNAL const uint16_t psxgte_i_unr_seed[512] = {")
-    for k in range(0, 512, 10):
-        o("    " + " ".join("0x%03X," % unr_seed(j) for j in range(k, min(k + 10, 512))))
-    o("};")
+    o(" * the spec's 257-byte table needs an offset, a shift and an add")
+    o(" * (unr_quotient, exact_geometry.h). */")
+    c_array(o, "uint16_t psxgte_i_unr_seed[512]", [unr_seed(j) for j in range(512)], 10, "0x%03X,")
 
 
 def generate(rows, fields, byop, regs):
