@@ -41,6 +41,16 @@ FL_FN int64_t fl_round(double x, int64_t lo, int64_t hi)
     return i > hi ? hi : i < lo ? lo : i;
 }
 
+/* A value fl_limit has bounded to a register's range (IR, SXY, SZ, OTZ,
+ * colour, IR0; all inside 32 bits) rounded to nearest, halves up. */
+FL_FN int32_t fl_nearest(double x)
+{
+    double y = x + 0.5;
+    int32_t i = (int32_t)y; /* truncates towards zero: one less below zero */
+    return (double)i > y ? i - 1 : i;
+}
+
+/* A MAC value as its register word: nearest, clamped to 32 bits. */
 FL_FN uint32_t fl_s32(double x)
 {
     return (uint32_t)(int32_t)fl_round(x, INT32_MIN, INT32_MAX);
@@ -125,7 +135,7 @@ FL_FN void fl_store(psxgte_state *s, const double mac[3], double ir[3], int lm, 
     for (unsigned r = 0; r < 3; r++) {
         ir[r] = fl_ir(mac[r], lm, (int)r + 1, fl);
         s->reg[PSXGTE_MAC1 + r] = fl_s32(mac[r]);
-        s->reg[PSXGTE_IR1 + r] = (uint32_t)(int32_t)fl_round(ir[r], -0x8000, 0x7FFF);
+        s->reg[PSXGTE_IR1 + r] = (uint32_t)fl_nearest(ir[r]);
     }
 }
 
@@ -147,7 +157,7 @@ FL_FN void fl_push(psxgte_state *s, const double mac[3], uint32_t *fl)
     uint32_t c = s->reg[PSXGTE_RGBC] & 0xFF000000u;
     for (unsigned r = 0; r < 3; r++) {
         double v = fl_limit(mac[r] / 16.0, 0.0, 255.0, 1u << (21 - r), fl);
-        c |= (uint32_t)fl_round(v, 0, 255) << (8 * r);
+        c |= (uint32_t)fl_nearest(v) << (8 * r);
     }
     s->reg[PSXGTE_RGB0] = s->reg[PSXGTE_RGB1];
     s->reg[PSXGTE_RGB1] = s->reg[PSXGTE_RGB2];
@@ -232,8 +242,8 @@ FL_FN void fl_rtp_vertex(psxgte_state *s, unsigned k, uint32_t cmd, int last, ui
     }
     double ir1 = fl_ir(mac[0], lm, 1, fl);
     double ir2 = fl_ir(mac[1], lm, 2, fl);
-    s->reg[PSXGTE_IR1] = (uint32_t)(int32_t)fl_round(ir1, -0x8000, 0x7FFF);
-    s->reg[PSXGTE_IR2] = (uint32_t)(int32_t)fl_round(ir2, -0x8000, 0x7FFF);
+    s->reg[PSXGTE_IR1] = (uint32_t)fl_nearest(ir1);
+    s->reg[PSXGTE_IR2] = (uint32_t)fl_nearest(ir2);
     /* As documented: IR3's flag from the depth with the lm = 0 range, its
      * value from MAC3 with the command's lm. */
     double z = sum[2] / 4096.0;
@@ -241,13 +251,13 @@ FL_FN void fl_rtp_vertex(psxgte_state *s, unsigned k, uint32_t cmd, int last, ui
         *fl |= PSXGTE_FLAG_IR3_SAT;
     uint32_t ignore = 0;
     double ir3 = fl_ir(mac[2], lm, 3, &ignore);
-    s->reg[PSXGTE_IR3] = (uint32_t)(int32_t)fl_round(ir3, -0x8000, 0x7FFF);
+    s->reg[PSXGTE_IR3] = (uint32_t)fl_nearest(ir3);
 
     double sz = fl_limit(z, 0.0, 65535.0, PSXGTE_FLAG_SZ3_OTZ_SAT, fl);
     s->reg[PSXGTE_SZ0] = s->reg[PSXGTE_SZ1];
     s->reg[PSXGTE_SZ1] = s->reg[PSXGTE_SZ2];
     s->reg[PSXGTE_SZ2] = s->reg[PSXGTE_SZ3];
-    s->reg[PSXGTE_SZ3] = (uint32_t)fl_round(sz, 0, 0xFFFF);
+    s->reg[PSXGTE_SZ3] = (uint32_t)fl_nearest(sz);
 
     /* q = H / SZ3 with 16 fraction bits; h < 2 * sz implies sz > 0. */
     double h = (double)(s->reg[PSXGTE_H] & 0xFFFFu);
@@ -267,8 +277,8 @@ FL_FN void fl_rtp_vertex(psxgte_state *s, unsigned k, uint32_t cmd, int last, ui
     double y = fl_mac0(q * ir2 + (double)s32(s->reg[PSXGTE_OFY]), fl);
     double sx = fl_limit(x / 65536.0, -1024.0, 1023.0, PSXGTE_FLAG_SX2_SAT, fl);
     double sy = fl_limit(y / 65536.0, -1024.0, 1023.0, PSXGTE_FLAG_SY2_SAT, fl);
-    uint32_t ux = (uint32_t)(int32_t)fl_round(sx, -1024, 1023) & 0xFFFFu;
-    uint32_t uy = (uint32_t)(int32_t)fl_round(sy, -1024, 1023) & 0xFFFFu;
+    uint32_t ux = (uint32_t)fl_nearest(sx) & 0xFFFFu;
+    uint32_t uy = (uint32_t)fl_nearest(sy) & 0xFFFFu;
     s->reg[PSXGTE_SXY0] = s->reg[PSXGTE_SXY1];
     s->reg[PSXGTE_SXY1] = s->reg[PSXGTE_SXY2];
     s->reg[PSXGTE_SXY2] = ux | uy << 16;
@@ -276,7 +286,7 @@ FL_FN void fl_rtp_vertex(psxgte_state *s, unsigned k, uint32_t cmd, int last, ui
         double d = fl_mac0(q * lo16(s->reg[PSXGTE_DQA]) + (double)s32(s->reg[PSXGTE_DQB]), fl);
         s->reg[PSXGTE_MAC0] = fl_s32(d);
         double ir0 = fl_limit(d / 4096.0, 0.0, 4096.0, PSXGTE_FLAG_IR0_SAT, fl);
-        s->reg[PSXGTE_IR0] = (uint32_t)fl_round(ir0, 0, 0x1000);
+        s->reg[PSXGTE_IR0] = (uint32_t)fl_nearest(ir0);
     }
 }
 
@@ -313,7 +323,7 @@ FL_FN void fl_avsz(psxgte_state *s, double zsf, double sum)
     double m = fl_mac0(zsf * sum, &fl);
     s->reg[PSXGTE_MAC0] = fl_s32(m);
     double otz = fl_limit(m / 4096.0, 0.0, 65535.0, PSXGTE_FLAG_SZ3_OTZ_SAT, &fl);
-    s->reg[PSXGTE_OTZ] = (uint32_t)fl_round(otz, 0, 0xFFFF);
+    s->reg[PSXGTE_OTZ] = (uint32_t)fl_nearest(otz);
     fl_flag(s, fl);
 }
 

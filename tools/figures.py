@@ -59,7 +59,7 @@ DATA_REGION = re.compile(r"(# figures:([\w.-]+)\n)(.*?)(# /figures)", re.S)
 SUBSETS = os.path.join(ROOT, "examples", "scenes", "subsets.txt")
 CHEAP = ["vectors", "savestate", "scenes", "errors", "sizes", "peers", "report"]
 CALLGRIND = ["ir.execute", "ir.decoded", "ir.goals", "ir.batch", "ir.batch.sse41",
-             "ir.batch.light", "ir.batch.triangle"]
+             "ir.batch.light", "ir.batch.triangle", "ir.floor"]
 TOLERANCE = {name: 0.02 for name in CALLGRIND}
 TOLERANCE["qemu"] = 0.05
 QEMU_DRIVERS = ["build-a64p/tests/qemu_count_driver", "build-aarch64/tests/qemu_count_driver"]
@@ -354,6 +354,16 @@ def gen_ir_batch_triangle(src):
                                               ratio_range(rows, "ratio_noflags"))
 
 
+def gen_ir_floor(src):
+    """tools/rtp_floor.py: the table and its dispatch line, without the header line
+    (it names the paths of this run)."""
+    cmd = [sys.executable, os.path.join(ROOT, "tools", "rtp_floor.py"), "--psxgte", src.psxgte]
+    p = run(cmd)
+    if p.returncode != 0:
+        raise Failed("%s failed (exit %d): %s" % (" ".join(cmd), p.returncode, p.stderr))
+    return "\n".join(p.stdout.splitlines()[1:])
+
+
 def gen_qemu(src):
     drivers = [d if os.path.isabs(d) else os.path.join(ROOT, d) for d in QEMU_DRIVERS]
     missing = [d for d in drivers if not os.access(d, os.X_OK)]
@@ -384,6 +394,7 @@ GENERATORS = {
     "ir.batch.sse41": gen_ir_batch_sse41,
     "ir.batch.light": gen_ir_batch_light,
     "ir.batch.triangle": gen_ir_batch_triangle,
+    "ir.floor": gen_ir_floor,
     "qemu": gen_qemu,
 }
 
