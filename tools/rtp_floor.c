@@ -13,6 +13,7 @@
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "psxgte.h"
 
@@ -59,11 +60,11 @@ static inline __attribute__((always_inline)) uint64_t vertex(psxgte_state *s, un
     int64_t x = lo(r[PSXGTE_VXY0 + 2 * k]), y = hi(r[PSXGTE_VXY0 + 2 * k]);
     int64_t z = lo(r[PSXGTE_VZ0 + 2 * k]);
     mac[0] = (int32_t)r[PSXGTE_TRX] +
-             ((lo(r[32]) * x + hi(r[32]) * y + lo(r[33]) * z) >> 12);
+             ((lo(r[PSXGTE_RT11RT12]) * x + hi(r[PSXGTE_RT11RT12]) * y + lo(r[PSXGTE_RT13RT21]) * z) >> 12);
     mac[1] = (int32_t)r[PSXGTE_TRY] +
-             ((hi(r[33]) * x + lo(r[34]) * y + hi(r[34]) * z) >> 12);
+             ((hi(r[PSXGTE_RT13RT21]) * x + lo(r[PSXGTE_RT22RT23]) * y + hi(r[PSXGTE_RT22RT23]) * z) >> 12);
     mac[2] = (int32_t)r[PSXGTE_TRZ] +
-             ((lo(r[35]) * x + hi(r[35]) * y + lo(r[36]) * z) >> 12);
+             ((lo(r[PSXGTE_RT31RT32]) * x + hi(r[PSXGTE_RT31RT32]) * y + lo(r[PSXGTE_RT33]) * z) >> 12);
     r[sz] = (uint32_t)mac[2];
     uint64_t q = quotient(r[PSXGTE_H] & 0xFFFFu, (uint32_t)mac[2] & 0xFFFFu);
     int64_t px = (int64_t)q * mac[0] + (int32_t)r[PSXGTE_OFX];
@@ -109,20 +110,42 @@ __attribute__((noinline)) void floor_rtpt(psxgte_state *s)
     finish(s, mac, q);
 }
 
+/* The table from the UNR rule of docs/gte-spec.md 4 E, so that the floor
+ * computes the real quotient (its count does not depend on the values). */
+static void fill_table(void)
+{
+#ifdef FLOOR_RECIPROCAL
+    for (uint64_t d = 0x8000; d <= 0xFFFF; d++) {
+        uint64_t i = (d - 0x7FC0) >> 7, unr = 0x40000 / (i + 0x100);
+        uint64_t u = ((unr + 1) / 2 > 0x101 ? (unr + 1) / 2 - 0x101 : 0) + 0x101;
+        uint64_t r = (0x2000080 - d * u) >> 8;
+        floor_table[d - 0x8000] = (uint32_t)((0x80 + r * u) >> 8);
+    }
+#else
+    for (uint64_t j = 0; j < 512; j++) {
+        uint64_t i = (j + 1) >> 1, unr = 0x40000 / (i + 0x100);
+        floor_table[j] = (uint16_t)(((unr + 1) / 2 > 0x101 ? (unr + 1) / 2 - 0x101 : 0) + 0x101);
+    }
+#endif
+}
+
 /* usage: rtp_floor rtps|rtpt ITERATIONS. The input is a plain in-range
  * vertex set (the divide runs), refreshed before each call. */
 int main(int argc, char **argv)
 {
-    if (argc != 3 || (argv[1][0] != 'r')) {
-        fprintf(stderr, "usage: rtp_floor rtps|rtpt ITERATIONS\n");
+    char *end = NULL;
+    long n = argc == 3 ? strtol(argv[2], &end, 10) : 0;
+    int t = argc == 3 && strcmp(argv[1], "rtpt") == 0;
+    if (argc != 3 || (!t && strcmp(argv[1], "rtps") != 0) || *end != '\0' || n < 1) {
+        fprintf(stderr, "usage: rtp_floor rtps|rtpt ITERATIONS (1 or more)\n");
         return 2;
     }
-    void (*fn)(psxgte_state *) = argv[1][3] == 't' ? floor_rtpt : floor_rtps;
-    long n = strtol(argv[2], NULL, 10);
+    void (*fn)(psxgte_state *) = t ? floor_rtpt : floor_rtps;
     static psxgte_state s;
-    s.reg[32] = 0x1000; /* RT = identity, TR = (0, 0, 0x400), H = 0x200 */
-    s.reg[34] = 0x1000;
-    s.reg[36] = 0x1000;
+    fill_table();
+    s.reg[PSXGTE_RT11RT12] = 0x1000; /* RT = identity, TR = (0, 0, 0x400), H = 0x200 */
+    s.reg[PSXGTE_RT22RT23] = 0x1000;
+    s.reg[PSXGTE_RT33] = 0x1000;
     s.reg[PSXGTE_TRZ] = 0x400;
     s.reg[PSXGTE_H] = 0x200;
     for (long i = 0; i < n; i++) {
@@ -132,5 +155,6 @@ int main(int argc, char **argv)
         }
         fn(&s);
     }
-    return (int)(s.reg[PSXGTE_SXY2] & 1u);
+    printf("%08x\n", (unsigned)s.reg[PSXGTE_SXY2]); /* keeps the results live */
+    return 0;
 }
