@@ -26,23 +26,8 @@
 #  define FL_FN static inline
 #endif
 
-/* Round to nearest (halves up) and clamp to lo..hi, never UB: a NaN or
- * anything below lo gives lo, the conversion sees only in-range values. */
-FL_FN int64_t fl_round(double x, int64_t lo, int64_t hi)
-{
-    if (!(x >= (double)lo))
-        return lo;
-    if (x >= (double)hi)
-        return hi;
-    double y = x + 0.5;
-    int64_t i = (int64_t)y; /* y is in lo+0.5 .. hi+0.5: fits */
-    if ((double)i > y)
-        i--;
-    return i > hi ? hi : i < lo ? lo : i;
-}
-
-/* A value fl_limit has bounded to a register's range (IR, SXY, SZ, OTZ,
- * colour, IR0; all inside 32 bits) rounded to nearest, halves up. */
+/* A value inside 32 bits (fl_limit has bounded every register value but
+ * MAC's to its register's range) rounded to nearest, halves up. */
 FL_FN int32_t fl_nearest(double x)
 {
     double y = x + 0.5;
@@ -50,10 +35,15 @@ FL_FN int32_t fl_nearest(double x)
     return (double)i > y ? i - 1 : i;
 }
 
-/* A MAC value as its register word: nearest, clamped to 32 bits. */
+/* A MAC value as its register word: clamped to 32 bits (a NaN to the
+ * lowest), then nearest; the conversion sees only in-range values. */
 FL_FN uint32_t fl_s32(double x)
 {
-    return (uint32_t)(int32_t)fl_round(x, INT32_MIN, INT32_MAX);
+    if (!(x >= (double)INT32_MIN))
+        return (uint32_t)INT32_MIN;
+    if (x >= (double)INT32_MAX)
+        return (uint32_t)INT32_MAX;
+    return (uint32_t)fl_nearest(x);
 }
 
 /* Limit to lo..hi, setting bit when the real value is outside. */

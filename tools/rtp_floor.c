@@ -112,20 +112,23 @@ __attribute__((noinline)) void floor_rtpt(psxgte_state *s)
 
 /* The table from the UNR rule of docs/gte-spec.md 4 E, so that the floor
  * computes the real quotient (its count does not depend on the values). */
+static uint64_t seed(uint64_t i) /* UNR[i] + 0x101 */
+{
+    uint64_t v = (0x40000 / (i + 0x100) + 1) / 2;
+    return v > 0x101 ? v : 0x101;
+}
+
 static void fill_table(void)
 {
 #ifdef FLOOR_RECIPROCAL
     for (uint64_t d = 0x8000; d <= 0xFFFF; d++) {
-        uint64_t i = (d - 0x7FC0) >> 7, unr = 0x40000 / (i + 0x100);
-        uint64_t u = ((unr + 1) / 2 > 0x101 ? (unr + 1) / 2 - 0x101 : 0) + 0x101;
+        uint64_t u = seed((d - 0x7FC0) >> 7);
         uint64_t r = (0x2000080 - d * u) >> 8;
         floor_table[d - 0x8000] = (uint32_t)((0x80 + r * u) >> 8);
     }
 #else
-    for (uint64_t j = 0; j < 512; j++) {
-        uint64_t i = (j + 1) >> 1, unr = 0x40000 / (i + 0x100);
-        floor_table[j] = (uint16_t)(((unr + 1) / 2 > 0x101 ? (unr + 1) / 2 - 0x101 : 0) + 0x101);
-    }
+    for (uint64_t j = 0; j < 512; j++)
+        floor_table[j] = (uint16_t)seed((j + 1) >> 1);
 #endif
 }
 
